@@ -1,0 +1,15 @@
+# The scene pipeline and the command line; the executable itself is one line.
+add_library(vibrobox_app STATIC
+  cli.cpp
+  output.cpp
+  param_reader.cpp
+  pipeline.cpp
+  progress.cpp
+  scene.cpp
+)
+target_link_libraries(vibrobox_app PUBLIC vibrobox_sim vibrobox_bench tomlplusplus::tomlplusplus
+                      CLI11::CLI11)
+
+add_executable(vibrobox main.cpp)
+target_link_libraries(vibrobox PRIVATE vibrobox_app)
+set_target_properties(vibrobox PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

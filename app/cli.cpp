@@ -1,0 +1,65 @@
+#include "app/cli.h"
+
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <iostream>
+
+#include "app/param_reader.h"
+#include "app/pipeline.h"
+#include "app/scene.h"
+#include "bench/bench.h"
+
+namespace app {
+
+int main_cli(int argc, char** argv) {
+  CLI::App cli{"vibrobox: event-driven simulation and movies of vibrated granular gases"};
+  cli.require_subcommand(1);
+
+  std::string scene_path, out_dir, bench_what;
+  std::vector<std::string> overrides;
+  bool quiet = false, force = false;
+
+  CLI::App* run = cli.add_subcommand("run", "simulate a scene and write its outputs");
+  run->add_option("scene", scene_path, "scene file (TOML)")->required();
+  run->add_option("--out", out_dir, "output folder (default out/<scene name>)");
+  run->add_option("--set", overrides, "override a scene key: KEY=VALUE (repeatable)");
+  run->add_flag("--quiet", quiet, "no progress on stderr");
+  run->add_flag("--force", force, "overwrite existing outputs");
+
+  CLI::App* check = cli.add_subcommand("check", "validate a scene and exit");
+  check->add_option("scene", scene_path, "scene file (TOML)")->required();
+  check->add_option("--set", overrides, "override a scene key: KEY=VALUE (repeatable)");
+
+  CLI::App* bench = cli.add_subcommand("bench", "print benchmark figures");
+  bench->add_option("what", bench_what, "kernel")->required()->check(CLI::IsMember({"kernel"}));
+
+  try {
+    cli.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return cli.exit(e);
+  }
+
+  try {
+    if (*run) {
+      const Scene scene = load_scene(scene_path, overrides);
+      return run_scene(scene, {out_dir, force, quiet});
+    }
+    if (*check) {
+      const Scene scene = load_scene(scene_path, overrides);
+      std::printf("%s: ok (%s, N = %d, e = %g, drive %s, V_e = %g)\n", scene_path.c_str(),
+                  scene.name.c_str(), scene.gas.n, scene.gas.e, scene.drive.law.c_str(),
+                  scene.drive.v_scale());
+      return 0;
+    }
+    if (*bench) return bench::run(bench_what, std::cout);
+  } catch (const SceneError& e) {
+    std::fprintf(stderr, "vibrobox: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "vibrobox: error: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace app

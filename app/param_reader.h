@@ -1,0 +1,76 @@
+// Reading a scene's TOML through one accessor (after pbrt's ParameterDictionary): every lookup
+// states the key's type, default and allowed range, records the key as known, and every error
+// names the place (file:line:column), the key, the value and what is allowed. Keys nobody asked
+// for are reported by report_unused(), with the nearest known key as a suggestion.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <list>
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <toml++/toml.h>
+#include <vector>
+
+namespace app {
+
+class SceneError : public std::runtime_error {
+ public:
+  SceneError(const toml::source_region& where, const std::string& message);
+  explicit SceneError(const std::string& message) : std::runtime_error(message) {}
+};
+
+// "file:line:column" of a TOML node, or the file alone where no position is known.
+std::string describe(const toml::source_region& where, const std::string& fallback_file);
+
+// Closed or open bounds of an allowed interval; the text says it as a person would.
+struct Range {
+  double lo, hi;
+  bool lo_open = false, hi_open = false;
+  bool contains(double x) const;
+  std::string text() const;
+};
+
+class Section {
+ public:
+  // path: the dotted name of this table ("" for the root, "gas", "cell.2.gas").
+  Section(const toml::table* table, std::string path, std::string file);
+
+  bool has(const std::string& key) const;
+  double number(const std::string& key, double fallback, const Range& range);
+  std::optional<double> optional_number(const std::string& key, const Range& range);
+  int64_t integer(const std::string& key, int64_t fallback, int64_t lo, int64_t hi);
+  std::optional<int64_t> optional_integer(const std::string& key, int64_t lo, int64_t hi);
+  bool boolean(const std::string& key, bool fallback);
+  std::string string(const std::string& key, const std::string& fallback);
+  std::string choice(const std::string& key, const std::string& fallback,
+                     const std::vector<std::string>& allowed);
+  std::array<double, 3> vec3(const std::string& key, const std::array<double, 3>& fallback,
+                             const Range& range);
+  // A sub-table (absent: an empty section). Its unused keys are reported with this one's.
+  Section& table(const std::string& key);
+
+  // Throws SceneError for the first key of this table (or of a sub-table) nobody looked up.
+  void report_unused() const;
+  // An error about a key of this section, located at its value.
+  [[noreturn]] void fail(const std::string& key, const std::string& message) const;
+
+  const std::string& path() const { return path_; }
+  const std::string& file() const { return file_; }
+
+ private:
+  const toml::node* lookup(const std::string& key);
+  std::string qualified(const std::string& key) const;
+
+  const toml::table* table_;
+  std::string path_, file_;
+  std::set<std::string> known_;
+  std::list<std::pair<std::string, Section>> children_;  // stable references
+};
+
+// "did you mean" helper: the candidate nearest to word by edit distance, if close enough.
+std::optional<std::string> nearest(const std::string& word, const std::vector<std::string>& candidates);
+
+}  // namespace app

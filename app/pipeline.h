@@ -1,0 +1,24 @@
+// The scene pipeline: build the kernel from a scene, attach the outputs it asks for as frame
+// subscribers, run, and put every finished file in place.
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+#include "app/scene.h"
+
+namespace app {
+
+struct RunOptions {
+  std::filesystem::path out_dir;  // empty: out/<scene name>
+  bool force = false;
+  bool quiet = false;
+};
+
+// The kernel a scene describes, in its initial state.
+sim::Kernel make_kernel(const Scene& scene);
+
+// Runs the scene; returns the process exit code (0, or 130 when interrupted by SIGINT).
+int run_scene(const Scene& scene, const RunOptions& options);
+
+}  // namespace app

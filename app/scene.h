@@ -1,0 +1,49 @@
+// A scene: everything one `vibrobox run` needs, read from TOML, validated and resolved (every
+// default filled in). scenes/README.md documents each key with its default and range.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sim/drive.h"
+#include "sim/h5md.h"
+#include "sim/kernel.h"
+
+namespace app {
+
+struct RunSettings {
+  uint64_t collisions = 0;         // ball-ball collisions after warm-up (0: none, run on time)
+  std::optional<double> time;      // simulated time after warm-up, an alternative stop
+  uint64_t warmup = 0;             // ball-ball collisions before anything is recorded
+  uint64_t snapshot_every = 1;     // collisions between snapshots (sampling = "collisions")
+  std::optional<double> snapshot_dt;  // time between snapshots (sampling = "time")
+  std::string sampling = "collisions";
+};
+
+struct DataSettings {
+  bool trajectory = true;
+};
+
+struct Scene {
+  std::string name;
+  std::string file;  // where it was read from
+  sim::GasParams gas;
+  sim::DriveParams drive;
+  std::string mode = "rigid";
+  RunSettings run;
+  DataSettings data;
+
+  // The resolved scene as TOML text, and flattened ("gas.N" -> 1200), for the data file.
+  std::string resolved_toml() const;
+  std::vector<std::pair<std::string, sim::ParamValue>> flattened() const;
+};
+
+// Reads and validates a scene; overrides are "dotted.key=VALUE" (VALUE in TOML syntax, or a bare
+// word taken as a string). Throws SceneError with file:line:column, key, value, what is allowed.
+Scene load_scene(const std::string& path, const std::vector<std::string>& overrides = {});
+Scene parse_scene(const std::string& text, const std::string& file,
+                  const std::vector<std::string>& overrides = {});
+
+}  // namespace app

@@ -1,0 +1,6 @@
+# Benchmarks behind `vibrobox bench`; they print figures and assert nothing.
+add_library(vibrobox_bench STATIC
+  bench.cpp
+  bench_kernel.cpp
+)
+target_link_libraries(vibrobox_bench PUBLIC vibrobox_sim)

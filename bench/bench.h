@@ -1,0 +1,15 @@
+// `vibrobox bench X`: benchmark figures as `name: value unit` lines, each the median of runs.
+#pragma once
+
+#include <ostream>
+#include <string>
+
+namespace bench {
+
+// Returns the exit code; unknown names are refused by the command line before this.
+int run(const std::string& what, std::ostream& out);
+
+// Kernel throughput, single thread, in ball-ball collisions per second.
+void kernel(std::ostream& out);
+
+}  // namespace bench

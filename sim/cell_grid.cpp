@@ -1,0 +1,66 @@
+#include "sim/cell_grid.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace sim {
+
+CellGrid::CellGrid(const Vec3& origin, const Vec3& extent, double min_size) : origin_(origin) {
+  for (int a = 0; a < 3; ++a) {
+    const int n = std::max(1, static_cast<int>(std::floor(extent[a] / min_size)));
+    size_[a] = extent[a] / n;
+    dims_[a] = n + 2;  // plus the ghost layer on each side
+  }
+  stride_ = {1, dims_[0], dims_[0] * dims_[1]};
+  int k = 0;
+  for (int dz = -1; dz <= 1; ++dz)
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) neighbours_[k++] = dx + dy * stride_[1] + dz * stride_[2];
+  // The new layer after a move along axis a lies two cells ahead of the old cell, i.e. one ahead
+  // of the new one, spread over the other two axes.
+  for (int a = 0; a < 3; ++a) {
+    const int b = (a + 1) % 3, c = (a + 2) % 3;
+    for (int dir : {-1, 1}) {
+      auto& layer = layers_[2 * a + (dir > 0)];
+      int m = 0;
+      for (int db = -1; db <= 1; ++db)
+        for (int dc = -1; dc <= 1; ++dc)
+          layer[m++] = dir * stride_[a] + db * stride_[b] + dc * stride_[c];
+    }
+  }
+  head_.assign(static_cast<size_t>(dims_[0]) * dims_[1] * dims_[2], -1);
+}
+
+int CellGrid::cell_of(const Vec3& r) const {
+  int cell = 0;
+  for (int a = 0; a < 3; ++a) {
+    int i = static_cast<int>(std::floor((r[a] - origin_[a]) / size_[a]));
+    i = std::clamp(i, 0, dims_[a] - 3) + 1;
+    cell += i * stride_[a];
+  }
+  return cell;
+}
+
+void CellGrid::clear(int balls) {
+  std::fill(head_.begin(), head_.end(), -1);
+  next_.assign(balls, -1);
+  prev_.assign(balls, -1);
+  cell_.assign(balls, -1);
+}
+
+void CellGrid::insert(int ball, int cell) {
+  const int h = head_[cell];
+  next_[ball] = h;
+  prev_[ball] = -1;
+  if (h >= 0) prev_[h] = ball;
+  head_[cell] = ball;
+  cell_[ball] = cell;
+}
+
+void CellGrid::remove(int ball) {
+  const int p = prev_[ball], n = next_[ball];
+  if (p >= 0) next_[p] = n; else head_[cell_[ball]] = n;
+  if (n >= 0) prev_[n] = p;
+}
+
+}  // namespace sim

@@ -1,0 +1,51 @@
+// Cell lists over the region ball centres can reach (the box, extended along z by the walls'
+// reach). Cells are at least one diameter wide, so a ball's partners before it leaves its cell lie
+// in the 27 cells around it. A ghost layer of empty cells makes neighbour offsets constant.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "sim/types.h"
+
+namespace sim {
+
+class CellGrid {
+ public:
+  // Cells cover [origin, origin + extent); each is at least min_size wide.
+  CellGrid(const Vec3& origin, const Vec3& extent, double min_size);
+
+  int cell_of(const Vec3& r) const;
+  int count() const { return static_cast<int>(head_.size()); }
+  // Lower edge of the cell's real index along an axis (1-based: 0 is the ghost layer).
+  double lower_edge(int axis, int index) const { return origin_[axis] + (index - 1) * size_[axis]; }
+  int index(int cell, int axis) const { return (cell / stride_[axis]) % dims_[axis]; }
+  int real_cells(int axis) const { return dims_[axis] - 2; }
+  int stride(int axis) const { return stride_[axis]; }
+  double size(int axis) const { return size_[axis]; }
+
+  // Offsets from a cell to its 27 neighbours (itself included).
+  const std::array<int, 27>& neighbours() const { return neighbours_; }
+  // Offsets to the 9 cells that become neighbours after a move along axis by dir (+1 or -1).
+  const std::array<int, 9>& new_layer(int axis, int dir) const {
+    return layers_[2 * axis + (dir > 0)];
+  }
+
+  // Doubly linked lists of balls per cell.
+  void clear(int balls);
+  void insert(int ball, int cell);
+  void remove(int ball);
+  int head(int cell) const { return head_[cell]; }
+  int next(int ball) const { return next_[ball]; }
+  int cell(int ball) const { return cell_[ball]; }
+
+ private:
+  Vec3 origin_, size_;
+  std::array<int, 3> dims_{}, stride_{};
+  std::array<int, 27> neighbours_{};
+  std::array<std::array<int, 9>, 6> layers_{};
+  std::vector<int32_t> head_, next_, prev_, cell_;
+};
+
+}  // namespace sim

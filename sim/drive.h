@@ -1,0 +1,27 @@
+// Drive parameters as a scene gives them, and the factory that makes the wall law.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "sim/wall_law.h"
+
+namespace sim {
+
+struct DriveParams {
+  std::string law = "sawtooth";  // static | sawtooth | biparabolic | thermal
+  double amplitude = 1.0;        // b
+  double period = 4.0;           // T
+  double asymmetry = 0.5;        // alpha; 0.5 is symmetric
+  double t_lower = 1.0;          // T0, thermal only
+  double t_upper = 2.0;          // T1, thermal only
+  double e_wall = 1.0;
+
+  // The drive's speed scale V_e = 4b/T: the wall's mean speed over a period.
+  double v_scale() const { return 4.0 * amplitude / period; }
+};
+
+// Throws std::invalid_argument for an unknown law.
+std::unique_ptr<WallLaw> make_wall_law(const DriveParams& drive, double box_height);
+
+}  // namespace sim

@@ -1,0 +1,40 @@
+// The event queue: one key (the time of its next event) per ball. The kernel needs the ball with
+// the smallest key and cheap key updates; any type meeting EventQueue will do.
+#pragma once
+
+#include <concepts>
+#include <cstdint>
+#include <vector>
+
+namespace sim {
+
+template <class Q>
+concept EventQueue = requires(Q q, const Q cq, int i, double key) {
+  q.reset(i);         // i entries, all keys +inf
+  q.update(i, key);   // set the key of entry i
+  { cq.top() } -> std::convertible_to<int>;      // entry with the smallest key
+  { cq.key(i) } -> std::convertible_to<double>;  // key of entry i
+  q.shift(key);       // subtract the same amount from every key (order is unchanged)
+};
+
+// A complete binary tree over the entries (a tournament): each inner node holds the entry with
+// the smallest key below it. update is O(log n), top is O(1).
+class TournamentTree {
+ public:
+  void reset(int n);
+  void update(int i, double key);
+  int top() const { return node_[1]; }
+  double key(int i) const { return key_[i]; }
+  void shift(double delta);
+  int size() const { return n_; }
+
+ private:
+  int n_ = 0;
+  int leaves_ = 1;            // power of two >= n
+  std::vector<double> key_;   // per entry; padding leaves hold +inf
+  std::vector<int32_t> node_; // node_[1] is the root, leaves at [leaves_, 2 leaves_)
+};
+
+static_assert(EventQueue<TournamentTree>);
+
+}  // namespace sim

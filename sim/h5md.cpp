@@ -1,0 +1,124 @@
+#include "sim/h5md.h"
+
+
+namespace sim {
+
+// One H5MD time-dependent element: value[T][...], step[T], time[T]; step and time either own or
+// hard links to those of another element.
+struct H5mdWriter::TimeSeries {
+  h5::Handle group;
+  std::unique_ptr<h5::Series> value, step, time;
+
+  TimeSeries(hid_t file, const std::string& path, hid_t type, std::vector<hsize_t> shape,
+             const std::string& clock_of) {
+    group = h5::create_group(file, path);
+    value = std::make_unique<h5::Series>(group.id(), "value", type, std::move(shape));
+    if (clock_of.empty()) {
+      step = std::make_unique<h5::Series>(group.id(), "step", H5T_NATIVE_INT64,
+                                          std::vector<hsize_t>{});
+      time = std::make_unique<h5::Series>(group.id(), "time", H5T_NATIVE_DOUBLE,
+                                          std::vector<hsize_t>{});
+    } else {
+      h5::hard_link(file, clock_of + "/step", path + "/step");
+      h5::hard_link(file, clock_of + "/time", path + "/time");
+    }
+  }
+};
+
+namespace {
+
+void write_parameter(hid_t loc, const std::string& key, const ParamValue& v) {
+  if (auto* b = std::get_if<bool>(&v)) h5::write_attribute(loc, key, static_cast<int64_t>(*b));
+  else if (auto* i = std::get_if<int64_t>(&v)) h5::write_attribute(loc, key, *i);
+  else if (auto* d = std::get_if<double>(&v)) h5::write_attribute(loc, key, *d);
+  else h5::write_attribute(loc, key, std::get<std::string>(v));
+}
+
+}  // namespace
+
+H5mdWriter::H5mdWriter(const std::string& path, const H5mdHeader& header) : header_(header) {
+  file_ = h5::create_file(path);
+  const hid_t f = file_.id();
+  {
+    h5::Handle h5md = h5::create_group(f, "h5md");
+    h5::write_attribute(h5md.id(), "version", std::vector<int32_t>{1, 1});
+    h5::Handle author = h5::create_group(h5md.id(), "author");
+    h5::write_attribute(author.id(), "name", std::string("vibrobox"));
+    h5::Handle creator = h5::create_group(h5md.id(), "creator");
+    h5::write_attribute(creator.id(), "name", std::string("vibrobox"));
+    h5::write_attribute(creator.id(), "version", header.creator_version);
+  }
+  {
+    h5::Handle params = h5::create_group(f, "parameters");
+    h5::write_attribute(params.id(), "scene", header.scene_toml);
+    for (const auto& [key, value] : header.parameters) write_parameter(params.id(), key, value);
+  }
+  h5::Handle particles = h5::create_group(f, "particles");
+  h5::Handle all = h5::create_group(particles.id(), "all");
+  const hsize_t n = static_cast<hsize_t>(header.n);
+  std::string clock = "/observables/wall_offset";
+  if (header.trajectory) {
+    clock = "/particles/all/position";
+    series_.push_back(std::make_unique<TimeSeries>(f, clock, H5T_NATIVE_DOUBLE,
+                                                   std::vector<hsize_t>{n, 3}, ""));
+    series_.push_back(std::make_unique<TimeSeries>(f, "/particles/all/velocity", H5T_NATIVE_DOUBLE,
+                                                   std::vector<hsize_t>{n, 3}, clock));
+  }
+  {
+    h5::Handle box = h5::create_group(all.id(), "box");
+    h5::write_attribute(box.id(), "dimension", static_cast<int64_t>(3));
+    h5::write_attribute(box.id(), "boundary", std::vector<std::string>{"none", "none", "none"});
+  }
+  h5::Handle observables = h5::create_group(f, "observables");
+  const bool own_clock = !header.trajectory;
+  series_.push_back(std::make_unique<TimeSeries>(f, "/observables/wall_offset", H5T_NATIVE_DOUBLE,
+                                                 std::vector<hsize_t>{},
+                                                 own_clock ? "" : clock));
+  series_.push_back(std::make_unique<TimeSeries>(f, "/particles/all/box/edges", H5T_NATIVE_DOUBLE,
+                                                 std::vector<hsize_t>{3}, clock));
+  series_.push_back(std::make_unique<TimeSeries>(f, "/observables/drive_phase", H5T_NATIVE_DOUBLE,
+                                                 std::vector<hsize_t>{}, clock));
+  series_.push_back(std::make_unique<TimeSeries>(f, "/observables/collisions", H5T_NATIVE_INT64,
+                                                 std::vector<hsize_t>{}, clock));
+  series_.push_back(std::make_unique<TimeSeries>(f, "/observables/wall_events", H5T_NATIVE_INT64,
+                                                 std::vector<hsize_t>{}, clock));
+}
+
+void H5mdWriter::write(const Frame& frame) {
+  const int64_t step = static_cast<int64_t>(frame.collisions);
+  const int64_t collisions = static_cast<int64_t>(frame.collisions);
+  const int64_t wall_events = static_cast<int64_t>(frame.wall_events);
+  size_t k = 0;
+  auto next = [&]() -> TimeSeries& { return *series_[k++]; };
+  if (header_.trajectory) {
+    TimeSeries& pos = next();
+    static_assert(sizeof(Vec3) == 3 * sizeof(double));
+    pos.value->append(frame.positions.data());
+    pos.step->append(&step);
+    pos.time->append(&frame.time);
+    next().value->append(frame.velocities.data());
+  }
+  TimeSeries& offset = next();
+  offset.value->append(&frame.wall_offset);
+  if (offset.step) {
+    offset.step->append(&step);
+    offset.time->append(&frame.time);
+  }
+  next().value->append(header_.box.data());
+  next().value->append(&frame.phase);
+  next().value->append(&collisions);
+  next().value->append(&wall_events);
+  ++frames_;
+}
+
+H5mdWriter::~H5mdWriter() = default;
+
+void H5mdWriter::close() {
+  series_.clear();
+  if (file_) {
+    H5Fflush(file_.id(), H5F_SCOPE_GLOBAL);
+    file_.reset();
+  }
+}
+
+}  // namespace sim

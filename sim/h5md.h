@@ -1,0 +1,43 @@
+// The trajectory file: H5MD 1.1 (see README, "The data file"). A frame subscriber; positions
+// and velocities in the lab frame, one value per frame under /observables.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "sim/frame.h"
+#include "sim/hdf5.h"
+
+namespace sim {
+
+using ParamValue = std::variant<bool, int64_t, double, std::string>;
+
+struct H5mdHeader {
+  std::string creator_version;
+  std::string scene_toml;                                     // the full resolved scene
+  std::vector<std::pair<std::string, ParamValue>> parameters;  // the same, flattened: "gas.N"
+  Vec3 box{20.0, 20.0, 60.0};
+  int n = 0;
+  bool trajectory = true;  // positions and velocities; the observables are always written
+};
+
+class H5mdWriter {
+ public:
+  H5mdWriter(const std::string& path, const H5mdHeader& header);
+  ~H5mdWriter();
+  void write(const Frame& frame);
+  hid_t file() const { return file_.id(); }  // for other writers (statistics) to add groups
+  uint64_t frames() const { return frames_; }
+  void close();
+
+ private:
+  struct TimeSeries;  // a step/time/value group
+  h5::Handle file_;
+  std::vector<std::unique_ptr<TimeSeries>> series_;
+  H5mdHeader header_;
+  uint64_t frames_ = 0;
+};
+
+}  // namespace sim

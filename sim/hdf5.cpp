@@ -1,0 +1,165 @@
+#include "sim/hdf5.h"
+
+#include <algorithm>
+
+namespace sim::h5 {
+namespace {
+
+// Silences HDF5's automatic error stack printing once: our exceptions carry the message.
+struct Quiet {
+  Quiet() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
+};
+const Quiet quiet;
+
+Handle string_type(size_t length) {
+  Handle t(check(H5Tcopy(H5T_C_S1), "copy string type"), H5Tclose);
+  check(H5Tset_size(t.id(), length == 0 ? 1 : length), "set string size");
+  check(H5Tset_cset(t.id(), H5T_CSET_UTF8), "set string charset");
+  return t;
+}
+
+void write_attr_raw(hid_t loc, const std::string& name, hid_t type, hid_t space, const void* d) {
+  Handle a(check(H5Acreate2(loc, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT),
+                 "create attribute " + name),
+           H5Aclose);
+  check(H5Awrite(a.id(), type, d), "write attribute " + name);
+}
+
+}  // namespace
+
+hid_t check(hid_t id, const std::string& what) {
+  if (id < 0) throw Error("HDF5: cannot " + what);
+  return id;
+}
+
+Handle& Handle::operator=(Handle&& o) noexcept {
+  if (this != &o) {
+    reset();
+    id_ = o.id_;
+    close_ = o.close_;
+    o.id_ = -1;
+  }
+  return *this;
+}
+
+void Handle::reset() {
+  if (id_ >= 0 && close_) close_(id_);
+  id_ = -1;
+}
+
+Handle create_file(const std::string& path) {
+  return {check(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), "create " + path),
+          H5Fclose};
+}
+
+Handle open_file(const std::string& path) {
+  return {check(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), "open " + path), H5Fclose};
+}
+
+Handle create_group(hid_t loc, const std::string& name) {
+  return {check(H5Gcreate2(loc, name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+                "create group " + name),
+          H5Gclose};
+}
+
+Handle open_group(hid_t loc, const std::string& name) {
+  return {check(H5Gopen2(loc, name.c_str(), H5P_DEFAULT), "open group " + name), H5Gclose};
+}
+
+void write_attribute(hid_t loc, const std::string& name, const std::string& value) {
+  Handle type = string_type(value.size());
+  Handle space(check(H5Screate(H5S_SCALAR), "create scalar space"), H5Sclose);
+  write_attr_raw(loc, name, type.id(), space.id(), value.c_str());
+}
+
+void write_attribute(hid_t loc, const std::string& name, double value) {
+  Handle space(check(H5Screate(H5S_SCALAR), "create scalar space"), H5Sclose);
+  write_attr_raw(loc, name, H5T_NATIVE_DOUBLE, space.id(), &value);
+}
+
+void write_attribute(hid_t loc, const std::string& name, int64_t value) {
+  Handle space(check(H5Screate(H5S_SCALAR), "create scalar space"), H5Sclose);
+  write_attr_raw(loc, name, H5T_NATIVE_INT64, space.id(), &value);
+}
+
+void write_attribute(hid_t loc, const std::string& name, const std::vector<int32_t>& values) {
+  const hsize_t n = values.size();
+  Handle space(check(H5Screate_simple(1, &n, nullptr), "create space"), H5Sclose);
+  write_attr_raw(loc, name, H5T_NATIVE_INT32, space.id(), values.data());
+}
+
+void write_attribute(hid_t loc, const std::string& name, const std::vector<std::string>& values) {
+  size_t width = 1;
+  for (const auto& v : values) width = std::max(width, v.size());
+  std::string packed(width * values.size(), '\0');
+  for (size_t i = 0; i < values.size(); ++i) packed.replace(i * width, values[i].size(), values[i]);
+  Handle type = string_type(width);
+  check(H5Tset_strpad(type.id(), H5T_STR_NULLPAD), "set string padding");
+  const hsize_t n = values.size();
+  Handle space(check(H5Screate_simple(1, &n, nullptr), "create space"), H5Sclose);
+  write_attr_raw(loc, name, type.id(), space.id(), packed.data());
+}
+
+void write_dataset(hid_t loc, const std::string& name, const std::vector<hsize_t>& shape,
+                   const double* data) {
+  Handle space(check(H5Screate_simple(static_cast<int>(shape.size()), shape.data(), nullptr),
+                     "create space for " + name),
+               H5Sclose);
+  Handle set(check(H5Dcreate2(loc, name.c_str(), H5T_NATIVE_DOUBLE, space.id(), H5P_DEFAULT,
+                              H5P_DEFAULT, H5P_DEFAULT),
+                   "create dataset " + name),
+             H5Dclose);
+  check(H5Dwrite(set.id(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data),
+        "write dataset " + name);
+}
+
+void hard_link(hid_t loc, const std::string& target, const std::string& link) {
+  check(H5Lcreate_hard(loc, target.c_str(), loc, link.c_str(), H5P_DEFAULT, H5P_DEFAULT),
+        "link " + link + " to " + target);
+}
+
+Series::Series(hid_t loc, const std::string& name, hid_t type, std::vector<hsize_t> record_shape)
+    : type_(type), record_(std::move(record_shape)) {
+  std::vector<hsize_t> dims{0}, max{H5S_UNLIMITED}, chunk{1};
+  hsize_t record_size = 1;
+  for (hsize_t d : record_) {
+    dims.push_back(d);
+    max.push_back(d);
+    chunk.push_back(d);
+    record_size *= d;
+  }
+  // Scalar series get chunks of many records; array records one record per chunk.
+  if (record_.empty()) chunk[0] = 1024;
+  else if (record_size < 4096) chunk[0] = std::max<hsize_t>(1, 4096 / record_size);
+  Handle space(check(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), max.data()),
+                     "create space for " + name),
+               H5Sclose);
+  Handle props(check(H5Pcreate(H5P_DATASET_CREATE), "create dataset properties"), H5Pclose);
+  check(H5Pset_chunk(props.id(), static_cast<int>(chunk.size()), chunk.data()), "set chunk");
+  set_ = Handle(check(H5Dcreate2(loc, name.c_str(), type, space.id(), H5P_DEFAULT, props.id(),
+                                 H5P_DEFAULT),
+                      "create dataset " + name),
+                H5Dclose);
+}
+
+void Series::append(const void* record) {
+  std::vector<hsize_t> dims{rows_ + 1}, start{rows_}, count{1};
+  for (hsize_t d : record_) {
+    dims.push_back(d);
+    start.push_back(0);
+    count.push_back(d);
+  }
+  check(H5Dset_extent(set_.id(), dims.data()), "extend dataset");
+  Handle file_space(check(H5Dget_space(set_.id()), "get dataset space"), H5Sclose);
+  check(H5Sselect_hyperslab(file_space.id(), H5S_SELECT_SET, start.data(), nullptr, count.data(),
+                            nullptr),
+        "select record");
+  Handle mem(check(H5Screate_simple(static_cast<int>(count.size()), count.data(), nullptr),
+                   "create record space"),
+             H5Sclose);
+  check(H5Dwrite(set_.id(), type_, mem.id(), file_space.id(), H5P_DEFAULT, record),
+        "write record");
+  ++rows_;
+}
+
+}  // namespace sim::h5

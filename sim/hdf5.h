@@ -1,0 +1,71 @@
+// A small RAII layer over the HDF5 C API: every id is owned by a Handle, every failure becomes an
+// h5::Error at the edge (check()), and the library's own error printing is off.
+#pragma once
+
+#include <hdf5.h>
+
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace sim::h5 {
+
+class Error : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Throws Error("what") when an HDF5 call returned a negative value.
+hid_t check(hid_t id, const std::string& what);
+
+class Handle {
+ public:
+  Handle() = default;
+  Handle(hid_t id, herr_t (*close)(hid_t)) : id_(id), close_(close) {}
+  Handle(Handle&& o) noexcept : id_(o.id_), close_(o.close_) { o.id_ = -1; }
+  Handle& operator=(Handle&& o) noexcept;
+  Handle(const Handle&) = delete;
+  Handle& operator=(const Handle&) = delete;
+  ~Handle() { reset(); }
+
+  hid_t id() const { return id_; }
+  explicit operator bool() const { return id_ >= 0; }
+  void reset();
+
+ private:
+  hid_t id_ = -1;
+  herr_t (*close_)(hid_t) = nullptr;
+};
+
+Handle create_file(const std::string& path);  // truncates
+Handle open_file(const std::string& path);    // read-only
+Handle create_group(hid_t loc, const std::string& name);
+Handle open_group(hid_t loc, const std::string& name);
+
+void write_attribute(hid_t loc, const std::string& name, const std::string& value);
+void write_attribute(hid_t loc, const std::string& name, double value);
+void write_attribute(hid_t loc, const std::string& name, int64_t value);
+void write_attribute(hid_t loc, const std::string& name, const std::vector<int32_t>& values);
+void write_attribute(hid_t loc, const std::string& name, const std::vector<std::string>& values);
+
+// A fixed dataset of doubles with the given shape.
+void write_dataset(hid_t loc, const std::string& name, const std::vector<hsize_t>& shape,
+                   const double* data);
+void hard_link(hid_t loc, const std::string& target, const std::string& link);
+
+// A dataset that grows along its first axis, one record of the given shape at a time.
+class Series {
+ public:
+  Series(hid_t loc, const std::string& name, hid_t type, std::vector<hsize_t> record_shape);
+  void append(const void* record);
+  hsize_t size() const { return rows_; }
+
+ private:
+  Handle set_;
+  hid_t type_;
+  std::vector<hsize_t> record_;
+  hsize_t rows_ = 0;
+};
+
+}  // namespace sim::h5

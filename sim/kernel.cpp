@@ -1,0 +1,291 @@
+#include "sim/kernel.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "sim/initial_state.h"
+
+namespace sim {
+namespace {
+
+constexpr double kMinCell = 1.0 + 1e-6;  // cells a little over one diameter
+constexpr double kOverlapTol = 1e-6;     // always-on check at every ball-ball collision
+constexpr int kRebasePeriods = 64;
+
+CellGrid make_grid(const Vec3& box, double reach) {
+  return CellGrid(Vec3(0.0, 0.0, -reach), Vec3(box.x(), box.y(), box.z() + 2.0 * reach), kMinCell);
+}
+
+}  // namespace
+
+Kernel::Kernel(const GasParams& gas, std::unique_ptr<WallLaw> law)
+    : gas_(gas), law_(std::move(law)), rng_(gas.seed), grid_(make_grid(gas.box, law_->reach())) {
+  if (gas.n < 1) throw std::invalid_argument("the gas needs at least one ball");
+  if (!(gas.e > 0.0 && gas.e <= 1.0)) throw std::invalid_argument("restitution e must be in (0, 1]");
+  // Local time starts within the first period; epoch_ holds the whole periods.
+  const double period = law_->period();
+  epoch_ = std::floor(gas.t_start / period) * period;
+  now_ = gas.t_start - epoch_;
+  rebase_after_ = kRebasePeriods * period;
+  // Which z layers of cells a moving wall can reach.
+  const int nz = grid_.real_cells(2) + 2;
+  near_lo_.assign(nz, 0);
+  near_hi_.assign(nz, 0);
+  const double reach = law_->reach(), lo = law_->contact().lo, hi = law_->contact().hi;
+  for (int iz = 1; iz < nz - 1; ++iz) {
+    near_lo_[iz] = grid_.lower_edge(2, iz) <= lo + reach + 1e-9;
+    near_hi_[iz] = grid_.lower_edge(2, iz + 1) >= hi - reach - 1e-9;
+  }
+  place_balls(gas);
+}
+
+void Kernel::place_balls(const GasParams& gas) {
+  const auto positions = random_positions(gas.box, law_->offset(now_), gas.n, rng_);
+  const double sigma = std::sqrt(gas.t_init);
+  balls_.resize(gas.n);
+  for (int i = 0; i < gas.n; ++i) {
+    Ball& b = balls_[i];
+    b.r = positions[i];
+    b.t = now_;
+    b.v = Vec3(rng_.normal(), rng_.normal(), rng_.normal()) * sigma;
+    b.count = 0;
+  }
+  cand_.assign(gas.n, Candidate{});
+  cross_t_.assign(gas.n, kInf);
+  cross_dir_.assign(gas.n, -1);
+  grid_.clear(gas.n);
+  for (int i = 0; i < gas.n; ++i) grid_.insert(i, grid_.cell_of(balls_[i].r));
+  queue_.reset(gas.n);
+  for (int i = 0; i < gas.n; ++i) {
+    full_scan(i);
+    push(i);
+  }
+}
+
+double Kernel::time() const { return epoch_ + now_; }
+
+void Kernel::advance(int i) {
+  Ball& b = balls_[i];
+  b.r += b.v * (now_ - b.t);
+  b.t = now_;
+}
+
+bool Kernel::valid(const Candidate& c) const {
+  return c.kind != Kind::Pair || balls_[c.partner].count == c.partner_count;
+}
+
+void Kernel::subscribe(const SamplingRule& rule, Subscriber subscriber) {
+  Subscription s{rule, std::move(subscriber)};
+  switch (rule.kind) {
+    case SamplingRule::Kind::Collisions:
+      if (rule.every == 0) throw std::invalid_argument("sampling every 0 collisions");
+      s.next_collision = collisions_ + rule.every;
+      break;
+    case SamplingRule::Kind::Time:
+      if (!(rule.dt > 0.0)) throw std::invalid_argument("sampling interval must be positive");
+      s.origin = now_ + rule.dt;
+      s.step = rule.dt;
+      break;
+    case SamplingRule::Kind::Phase: {
+      double d = rule.phase - law_->phase(now_);
+      if (d < 0.0) d += 1.0;
+      s.origin = now_ + d * law_->period();
+      s.step = law_->period();
+      break;
+    }
+  }
+  subs_.push_back(std::move(s));
+}
+
+double Kernel::Subscription::next_time() const {
+  return rule.kind == SamplingRule::Kind::Collisions ? kInf : origin + static_cast<double>(k) * step;
+}
+
+void Kernel::run(const StopRule& stop) {
+  const uint64_t end = stop.collisions > UINT64_MAX - collisions_ ? UINT64_MAX
+                                                                  : collisions_ + stop.collisions;
+  stop_time_ = now_ + stop.time;
+  while (collisions_ < end) {
+    // The earliest time-sampled frame due, if any.
+    Subscription* due = nullptr;
+    double t_sample = kInf;
+    for (auto& s : subs_)
+      if (s.next_time() < t_sample) t_sample = s.next_time(), due = &s;
+    const int i = queue_.top();
+    const double t_event = queue_.key(i);
+    if (due && t_sample <= t_event && t_sample <= stop_time_) {
+      now_ = std::max(now_, t_sample);
+      emit(*due);
+      ++due->k;
+      continue;
+    }
+    if (stop_time_ <= t_event) {
+      now_ = std::max(now_, stop_time_);
+      break;
+    }
+    if (t_event == kInf) throw std::logic_error("no event left to process");
+    // Invariant: events never go back in time beyond rounding.
+    if (t_event < now_ - 1e-9 * (1.0 + std::abs(now_)))
+      throw std::logic_error("event scheduled in the past (t = " + std::to_string(t_event) +
+                             ", now = " + std::to_string(now_) + ")");
+    now_ = std::max(now_, t_event);
+    dispatch(i);
+    if (now_ > rebase_after_) rebase();
+  }
+  stop_time_ = kInf;
+}
+
+void Kernel::dispatch(int i) {
+  if (cross_t_[i] <= cand_[i].t) {
+    cross(i);
+    return;
+  }
+  const Candidate c = cand_[i];
+  if (!valid(c)) {  // the partner moved on since this was predicted
+    full_scan(i);
+    push(i);
+    return;
+  }
+  if (c.kind == Kind::Pair) {
+    pair_collision(i, c.partner);
+    for (auto& s : subs_)
+      if (s.rule.kind == SamplingRule::Kind::Collisions && collisions_ == s.next_collision) {
+        emit(s);
+        s.next_collision += s.rule.every;
+      }
+  } else {
+    wall_event(i, c);
+  }
+}
+
+void Kernel::pair_collision(int i, int j) {
+  advance(i);
+  advance(j);
+  Ball& a = balls_[i];
+  Ball& b = balls_[j];
+  const Vec3 dr = a.r - b.r;
+  const double d2 = dr.squaredNorm();
+  if (d2 < 1.0 - kOverlapTol)
+    throw std::logic_error("overlap at collision: balls " + std::to_string(i) + " and " +
+                           std::to_string(j) + " at distance " + std::to_string(std::sqrt(d2)));
+  // v1' = v1 - (1+e)/2 (g.n) n, v2' = v2 + (1+e)/2 (g.n) n.
+  const Vec3 n = dr / std::sqrt(d2);
+  const Vec3 dv = (0.5 * (1.0 + gas_.e) * (a.v - b.v).dot(n)) * n;
+  a.v -= dv;
+  b.v += dv;
+  ++a.count;
+  ++b.count;
+  ++collisions_;
+  full_scan(i);
+  full_scan(j);
+  push(i);
+  push(j);
+}
+
+void Kernel::wall_event(int i, const Candidate& c) {
+  advance(i);
+  Ball& b = balls_[i];
+  if (c.kind == Kind::SideWall) {
+    const int axis = c.partner / 2;
+    b.v[axis] = -b.v[axis];  // fixed specular side wall
+  } else {
+    law_->apply(b.v, now_, static_cast<Side>(c.partner), rng_);
+  }
+  ++b.count;
+  ++wall_events_;
+  full_scan(i);
+  push(i);
+}
+
+void Kernel::cross(int i) {
+  advance(i);
+  const int axis = cross_dir_[i] >> 1;
+  const int dir = (cross_dir_[i] & 1) ? 1 : -1;
+  const int cell = grid_.cell(i) + dir * grid_.stride(axis);
+  grid_.remove(i);
+  grid_.insert(i, cell);
+  if (valid(cand_[i]))
+    layer_scan(i, axis, dir);
+  else
+    full_scan(i);
+  push(i);
+}
+
+void Kernel::emit(Subscription& s) {
+  const Frame f = frame();
+  s.callback(f);
+}
+
+Frame Kernel::frame() {
+  const int n = size();
+  frame_r_.resize(n);
+  frame_v_.resize(n);
+  for (int i = 0; i < n; ++i) {
+    frame_r_[i] = position_now(i);
+    frame_v_[i] = balls_[i].v;
+  }
+  Frame f;
+  f.time = time();
+  f.phase = law_->phase(now_);
+  f.wall_offset = law_->offset(now_);
+  f.wall_speed = law_->speed(now_);
+  f.collisions = collisions_;
+  f.wall_events = wall_events_;
+  f.positions = frame_r_;
+  f.velocities = frame_v_;
+  return f;
+}
+
+void Kernel::rebase() {
+  // Shift every time by whole periods: the drive's phase is unchanged, times stay small.
+  const double period = law_->period();
+  const double shift = std::floor(now_ / period) * period;
+  if (shift <= 0.0) return;
+  for (int i = 0; i < size(); ++i) {
+    balls_[i].t -= shift;
+    cand_[i].t -= shift;
+    cross_t_[i] -= shift;
+  }
+  queue_.shift(shift);
+  for (auto& s : subs_) s.origin -= shift;
+  now_ -= shift;
+  epoch_ += shift;
+  stop_time_ -= shift;
+}
+
+double Kernel::kinetic_energy() const {
+  double e = 0.0;
+  for (const Ball& b : balls_) e += 0.5 * b.v.squaredNorm();
+  return e;
+}
+
+Vec3 Kernel::momentum() const {
+  Vec3 p = Vec3::Zero();
+  for (const Ball& b : balls_) p += b.v;
+  return p;
+}
+
+double Kernel::min_pair_distance() {
+  double best = kInf;
+  for (int i = 0; i < size(); ++i) {
+    const Vec3 ri = position_now(i);
+    for (int off : grid_.neighbours())
+      for (int j = grid_.head(grid_.cell(i) + off); j >= 0; j = grid_.next(j))
+        if (j > i) best = std::min(best, (ri - position_now(j)).norm());
+  }
+  return best;
+}
+
+bool Kernel::all_inside(double tol) {
+  for (int i = 0; i < size(); ++i) {
+    const Vec3 r = position_now(i);
+    for (int a = 0; a < 2; ++a)
+      if (r[a] < 0.5 - tol || r[a] > gas_.box[a] - 0.5 + tol) return false;
+    if (!law_->contains(r.z(), now_, tol)) return false;
+  }
+  return true;
+}
+
+}  // namespace sim

@@ -1,0 +1,116 @@
+// The event-driven kernel: N hard spheres in the vibrated cell, exact event times, no time steps.
+// Each ball keeps its position at its own time stamp (lazy update), its best collision candidate
+// and its next cell crossing; the queue holds one key per ball. Stale candidates are found by
+// collision counters. Times are local, kept small by shifting by whole periods (rebase).
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "sim/cell_grid.h"
+#include "sim/event_queue.h"
+#include "sim/frame.h"
+#include "sim/rng.h"
+#include "sim/wall_law.h"
+
+namespace sim {
+
+struct GasParams {
+  Vec3 box{20.0, 20.0, 60.0};
+  int n = 1200;
+  double e = 1.0;        // ball-ball restitution
+  uint64_t seed = 1;
+  double t_init = 1.0;   // initial temperature (variance of each velocity component)
+  double t_start = 0.0;  // absolute time of the first state
+};
+
+class Kernel {
+ public:
+  Kernel(const GasParams& gas, std::unique_ptr<WallLaw> law);
+
+  // Frames for this subscriber from now on, by its rule.
+  void subscribe(const SamplingRule& rule, Subscriber subscriber);
+  // Run until the rule stops it, counted from this call.
+  void run(const StopRule& stop);
+
+  double time() const;  // absolute
+  uint64_t collisions() const { return collisions_; }
+  uint64_t wall_events() const { return wall_events_; }
+  int size() const { return static_cast<int>(balls_.size()); }
+  const WallLaw& law() const { return *law_; }
+
+  // The current state, every ball brought to the present.
+  Frame frame();
+  double kinetic_energy() const;
+  Vec3 momentum() const;
+  // Smallest centre distance over all pairs (cell lists), and whether every ball is inside.
+  double min_pair_distance();
+  bool all_inside(double tol);
+
+ private:
+  struct Ball {
+    Vec3 r;
+    double t;  // time stamp of r
+    Vec3 v;
+    uint32_t count;  // changes of velocity so far
+    uint32_t pad;
+  };
+  enum class Kind : uint8_t { None, Pair, SideWall, ZWall };
+  struct Candidate {
+    double t = kInf;
+    int32_t partner = -1;  // ball, or wall id: 0..3 side walls (x-, x+, y-, y+), 0..1 z (Side)
+    uint32_t partner_count = 0;
+    Kind kind = Kind::None;
+  };
+  struct Subscription {
+    SamplingRule rule;
+    Subscriber callback;
+    uint64_t next_collision = 0;  // Collisions rule
+    double origin = 0.0;          // Time and Phase rules: frame k is due at origin + k step (local)
+    double step = 0.0;
+    uint64_t k = 0;
+    double next_time() const;
+  };
+
+  void place_balls(const GasParams& gas);
+  Vec3 position_now(int i) const { return balls_[i].r + balls_[i].v * (now_ - balls_[i].t); }
+  void advance(int i);
+  bool valid(const Candidate& c) const;
+  void push(int i) { queue_.update(i, std::min(cand_[i].t, cross_t_[i])); }
+
+  // Predictions (kernel_predict.cpp).
+  void full_scan(int i);
+  void layer_scan(int i, int axis, int dir);
+  void scan_cells(int i, const Vec3& ri, const int* offsets, int n_offsets, Candidate& best);
+  void predict_crossing(int i);
+  void predict_z_wall(int i, Candidate& best);
+
+  // Events.
+  void dispatch(int i);
+  void pair_collision(int i, int j);
+  void wall_event(int i, const Candidate& c);
+  void cross(int i);
+  void emit(Subscription& s);
+  void rebase();
+
+  GasParams gas_;
+  std::unique_ptr<WallLaw> law_;
+  Rng rng_;
+  CellGrid grid_;
+  TournamentTree queue_;
+  std::vector<Ball> balls_;
+  std::vector<Candidate> cand_;
+  std::vector<double> cross_t_;
+  std::vector<int8_t> cross_dir_;  // axis * 2 + (dir > 0)
+  std::vector<uint8_t> near_lo_, near_hi_;  // per z index: the z wall can reach a ball there
+  std::vector<Subscription> subs_;
+  std::vector<Vec3> frame_r_, frame_v_;
+
+  double now_ = 0.0;           // local time
+  double epoch_ = 0.0;         // absolute time of local time 0
+  double rebase_after_ = 0.0;  // local time past which times are shifted
+  double stop_time_ = kInf;    // local, during run()
+  uint64_t collisions_ = 0, wall_events_ = 0;
+};
+
+}  // namespace sim

@@ -1,0 +1,86 @@
+// Event prediction: the best candidate of a ball among its neighbours and the walls, and its next
+// cell crossing. A full scan looks at the 27 cells around the ball; after a crossing with a still
+// valid candidate only the 9 cells that just came into range are new.
+#include <algorithm>
+
+#include "sim/kernel.h"
+#include "sim/roots.h"
+
+namespace sim {
+
+void Kernel::scan_cells(int i, const Vec3& ri, const int* offsets, int n_offsets,
+                        Candidate& best) {
+  const Vec3 vi = balls_[i].v;
+  const int cell = grid_.cell(i);
+  for (int k = 0; k < n_offsets; ++k) {
+    for (int j = grid_.head(cell + offsets[k]); j >= 0; j = grid_.next(j)) {
+      if (j == i) continue;
+      const Ball& b = balls_[j];
+      const Vec3 dr = ri - (b.r + b.v * (now_ - b.t));
+      const double tau = pair_collision_time(dr, vi - b.v);
+      if (now_ + tau < best.t) best = {now_ + tau, j, b.count, Kind::Pair};
+    }
+  }
+}
+
+void Kernel::full_scan(int i) {
+  advance(i);
+  const Ball& b = balls_[i];
+  Candidate best;
+  // Side walls: fixed planes at 0.5 and L - 0.5 along x and y.
+  for (int axis = 0; axis < 2; ++axis) {
+    const double lo = first_contact(b.r[axis] - 0.5, b.v[axis], 0.0, kInf);
+    const double hi = first_contact(gas_.box[axis] - 0.5 - b.r[axis], -b.v[axis], 0.0, kInf);
+    if (now_ + lo < best.t) best = {now_ + lo, 2 * axis, 0, Kind::SideWall};
+    if (now_ + hi < best.t) best = {now_ + hi, 2 * axis + 1, 0, Kind::SideWall};
+  }
+  scan_cells(i, b.r, grid_.neighbours().data(), 27, best);
+  predict_crossing(i);
+  predict_z_wall(i, best);
+  cand_[i] = best;
+}
+
+void Kernel::layer_scan(int i, int axis, int dir) {
+  Candidate best = cand_[i];
+  scan_cells(i, balls_[i].r, grid_.new_layer(axis, dir).data(), 9, best);
+  predict_crossing(i);
+  // A z-wall candidate is the earliest hit on that wall; otherwise search up to the new horizon.
+  if (best.kind != Kind::ZWall) predict_z_wall(i, best);
+  cand_[i] = best;
+}
+
+void Kernel::predict_crossing(int i) {
+  const Ball& b = balls_[i];
+  const int cell = grid_.cell(i);
+  double best = kInf;
+  int8_t dir = -1;
+  for (int axis = 0; axis < 3; ++axis) {
+    const int idx = grid_.index(cell, axis);
+    const double v = b.v[axis];
+    double t = kInf;
+    if (v > 0.0 && idx < grid_.real_cells(axis))
+      t = (grid_.lower_edge(axis, idx + 1) - b.r[axis]) / v;
+    else if (v < 0.0 && idx > 1)
+      t = (grid_.lower_edge(axis, idx) - b.r[axis]) / v;
+    t = std::max(t, 0.0);
+    if (t < best) {
+      best = t;
+      dir = static_cast<int8_t>(2 * axis + (v > 0.0));
+    }
+  }
+  cross_t_[i] = now_ + best;
+  cross_dir_[i] = dir;
+}
+
+void Kernel::predict_z_wall(int i, Candidate& best) {
+  const Ball& b = balls_[i];
+  const int iz = grid_.index(grid_.cell(i), 2);
+  const double horizon = std::min(best.t, cross_t_[i]);
+  for (Side side : {Side::Lower, Side::Upper}) {
+    if (!(side == Side::Lower ? near_lo_[iz] : near_hi_[iz])) continue;
+    const double t = law_->next_hit(b.r.z(), b.v.z(), now_, horizon, side);
+    if (t < best.t) best = {t, static_cast<int32_t>(side), 0, Kind::ZWall};
+  }
+}
+
+}  // namespace sim

@@ -1,0 +1,42 @@
+// A drive law made of pieces of constant wall acceleration over the period (the saw-tooth and the
+// bi-parabola). On each piece the gap between a free ball and the wall is a quadratic in time, so
+// collision times are exact: the search walks the pieces from now to a guaranteed horizon.
+#pragma once
+
+#include <vector>
+
+#include "sim/wall_law.h"
+
+namespace sim {
+
+// One piece, over phases [u0, u1): s = s0 + w0 dt + a dt^2 / 2 with dt the time since the piece began.
+struct Piece {
+  double u0, u1;
+  double s0, w0, a;
+};
+
+class PiecewiseLaw : public WallLaw {
+ public:
+  double offset(double t) const override;
+  double speed(double t) const override;
+  double phase(double t) const override;
+  double reach() const override { return reach_; }
+  double period() const override { return period_; }
+  double next_hit(double z, double vz, double t, double horizon, Side side) const override;
+  void apply(Vec3& v, double t, Side side, Rng& rng) const override;
+
+  const std::vector<Piece>& pieces() const { return pieces_; }
+
+ protected:
+  PiecewiseLaw(WallContact contact, double period, double e_wall, std::vector<Piece> pieces);
+
+ private:
+  int piece_at(double phase) const;
+
+  double period_;
+  double e_wall_;
+  double reach_;
+  std::vector<Piece> pieces_;
+};
+
+}  // namespace sim

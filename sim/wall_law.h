@@ -1,0 +1,63 @@
+// The interface every drive law implements: where the two z walls are, when a ball next meets
+// one of them, and what the meeting does to the ball. One file per law under sim/.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <string_view>
+
+#include "sim/rng.h"
+#include "sim/types.h"
+
+namespace sim {
+
+// The part of the cell geometry a wall law needs: ball centres touch the lower wall at
+// z = s(t) + lo and the upper wall at z = s(t) + hi.
+struct WallContact {
+  double lo = 0.5;
+  double hi = 59.5;
+};
+
+class WallLaw {
+ public:
+  virtual ~WallLaw() = default;
+
+  virtual std::string_view name() const = 0;
+
+  // Wall offset s(t) and wall speed ds/dt at local time t (both walls share them: rigid cell).
+  virtual double offset(double t) const = 0;
+  virtual double speed(double t) const = 0;
+  // Drive phase in [0, 1) at local time t; 0 is perigee.
+  virtual double phase(double t) const = 0;
+  // The largest |s(t)|: how far the walls reach beyond their rest positions.
+  virtual double reach() const = 0;
+  // The drive's period (a nominal 1 for laws without one), used to keep times relative.
+  virtual double period() const = 0;
+
+  // Earliest time in [t, horizon] at which a ball at height z with vertical speed vz (at time t)
+  // meets the given wall while approaching it, or kInf.
+  virtual double next_hit(double z, double vz, double t, double horizon, Side side) const = 0;
+
+  // The velocity of a ball after it meets the wall at time t.
+  virtual void apply(Vec3& v, double t, Side side, Rng& rng) const = 0;
+
+  // Invariant: a ball at height z at time t lies inside the cell, within tol.
+  bool contains(double z, double t, double tol) const {
+    const double s = offset(t);
+    return z >= s + contact_.lo - tol && z <= s + contact_.hi + tol;
+  }
+
+  const WallContact& contact() const { return contact_; }
+
+ protected:
+  explicit WallLaw(WallContact contact) : contact_(contact) {}
+
+  // Latest time after t by which a ball moving on a straight line must have met the given wall if
+  // it meets it at all: when the line leaves the band the wall's contact plane sweeps. kInf if it
+  // never meets it; t + one period if it stays in the band.
+  double envelope_horizon(double z, double vz, double t, Side side) const;
+
+  WallContact contact_;
+};
+
+}  // namespace sim

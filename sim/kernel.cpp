@@ -173,8 +173,11 @@ void Kernel::pair_collision(int i, int j) {
   // v1' = v1 - (1+e)/2 (g.n) n, v2' = v2 + (1+e)/2 (g.n) n.
   const Vec3 n = dr / std::sqrt(d2);
   const Vec3 dv = (0.5 * (1.0 + gas_.e) * (a.v - b.v).dot(n)) * n;
+  CollisionRecord record;
+  if (observer_) record = {i, j, a.v, b.v, a.v - dv, b.v + dv, n};
   a.v -= dv;
   b.v += dv;
+  if (observer_) observer_(record);
   ++a.count;
   ++b.count;
   ++collisions_;

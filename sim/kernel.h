@@ -4,6 +4,7 @@
 // collision counters. Times are local, kept small by shifting by whole periods (rebase).
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -24,12 +25,22 @@ struct GasParams {
   double t_start = 0.0;  // absolute time of the first state
 };
 
+// What a ball-ball collision did: velocities before and after, the unit normal at contact.
+struct CollisionRecord {
+  int i, j;
+  Vec3 vi_before, vj_before, vi_after, vj_after, normal;
+};
+
 class Kernel {
  public:
   Kernel(const GasParams& gas, std::unique_ptr<WallLaw> law);
 
   // Frames for this subscriber from now on, by its rule.
   void subscribe(const SamplingRule& rule, Subscriber subscriber);
+  // Called at every ball-ball collision (for tests and diagnostics; empty by default).
+  void observe_collisions(std::function<void(const CollisionRecord&)> observer) {
+    observer_ = std::move(observer);
+  }
   // Run until the rule stops it, counted from this call.
   void run(const StopRule& stop);
 
@@ -104,6 +115,7 @@ class Kernel {
   std::vector<int8_t> cross_dir_;  // axis * 2 + (dir > 0)
   std::vector<uint8_t> near_lo_, near_hi_;  // per z index: the z wall can reach a ball there
   std::vector<Subscription> subs_;
+  std::function<void(const CollisionRecord&)> observer_;
   std::vector<Vec3> frame_r_, frame_v_;
 
   double now_ = 0.0;           // local time

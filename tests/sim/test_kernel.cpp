@@ -1,0 +1,138 @@
+// Conservation laws and invariants of the kernel, and reproducibility under a fixed seed.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "sim/drive.h"
+#include "sim/kernel.h"
+
+namespace {
+
+sim::Kernel make(const std::string& law, int n, double e, uint64_t seed) {
+  sim::GasParams gas;
+  gas.n = n;
+  gas.e = e;
+  gas.seed = seed;
+  sim::DriveParams drive;
+  drive.law = law;
+  return sim::Kernel(gas, sim::make_wall_law(drive, gas.box.z()));
+}
+
+// e = 1, static elastic walls: energy is a constant of the motion; momentum is conserved in every
+// ball-ball collision (the walls change it); no overlap, no ball outside at any snapshot.
+TEST(Kernel, ElasticStaticWallsConserveEnergyOverAMillionCollisions) {
+  sim::Kernel k = make("static", 4500, 1.0, 11);
+  const double e0 = k.kinetic_energy();
+  double worst_momentum = 0.0, worst_pair_energy = 0.0;
+  k.observe_collisions([&](const sim::CollisionRecord& c) {
+    const sim::Vec3 before = c.vi_before + c.vj_before, after = c.vi_after + c.vj_after;
+    worst_momentum = std::max(worst_momentum, (after - before).norm() / (1.0 + before.norm()));
+    const double eb = c.vi_before.squaredNorm() + c.vj_before.squaredNorm();
+    const double ea = c.vi_after.squaredNorm() + c.vj_after.squaredNorm();
+    worst_pair_energy = std::max(worst_pair_energy, std::abs(ea - eb) / eb);
+  });
+  int snapshots = 0;
+  double min_distance = sim::kInf;
+  bool inside = true;
+  k.subscribe(sim::SamplingRule::collisions(450), [&](const sim::Frame&) {
+    ++snapshots;
+    min_distance = std::min(min_distance, k.min_pair_distance());
+    inside = inside && k.all_inside(1e-9);
+  });
+  k.run({1000000});
+  EXPECT_EQ(k.collisions(), 1000000u);
+  EXPECT_EQ(snapshots, 1000000 / 450);
+  EXPECT_NEAR(k.kinetic_energy(), e0, 1e-10 * e0);
+  EXPECT_LT(worst_momentum, 1e-14);
+  EXPECT_LT(worst_pair_energy, 1e-13);
+  EXPECT_GE(min_distance, 1.0 - 1e-9);
+  EXPECT_TRUE(inside);
+}
+
+// Inelastic collisions: momentum conserved, energy lost by exactly (1 - e^2)/4 (g.n)^2.
+TEST(Kernel, InelasticCollisionsLoseTheEnergyTheFormulaSays) {
+  const double e = 0.8;
+  sim::Kernel k = make("sawtooth", 1200, e, 3);
+  int checked = 0;
+  k.observe_collisions([&](const sim::CollisionRecord& c) {
+    const double gn = (c.vi_before - c.vj_before).dot(c.normal);
+    ASSERT_LT(gn, 0.0);  // approaching along the line of centres
+    const double lost = 0.5 * (c.vi_before.squaredNorm() + c.vj_before.squaredNorm() -
+                               c.vi_after.squaredNorm() - c.vj_after.squaredNorm());
+    EXPECT_NEAR(lost, 0.25 * (1.0 - e * e) * gn * gn, 1e-12 * (1.0 + gn * gn));
+    const sim::Vec3 dp = c.vi_after + c.vj_after - c.vi_before - c.vj_before;
+    EXPECT_LT(dp.norm(), 1e-13);
+    // Normal relative speed after = -e times before.
+    EXPECT_NEAR((c.vi_after - c.vj_after).dot(c.normal), -e * gn, 1e-12);
+    ++checked;
+  });
+  k.run({100000});
+  EXPECT_EQ(checked, 100000);
+}
+
+// A driven dissipative run, the paper's case: no overlap, every ball inside the moving cell.
+TEST(Kernel, DrivenRunsKeepEveryBallInsideTheMovingCell) {
+  for (const char* law : {"sawtooth", "biparabolic"}) {
+    sim::Kernel k = make(law, 1200, 0.8, 5);
+    double min_distance = sim::kInf;
+    bool inside = true;
+    k.subscribe(sim::SamplingRule::time(0.37), [&](const sim::Frame&) {
+      min_distance = std::min(min_distance, k.min_pair_distance());
+      inside = inside && k.all_inside(1e-9);
+    });
+    k.run({120000});
+    EXPECT_GE(min_distance, 1.0 - 1e-9) << law;
+    EXPECT_TRUE(inside) << law;
+    EXPECT_GT(k.wall_events(), 0u) << law;
+  }
+}
+
+std::vector<double> trajectory(const std::string& law, uint64_t seed) {
+  sim::Kernel k = make(law, 300, 0.9, seed);
+  std::vector<double> out;
+  k.subscribe(sim::SamplingRule::collisions(300), [&](const sim::Frame& f) {
+    out.push_back(f.time);
+    for (const auto& r : f.positions) out.insert(out.end(), r.data(), r.data() + 3);
+    for (const auto& v : f.velocities) out.insert(out.end(), v.data(), v.data() + 3);
+  });
+  k.run({30000});
+  return out;
+}
+
+TEST(Kernel, SameSeedGivesIdenticalTrajectoriesAndAnotherSeedDoesNot) {
+  for (const char* law : {"sawtooth", "thermal"}) {
+    const auto a = trajectory(law, 17), b = trajectory(law, 17), c = trajectory(law, 18);
+    ASSERT_EQ(a.size(), b.size());
+    EXPECT_EQ(a, b) << law;  // bit for bit
+    EXPECT_NE(a, c) << law;
+  }
+}
+
+// Frames at a drive phase come once per period at that phase; time frames every dt.
+TEST(Kernel, SamplingRulesFireWhenAsked) {
+  sim::Kernel k = make("biparabolic", 200, 0.9, 1);
+  std::vector<double> phases, times;
+  k.subscribe(sim::SamplingRule::at_phase(0.5), [&](const sim::Frame& f) {
+    phases.push_back(f.phase);
+    EXPECT_NEAR(f.wall_offset, 1.0, 1e-9);  // apogee: s = +b
+  });
+  k.subscribe(sim::SamplingRule::time(0.25), [&](const sim::Frame& f) { times.push_back(f.time); });
+  k.run({sim::StopRule{UINT64_MAX, 40.0 * 4.0}});
+  EXPECT_EQ(phases.size(), 40u);
+  for (double p : phases) EXPECT_NEAR(p, 0.5, 1e-12);
+  ASSERT_EQ(times.size(), 640u);
+  for (size_t i = 0; i < times.size(); ++i) EXPECT_NEAR(times[i], 0.25 * (i + 1), 1e-9);
+}
+
+// Long runs shift their clock by whole periods; the absolute time keeps counting.
+TEST(Kernel, RebasingKeepsAbsoluteTimeAndPhase) {
+  sim::Kernel k = make("sawtooth", 50, 1.0, 2);
+  k.run({sim::StopRule{UINT64_MAX, 1000.0}});
+  EXPECT_NEAR(k.time(), 1000.0, 1e-9);
+  const sim::Frame f = k.frame();  // 1000 = 250 periods of 4: perigee
+  EXPECT_NEAR(std::min(f.phase, 1.0 - f.phase), 0.0, 1e-9);
+  EXPECT_NEAR(f.wall_offset, -1.0, 1e-9);
+}
+
+}  // namespace

@@ -1,0 +1,191 @@
+// The drive laws: their shape over a period, and the exact wall-collision times against a
+// brute-force fine scan of the gap, including roots that fall in a later piece of the law.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+
+#include "sim/drive.h"
+#include "sim/piecewise_law.h"
+#include "sim/rng.h"
+
+namespace {
+
+using sim::kInf;
+using sim::Side;
+
+std::unique_ptr<sim::WallLaw> law(const std::string& name, double alpha) {
+  sim::DriveParams d;
+  d.law = name;
+  d.asymmetry = alpha;
+  return sim::make_wall_law(d, 60.0);
+}
+
+struct LawCase {
+  const char* name;
+  double alpha;
+};
+const LawCase kCases[] = {{"sawtooth", 0.5}, {"sawtooth", 0.3}, {"biparabolic", 0.5},
+                          {"biparabolic", 0.25}};
+
+TEST(WallLaws, ShapeOverAPeriod) {
+  for (const auto& c : kCases) {
+    auto w = law(c.name, c.alpha);
+    const double T = w->period();
+    EXPECT_NEAR(w->offset(0.0), -1.0, 1e-12) << c.name;  // perigee at phase 0
+    EXPECT_NEAR(w->reach(), 1.0, 1e-12) << c.name;
+    // Mean |speed| over a period is V_e = 4b/T = 1; offset is continuous; speed is its derivative.
+    const int steps = 200000;
+    double mean_speed = 0.0, s_max = -kInf, s_min = kInf;
+    for (int k = 0; k < steps; ++k) {
+      const double t = (k + 0.5) * T / steps;
+      mean_speed += std::abs(w->speed(t)) / steps;
+      s_max = std::max(s_max, w->offset(t));
+      s_min = std::min(s_min, w->offset(t));
+      const double h = 1e-6;
+      const double numeric = (w->offset(t + h) - w->offset(t - h)) / (2 * h);
+      if (std::string(c.name) == "biparabolic")
+        EXPECT_NEAR(numeric, w->speed(t), 1e-5) << c.name << " t=" << t;
+      EXPECT_NEAR(w->offset(t + 1e-9), w->offset(t), 1e-7) << c.name << " t=" << t;
+    }
+    EXPECT_NEAR(mean_speed, 1.0, 1e-4) << c.name;
+    EXPECT_NEAR(s_max, 1.0, 1e-4) << c.name;
+    EXPECT_NEAR(s_min, -1.0, 1e-4) << c.name;
+    // Apogee (s = +b): at phase alpha for the saw-tooth, at phase 1/2 for the bi-parabola.
+    const bool bp = std::string(c.name) == "biparabolic";
+    EXPECT_NEAR(w->offset((bp ? 0.5 : c.alpha) * T), 1.0, 1e-9) << c.name;
+  }
+}
+
+TEST(WallLaws, BiparabolaPeakSpeedIsTwiceVe) {
+  auto w = law("biparabolic", 0.5);
+  EXPECT_NEAR(w->speed(w->period() / 4), 2.0, 1e-12);  // V = 8b/T
+  EXPECT_NEAR(w->speed(3 * w->period() / 4), -2.0, 1e-12);
+}
+
+// The first time in [t, t + span] at which the gap closes while approaching, by a fine scan of
+// gap(t) = z(t) - contact(t) sampled every step, then bisection.
+double brute_hit(const sim::WallLaw& w, double z, double vz, double t, double span, Side side) {
+  const double lo = w.contact().lo, hi = w.contact().hi;
+  auto gap = [&](double u) {
+    const double zb = z + vz * u, s = w.offset(t + u);
+    return side == Side::Lower ? zb - (s + lo) : (s + hi) - zb;
+  };
+  const double step = 2e-4;
+  if (gap(0.0) <= 0.0) return kInf;  // the tests start every ball strictly inside
+  for (double u = step; u <= span; u += step) {
+    if (gap(u) <= 0.0) {
+      double a = u - step, b = u;
+      for (int k = 0; k < 100; ++k) {
+        const double m = 0.5 * (a + b);
+        (gap(m) <= 0.0 ? b : a) = m;
+      }
+      return t + b;
+    }
+  }
+  return kInf;
+}
+
+TEST(WallLaws, HitTimesMatchBruteForceScanAcrossPieces) {
+  for (const auto& c : kCases) {
+    auto w = law(c.name, c.alpha);
+    const auto& pieces = dynamic_cast<const sim::PiecewiseLaw&>(*w).pieces();
+    auto piece_of = [&](double t) {
+      const double f = w->phase(t);
+      int k = 0;
+      while (k + 1 < static_cast<int>(pieces.size()) && f >= pieces[k].u1) ++k;
+      return k;
+    };
+    sim::Rng rng(99);
+    int hits = 0, later_piece = 0, later_period = 0;
+    for (int trial = 0; trial < 600; ++trial) {
+      const Side side = trial % 2 ? Side::Upper : Side::Lower;
+      const double t = 40.0 * rng.uniform();
+      const double s = w->offset(t);
+      // A ball within 3 diameters of the wall, moving either way, slow or fast.
+      const double d = 1e-3 + 3.0 * rng.uniform();
+      const double z = side == Side::Lower ? s + 0.5 + d : s + 59.5 - d;
+      const double vz = 3.0 * (2.0 * rng.uniform() - 1.0);
+      const double span = 12.0;
+      const double brute = brute_hit(*w, z, vz, t, span, side);
+      const double exact = w->next_hit(z, vz, t, t + span, side);
+      if (brute == kInf) {
+        EXPECT_EQ(exact, kInf) << c.name << " trial " << trial;
+        continue;
+      }
+      ASSERT_NE(exact, kInf) << c.name << " trial " << trial;
+      // The scan steps 2e-4: a closing gap shallower than that may be missed by it, never found
+      // late, so the exact root is at or before the scanned one.
+      EXPECT_NEAR(exact, brute, 1e-7) << c.name << " trial " << trial << " z " << z << " vz " << vz;
+      ++hits;
+      if (piece_of(exact) != piece_of(t)) ++later_piece;
+      if (exact - t > w->period()) ++later_period;
+    }
+    EXPECT_GT(hits, 200) << c.name;
+    EXPECT_GT(later_piece, 50) << c.name;   // roots found across piece boundaries
+    EXPECT_GT(later_period, 0) << c.name;   // and in a later period
+  }
+}
+
+// After a hit the ball leaves the wall: the next hit is strictly later, never at the same time.
+TEST(WallLaws, NoZeroTimeRepeatAfterAHit) {
+  for (const auto& c : kCases) {
+    auto w = law(c.name, c.alpha);
+    sim::Rng rng(5);
+    sim::Vec3 v(0.0, 0.0, 0.0);
+    for (int trial = 0; trial < 500; ++trial) {
+      const double t0 = 10.0 * rng.uniform();
+      double z = w->offset(t0) + 0.5 + 2.0 * rng.uniform();
+      double vz = -2.0 * rng.uniform() - 0.01;
+      const double t = w->next_hit(z, vz, t0, kInf, Side::Lower);  // the envelope bounds it
+      ASSERT_NE(t, kInf) << c.name << " trial " << trial << " z " << z << " vz " << vz << " t0 " << t0;
+      z += vz * (t - t0);
+      v.z() = vz;
+      sim::Rng unused(0);
+      w->apply(v, t, Side::Lower, unused);
+      EXPECT_GT(v.z(), w->speed(t)) << c.name;  // leaving in the wall's frame
+      const double again = w->next_hit(z, v.z(), t, t + 50.0, Side::Lower);
+      EXPECT_TRUE(again == kInf || again > t + 1e-9) << c.name << " " << again - t;
+    }
+  }
+}
+
+TEST(WallLaws, StaticWallsReflect) {
+  auto w = law("static", 0.5);
+  EXPECT_DOUBLE_EQ(w->next_hit(10.5, -2.0, 1.0, kInf, Side::Lower), 6.0);
+  EXPECT_DOUBLE_EQ(w->next_hit(58.5, 0.5, 0.0, kInf, Side::Upper), 2.0);
+  EXPECT_EQ(w->next_hit(10.5, 2.0, 0.0, kInf, Side::Lower), kInf);
+  sim::Vec3 v(1.0, 2.0, -3.0);
+  sim::Rng rng(0);
+  w->apply(v, 0.0, Side::Lower, rng);
+  EXPECT_EQ(v, sim::Vec3(1.0, 2.0, 3.0));
+}
+
+// Thermal walls re-emit with the flux law: <vz^2> = 2 T_w, <vx^2> = T_w over emitted balls.
+TEST(WallLaws, ThermalReemissionFollowsTheFluxLaw) {
+  sim::DriveParams d;
+  d.law = "thermal";
+  d.t_lower = 1.5;
+  d.t_upper = 3.0;
+  auto w = sim::make_wall_law(d, 60.0);
+  sim::Rng rng(8);
+  const int n = 200000;
+  double vz2 = 0, vx2 = 0, vz1 = 0;
+  for (int i = 0; i < n; ++i) {
+    sim::Vec3 v(0, 0, -1);
+    w->apply(v, 0.0, Side::Lower, rng);
+    ASSERT_GT(v.z(), 0.0);
+    vz2 += v.z() * v.z() / n;
+    vz1 += v.z() / n;
+    vx2 += v.x() * v.x() / n;
+  }
+  // Rayleigh: <v> = sqrt(pi T / 2), <v^2> = 2T. Errors: sd/sqrt(n), about 0.3% here.
+  EXPECT_NEAR(vz2, 3.0, 5 * 3.0 * std::sqrt(1.0 / n) * 1.0);
+  EXPECT_NEAR(vz1, std::sqrt(M_PI * 1.5 / 2), 5 * 0.65 * std::sqrt(1.5 / n));
+  EXPECT_NEAR(vx2, 1.5, 5 * 1.5 * std::sqrt(2.0 / n));
+  sim::Vec3 v(0, 0, 1);
+  w->apply(v, 0.0, Side::Upper, rng);
+  EXPECT_LT(v.z(), 0.0);
+}
+
+}  // namespace

@@ -100,6 +100,8 @@ const toml::node* Section::lookup(const std::string& key) {
 void Section::fail(const std::string& key, const std::string& message) const {
   const toml::node* n = table_ ? table_->get(key) : nullptr;
   const std::string text = qualified(key) + (n ? " = " + show(*n) : "") + ": " + message;
+  if (origins_ && origins_->count(qualified(key)))
+    throw SceneError(origins_->at(qualified(key)) + ": " + text);
   if (n) throw SceneError(describe(n->source(), file_) + ": " + text);
   throw SceneError(file_ + ": " + text);
 }
@@ -175,6 +177,7 @@ Section& Section::table(const std::string& key) {
   const toml::node* n = lookup(key);
   if (n && !n->is_table()) fail(key, "expected a table [" + qualified(key) + "], got " + type_name(*n));
   children_.emplace_back(key, Section(n ? n->as_table() : nullptr, qualified(key), file_));
+  children_.back().second.set_origins(origins_);
   return children_.back().second;
 }
 
@@ -185,7 +188,8 @@ void Section::report_unused() const {
     const std::string key(k.str());
     if (known_.count(key)) continue;
     const auto hint = nearest(key, known);
-    const std::string where = describe(k.source(), file_);
+    const std::string q = qualified(key);
+    const std::string where = origins_ && origins_->count(q) ? origins_->at(q) : describe(k.source(), file_);
     throw SceneError(where + ": unknown key " + qualified(key) +
                      (hint ? " (did you mean " + qualified(*hint) + "?)"
                            : path_.empty() ? "" : " (not a key of [" + path_ + "])"));

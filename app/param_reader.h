@@ -8,6 +8,8 @@
 #include <cstdint>
 #include <optional>
 #include <list>
+#include <map>
+#include <memory>
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -37,6 +39,10 @@ class Section {
  public:
   // path: the dotted name of this table ("" for the root, "gas", "cell.2.gas").
   Section(const toml::table* table, std::string path, std::string file);
+  // Values set on the command line have no place in a file: errors about them name the --set.
+  void set_origins(std::shared_ptr<const std::map<std::string, std::string>> origins) {
+    origins_ = std::move(origins);
+  }
 
   bool has(const std::string& key) const;
   double number(const std::string& key, double fallback, const Range& range);
@@ -66,6 +72,7 @@ class Section {
 
   const toml::table* table_;
   std::string path_, file_;
+  std::shared_ptr<const std::map<std::string, std::string>> origins_;
   std::set<std::string> known_;
   std::list<std::pair<std::string, Section>> children_;  // stable references
 };

@@ -85,10 +85,14 @@ void read_run(Section& r, Scene& s) {
     r.fail("snapshot_dt", "longer than the run (run.time)");
 }
 
-Scene read_scene(const toml::table& root, const std::string& file) {
+Scene read_scene(const toml::table& root, const std::string& file,
+                 const std::vector<std::string>& overrides) {
   Scene s;
   s.file = file;
   Section top(&root, "", file);
+  auto origins = std::make_shared<std::map<std::string, std::string>>();
+  for (const auto& o : overrides) (*origins)[o.substr(0, o.find('='))] = "--set " + o;
+  top.set_origins(origins);
   s.name = top.string("name", default_name(file));
   if (!std::regex_match(s.name, std::regex("[A-Za-z0-9._-]+")))
     top.fail("name", "use letters, digits, '.', '_' and '-' only (it names the output files)");
@@ -126,7 +130,7 @@ Scene parse_scene(const std::string& text, const std::string& file,
     throw SceneError(e.source(), std::string(e.description()));
   }
   for (const auto& o : overrides) apply_override(root, o);
-  return read_scene(root, file);
+  return read_scene(root, file, overrides);
 }
 
 Scene load_scene(const std::string& path, const std::vector<std::string>& overrides) {

@@ -1,0 +1,88 @@
+"""The command line: exit codes, messages, outputs put in place, nothing overwritten without --force.
+
+Run by CTest with Debian's /usr/bin/python3; VIBROBOX names the binary, SOURCE the source tree.
+"""
+import glob
+import os
+import subprocess
+import tempfile
+import unittest
+
+VIBROBOX = os.environ["VIBROBOX"]
+SOURCE = os.environ["SOURCE"]
+
+
+def vibrobox(*args, cwd=None):
+    return subprocess.run([VIBROBOX, *args], capture_output=True, text=True, cwd=cwd,
+                          env={k: v for k, v in os.environ.items() if k != "DISPLAY"})
+
+
+class Cli(unittest.TestCase):
+    def test_every_bad_scene_fails_cleanly(self):
+        bad = sorted(glob.glob(os.path.join(SOURCE, "tests/data/bad/*.toml")))
+        self.assertGreaterEqual(len(bad), 20)
+        for path in bad:
+            r = vibrobox("check", path)
+            self.assertEqual(r.returncode, 2, path)  # an error, not a signal
+            self.assertEqual(r.stdout, "", path)
+            self.assertEqual(len(r.stderr.strip().splitlines()), 1, r.stderr)
+            expected = open(path).readline()[len("# expect: "):].strip()
+            self.assertIn(expected, r.stderr, path)
+
+    def test_shipped_scenes_check(self):
+        for path in glob.glob(os.path.join(SOURCE, "scenes/*.toml")):
+            r = vibrobox("check", path)
+            self.assertEqual(r.returncode, 0, path + r.stderr)
+            self.assertIn("ok", r.stdout)
+
+    def test_missing_file_and_bad_arguments(self):
+        r = vibrobox("check", "/nonexistent/scene.toml")
+        self.assertNotEqual(r.returncode, 0)
+        self.assertIn("cannot read", r.stderr)
+        self.assertNotEqual(vibrobox("frobnicate").returncode, 0)
+        self.assertNotEqual(vibrobox("run").returncode, 0)
+
+    def test_run_writes_outputs_and_refuses_to_overwrite(self):
+        scene = os.path.join(SOURCE, "scenes/default.toml")
+        with tempfile.TemporaryDirectory() as tmp:
+            out = os.path.join(tmp, "o")
+            args = ["run", scene, "--out", out, "--set", "run.collisions=2000",
+                    "--set", "run.warmup=0"]
+            r = vibrobox(*args)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            self.assertEqual(os.listdir(out), ["default.h5"])  # no temporary left
+            self.assertIn("run: 100%", r.stderr)  # plain progress lines off a terminal
+            before = os.path.getmtime(os.path.join(out, "default.h5"))
+            r = vibrobox(*args)
+            self.assertNotEqual(r.returncode, 0)
+            self.assertIn("--force", r.stderr)
+            self.assertEqual(os.path.getmtime(os.path.join(out, "default.h5")), before)
+            r = vibrobox(*args, "--force", "--quiet")
+            self.assertEqual(r.returncode, 0, r.stderr)
+            self.assertEqual(r.stderr, "")
+
+    def test_default_out_dir_and_no_trajectory(self):
+        scene = os.path.join(SOURCE, "scenes/default.toml")
+        with tempfile.TemporaryDirectory() as tmp:
+            r = vibrobox("run", scene, "--set", "run.collisions=2000", "--set", "run.warmup=0",
+                         "--quiet", cwd=tmp)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            self.assertTrue(os.path.exists(os.path.join(tmp, "out/default/default.h5")))
+            r = vibrobox("run", scene, "--set", "run.collisions=2000", "--set",
+                         "data.trajectory=false", "--out", "nodata", cwd=tmp)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            self.assertEqual(os.listdir(os.path.join(tmp, "nodata")), [])
+            self.assertIn("no data file", r.stderr)
+
+    def test_single_ball_runs_on_time(self):
+        scene = os.path.join(SOURCE, "scenes/default.toml")
+        with tempfile.TemporaryDirectory() as tmp:
+            r = vibrobox("run", scene, "--set", "gas.N=1", "--set", "run.sampling=time",
+                         "--set", "run.collisions=0", "--set", "run.time=40", "--set",
+                         "run.warmup=0", "--out", tmp, "--quiet")
+            self.assertEqual(r.returncode, 0, r.stderr)
+            self.assertTrue(os.path.exists(os.path.join(tmp, "default.h5")))
+
+
+if __name__ == "__main__":
+    unittest.main()

@@ -29,6 +29,16 @@ CellGrid::CellGrid(const Vec3& origin, const Vec3& extent, double min_size) : or
     }
   }
   head_.assign(static_cast<size_t>(dims_[0]) * dims_[1] * dims_[2], -1);
+  for (int a = 0; a < 3; ++a) {
+    cross_lo_[a].assign(dims_[a], -kInf);
+    cross_hi_[a].assign(dims_[a], kInf);
+    for (int i = 2; i <= dims_[a] - 2; ++i) cross_lo_[a][i] = lower_edge(a, i);
+    for (int i = 1; i <= dims_[a] - 3; ++i) cross_hi_[a][i] = lower_edge(a, i + 1);
+  }
+  coords_.resize(head_.size());
+  for (size_t c = 0; c < coords_.size(); ++c)
+    for (int a = 0; a < 3; ++a)
+      coords_[c][a] = static_cast<int16_t>((static_cast<int>(c) / stride_[a]) % dims_[a]);
 }
 
 int CellGrid::cell_of(const Vec3& r) const {

@@ -20,7 +20,11 @@ class CellGrid {
   int count() const { return static_cast<int>(head_.size()); }
   // Lower edge of the cell's real index along an axis (1-based: 0 is the ghost layer).
   double lower_edge(int axis, int index) const { return origin_[axis] + (index - 1) * size_[axis]; }
-  int index(int cell, int axis) const { return (cell / stride_[axis]) % dims_[axis]; }
+  int index(int cell, int axis) const { return coords_[cell][axis]; }
+  // Walls of a cell's slab along an axis for crossing times: -inf / +inf at the outer cells,
+  // which a ball never leaves that way.
+  double crossing_lo(int axis, int index) const { return cross_lo_[axis][index]; }
+  double crossing_hi(int axis, int index) const { return cross_hi_[axis][index]; }
   int real_cells(int axis) const { return dims_[axis] - 2; }
   int stride(int axis) const { return stride_[axis]; }
   double size(int axis) const { return size_[axis]; }
@@ -46,6 +50,8 @@ class CellGrid {
   std::array<int, 27> neighbours_{};
   std::array<std::array<int, 9>, 6> layers_{};
   std::vector<int32_t> head_, next_, prev_, cell_;
+  std::vector<std::array<int16_t, 3>> coords_;  // per cell: its index along each axis
+  std::array<std::vector<double>, 3> cross_lo_, cross_hi_;
 };
 
 }  // namespace sim

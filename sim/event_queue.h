@@ -17,22 +17,26 @@ concept EventQueue = requires(Q q, const Q cq, int i, double key) {
   q.shift(key);       // subtract the same amount from every key (order is unchanged)
 };
 
-// A complete binary tree over the entries (a tournament): each inner node holds the entry with
-// the smallest key below it. update is O(log n), top is O(1).
+// A complete binary tree over the entries (a tournament): each inner node holds the key and index
+// of the smallest entry below it. update replays the matches from the leaf up and stops as soon
+// as a node comes out unchanged: O(log n) at worst, top is O(1).
 class TournamentTree {
  public:
   void reset(int n);
   void update(int i, double key);
-  int top() const { return node_[1]; }
-  double key(int i) const { return key_[i]; }
+  int top() const { return node_[1].index; }
+  double key(int i) const { return node_[leaves_ + i].key; }
   void shift(double delta);
   int size() const { return n_; }
 
  private:
+  struct Node {
+    double key;
+    int32_t index;
+  };
   int n_ = 0;
-  int leaves_ = 1;            // power of two >= n
-  std::vector<double> key_;   // per entry; padding leaves hold +inf
-  std::vector<int32_t> node_; // node_[1] is the root, leaves at [leaves_, 2 leaves_)
+  int leaves_ = 1;          // power of two >= n
+  std::vector<Node> node_;  // node_[1] is the root, leaves at [leaves_, 2 leaves_)
 };
 
 static_assert(EventQueue<TournamentTree>);

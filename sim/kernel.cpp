@@ -10,7 +10,7 @@
 namespace sim {
 namespace {
 
-constexpr double kMinCell = 1.0 + 1e-6;  // cells a little over one diameter
+constexpr double kMinCell = 1.0 + 1e-6;  // cells just over one diameter: fewest pair tests  // cells a little over one diameter  // cells a little over one diameter  // cells a little over one diameter  // cells a little over one diameter  // cells a little over one diameter  // cells a little over one diameter
 constexpr double kOverlapTol = 1e-6;     // always-on check at every ball-ball collision
 constexpr int kRebasePeriods = 64;
 
@@ -144,6 +144,7 @@ void Kernel::dispatch(int i) {
   }
   const Candidate c = cand_[i];
   if (!valid(c)) {  // the partner moved on since this was predicted
+    ++counters_.stale;
     full_scan(i);
     push(i);
     return;
@@ -203,6 +204,7 @@ void Kernel::wall_event(int i, const Candidate& c) {
 }
 
 void Kernel::cross(int i) {
+  ++counters_.crossings;
   advance(i);
   const int axis = cross_dir_[i] >> 1;
   const int dir = (cross_dir_[i] & 1) ? 1 : -1;

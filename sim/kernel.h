@@ -31,6 +31,14 @@ struct CollisionRecord {
   Vec3 vi_before, vj_before, vi_after, vj_after, normal;
 };
 
+// How much work the kernel did, for benchmarks and diagnostics.
+struct KernelCounters {
+  uint64_t crossings = 0;    // cell crossings
+  uint64_t stale = 0;        // popped candidates whose partner had moved on
+  uint64_t full_scans = 0;   // predictions over the 27 cells around a ball
+  uint64_t layer_scans = 0;  // predictions over the 9 cells a crossing brings in range
+};
+
 class Kernel {
  public:
   Kernel(const GasParams& gas, std::unique_ptr<WallLaw> law);
@@ -47,6 +55,7 @@ class Kernel {
   double time() const;  // absolute
   uint64_t collisions() const { return collisions_; }
   uint64_t wall_events() const { return wall_events_; }
+  const KernelCounters& counters() const { return counters_; }
   int size() const { return static_cast<int>(balls_.size()); }
   const WallLaw& law() const { return *law_; }
 
@@ -59,7 +68,7 @@ class Kernel {
   bool all_inside(double tol);
 
  private:
-  struct Ball {
+  struct alignas(64) Ball {  // one cache line
     Vec3 r;
     double t;  // time stamp of r
     Vec3 v;
@@ -123,6 +132,7 @@ class Kernel {
   double rebase_after_ = 0.0;  // local time past which times are shifted
   double stop_time_ = kInf;    // local, during run()
   uint64_t collisions_ = 0, wall_events_ = 0;
+  KernelCounters counters_;
 };
 
 }  // namespace sim

@@ -24,6 +24,7 @@ void Kernel::scan_cells(int i, const Vec3& ri, const int* offsets, int n_offsets
 }
 
 void Kernel::full_scan(int i) {
+  ++counters_.full_scans;
   advance(i);
   const Ball& b = balls_[i];
   Candidate best;
@@ -41,6 +42,7 @@ void Kernel::full_scan(int i) {
 }
 
 void Kernel::layer_scan(int i, int axis, int dir) {
+  ++counters_.layer_scans;
   Candidate best = cand_[i];
   scan_cells(i, balls_[i].r, grid_.new_layer(axis, dir).data(), 9, best);
   predict_crossing(i);
@@ -55,18 +57,16 @@ void Kernel::predict_crossing(int i) {
   double best = kInf;
   int8_t dir = -1;
   for (int axis = 0; axis < 3; ++axis) {
+    // Time to the slab wall ahead; the outer walls are at infinity. Written to compile to selects.
     const int idx = grid_.index(cell, axis);
     const double v = b.v[axis];
-    double t = kInf;
-    if (v > 0.0 && idx < grid_.real_cells(axis))
-      t = (grid_.lower_edge(axis, idx + 1) - b.r[axis]) / v;
-    else if (v < 0.0 && idx > 1)
-      t = (grid_.lower_edge(axis, idx) - b.r[axis]) / v;
-    t = std::max(t, 0.0);
-    if (t < best) {
-      best = t;
-      dir = static_cast<int8_t>(2 * axis + (v > 0.0));
-    }
+    const bool up = v > 0.0;
+    const double edge = up ? grid_.crossing_hi(axis, idx) : grid_.crossing_lo(axis, idx);
+    double t = (edge - b.r[axis]) / v;
+    t = v == 0.0 ? kInf : (t > 0.0 ? t : 0.0);
+    const bool earlier = t < best;
+    best = earlier ? t : best;
+    dir = earlier ? static_cast<int8_t>(2 * axis + up) : dir;
   }
   cross_t_[i] = now_ + best;
   cross_dir_[i] = dir;

@@ -6,6 +6,7 @@ add_library(vibrobox_app STATIC
   pipeline.cpp
   progress.cpp
   scene.cpp
+  summary.cpp
 )
 target_link_libraries(vibrobox_app PUBLIC vibrobox_sim vibrobox_bench tomlplusplus::tomlplusplus
                       CLI11::CLI11)

@@ -7,6 +7,7 @@
 #include "app/param_reader.h"
 #include "app/pipeline.h"
 #include "app/scene.h"
+#include "app/summary.h"
 #include "bench/bench.h"
 
 namespace app {
@@ -30,6 +31,10 @@ int main_cli(int argc, char** argv) {
   check->add_option("scene", scene_path, "scene file (TOML)")->required();
   check->add_option("--set", overrides, "override a scene key: KEY=VALUE (repeatable)");
 
+  std::string data_path;
+  CLI::App* stats = cli.add_subcommand("stats", "summarise the statistics of a data file");
+  stats->add_option("file", data_path, "data file (.h5)")->required();
+
   CLI::App* bench = cli.add_subcommand("bench", "print benchmark figures");
   bench->add_option("what", bench_what, "kernel")->required()->check(CLI::IsMember({"kernel"}));
 
@@ -49,6 +54,10 @@ int main_cli(int argc, char** argv) {
       std::printf("%s: ok (%s, N = %d, e = %g, drive %s, V_e = %g)\n", scene_path.c_str(),
                   scene.name.c_str(), scene.gas.n, scene.gas.e, scene.drive.law.c_str(),
                   scene.drive.v_scale());
+      return 0;
+    }
+    if (*stats) {
+      print_stats_summary(data_path, std::cout);
       return 0;
     }
     if (*bench) return bench::run(bench_what, std::cout);

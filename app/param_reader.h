@@ -64,6 +64,9 @@ class Section {
   [[noreturn]] void fail(const std::string& key, const std::string& message) const;
 
   const std::string& path() const { return path_; }
+  // For keys read by hand (arrays of numbers): the table, and marking the key as known.
+  const toml::table& raw() const { static const toml::table empty; return table_ ? *table_ : empty; }
+  void mark(const std::string& key) { known_.insert(key); }
   const std::string& file() const { return file_; }
 
  private:

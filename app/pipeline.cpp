@@ -9,6 +9,7 @@
 #include "app/output.h"
 #include "app/progress.h"
 #include "sim/h5md.h"
+#include "sim/stats_io.h"
 
 namespace app {
 namespace {
@@ -35,6 +36,19 @@ sim::SamplingRule snapshot_rule(const RunSettings& run) {
 
 }  // namespace
 
+sim::StatsConfig stats_config(const Scene& scene) {
+  sim::StatsConfig c;
+  c.height = scene.gas.box.z();
+  c.bins = scene.stats.bins;
+  c.pdf_z = scene.stats.pdf_z;
+  c.pdf_bins = scene.stats.pdf_bins;
+  c.pdf_vmax = scene.stats.pdf_vmax;
+  c.cell_frame = scene.stats.frame == "cell";
+  c.blocks = scene.stats.blocks;
+  c.phase_bins = scene.stats.phase_bins;
+  return c;
+}
+
 sim::Kernel make_kernel(const Scene& scene) {
   return sim::Kernel(scene.gas, sim::make_wall_law(scene.drive, scene.gas.box.z()));
 }
@@ -50,14 +64,17 @@ int run_scene(const Scene& scene, const RunOptions& options) {
                          ", e = " + std::to_string(scene.gas.e) + ", drive " + scene.drive.law +
                          ", V_e = " + std::to_string(scene.drive.v_scale()));
 
-  // Outputs: the data file, when the scene keeps a trajectory.
+  // Outputs: the data file, when the scene keeps a trajectory or statistics.
   std::unique_ptr<OutputFile> data_file;
   std::unique_ptr<sim::H5mdWriter> writer;
-  if (scene.data.trajectory) {
+  std::unique_ptr<sim::StatsAccumulator> stats;
+  if (scene.data.trajectory || scene.data.stats)
     data_file = std::make_unique<OutputFile>(dir / (scene.name + ".h5"), options.force);
-  } else {
-    log(options.quiet, "vibrobox: data.trajectory = false: no data file, no frames recorded");
-  }
+  else
+    log(options.quiet, "vibrobox: data.trajectory and data.stats are false: no data file");
+  if (!scene.data.trajectory && scene.data.stats)
+    log(options.quiet, "vibrobox: data.trajectory = false: positions and velocities not stored");
+  if (!scene.data.stats) log(options.quiet, "vibrobox: data.stats = false: no statistics accumulated");
 
   const RunSettings& run = scene.run;
   if (run.warmup > 0) {
@@ -71,9 +88,17 @@ int run_scene(const Scene& scene, const RunOptions& options) {
   }
   if (data_file) {
     sim::H5mdHeader header{std::string("0.1.0"), scene.resolved_toml(), scene.flattened(),
-                           scene.gas.box, scene.gas.n, true};
+                           scene.gas.box, scene.gas.n, scene.data.trajectory};
     writer = std::make_unique<sim::H5mdWriter>(data_file->temp_path().string(), header);
     kernel.subscribe(snapshot_rule(run), [&](const sim::Frame& f) { writer->write(f); });
+  }
+  if (scene.data.stats) {
+    stats = std::make_unique<sim::StatsAccumulator>(stats_config(scene));
+    kernel.subscribe(snapshot_rule(run), [&](const sim::Frame& f) { stats->add(f); });
+    const int k = scene.stats.phase_bins;
+    for (int j = 0; j < k; ++j)
+      kernel.subscribe(sim::SamplingRule::at_phase((j + 0.5) / k),
+                       [&](const sim::Frame& f) { stats->add_phase(f); });
   }
 
   // The run proper: stop on collisions or on time, whichever the scene names first.
@@ -93,12 +118,25 @@ int run_scene(const Scene& scene, const RunOptions& options) {
     if (run.time) stop.time = std::min(dt_chunk, *run.time - done_t);
     kernel.run(stop);
     p.update(on_time ? kernel.time() - t0 : static_cast<double>(kernel.collisions() - c0));
+    if (run.until_converged && stats && stats->samples() >= 8u * scene.stats.blocks &&
+        stats->convergence() < *run.until_converged) {
+      log(options.quiet, "\nvibrobox: converged (" + std::to_string(stats->convergence()) +
+                             " < " + std::to_string(*run.until_converged) + ")");
+      break;
+    }
   }
   if (interrupted) {
     log(options.quiet, "\nvibrobox: interrupted; no data file kept");
     return 130;
   }
   p.finish();
+  if (stats) {
+    const sim::StatsResult result = stats->result();
+    sim::write_stats(writer->file(), result,
+                     {scene.drive.v_scale(), scene.run.sampling, scene.stats.frame});
+    log(options.quiet, "vibrobox: statistics from " + std::to_string(result.samples) +
+                           " snapshots, convergence " + std::to_string(result.convergence));
+  }
   if (writer) {
     const uint64_t frames = writer->frames();
     writer->close();

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "app/scene.h"
+#include "sim/stats.h"
 
 namespace app {
 
@@ -14,6 +15,9 @@ struct RunOptions {
   bool force = false;
   bool quiet = false;
 };
+
+// The statistics a scene asks for.
+sim::StatsConfig stats_config(const Scene& scene);
 
 // The kernel a scene describes, in its initial state.
 sim::Kernel make_kernel(const Scene& scene);

@@ -83,6 +83,42 @@ void read_run(Section& r, Scene& s) {
                                  std::to_string(run.collisions) + ")");
   if (run.sampling == "time" && run.time && *run.snapshot_dt > *run.time)
     r.fail("snapshot_dt", "longer than the run (run.time)");
+  run.until_converged = r.optional_number("until_converged", {0.0, kInf, true});
+}
+
+// The paper's pdf positions: Fig. 3 (L/10, 3L/10, L/2, 7L/10, 9L/10) and Fig. 4a (L/30, L/10,
+// L/6, 7L/30, 3L/10, 11L/30, 13L/30, L/2), merged and sorted.
+std::vector<double> paper_pdf_positions(double lz) {
+  return {lz / 30, lz / 10, lz / 6, 7 * lz / 30, 3 * lz / 10, 11 * lz / 30, 13 * lz / 30,
+          lz / 2, 7 * lz / 10, 9 * lz / 10};
+}
+
+void read_stats(Section& st, Scene& s) {
+  StatsSettings& out = s.stats;
+  const double lz = s.gas.box.z();
+  const int default_bins = std::max(2, static_cast<int>(std::lround(lz - 1.0)));
+  out.bins = static_cast<int>(st.integer("bins", default_bins, 2, 10000));
+  out.pdf_z = paper_pdf_positions(lz);
+  if (st.has("pdf_z")) {
+    out.pdf_z.clear();
+    const auto* a = st.raw()["pdf_z"].as_array();
+    if (!a) st.fail("pdf_z", "expected an array of cell-frame positions");
+    for (const auto& e : *a) {
+      if (!e.is_number()) st.fail("pdf_z", "expected an array of numbers");
+      const double z = e.value<double>().value();
+      if (!(z >= 0.5 && z <= lz - 0.5))
+        st.fail("pdf_z", "position " + std::to_string(z) + " is outside the cell: each must be in [0.5, " +
+                             std::to_string(lz - 0.5) + "]");
+      out.pdf_z.push_back(z);
+    }
+    if (out.pdf_z.size() > 4095) st.fail("pdf_z", "at most 4095 positions");
+  }
+  st.mark("pdf_z");
+  out.pdf_bins = static_cast<int>(st.integer("pdf_bins", 100, 2, 65535));
+  out.pdf_vmax = st.number("pdf_vmax", 5.0 * s.drive.v_scale(), {0.0, kInf, true});
+  out.phase_bins = static_cast<int>(st.integer("phase_bins", 0, 0, 1000));
+  out.blocks = static_cast<int>(st.integer("blocks", 10, 2, 1000));
+  out.frame = st.choice("frame", "lab", {"lab", "cell"});
 }
 
 Scene read_scene(const toml::table& root, const std::string& file,
@@ -113,8 +149,12 @@ Scene read_scene(const toml::table& root, const std::string& file,
   if (s.drive.law != "thermal" && s.drive.law != "static" && s.drive.amplitude == 0.0)
     drive.fail("amplitude", "must be > 0 for a moving wall (use law = \"static\" for fixed walls)");
   read_run(top.table("run"), s);
+  read_stats(top.table("stats"), s);
   Section& data = top.table("data");
   s.data.trajectory = data.boolean("trajectory", true);
+  s.data.stats = data.boolean("stats", true);
+  if (s.run.until_converged && !s.data.stats)
+    top.table("run").fail("until_converged", "needs the statistics (data.stats = true)");
   top.report_unused();
   return s;
 }
@@ -161,8 +201,18 @@ std::string Scene::resolved_toml() const {
                 {"snapshot_every", static_cast<int64_t>(run.snapshot_every)}};
   if (run.time) r.insert("time", *run.time);
   if (run.snapshot_dt) r.insert("snapshot_dt", *run.snapshot_dt);
+  if (run.until_converged) r.insert("until_converged", *run.until_converged);
   t.insert("run", r);
-  t.insert("data", toml::table{{"trajectory", data.trajectory}});
+  toml::array pdf_z;
+  for (double z : stats.pdf_z) pdf_z.push_back(z);
+  t.insert("stats", toml::table{{"bins", stats.bins},
+                                {"pdf_z", pdf_z},
+                                {"pdf_bins", stats.pdf_bins},
+                                {"pdf_vmax", stats.pdf_vmax},
+                                {"phase_bins", stats.phase_bins},
+                                {"blocks", stats.blocks},
+                                {"frame", stats.frame}});
+  t.insert("data", toml::table{{"trajectory", data.trajectory}, {"stats", data.stats}});
   std::ostringstream out;
   out << toml::toml_formatter(t) << "\n";
   return out.str();

@@ -20,10 +20,22 @@ struct RunSettings {
   uint64_t snapshot_every = 1;     // collisions between snapshots (sampling = "collisions")
   std::optional<double> snapshot_dt;  // time between snapshots (sampling = "time")
   std::string sampling = "collisions";
+  std::optional<double> until_converged;  // stop once the convergence number is below this
+};
+
+struct StatsSettings {
+  int bins = 59;
+  std::vector<double> pdf_z;  // cell-frame positions of the local pdfs
+  int pdf_bins = 100;
+  double pdf_vmax = 5.0;
+  int phase_bins = 0;
+  int blocks = 10;
+  std::string frame = "lab";
 };
 
 struct DataSettings {
   bool trajectory = true;
+  bool stats = true;
 };
 
 struct Scene {
@@ -33,6 +45,7 @@ struct Scene {
   sim::DriveParams drive;
   std::string mode = "rigid";
   RunSettings run;
+  StatsSettings stats;
   DataSettings data;
 
   // The resolved scene as TOML text, and flattened ("gas.N" -> 1200), for the data file.

@@ -13,6 +13,8 @@ add_library(vibrobox_sim STATIC
   rng.cpp
   sawtooth.cpp
   static_wall.cpp
+  stats.cpp
+  stats_io.cpp
   thermal_wall.cpp
   wall_law.cpp
 )

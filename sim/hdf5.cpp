@@ -118,6 +118,66 @@ void hard_link(hid_t loc, const std::string& target, const std::string& link) {
         "link " + link + " to " + target);
 }
 
+bool exists(hid_t loc, const std::string& path) {
+  // Check each component: H5Lexists fails on a path through a missing group.
+  std::string prefix;
+  size_t start = path[0] == '/' ? 1 : 0;
+  if (start) prefix = "/";
+  while (start <= path.size()) {
+    const size_t slash = path.find('/', start);
+    prefix += path.substr(start, slash - start);
+    if (H5Lexists(loc, prefix.c_str(), H5P_DEFAULT) <= 0) return false;
+    if (slash == std::string::npos) break;
+    prefix += "/";
+    start = slash + 1;
+  }
+  return true;
+}
+
+std::vector<double> read_doubles(hid_t loc, const std::string& name, std::vector<hsize_t>* shape) {
+  if (!exists(loc, name)) throw Error("HDF5: missing dataset " + name);
+  Handle set(check(H5Dopen2(loc, name.c_str(), H5P_DEFAULT), "open dataset " + name), H5Dclose);
+  Handle space(check(H5Dget_space(set.id()), "get space of " + name), H5Sclose);
+  const int rank = H5Sget_simple_extent_ndims(space.id());
+  if (rank < 0) throw Error("HDF5: cannot read the shape of " + name);
+  std::vector<hsize_t> dims(rank);
+  H5Sget_simple_extent_dims(space.id(), dims.data(), nullptr);
+  hsize_t total = 1;
+  for (hsize_t d : dims) total *= d;
+  Handle type(check(H5Dget_type(set.id()), "get type of " + name), H5Tclose);
+  if (H5Tget_class(type.id()) != H5T_FLOAT && H5Tget_class(type.id()) != H5T_INTEGER)
+    throw Error("HDF5: " + name + " is not numeric");
+  std::vector<double> out(total);
+  if (total > 0)
+    check(H5Dread(set.id(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()),
+          "read " + name);
+  if (shape) *shape = dims;
+  return out;
+}
+
+double read_double_attribute(hid_t loc, const std::string& name) {
+  if (H5Aexists(loc, name.c_str()) <= 0) throw Error("HDF5: missing attribute " + name);
+  Handle a(check(H5Aopen(loc, name.c_str(), H5P_DEFAULT), "open attribute " + name), H5Aclose);
+  Handle space(check(H5Aget_space(a.id()), "get space of attribute " + name), H5Sclose);
+  if (H5Sget_simple_extent_npoints(space.id()) != 1) throw Error("HDF5: attribute " + name + " is not a scalar");
+  double x = 0;
+  check(H5Aread(a.id(), H5T_NATIVE_DOUBLE, &x), "read attribute " + name);
+  return x;
+}
+
+std::string read_string_attribute(hid_t loc, const std::string& name) {
+  if (H5Aexists(loc, name.c_str()) <= 0) throw Error("HDF5: missing attribute " + name);
+  Handle a(check(H5Aopen(loc, name.c_str(), H5P_DEFAULT), "open attribute " + name), H5Aclose);
+  Handle type(check(H5Aget_type(a.id()), "get type of attribute " + name), H5Tclose);
+  if (H5Tget_class(type.id()) != H5T_STRING || H5Tis_variable_str(type.id()) > 0)
+    throw Error("HDF5: attribute " + name + " is not a fixed-length string");
+  const size_t size = H5Tget_size(type.id());
+  std::string out(size, '\0');
+  check(H5Aread(a.id(), type.id(), out.data()), "read attribute " + name);
+  out.resize(out.find('\0') == std::string::npos ? out.size() : out.find('\0'));
+  return out;
+}
+
 Series::Series(hid_t loc, const std::string& name, hid_t type, std::vector<hsize_t> record_shape)
     : type_(type), record_(std::move(record_shape)) {
   std::vector<hsize_t> dims{0}, max{H5S_UNLIMITED}, chunk{1};

@@ -54,6 +54,12 @@ void write_dataset(hid_t loc, const std::string& name, const std::vector<hsize_t
                    const double* data);
 void hard_link(hid_t loc, const std::string& target, const std::string& link);
 
+// Reading. Each throws Error naming the path when it is missing or of the wrong kind.
+bool exists(hid_t loc, const std::string& path);
+std::vector<double> read_doubles(hid_t loc, const std::string& name, std::vector<hsize_t>* shape);
+double read_double_attribute(hid_t loc, const std::string& name);
+std::string read_string_attribute(hid_t loc, const std::string& name);
+
 // A dataset that grows along its first axis, one record of the given shape at a time.
 class Series {
  public:

@@ -1,0 +1,66 @@
+#include "app/summary.h"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include "sim/stats_io.h"
+
+namespace app {
+namespace {
+
+std::string fmt(double x) {
+  char buf[32];
+  if (std::isnan(x)) return "    -";
+  std::snprintf(buf, sizeof buf, "%7.3f", x);
+  return buf;
+}
+
+}  // namespace
+
+void print_stats_summary(const std::string& path, std::ostream& out) {
+  if (!std::filesystem::exists(path)) throw std::runtime_error(path + ": no such file");
+  if (H5Fis_hdf5(path.c_str()) <= 0) throw std::runtime_error(path + ": not an HDF5 file");
+  sim::h5::Handle file = sim::h5::open_file(path);
+  sim::StatsMeta meta;
+  const sim::StatsResult r = sim::read_stats(file.id(), &meta);
+  const int bins = static_cast<int>(r.z.size());
+  if (bins < 3) throw std::runtime_error(path + ": /stats has fewer than 3 bins");
+  // The bins next to each wall and the centre.
+  const int where[3] = {0, bins / 2, bins - 1};
+  const char* label[3] = {"lower wall", "centre", "upper wall"};
+  char line[256];
+  std::snprintf(line, sizeof line, "%s: %llu snapshots (sampling: %s, velocities: %s frame), V_e = %g\n",
+                path.c_str(), static_cast<unsigned long long>(r.samples), meta.sampling.c_str(),
+                meta.frame.c_str(), meta.v_e);
+  out << line;
+  const auto& np = r.profiles.at("N_plus");
+  const auto& nm = r.profiles.at("N_minus");
+  const auto& tp = r.profiles.at("T_plus");
+  const auto& tm = r.profiles.at("T_minus");
+  const int rows = np.rows;
+  for (int w = 0; w < rows; ++w) {
+    const bool whole = w == rows - 1;
+    if (whole)
+      std::snprintf(line, sizeof line, "whole run:\n");
+    else if (w + 1 < static_cast<int>(r.window_edges.size()))
+      std::snprintf(line, sizeof line, "window %d (t = %.6g to %.6g):\n", w + 1, r.window_edges[w],
+                    r.window_edges[w + 1]);
+    else
+      std::snprintf(line, sizeof line, "window %d:\n", w + 1);
+    out << line;
+    for (int k = 0; k < 3; ++k) {
+      const int c = where[k];
+      std::snprintf(line, sizeof line, "  %-10s z = %5.1f  N+ %s  N- %s  T+ %s  T- %s\n", label[k],
+                    r.z[c], fmt(np.at(w, c)).c_str(), fmt(nm.at(w, c)).c_str(),
+                    fmt(tp.at(w, c)).c_str(), fmt(tm.at(w, c)).c_str());
+      out << line;
+    }
+  }
+  const bool steady = std::isfinite(r.convergence) && r.convergence < 3.0;
+  std::snprintf(line, sizeof line, "convergence: %.3g (last two windows, RMS of z-scores; %s)\n",
+                r.convergence, steady ? "steady" : "not steady");
+  out << line;
+}
+
+}  // namespace app

@@ -1,0 +1,255 @@
+#include "sim/stats.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace sim {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+uint32_t pack(int component, int position, int bin) {
+  return static_cast<uint32_t>(component) << 28 | static_cast<uint32_t>(position) << 16 |
+         static_cast<uint32_t>(bin);
+}
+
+}  // namespace
+
+double profile_value(const std::string& name, const double* s, int stride, double m) {
+  auto at = [&](int k) { return s[k * stride]; };
+  const double n = at(0), np = at(1), nm = at(2), fp = at(3), fm = at(4), pp = at(5), pm = at(6);
+  const double x2 = at(7), y2 = at(8);
+  auto ratio = [](double a, double b) { return b > 0.0 ? a / b : kNaN; };
+  if (m <= 0.0) return kNaN;
+  if (name == "n") return n / m;
+  if (name == "N_plus") return np / m;
+  if (name == "N_minus") return nm / m;
+  if (name == "F_plus") return fp / m;
+  if (name == "F_minus") return fm / m;
+  if (name == "P_plus") return pp / m;
+  if (name == "P_minus") return pm / m;
+  if (name == "T_plus") return ratio(pp, np);
+  if (name == "T_minus") return ratio(pm, nm);
+  if (name == "Vz_mean") return ratio(fp + fm, n);
+  if (name == "Tx") return ratio(x2, n);
+  if (name == "Ty") return ratio(y2, n);
+  if (name == "Tz") return ratio(pp + pm, n);
+  if (name == "flux") return (fp + fm) / m;
+  throw std::invalid_argument("unknown profile " + name);
+}
+
+StatsAccumulator::StatsAccumulator(StatsConfig config) : config_(std::move(config)) {
+  if (config_.bins < 2) throw std::invalid_argument("stats need at least 2 bins");
+  for (double z : config_.pdf_z) pdf_bin_.push_back(bin_of(z));
+  if (config_.phase_bins > 0) {
+    phase_sums_.assign(config_.phase_bins, Sums(kSums * config_.bins, 0.0));
+    phase_pdf_.assign(static_cast<size_t>(config_.phase_bins) * pdf_bin_.size() * config_.pdf_bins, 0.0);
+    phase_samples_.assign(config_.phase_bins, 0);
+  }
+}
+
+int StatsAccumulator::bin_of(double z_cell) const {
+  const double width = (config_.height - 1.0) / config_.bins;
+  const int k = static_cast<int>(std::floor((z_cell - 0.5) / width));
+  return std::clamp(k, 0, config_.bins - 1);
+}
+
+void StatsAccumulator::accumulate(const Frame& f, Sums& sums, std::vector<uint32_t>* entries,
+                                  std::vector<double>* counts) const {
+  const int bins = config_.bins, npos = static_cast<int>(pdf_bin_.size()), nb = config_.pdf_bins;
+  const double vmax = config_.pdf_vmax, scale = nb / (2.0 * vmax);
+  for (size_t i = 0; i < f.positions.size(); ++i) {
+    const int k = bin_of(f.positions[i].z() - f.wall_offset);
+    const Vec3& v = f.velocities[i];
+    const double vz = config_.cell_frame ? v.z() - f.wall_speed : v.z();
+    double* s = sums.data() + k;
+    s[kN * bins] += 1.0;
+    if (vz > 0.0) {
+      s[kNp * bins] += 1.0, s[kFp * bins] += vz, s[kPp * bins] += vz * vz;
+    } else if (vz < 0.0) {
+      s[kNm * bins] += 1.0, s[kFm * bins] += vz, s[kPm * bins] += vz * vz;
+    }
+    s[kX2 * bins] += v.x() * v.x();
+    s[kY2 * bins] += v.y() * v.y();
+    for (int p = 0; p < npos; ++p) {
+      if (pdf_bin_[p] != k) continue;
+      const double comp[3] = {vz, v.x(), v.y()};
+      for (int c = 0; c < (counts ? 1 : 3); ++c) {
+        const int b = static_cast<int>(std::floor((comp[c] + vmax) * scale));
+        if (b < 0 || b >= nb) continue;
+        if (entries) entries->push_back(pack(c, p, b));
+        if (counts) (*counts)[static_cast<size_t>(p) * nb + b] += 1.0;
+      }
+    }
+  }
+}
+
+void StatsAccumulator::add(const Frame& f) {
+  times_.push_back(f.time);
+  snapshot_sums_.emplace_back(kSums * config_.bins, 0.0);
+  snapshot_pdf_.emplace_back();
+  accumulate(f, snapshot_sums_.back(), pdf_bin_.empty() ? nullptr : &snapshot_pdf_.back(), nullptr);
+}
+
+void StatsAccumulator::add_phase(const Frame& f) {
+  const int k = std::clamp(static_cast<int>(f.phase * config_.phase_bins), 0, config_.phase_bins - 1);
+  std::vector<double> counts(pdf_bin_.size() * config_.pdf_bins, 0.0);
+  accumulate(f, phase_sums_[k], nullptr, &counts);
+  const size_t off = static_cast<size_t>(k) * counts.size();
+  for (size_t i = 0; i < counts.size(); ++i) phase_pdf_[off + i] += counts[i];
+  ++phase_samples_[k];
+}
+
+std::vector<int> StatsAccumulator::window_starts() const {
+  // Windows of equal time from the first snapshot's time to the last's; snapshot k belongs to
+  // window w when edge_w <= t_k < edge_(w+1) (the last window includes its end).
+  const int w = config_.windows;
+  std::vector<int> first(w + 1, static_cast<int>(times_.size()));
+  if (times_.empty()) return first;
+  const double t0 = times_.front(), t1 = times_.back();
+  first[0] = 0;
+  for (int j = 1; j < w; ++j) {
+    const double edge = t0 + (t1 - t0) * j / w;
+    first[j] = static_cast<int>(std::lower_bound(times_.begin(), times_.end(), edge) - times_.begin());
+  }
+  return first;
+}
+
+StatsResult StatsAccumulator::result() const {
+  StatsResult out;
+  const int bins = config_.bins, w = config_.windows, rows = w + 1;
+  const double width = (config_.height - 1.0) / bins;
+  for (int k = 0; k < bins; ++k) out.z.push_back(0.5 + (k + 0.5) * width);
+  for (int k = 0; k + 1 < bins; ++k) out.z_pair.push_back(0.5 + (k + 1) * width);
+  out.samples = times_.size();
+  const std::vector<int> first = window_starts();
+  if (!times_.empty()) {
+    for (int j = 0; j <= w; ++j)
+      out.window_edges.push_back(times_.front() + (times_.back() - times_.front()) * j / w);
+  }
+  for (const auto& name : profile_names()) {
+    out.profiles[name] = {rows, bins, std::vector<double>(rows * bins, kNaN), std::vector<double>(rows * bins, kNaN)};
+    out.pairs[name] = {rows, bins - 1, std::vector<double>(rows * (bins - 1), kNaN), std::vector<double>(rows * (bins - 1), kNaN)};
+  }
+  for (int r = 0; r < rows; ++r) {
+    // Snapshots of this row, cut into blocks of equal count for the errors.
+    const int a = r < w ? first[r] : 0, b = r < w ? first[r + 1] : static_cast<int>(times_.size());
+    const int nblocks = std::min(b - a, r < w ? config_.blocks : config_.blocks * w);
+    if (b <= a) continue;
+    std::vector<Sums> block(nblocks, Sums(kSums * bins, 0.0));
+    std::vector<double> block_m(nblocks, 0.0);
+    Sums total(kSums * bins, 0.0);
+    for (int s = a; s < b; ++s) {
+      const int k = static_cast<int>(static_cast<int64_t>(s - a) * nblocks / (b - a));
+      for (int q = 0; q < kSums * bins; ++q) block[k][q] += snapshot_sums_[s][q];
+      block_m[k] += 1.0;
+    }
+    for (int k = 0; k < nblocks; ++k)
+      for (int q = 0; q < kSums * bins; ++q) total[q] += block[k][q];
+    const double m = b - a;
+    // Pair sums: bins i and i + 1 together, over twice the snapshots (an average of the two).
+    auto pair_sums = [&](const Sums& s) {
+      Sums p(kSums * (bins - 1));
+      for (int q = 0; q < kSums; ++q)
+        for (int i = 0; i + 1 < bins; ++i) p[q * (bins - 1) + i] = s[q * bins + i] + s[q * bins + i + 1];
+      return p;
+    };
+    std::vector<Sums> block_pair;
+    for (const auto& s : block) block_pair.push_back(pair_sums(s));
+    const Sums total_pair = pair_sums(total);
+    for (const auto& name : profile_names()) {
+      for (int pass = 0; pass < 2; ++pass) {
+        const bool pair = pass == 1;
+        const int cols = pair ? bins - 1 : bins, factor = pair ? 2 : 1;
+        Table& t = pair ? out.pairs[name] : out.profiles[name];
+        for (int c = 0; c < cols; ++c) {
+          const Sums& tot = pair ? total_pair : total;
+          t.value[r * cols + c] = profile_value(name, tot.data() + c, cols, factor * m);
+          // Block error: spread of the block values over sqrt(valid blocks).
+          double sum = 0, sum2 = 0;
+          int valid = 0;
+          for (int k = 0; k < nblocks; ++k) {
+            const Sums& bs = pair ? block_pair[k] : block[k];
+            const double x = profile_value(name, bs.data() + c, cols, factor * block_m[k]);
+            if (!std::isfinite(x)) continue;
+            sum += x, sum2 += x * x, ++valid;
+          }
+          if (valid >= 2) {
+            const double mean = sum / valid, var = std::max(0.0, sum2 / valid - mean * mean);
+            t.error[r * cols + c] = std::sqrt(var * valid / (valid - 1) / valid);
+          }
+        }
+      }
+    }
+  }
+  // Local pdfs per row, normalised to 1 over the speed range.
+  const int npos = static_cast<int>(pdf_bin_.size()), nb = config_.pdf_bins;
+  const double dv = 2.0 * config_.pdf_vmax / nb;
+  for (int c = 0; c < 3; ++c) {
+    PdfTable& p = out.pdf[c];
+    p.rows = rows, p.positions = npos, p.bins = nb;
+    for (int k : pdf_bin_) p.z.push_back(out.z[k]);
+    for (int b = 0; b < nb; ++b) p.v.push_back(-config_.pdf_vmax + (b + 0.5) * dv);
+    p.count.assign(static_cast<size_t>(rows) * npos * nb, 0.0);
+  }
+  for (int r = 0; r < rows; ++r) {
+    const int a = r < w ? first[r] : 0, b = r < w ? first[r + 1] : static_cast<int>(times_.size());
+    for (int s = a; s < b; ++s)
+      for (uint32_t e : snapshot_pdf_[s]) {
+        const int c = e >> 28, pos = (e >> 16) & 0xfff, bin = e & 0xffff;
+        out.pdf[c].count[(static_cast<size_t>(r) * npos + pos) * nb + bin] += 1.0;
+      }
+  }
+  for (auto& p : out.pdf) {
+    p.value.assign(p.count.size(), 0.0);
+    for (int r = 0; r < rows; ++r)
+      for (int pos = 0; pos < npos; ++pos) {
+        const size_t off = (static_cast<size_t>(r) * npos + pos) * nb;
+        double total = 0;
+        for (int b = 0; b < nb; ++b) total += p.count[off + b];
+        for (int b = 0; b < nb; ++b) p.value[off + b] = total > 0 ? p.count[off + b] / (total * dv) : 0.0;
+      }
+  }
+  // Convergence: how far the last two windows differ relative to their errors.
+  double z2 = 0;
+  int terms = 0;
+  for (const char* name : {"n", "T_plus", "T_minus"}) {
+    const Table& t = out.profiles[name];
+    for (int c = 0; c < bins && w >= 2; ++c) {
+      const double d = t.at(w - 1, c) - t.at(w - 2, c);
+      const double e2 = t.err(w - 1, c) * t.err(w - 1, c) + t.err(w - 2, c) * t.err(w - 2, c);
+      if (std::isfinite(d) && std::isfinite(e2) && e2 > 0) z2 += d * d / e2, ++terms;
+    }
+  }
+  out.convergence = terms ? std::sqrt(z2 / terms) : kNaN;
+  // Phase-resolved profiles and vz pdfs (no errors: one accumulation per phase bin).
+  const int kp = config_.phase_bins;
+  for (int k = 0; k < kp; ++k) out.phase.push_back((k + 0.5) / kp);
+  if (kp > 0) {
+    for (const auto& name : profile_names()) {
+      Table t{kp, bins, std::vector<double>(kp * bins, kNaN), std::vector<double>(kp * bins, kNaN)};
+      for (int k = 0; k < kp; ++k)
+        for (int c = 0; c < bins; ++c)
+          t.value[k * bins + c] = profile_value(name, phase_sums_[k].data() + c, bins, phase_samples_[k]);
+      out.phase_profiles[name] = std::move(t);
+    }
+    PdfTable& p = out.phase_pdf_vz;
+    p.rows = kp, p.positions = npos, p.bins = nb, p.z = out.pdf[0].z, p.v = out.pdf[0].v;
+    p.count = phase_pdf_;
+    p.value.assign(p.count.size(), 0.0);
+    for (int k = 0; k < kp; ++k)
+      for (int pos = 0; pos < npos; ++pos) {
+        const size_t off = (static_cast<size_t>(k) * npos + pos) * nb;
+        double total = 0;
+        for (int b = 0; b < nb; ++b) total += p.count[off + b];
+        for (int b = 0; b < nb; ++b) p.value[off + b] = total > 0 ? p.count[off + b] / (total * dv) : 0.0;
+      }
+  }
+  return out;
+}
+
+double StatsAccumulator::convergence() const { return result().convergence; }
+
+}  // namespace sim

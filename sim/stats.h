@@ -1,0 +1,102 @@
+// The paper's statistics (PHYSICS.md, "Observables"): per-bin profiles along the cell-frame z and
+// local velocity pdfs, for 4 windows of equal time and the whole run, with block errors; and the
+// same resolved by drive phase. A frame subscriber: it keeps compact per-snapshot sums, so windows
+// are exact in time and the convergence number can be asked for at any moment of the run.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "sim/frame.h"
+
+namespace sim {
+
+struct StatsConfig {
+  double height = 60.0;        // Lz: bins cover the ball centres' range [0.5, Lz - 0.5]
+  int bins = 59;
+  std::vector<double> pdf_z;   // cell-frame positions of the local pdfs (empty: no pdfs)
+  int pdf_bins = 100;          // speed bins over [-pdf_vmax, pdf_vmax]
+  double pdf_vmax = 5.0;
+  bool cell_frame = false;     // velocities vz - ds/dt instead of lab-frame vz
+  int windows = 4;
+  int blocks = 10;             // blocks per window for the errors
+  int phase_bins = 0;          // 0: no phase-resolved statistics
+};
+
+// The profile names, as in the data file.
+inline const std::vector<std::string>& profile_names() {
+  static const std::vector<std::string> names = {
+      "n", "N_plus", "N_minus", "F_plus", "F_minus", "P_plus", "P_minus",
+      "T_plus", "T_minus", "Vz_mean", "Tx", "Ty", "Tz", "flux"};
+  return names;
+}
+
+// rows x cols values with their errors (NaN where undefined, e.g. T_plus of an empty bin).
+struct Table {
+  int rows = 0, cols = 0;
+  std::vector<double> value, error;
+  double at(int r, int c) const { return value[r * cols + c]; }
+  double err(int r, int c) const { return error[r * cols + c]; }
+};
+
+// pdfs of one velocity component: value and raw count [rows][positions][speed bins].
+struct PdfTable {
+  int rows = 0, positions = 0, bins = 0;
+  std::vector<double> z, v;  // bin centres of the positions and of the speeds
+  std::vector<double> value, count;
+  double at(int r, int p, int b) const { return value[(r * positions + p) * bins + b]; }
+  double counts(int r, int p, int b) const { return count[(r * positions + p) * bins + b]; }
+};
+
+struct StatsResult {
+  std::vector<double> z, z_pair;     // bin centres and pair centres (cell frame)
+  std::vector<double> window_edges;  // windows + 1 absolute times
+  std::map<std::string, Table> profiles, pairs;  // rows: the windows, then the whole run
+  std::array<PdfTable, 3> pdf;                   // vz, vx, vy
+  uint64_t samples = 0;
+  double convergence = 0.0;  // RMS z-score of the last two windows (n, T_plus, T_minus)
+  // Phase-resolved: rows are phase bins over the whole run.
+  std::vector<double> phase;
+  std::map<std::string, Table> phase_profiles;
+  PdfTable phase_pdf_vz;
+};
+
+class StatsAccumulator {
+ public:
+  explicit StatsAccumulator(StatsConfig config);
+
+  void add(const Frame& frame);        // a snapshot for the windowed statistics
+  void add_phase(const Frame& frame);  // a snapshot for the phase-resolved statistics
+  StatsResult result() const;
+  double convergence() const;  // the same number as result().convergence, cheaper
+  uint64_t samples() const { return times_.size(); }
+  const StatsConfig& config() const { return config_; }
+
+ private:
+  // Per-bin sums of one or many snapshots.
+  enum Sum { kN, kNp, kNm, kFp, kFm, kPp, kPm, kX2, kY2, kSums };
+  using Sums = std::vector<double>;  // kSums * bins
+
+  int bin_of(double z_cell) const;
+  void accumulate(const Frame& f, Sums& sums, std::vector<uint32_t>* pdf_entries,
+                  std::vector<double>* pdf_counts) const;
+  Table window_table(const std::string& name, bool pair, const std::vector<int>& first) const;
+  std::vector<int> window_starts() const;
+
+  StatsConfig config_;
+  std::vector<int> pdf_bin_;  // raw bin of each pdf position
+  std::vector<double> times_;
+  std::vector<Sums> snapshot_sums_;
+  std::vector<std::vector<uint32_t>> snapshot_pdf_;  // packed (component, position, speed bin)
+  std::vector<Sums> phase_sums_;
+  std::vector<double> phase_pdf_;  // [phase][position][bin] counts of vz
+  std::vector<uint64_t> phase_samples_;
+};
+
+// Quantity `name` at one bin from summed sums over m snapshots (NaN where undefined).
+double profile_value(const std::string& name, const double* sums, int stride, double m);
+
+}  // namespace sim

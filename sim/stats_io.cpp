@@ -1,0 +1,104 @@
+#include "sim/stats_io.h"
+
+namespace sim {
+namespace {
+
+void write_table(hid_t loc, const std::string& name, const Table& t) {
+  const std::vector<hsize_t> shape{static_cast<hsize_t>(t.rows), static_cast<hsize_t>(t.cols)};
+  h5::write_dataset(loc, name, shape, t.value.data());
+  h5::write_dataset(loc, name + "_err", shape, t.error.data());
+}
+
+void write_pdf(hid_t loc, const std::string& name, const PdfTable& p) {
+  h5::Handle g = h5::create_group(loc, name);
+  h5::write_dataset(g.id(), "z", {p.z.size()}, p.z.data());
+  h5::write_dataset(g.id(), "v", {p.v.size()}, p.v.data());
+  const std::vector<hsize_t> shape{static_cast<hsize_t>(p.rows), static_cast<hsize_t>(p.positions),
+                                   static_cast<hsize_t>(p.bins)};
+  h5::write_dataset(g.id(), "value", shape, p.value.data());
+  h5::write_dataset(g.id(), "count", shape, p.count.data());
+}
+
+Table read_table(hid_t loc, const std::string& name) {
+  std::vector<hsize_t> shape;
+  Table t;
+  t.value = h5::read_doubles(loc, name, &shape);
+  if (shape.size() != 2) throw h5::Error("HDF5: /stats/" + name + " is not a 2-d table");
+  t.rows = static_cast<int>(shape[0]);
+  t.cols = static_cast<int>(shape[1]);
+  std::vector<hsize_t> eshape;
+  t.error = h5::read_doubles(loc, name + "_err", &eshape);
+  if (eshape != shape) throw h5::Error("HDF5: /stats/" + name + "_err has the wrong shape");
+  return t;
+}
+
+PdfTable read_pdf(hid_t loc, const std::string& name) {
+  PdfTable p;
+  std::vector<hsize_t> shape;
+  p.z = h5::read_doubles(loc, name + "/z", nullptr);
+  p.v = h5::read_doubles(loc, name + "/v", nullptr);
+  p.value = h5::read_doubles(loc, name + "/value", &shape);
+  p.count = h5::read_doubles(loc, name + "/count", nullptr);
+  if (shape.size() != 3 || shape[1] != p.z.size() || shape[2] != p.v.size() ||
+      p.count.size() != p.value.size())
+    throw h5::Error("HDF5: /stats/" + name + " has inconsistent shapes");
+  p.rows = static_cast<int>(shape[0]);
+  p.positions = static_cast<int>(shape[1]);
+  p.bins = static_cast<int>(shape[2]);
+  return p;
+}
+
+}  // namespace
+
+void write_stats(hid_t file, const StatsResult& r, const StatsMeta& meta) {
+  h5::Handle g = h5::create_group(file, "stats");
+  const hid_t s = g.id();
+  h5::write_attribute(s, "V_e", meta.v_e);
+  h5::write_attribute(s, "sampling", meta.sampling);
+  h5::write_attribute(s, "frame", meta.frame);
+  h5::write_attribute(s, "samples", static_cast<int64_t>(r.samples));
+  h5::write_attribute(s, "convergence", r.convergence);
+  h5::write_dataset(s, "z", {r.z.size()}, r.z.data());
+  h5::write_dataset(s, "z_pair", {r.z_pair.size()}, r.z_pair.data());
+  h5::write_dataset(s, "window_edges", {r.window_edges.size()}, r.window_edges.data());
+  for (const auto& [name, t] : r.profiles) write_table(s, name, t);
+  for (const auto& [name, t] : r.pairs) write_table(s, name + "_pair", t);
+  const char* pdf_names[3] = {"pdf_vz", "pdf_vx", "pdf_vy"};
+  for (int c = 0; c < 3; ++c)
+    if (r.pdf[c].positions > 0) write_pdf(s, pdf_names[c], r.pdf[c]);
+  if (!r.phase.empty()) {
+    h5::Handle ph = h5::create_group(s, "phase");
+    h5::write_dataset(ph.id(), "phase", {r.phase.size()}, r.phase.data());
+    for (const auto& [name, t] : r.phase_profiles) write_table(ph.id(), name, t);
+    if (r.phase_pdf_vz.positions > 0) write_pdf(ph.id(), "pdf_vz", r.phase_pdf_vz);
+  }
+}
+
+StatsResult read_stats(hid_t file, StatsMeta* meta) {
+  if (!h5::exists(file, "stats")) throw h5::Error("HDF5: no /stats group (was data.stats false?)");
+  h5::Handle g = h5::open_group(file, "stats");
+  const hid_t s = g.id();
+  StatsResult r;
+  if (meta) {
+    meta->v_e = h5::read_double_attribute(s, "V_e");
+    meta->sampling = h5::read_string_attribute(s, "sampling");
+    meta->frame = h5::read_string_attribute(s, "frame");
+  }
+  r.samples = static_cast<uint64_t>(h5::read_double_attribute(s, "samples"));
+  r.convergence = h5::read_double_attribute(s, "convergence");
+  r.z = h5::read_doubles(s, "z", nullptr);
+  r.z_pair = h5::read_doubles(s, "z_pair", nullptr);
+  r.window_edges = h5::read_doubles(s, "window_edges", nullptr);
+  for (const auto& name : profile_names()) {
+    r.profiles[name] = read_table(s, name);
+    r.pairs[name] = read_table(s, name + "_pair");
+    if (r.profiles[name].cols != static_cast<int>(r.z.size()))
+      throw h5::Error("HDF5: /stats/" + name + " does not match /stats/z");
+  }
+  const char* pdf_names[3] = {"pdf_vz", "pdf_vx", "pdf_vy"};
+  for (int c = 0; c < 3; ++c)
+    if (h5::exists(s, pdf_names[c])) r.pdf[c] = read_pdf(s, pdf_names[c]);
+  return r;
+}
+
+}  // namespace sim

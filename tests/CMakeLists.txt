@@ -4,6 +4,8 @@ add_executable(vibrobox_tests
   sim/test_event_queue.cpp
   sim/test_kernel.cpp
   sim/test_roots.cpp
+  sim/test_stats.cpp
+  sim/test_stats_physics.cpp
   sim/test_thermal_gas.cpp
   sim/test_wall_laws.cpp
 )

@@ -1,0 +1,168 @@
+// The statistics module on hand-made snapshots with known answers: binning, pair averages,
+// windows, block errors, pdf normalisation, cell-frame velocities.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "sim/block_average.h"
+#include "sim/stats.h"
+
+namespace {
+
+using sim::Vec3;
+
+struct Snapshot {
+  std::vector<Vec3> r, v;
+  sim::Frame frame(double t, double offset = 0.0, double speed = 0.0) const {
+    sim::Frame f;
+    f.time = t;
+    f.wall_offset = offset;
+    f.wall_speed = speed;
+    f.positions = r;
+    f.velocities = v;
+    return f;
+  }
+};
+
+sim::StatsConfig small_config() {
+  sim::StatsConfig c;
+  c.height = 11.0;  // ball centres in [0.5, 10.5]: 10 bins of width 1
+  c.bins = 10;
+  c.pdf_z = {1.0, 5.2};
+  c.pdf_bins = 4;
+  c.pdf_vmax = 2.0;  // speed bins [-2,-1), [-1,0), [0,1), [1,2)
+  c.windows = 2;
+  c.blocks = 2;
+  return c;
+}
+
+TEST(Stats, BinsProfilesAndPairs) {
+  sim::StatsAccumulator acc(small_config());
+  // Bin 0 (z in [0.5, 1.5)): one ball up at vz = 2, one down at -1; bin 1: one ball, vz = 0.5.
+  Snapshot s{{Vec3(1, 1, 0.7), Vec3(1, 1, 1.4), Vec3(1, 1, 2.0)},
+             {Vec3(1, 0, 2), Vec3(0, 3, -1), Vec3(0, 0, 0.5)}};
+  for (int k = 0; k < 4; ++k) acc.add(s.frame(k));
+  const sim::StatsResult r = acc.result();
+  ASSERT_EQ(r.z.size(), 10u);
+  EXPECT_DOUBLE_EQ(r.z[0], 1.0);
+  EXPECT_DOUBLE_EQ(r.z_pair[0], 1.5);
+  const int whole = 2;  // rows: window 1, window 2, whole run
+  auto at = [&](const char* name, int c) { return r.profiles.at(name).at(whole, c); };
+  EXPECT_DOUBLE_EQ(at("n", 0), 2.0);
+  EXPECT_DOUBLE_EQ(at("N_plus", 0), 1.0);
+  EXPECT_DOUBLE_EQ(at("N_minus", 0), 1.0);
+  EXPECT_DOUBLE_EQ(at("F_plus", 0), 2.0);
+  EXPECT_DOUBLE_EQ(at("F_minus", 0), -1.0);
+  EXPECT_DOUBLE_EQ(at("P_plus", 0), 4.0);
+  EXPECT_DOUBLE_EQ(at("P_minus", 0), 1.0);
+  EXPECT_DOUBLE_EQ(at("T_plus", 0), 4.0);
+  EXPECT_DOUBLE_EQ(at("T_minus", 0), 1.0);
+  EXPECT_DOUBLE_EQ(at("Vz_mean", 0), 0.5);
+  EXPECT_DOUBLE_EQ(at("Tx", 0), 0.5);
+  EXPECT_DOUBLE_EQ(at("Ty", 0), 4.5);
+  EXPECT_DOUBLE_EQ(at("Tz", 0), 2.5);
+  EXPECT_DOUBLE_EQ(at("flux", 0), 1.0);
+  EXPECT_TRUE(std::isnan(at("T_plus", 5)));  // empty bin: undefined, not zero
+  EXPECT_DOUBLE_EQ(at("n", 5), 0.0);
+  // Pairs: bins 0 and 1 averaged; ratios from the pair sums.
+  const auto& pair = r.pairs.at("n");
+  EXPECT_DOUBLE_EQ(pair.at(whole, 0), 1.5);
+  EXPECT_DOUBLE_EQ(r.pairs.at("T_plus").at(whole, 0), (4.0 + 0.25) / 2.0);
+  EXPECT_DOUBLE_EQ(r.pairs.at("n").at(whole, 1), 0.5);
+  // Identical snapshots: zero block error.
+  EXPECT_DOUBLE_EQ(r.profiles.at("n").err(whole, 0), 0.0);
+}
+
+TEST(Stats, WindowsAreEqualInTimeAndErrorsComeFromBlocks) {
+  sim::StatsConfig c = small_config();
+  sim::StatsAccumulator acc(c);
+  // Snapshots at t = 0..7; n in bin 0 alternates between blocks: 1 ball in t < 2, 3 balls after.
+  for (int t = 0; t < 8; ++t) {
+    Snapshot s;
+    const int balls = t < 2 ? 1 : 3;
+    for (int k = 0; k < balls; ++k) {
+      s.r.emplace_back(1, 1 + 2 * k, 1.0);
+      s.v.emplace_back(0, 0, 1);
+    }
+    acc.add(s.frame(t));
+  }
+  const sim::StatsResult r = acc.result();
+  ASSERT_EQ(r.window_edges.size(), 3u);
+  EXPECT_DOUBLE_EQ(r.window_edges[1], 3.5);
+  const auto& n = r.profiles.at("n");
+  // Window 1 = t 0..3 (n = 1, 1, 3, 3), window 2 = t 4..7 (n = 3).
+  EXPECT_DOUBLE_EQ(n.at(0, 0), 2.0);
+  EXPECT_DOUBLE_EQ(n.at(1, 0), 3.0);
+  EXPECT_DOUBLE_EQ(n.at(2, 0), 2.5);  // whole run: (1 + 1 + 6 x 3) / 8
+  // Two blocks in window 1: means 1 and 3, so the error is |3 - 1| / 2 = 1.
+  EXPECT_DOUBLE_EQ(n.err(0, 0), 1.0);
+  EXPECT_DOUBLE_EQ(n.err(1, 0), 0.0);
+}
+
+TEST(Stats, PdfsAreNormalisedAndCountsKept) {
+  sim::StatsAccumulator acc(small_config());
+  Snapshot s{{Vec3(1, 1, 1.0), Vec3(1, 1, 1.2), Vec3(1, 1, 1.3), Vec3(1, 1, 5.0)},
+             {Vec3(0.5, 0, -1.5), Vec3(-0.5, 0, 0.5), Vec3(0, 0, 0.7), Vec3(0, 0, 9.0)}};
+  acc.add(s.frame(0));
+  acc.add(s.frame(1));
+  const sim::StatsResult r = acc.result();
+  const auto& vz = r.pdf[0];
+  ASSERT_EQ(vz.positions, 2);
+  EXPECT_DOUBLE_EQ(vz.z[0], 1.0);
+  EXPECT_DOUBLE_EQ(vz.z[1], 5.0);  // the centre of the raw bin holding z = 5.2
+  const int whole = 2;
+  EXPECT_DOUBLE_EQ(vz.counts(whole, 0, 0), 2.0);  // -1.5, twice
+  EXPECT_DOUBLE_EQ(vz.counts(whole, 0, 2), 4.0);  // 0.5 and 0.7, twice
+  // Normalised over the range with bin width 1: 2/6 and 4/6.
+  EXPECT_DOUBLE_EQ(vz.at(whole, 0, 0), 2.0 / 6.0);
+  EXPECT_DOUBLE_EQ(vz.at(whole, 0, 2), 4.0 / 6.0);
+  // Out of range (vz = 9) is not counted; that position has no other ball.
+  double sum = 0;
+  for (int b = 0; b < 4; ++b) sum += vz.counts(whole, 1, b);
+  EXPECT_EQ(sum, 0.0);
+  // vx pdf at z = 1: 0.5 in [0, 1), -0.5 in [-1, 0), 0 in [0, 1).
+  EXPECT_DOUBLE_EQ(r.pdf[1].counts(whole, 0, 2), 4.0);
+  EXPECT_DOUBLE_EQ(r.pdf[1].counts(whole, 0, 1), 2.0);
+}
+
+TEST(Stats, CellFrameSubtractsTheWallSpeedAndBinsInTheCellFrame) {
+  sim::StatsConfig c = small_config();
+  c.cell_frame = true;
+  sim::StatsAccumulator acc(c);
+  // The wall is at s = 3 moving at +1: a ball at lab z = 4 (cell z' = 1) with vz = 1.5 has
+  // cell-frame vz = 0.5.
+  Snapshot s{{Vec3(1, 1, 4.0)}, {Vec3(0, 0, 1.5)}};
+  acc.add(s.frame(0, 3.0, 1.0));
+  acc.add(s.frame(1, 3.0, 1.0));
+  const sim::StatsResult r = acc.result();
+  EXPECT_DOUBLE_EQ(r.profiles.at("n").at(2, 0), 1.0);
+  EXPECT_DOUBLE_EQ(r.profiles.at("F_plus").at(2, 0), 0.5);
+}
+
+TEST(Stats, PhaseResolvedProfilesFallInTheirPhaseBins) {
+  sim::StatsConfig c = small_config();
+  c.phase_bins = 4;
+  sim::StatsAccumulator acc(c);
+  Snapshot s{{Vec3(1, 1, 1.0)}, {Vec3(0, 0, 1.0)}};
+  sim::Frame f = s.frame(0);
+  f.phase = 0.3;  // bin 1
+  acc.add_phase(f);
+  const sim::StatsResult r = acc.result();
+  ASSERT_EQ(r.phase.size(), 4u);
+  EXPECT_DOUBLE_EQ(r.phase[1], 0.375);
+  EXPECT_DOUBLE_EQ(r.phase_profiles.at("n").at(1, 0), 1.0);
+  EXPECT_TRUE(std::isnan(r.phase_profiles.at("n").at(0, 0)));  // no sample in bin 0
+  EXPECT_DOUBLE_EQ(r.phase_pdf_vz.counts(1, 0, 3), 1.0);
+}
+
+TEST(BlockAverage, KnownSeries) {
+  // Blocks of two: means 1, 2, 3, 4 -> mean 2.5, sd 1.291, error 0.6455.
+  const std::vector<double> x = {0, 2, 1, 3, 2, 4, 3, 5};
+  const sim::Estimate e = sim::block_estimate(x, 4);
+  EXPECT_DOUBLE_EQ(e.mean, 2.5);
+  EXPECT_NEAR(e.error, std::sqrt(5.0 / 3.0 / 4.0), 1e-15);
+  EXPECT_EQ(sim::block_estimate({1.0}, 4).error, 0.0);  // too short to tell
+}
+
+}  // namespace

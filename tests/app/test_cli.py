@@ -68,11 +68,44 @@ class Cli(unittest.TestCase):
                          "--quiet", cwd=tmp)
             self.assertEqual(r.returncode, 0, r.stderr)
             self.assertTrue(os.path.exists(os.path.join(tmp, "out/default/default.h5")))
+            # No trajectory: the statistics alone.
             r = vibrobox("run", scene, "--set", "run.collisions=2000", "--set",
-                         "data.trajectory=false", "--out", "nodata", cwd=tmp)
+                         "data.trajectory=false", "--out", "stats_only", cwd=tmp)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            self.assertIn("positions and velocities not stored", r.stderr)
+            import h5py
+            with h5py.File(os.path.join(tmp, "stats_only/default.h5")) as f:
+                self.assertIn("stats", f)
+                self.assertNotIn("position", f["particles/all"])
+            # Neither: no data file at all, and the log says so.
+            r = vibrobox("run", scene, "--set", "run.collisions=2000", "--set",
+                         "data.trajectory=false", "--set", "data.stats=false", "--out", "nodata",
+                         cwd=tmp)
             self.assertEqual(r.returncode, 0, r.stderr)
             self.assertEqual(os.listdir(os.path.join(tmp, "nodata")), [])
             self.assertIn("no data file", r.stderr)
+            self.assertIn("no statistics", r.stderr)
+
+    def test_stats_summary(self):
+        scene = os.path.join(SOURCE, "scenes/default.toml")
+        with tempfile.TemporaryDirectory() as tmp:
+            r = vibrobox("run", scene, "--set", "run.collisions=6000", "--set", "run.warmup=0",
+                         "--out", tmp, "--quiet")
+            self.assertEqual(r.returncode, 0, r.stderr)
+            r = vibrobox("stats", os.path.join(tmp, "default.h5"))
+            self.assertEqual(r.returncode, 0, r.stderr)
+            for word in ["window 1", "window 4", "whole run", "lower wall", "centre",
+                         "upper wall", "convergence"]:
+                self.assertIn(word, r.stdout)
+            r = vibrobox("stats", os.path.join(tmp, "missing.h5"))
+            self.assertEqual(r.returncode, 1)
+            self.assertIn("no such file", r.stderr)
+            junk = os.path.join(tmp, "junk.h5")
+            with open(junk, "w") as f:
+                f.write("not hdf5")
+            r = vibrobox("stats", junk)
+            self.assertEqual(r.returncode, 1)
+            self.assertIn("not an HDF5 file", r.stderr)
 
     def test_single_ball_runs_on_time(self):
         scene = os.path.join(SOURCE, "scenes/default.toml")

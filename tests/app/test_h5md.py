@@ -97,6 +97,35 @@ class H5mdLayout(unittest.TestCase):
             d2 = ((r[:, None, :] - r[None, :, :]) ** 2).sum(-1) + np.eye(len(r)) * 10
             self.assertGreaterEqual(np.sqrt(d2.min()), 1 - 1e-9)
 
+    def test_stats_layout(self):
+        names = ["n", "N_plus", "N_minus", "F_plus", "F_minus", "P_plus", "P_minus", "T_plus",
+                 "T_minus", "Vz_mean", "Tx", "Ty", "Tz"]
+        with h5py.File(self.path, "r") as f:
+            s = f["stats"]
+            self.assertEqual(s["z"].shape, (59,))
+            self.assertEqual(s["z_pair"].shape, (58,))
+            for name in names:
+                self.assertEqual(s[name].shape, (5, 59), name)
+                self.assertEqual(s[name + "_err"].shape, (5, 59), name)
+                self.assertEqual(s[name + "_pair"].shape, (5, 58), name)
+            for pdf in ["pdf_vz", "pdf_vx", "pdf_vy"]:
+                g = s[pdf]
+                self.assertEqual(g["value"].shape, (5, len(g["z"]), len(g["v"])))
+                self.assertEqual(g["count"].shape, g["value"].shape)
+                dv = g["v"][1] - g["v"][0]
+                sums = g["value"][4].sum(axis=1) * dv
+                np.testing.assert_allclose(sums[g["count"][4].sum(axis=1) > 0], 1.0, rtol=1e-12)
+            self.assertEqual(s.attrs["sampling"], b"collisions")
+            self.assertEqual(s.attrs["frame"], b"lab")
+            self.assertEqual(s.attrs["samples"], 30)
+            self.assertAlmostEqual(s.attrs["V_e"], 1.0)
+            self.assertIn("convergence", s.attrs)
+            # The whole-run density adds up to N.
+            self.assertAlmostEqual(s["n"][4].sum(), 300.0, places=9)
+            # Nothing but per-frame elements under /observables.
+            self.assertEqual(sorted(f["observables"].keys()),
+                             ["collisions", "drive_phase", "wall_events", "wall_offset"])
+
     def test_mdanalysis_reads_it(self):
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")

@@ -19,6 +19,7 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 enable_testing()
 
 add_subdirectory(sim)
+add_subdirectory(render)
 add_subdirectory(app)
 add_subdirectory(bench)
 add_subdirectory(tests)

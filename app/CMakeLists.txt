@@ -1,6 +1,7 @@
 # The scene pipeline and the command line; the executable itself is one line.
 add_library(vibrobox_app STATIC
   cli.cpp
+  images.cpp
   output.cpp
   param_reader.cpp
   pipeline.cpp
@@ -8,7 +9,7 @@ add_library(vibrobox_app STATIC
   scene.cpp
   summary.cpp
 )
-target_link_libraries(vibrobox_app PUBLIC vibrobox_sim vibrobox_bench tomlplusplus::tomlplusplus
+target_link_libraries(vibrobox_app PUBLIC vibrobox_sim vibrobox_render vibrobox_bench tomlplusplus::tomlplusplus
                       CLI11::CLI11)
 
 add_executable(vibrobox main.cpp)

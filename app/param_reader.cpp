@@ -90,14 +90,19 @@ std::string Section::qualified(const std::string& key) const {
   return path_.empty() ? key : path_ + "." + key;
 }
 
-bool Section::has(const std::string& key) const { return table_ && table_->contains(key); }
+bool Section::has(const std::string& key) const {
+  return (table_ && table_->contains(key)) || (fallback_ && fallback_->has(key));
+}
 
 const toml::node* Section::lookup(const std::string& key) {
   known_.insert(key);
-  return table_ ? table_->get(key) : nullptr;
+  const toml::node* n = table_ ? table_->get(key) : nullptr;
+  return n || !fallback_ ? n : fallback_->lookup(key);
 }
 
 void Section::fail(const std::string& key, const std::string& message) const {
+  if (!(table_ && table_->contains(key)) && fallback_ && fallback_->has(key))
+    fallback_->fail(key, message);  // the value came from the fallback: point there
   const toml::node* n = table_ ? table_->get(key) : nullptr;
   const std::string text = qualified(key) + (n ? " = " + show(*n) : "") + ": " + message;
   if (origins_ && origins_->count(qualified(key)))
@@ -179,6 +184,21 @@ Section& Section::table(const std::string& key) {
   children_.emplace_back(key, Section(n ? n->as_table() : nullptr, qualified(key), file_));
   children_.back().second.set_origins(origins_);
   return children_.back().second;
+}
+
+std::vector<Section*> Section::tables(const std::string& key) {
+  const toml::node* n = lookup(key);
+  std::vector<Section*> out;
+  if (!n) return out;
+  const toml::array* a = n->as_array();
+  if (!a || !a->is_array_of_tables()) fail(key, "expected tables [[" + qualified(key) + "]]");
+  for (size_t i = 0; i < a->size(); ++i) {
+    const std::string path = qualified(key) + "." + std::to_string(i + 1);
+    children_.emplace_back(path, Section(a->get(i)->as_table(), path, file_));
+    children_.back().second.set_origins(origins_);
+    out.push_back(&children_.back().second);
+  }
+  return out;
 }
 
 void Section::report_unused() const {

@@ -39,12 +39,15 @@ class Section {
  public:
   // path: the dotted name of this table ("" for the root, "gas", "cell.2.gas").
   Section(const toml::table* table, std::string path, std::string file);
+  // Keys missing here are looked up in base (a cell's [gas] falls back on the scene's [gas]).
+  void set_fallback(Section* base) { fallback_ = base; }
+
   // Values set on the command line have no place in a file: errors about them name the --set.
   void set_origins(std::shared_ptr<const std::map<std::string, std::string>> origins) {
     origins_ = std::move(origins);
   }
 
-  bool has(const std::string& key) const;
+  bool has(const std::string& key) const;  // here or in the fallback
   double number(const std::string& key, double fallback, const Range& range);
   std::optional<double> optional_number(const std::string& key, const Range& range);
   int64_t integer(const std::string& key, int64_t fallback, int64_t lo, int64_t hi);
@@ -57,6 +60,9 @@ class Section {
                              const Range& range);
   // A sub-table (absent: an empty section). Its unused keys are reported with this one's.
   Section& table(const std::string& key);
+
+  // The tables of an array of tables ([[key]]); absent: none.
+  std::vector<Section*> tables(const std::string& key);
 
   // Throws SceneError for the first key of this table (or of a sub-table) nobody looked up.
   void report_unused() const;
@@ -74,6 +80,7 @@ class Section {
   std::string qualified(const std::string& key) const;
 
   const toml::table* table_;
+  Section* fallback_ = nullptr;
   std::string path_, file_;
   std::shared_ptr<const std::map<std::string, std::string>> origins_;
   std::set<std::string> known_;

@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <memory>
 
+#include "app/images.h"
 #include "app/output.h"
 #include "app/progress.h"
 #include "sim/h5md.h"
@@ -34,6 +36,103 @@ sim::SamplingRule snapshot_rule(const RunSettings& run) {
                                 : sim::SamplingRule::collisions(run.snapshot_every);
 }
 
+// One cell's simulation and the outputs attached to it.
+struct CellRun {
+  const CellScene& spec;
+  sim::Kernel kernel;
+  std::unique_ptr<OutputFile> data_file;
+  std::unique_ptr<sim::H5mdWriter> writer;
+  std::unique_ptr<sim::StatsAccumulator> stats;
+};
+
+std::string cell_tag(const Scene& scene, size_t i) {
+  return scene.cells.size() > 1 ? " (cell " + std::to_string(i + 1) + ")" : "";
+}
+
+void warm_up(CellRun& c, const std::string& tag, bool quiet) {
+  const uint64_t target = c.spec.run.warmup;
+  if (target == 0) return;
+  Progress p("warm-up" + tag, static_cast<double>(target), quiet);
+  const uint64_t chunk = std::max<uint64_t>(1, target / 100);
+  while (c.kernel.collisions() < target && !interrupted) {
+    c.kernel.run({std::min(chunk, target - c.kernel.collisions())});
+    p.update(static_cast<double>(c.kernel.collisions()));
+  }
+  p.finish();
+}
+
+void attach_outputs(CellRun& c, const Scene& scene, const std::filesystem::path& path,
+                    const RunOptions& options) {
+  if (!scene.data.trajectory && !scene.data.stats) return;
+  c.data_file = std::make_unique<OutputFile>(path, options.force);
+  sim::H5mdHeader header{std::string("0.1.0"), scene.resolved_toml(), scene.flattened(),
+                         c.spec.gas.box, c.spec.gas.n, scene.data.trajectory};
+  c.writer = std::make_unique<sim::H5mdWriter>(c.data_file->temp_path().string(), header);
+  c.kernel.subscribe(snapshot_rule(c.spec.run), [w = c.writer.get()](const sim::Frame& f) { w->write(f); });
+  if (!scene.data.stats) return;
+  sim::StatsConfig config = stats_config(scene);
+  config.height = c.spec.gas.box.z();
+  c.stats = std::make_unique<sim::StatsAccumulator>(config);
+  sim::StatsAccumulator* acc = c.stats.get();
+  c.kernel.subscribe(snapshot_rule(c.spec.run), [acc](const sim::Frame& f) { acc->add(f); });
+  const int k = scene.stats.phase_bins;
+  for (int j = 0; j < k; ++j)
+    c.kernel.subscribe(sim::SamplingRule::at_phase((j + 0.5) / k),
+                       [acc](const sim::Frame& f) { acc->add_phase(f); });
+}
+
+// The run proper: stop on collisions or on time, whichever the scene names first, or once
+// converged. Returns false when interrupted.
+bool run_cell(CellRun& c, const std::string& tag, bool quiet) {
+  const RunSettings& run = c.spec.run;
+  sim::Kernel& k = c.kernel;
+  const uint64_t c0 = k.collisions();
+  const double t0 = k.time();
+  const bool on_time = run.collisions == 0;
+  Progress p("run" + tag, on_time ? *run.time : static_cast<double>(run.collisions), quiet);
+  const uint64_t chunk = std::max<uint64_t>(1, run.collisions / 200);
+  const double dt_chunk = run.time ? *run.time / 200 : sim::kInf;
+  while (!interrupted) {
+    const uint64_t done_c = k.collisions() - c0;
+    const double done_t = k.time() - t0;
+    if (!on_time && done_c >= run.collisions) break;
+    if (run.time && done_t >= *run.time) break;
+    sim::StopRule stop;
+    if (!on_time) stop.collisions = std::min(chunk, run.collisions - done_c);
+    if (run.time) stop.time = std::min(dt_chunk, *run.time - done_t);
+    k.run(stop);
+    p.update(on_time ? k.time() - t0 : static_cast<double>(k.collisions() - c0));
+    if (run.until_converged && c.stats && c.stats->samples() >= 80 &&
+        c.stats->convergence() < *run.until_converged) {
+      log(quiet, "vibrobox: converged" + tag + " (" + std::to_string(c.stats->convergence()) +
+                     " < " + std::to_string(*run.until_converged) + ")");
+      break;
+    }
+  }
+  if (interrupted) return false;
+  p.finish();
+  return true;
+}
+
+void finish_outputs(CellRun& c, const Scene& scene, bool quiet) {
+  if (c.stats) {
+    const sim::StatsResult result = c.stats->result();
+    sim::write_stats(c.writer->file(), result, {c.spec.drive.v_scale(), c.spec.run.sampling, scene.stats.frame});
+    log(quiet, "vibrobox: statistics from " + std::to_string(result.samples) +
+                   " snapshots, convergence " + std::to_string(result.convergence));
+  }
+  if (c.writer) {
+    const uint64_t frames = c.writer->frames();
+    c.writer->close();
+    c.data_file->commit();
+    log(quiet, "vibrobox: wrote " + c.data_file->final_path().string() + " (" + std::to_string(frames) +
+                   " frames)");
+  }
+  log(quiet, "vibrobox: " + std::to_string(c.kernel.collisions()) + " collisions, " +
+                 std::to_string(c.kernel.wall_events()) + " wall events, t = " +
+                 std::to_string(c.kernel.time()));
+}
+
 }  // namespace
 
 sim::StatsConfig stats_config(const Scene& scene) {
@@ -49,8 +148,8 @@ sim::StatsConfig stats_config(const Scene& scene) {
   return c;
 }
 
-sim::Kernel make_kernel(const Scene& scene) {
-  return sim::Kernel(scene.gas, sim::make_wall_law(scene.drive, scene.gas.box.z()));
+sim::Kernel make_kernel(const CellScene& cell) {
+  return sim::Kernel(cell.gas, sim::make_wall_law(cell.drive, cell.gas.box.z()));
 }
 
 int run_scene(const Scene& scene, const RunOptions& options) {
@@ -58,95 +157,41 @@ int run_scene(const Scene& scene, const RunOptions& options) {
       options.out_dir.empty() ? std::filesystem::path("out") / scene.name : options.out_dir;
   std::filesystem::create_directories(dir);
   SigintGuard guard;
+  const bool quiet = options.quiet;
 
-  sim::Kernel kernel = make_kernel(scene);
-  log(options.quiet, "vibrobox: " + scene.name + ": N = " + std::to_string(scene.gas.n) +
-                         ", e = " + std::to_string(scene.gas.e) + ", drive " + scene.drive.law +
-                         ", V_e = " + std::to_string(scene.drive.v_scale()));
+  std::vector<std::unique_ptr<CellRun>> cells;
+  for (size_t i = 0; i < scene.cells.size(); ++i) {
+    const CellScene& spec = scene.cells[i];
+    cells.push_back(std::make_unique<CellRun>(CellRun{spec, make_kernel(spec), nullptr, nullptr, nullptr}));
+    log(quiet, "vibrobox: " + scene.name + cell_tag(scene, i) + ": N = " + std::to_string(spec.gas.n) +
+                   ", e = " + std::to_string(spec.gas.e) + ", drive " + spec.drive.law +
+                   ", V_e = " + std::to_string(spec.drive.v_scale()));
+  }
+  if (!scene.data.trajectory && !scene.data.stats)
+    log(quiet, "vibrobox: data.trajectory and data.stats are false: no data file");
+  else if (!scene.data.trajectory)
+    log(quiet, "vibrobox: data.trajectory = false: positions and velocities not stored");
+  if (!scene.data.stats) log(quiet, "vibrobox: data.stats = false: no statistics accumulated");
+  if (scene.images.empty()) log(quiet, "vibrobox: no [[image]]: no OpenGL context created");
 
-  // Outputs: the data file, when the scene keeps a trajectory or statistics.
-  std::unique_ptr<OutputFile> data_file;
-  std::unique_ptr<sim::H5mdWriter> writer;
-  std::unique_ptr<sim::StatsAccumulator> stats;
-  if (scene.data.trajectory || scene.data.stats)
-    data_file = std::make_unique<OutputFile>(dir / (scene.name + ".h5"), options.force);
-  else
-    log(options.quiet, "vibrobox: data.trajectory and data.stats are false: no data file");
-  if (!scene.data.trajectory && scene.data.stats)
-    log(options.quiet, "vibrobox: data.trajectory = false: positions and velocities not stored");
-  if (!scene.data.stats) log(options.quiet, "vibrobox: data.stats = false: no statistics accumulated");
+  // Warm up every cell, then attach the outputs and the image captures.
+  for (size_t i = 0; i < cells.size(); ++i) warm_up(*cells[i], cell_tag(scene, i), quiet);
+  if (interrupted) return 130;
+  for (size_t i = 0; i < cells.size(); ++i) {
+    const std::string stem = scene.name + (cells.size() > 1 ? "-cell" + std::to_string(i + 1) : "");
+    attach_outputs(*cells[i], scene, dir / (stem + ".h5"), options);
+  }
+  std::vector<sim::Kernel*> kernels;
+  for (auto& c : cells) kernels.push_back(&c->kernel);
+  ImageJobs images(scene, kernels, dir, options.force);
 
-  const RunSettings& run = scene.run;
-  if (run.warmup > 0) {
-    Progress p("warm-up", static_cast<double>(run.warmup), options.quiet);
-    const uint64_t chunk = std::max<uint64_t>(1, run.warmup / 100);
-    while (kernel.collisions() < run.warmup && !interrupted) {
-      kernel.run({std::min(chunk, run.warmup - kernel.collisions())});
-      p.update(static_cast<double>(kernel.collisions()));
+  for (size_t i = 0; i < cells.size(); ++i)
+    if (!run_cell(*cells[i], cell_tag(scene, i), quiet)) {
+      log(quiet, "\nvibrobox: interrupted; no partial file kept");
+      return 130;
     }
-    p.finish();
-  }
-  if (data_file) {
-    sim::H5mdHeader header{std::string("0.1.0"), scene.resolved_toml(), scene.flattened(),
-                           scene.gas.box, scene.gas.n, scene.data.trajectory};
-    writer = std::make_unique<sim::H5mdWriter>(data_file->temp_path().string(), header);
-    kernel.subscribe(snapshot_rule(run), [&](const sim::Frame& f) { writer->write(f); });
-  }
-  if (scene.data.stats) {
-    stats = std::make_unique<sim::StatsAccumulator>(stats_config(scene));
-    kernel.subscribe(snapshot_rule(run), [&](const sim::Frame& f) { stats->add(f); });
-    const int k = scene.stats.phase_bins;
-    for (int j = 0; j < k; ++j)
-      kernel.subscribe(sim::SamplingRule::at_phase((j + 0.5) / k),
-                       [&](const sim::Frame& f) { stats->add_phase(f); });
-  }
-
-  // The run proper: stop on collisions or on time, whichever the scene names first.
-  const uint64_t c0 = kernel.collisions();
-  const double t0 = kernel.time();
-  const bool on_time = run.collisions == 0;
-  Progress p("run", on_time ? *run.time : static_cast<double>(run.collisions), options.quiet);
-  const uint64_t chunk = std::max<uint64_t>(1, run.collisions / 200);
-  const double dt_chunk = run.time ? *run.time / 200 : sim::kInf;
-  while (!interrupted) {
-    const uint64_t done_c = kernel.collisions() - c0;
-    const double done_t = kernel.time() - t0;
-    if (!on_time && done_c >= run.collisions) break;
-    if (run.time && done_t >= *run.time) break;
-    sim::StopRule stop;
-    if (!on_time) stop.collisions = std::min(chunk, run.collisions - done_c);
-    if (run.time) stop.time = std::min(dt_chunk, *run.time - done_t);
-    kernel.run(stop);
-    p.update(on_time ? kernel.time() - t0 : static_cast<double>(kernel.collisions() - c0));
-    if (run.until_converged && stats && stats->samples() >= 8u * scene.stats.blocks &&
-        stats->convergence() < *run.until_converged) {
-      log(options.quiet, "\nvibrobox: converged (" + std::to_string(stats->convergence()) +
-                             " < " + std::to_string(*run.until_converged) + ")");
-      break;
-    }
-  }
-  if (interrupted) {
-    log(options.quiet, "\nvibrobox: interrupted; no data file kept");
-    return 130;
-  }
-  p.finish();
-  if (stats) {
-    const sim::StatsResult result = stats->result();
-    sim::write_stats(writer->file(), result,
-                     {scene.drive.v_scale(), scene.run.sampling, scene.stats.frame});
-    log(options.quiet, "vibrobox: statistics from " + std::to_string(result.samples) +
-                           " snapshots, convergence " + std::to_string(result.convergence));
-  }
-  if (writer) {
-    const uint64_t frames = writer->frames();
-    writer->close();
-    data_file->commit();
-    log(options.quiet, "vibrobox: wrote " + data_file->final_path().string() + " (" +
-                           std::to_string(frames) + " frames)");
-  }
-  log(options.quiet, "vibrobox: " + std::to_string(kernel.collisions()) + " collisions, " +
-                         std::to_string(kernel.wall_events()) + " wall events, t = " +
-                         std::to_string(kernel.time()));
+  images.finish(kernels, quiet);
+  for (auto& c : cells) finish_outputs(*c, scene, quiet);
   return 0;
 }
 

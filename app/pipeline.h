@@ -19,8 +19,8 @@ struct RunOptions {
 // The statistics a scene asks for.
 sim::StatsConfig stats_config(const Scene& scene);
 
-// The kernel a scene describes, in its initial state.
-sim::Kernel make_kernel(const Scene& scene);
+// The kernel of one cell of a scene, in its initial state.
+sim::Kernel make_kernel(const CellScene& cell);
 
 // Runs the scene; returns the process exit code (0, or 130 when interrupted by SIGINT).
 int run_scene(const Scene& scene, const RunOptions& options);

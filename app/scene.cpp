@@ -15,7 +15,35 @@ namespace {
 constexpr double kInf = sim::kInf;
 const std::vector<std::string> kLaws = {"static", "sawtooth", "biparabolic", "thermal"};
 
-// Puts VALUE at the dotted key of the root table, creating tables on the way.
+// Puts value at the dotted path under t, creating tables on the way; an array of tables takes a
+// 1-based index as the next component (cell.2.gas.N).
+void assign(toml::table& t, const std::vector<std::string>& path, size_t from, const toml::node& value,
+            const std::string& where) {
+  const std::string& head = path[from];
+  if (head.empty()) throw SceneError(where + ": empty key component");
+  if (from + 1 == path.size()) {
+    t.insert_or_assign(head, value);
+    return;
+  }
+  toml::node* n = t.get(head);
+  if (!n) n = t.insert(head, toml::table{}).first->second.as_table();
+  if (toml::array* a = n->as_array()) {
+    size_t k = 0;
+    try {
+      k = std::stoul(path[from + 1]);
+    } catch (const std::exception&) {
+      throw SceneError(where + ": " + head + " is a list of tables: give an index, " + head + ".1...");
+    }
+    if (k < 1 || k > a->size() || !a->get(k - 1)->is_table())
+      throw SceneError(where + ": " + head + " has " + std::to_string(a->size()) + " tables, not " + path[from + 1]);
+    if (from + 2 == path.size()) throw SceneError(where + ": cannot replace a whole table");
+    assign(*a->get(k - 1)->as_table(), path, from + 2, value, where);
+    return;
+  }
+  if (!n->is_table()) throw SceneError(where + ": " + head + " is not a table");
+  assign(*n->as_table(), path, from + 1, value, where);
+}
+
 void apply_override(toml::table& root, const std::string& assignment) {
   const std::string where = "--set " + assignment;
   const auto eq = assignment.find('=');
@@ -28,19 +56,22 @@ void apply_override(toml::table& root, const std::string& assignment) {
   } catch (const toml::parse_error&) {
     parsed = toml::table{{"v", text}};  // a bare word: a string
   }
-  toml::table* t = &root;
+  std::vector<std::string> path;
   std::string part;
   std::istringstream parts(key);
-  std::vector<std::string> path;
   while (std::getline(parts, part, '.')) path.push_back(part);
-  for (size_t i = 0; i + 1 < path.size(); ++i) {
-    if (path[i].empty()) throw SceneError(where + ": empty key component in " + key);
-    toml::node* n = t->get(path[i]);
-    if (!n) n = t->insert(path[i], toml::table{}).first->second.as_table();
-    if (!n->is_table()) throw SceneError(where + ": " + path[i] + " is not a table");
-    t = n->as_table();
-  }
-  t->insert_or_assign(path.back(), *parsed.get("v"));
+  if (path.empty() || key.back() == '.') throw SceneError(where + ": empty key component in " + key);
+  const toml::node& value = *parsed.get("v");
+  assign(root, path, 0, value, where);
+  // In a scene of several cells, gas.N sets every cell, also those that set it themselves.
+  toml::array* cells = root.get("cell") ? root.get("cell")->as_array() : nullptr;
+  const bool per_cell = path.size() >= 2 && (path[0] == "gas" || path[0] == "drive" || path[0] == "run");
+  if (cells && per_cell)
+    for (auto& c : *cells)
+      if (toml::table* t = c.as_table()) {
+        toml::node* sub = t->get(path[0]);
+        if (sub && sub->is_table() && sub->as_table()->get(path[1])) assign(*t, path, 0, value, where);
+      }
 }
 
 std::string default_name(const std::string& file) {
@@ -48,34 +79,45 @@ std::string default_name(const std::string& file) {
   return stem.empty() ? "scene" : stem;
 }
 
-void read_drive(Section& d, Scene& s) {
-  sim::DriveParams& p = s.drive;
+void read_drive(Section& d, double lz, sim::DriveParams& p, std::string& mode) {
   p.law = d.choice("law", "sawtooth", kLaws);
-  const double lz = s.gas.box.z();
   p.amplitude = d.number("amplitude", 1.0, {0.0, lz / 4.0, true, false});
   p.period = d.number("period", 4.0, {0.0, kInf, true});
   p.asymmetry = d.number("asymmetry", 0.5, {0.0, 1.0, true, true});
   const double ve2 = p.v_scale() * p.v_scale();
   p.t_lower = d.number("T0", ve2, {0.0, kInf, true});
   p.t_upper = d.number("T1", 2.0 * p.t_lower, {0.0, kInf, true});
-  s.mode = d.choice("mode", "rigid", {"rigid"});
+  mode = d.choice("mode", "rigid", {"rigid"});
 }
 
-void read_run(Section& r, Scene& s) {
-  RunSettings& run = s.run;
-  const int64_t n = s.gas.n;
+void read_gas(Section& gas, Section& drive, sim::GasParams& g, sim::DriveParams& d) {
+  const int64_t cap = sim::max_balls(g.box);
+  g.n = static_cast<int>(gas.integer("N", 1200 < cap ? 1200 : cap, 1, cap));
+  g.e = gas.number("e", 0.8, {0.0, 1.0, true, false});
+  d.e_wall = gas.number("e_wall", 1.0, {0.0, 1.0, true, false});
+  g.seed = static_cast<uint64_t>(gas.integer("seed", 1, 0, INT64_MAX));
+  const double ve = d.v_scale();
+  g.t_init = gas.number("T_init", ve > 0 ? ve * ve : 1.0, {0.0, kInf, true});
+  if (d.law != "thermal" && d.law != "static" && d.amplitude == 0.0)
+    drive.fail("amplitude", "must be > 0 for a moving wall (use law = \"static\" for fixed walls)");
+}
+
+void read_run(Section& r, int64_t n, double period, RunSettings& run) {
   run.time = r.optional_number("time", {0.0, kInf, true});
   // N = 1 has no ball-ball collisions: such a run stops on time (default 1000 periods).
   const int64_t default_collisions = run.time ? 0 : (n > 1 ? 100 * n : 0);
-  if (n == 1 && !run.time) run.time = 1000.0 * s.drive.period;
+  if (n == 1 && !run.time) run.time = 1000.0 * period;
   run.collisions = r.integer("collisions", default_collisions, 0, INT64_MAX / 2);
   if (n == 1 && run.collisions > 0) r.fail("collisions", "a single ball has no ball-ball collisions: use run.time");
   if (run.collisions == 0 && !run.time) r.fail("collisions", "must be > 0 unless run.time is given");
   run.warmup = r.integer("warmup", 0, 0, INT64_MAX / 2);
   run.sampling = r.choice("sampling", "collisions", {"collisions", "time"});
-  run.snapshot_every = r.integer("snapshot_every", std::max<int64_t>(1, n / 10), 1, INT64_MAX / 2);
+  // Default N/10, but never longer than a short run.
+  const int64_t every = std::max<int64_t>(1, n / 10);
+  run.snapshot_every = r.integer("snapshot_every", run.collisions > 0 ? std::min<int64_t>(every, run.collisions) : every,
+                                 1, INT64_MAX / 2);
   run.snapshot_dt = r.optional_number("snapshot_dt", {0.0, kInf, true});
-  if (run.sampling == "time" && !run.snapshot_dt) run.snapshot_dt = s.drive.period / 10.0;
+  if (run.sampling == "time" && !run.snapshot_dt) run.snapshot_dt = period / 10.0;
   if (run.sampling == "collisions" && n == 1)
     r.fail("sampling", "a single ball has no collisions to count: use sampling = \"time\"");
   if (run.sampling == "collisions" && run.collisions > 0 && run.snapshot_every > run.collisions)
@@ -86,6 +128,111 @@ void read_run(Section& r, Scene& s) {
   run.until_converged = r.optional_number("until_converged", {0.0, kInf, true});
 }
 
+// One cell from its sections (each may fall back on the scene's).
+CellScene read_cell(Section& where, Section& gas, Section& drive, Section& run, const sim::Vec3& box,
+                    std::string& mode) {
+  CellScene c;
+  c.gas.box = box;
+  read_drive(drive, box.z(), c.drive, mode);  // first: T_init defaults to V_e^2
+  read_gas(gas, drive, c.gas, c.drive);
+  read_run(run, c.gas.n, c.drive.period, c.run);
+  c.label = where.string("label", "N = " + std::to_string(c.gas.n));
+  return c;
+}
+
+sim::Vec3 read_size(Section& s) {
+  const auto size = s.vec3("size", {20.0, 20.0, 60.0}, {2.0, 1e4});
+  return sim::Vec3(size[0], size[1], size[2]);
+}
+
+void read_cells(Section& top, const toml::table& root, Scene& s) {
+  Section& gas = top.table("gas");
+  Section& drive = top.table("drive");
+  Section& run = top.table("run");
+  const toml::node* cell = root.get("cell");
+  if (cell && cell->is_array()) {
+    s.multi_cell = true;
+    for (Section* c : top.tables("cell")) {
+      Section& cg = c->table("gas");
+      Section& cd = c->table("drive");
+      Section& cr = c->table("run");
+      cg.set_fallback(&gas);
+      cd.set_fallback(&drive);
+      cr.set_fallback(&run);
+      s.cells.push_back(read_cell(*c, cg, cd, cr, read_size(*c), s.mode));
+    }
+    if (s.cells.empty()) top.fail("cell", "a scene needs at least one cell");
+    if (s.cells.size() > 16) top.fail("cell", "at most 16 cells side by side");
+  } else {
+    Section& c = top.table("cell");
+    s.cells.push_back(read_cell(c, gas, drive, run, read_size(c), s.mode));
+  }
+  s.gas = s.cells[0].gas;
+  s.drive = s.cells[0].drive;
+  s.run = s.cells[0].run;
+}
+
+void read_image(Section& im, const Scene& s, int index, ImageSpec& out) {
+  out.name = im.string("name", index == 0 ? s.name : s.name + "-" + std::to_string(index + 1));
+  if (!std::regex_match(out.name, std::regex("[A-Za-z0-9._-]+")))
+    im.fail("name", "use letters, digits, '.', '_' and '-' only");
+  out.times.clear();
+  if (im.has("times")) {
+    const auto* a = im.raw()["times"].as_array();
+    if (!a || a->empty()) im.fail("times", "expected a non-empty array of times");
+    for (const auto& e : *a) {
+      if (!e.is_number() || !(e.value<double>().value() >= 0.0)) im.fail("times", "expected times >= 0");
+      out.times.push_back(e.value<double>().value());
+    }
+  }
+  im.mark("times");
+  out.phases = out.times.empty() ? std::vector<std::string>{"perigee", "apogee"} : std::vector<std::string>{};
+  if (im.has("phases")) {
+    out.phases.clear();
+    const auto* a = im.raw()["phases"].as_array();
+    if (!a) im.fail("phases", "expected an array of \"perigee\" and \"apogee\"");
+    for (const auto& e : *a) {
+      const auto v = e.value<std::string>();
+      if (!v || (*v != "perigee" && *v != "apogee")) im.fail("phases", "each must be \"perigee\" or \"apogee\"");
+      out.phases.push_back(*v);
+    }
+  }
+  im.mark("phases");
+  if (out.phases.empty() && out.times.empty()) im.fail("phases", "the image needs a phase or a time");
+  if (im.has("size")) {
+    const auto* a = im.raw()["size"].as_array();
+    if (!a || a->size() != 2 || !(*a)[0].is_integer() || !(*a)[1].is_integer())
+      im.fail("size", "expected [width, height] in pixels");
+    out.width = static_cast<int>((*a)[0].as_integer()->get());
+    out.height = static_cast<int>((*a)[1].as_integer()->get());
+    if (out.width < 16 || out.height < 16 || out.width > 16384 || out.height > 16384)
+      im.fail("size", "width and height must be in [16, 16384]");
+  }
+  im.mark("size");
+  out.camera.preset = im.choice("camera", "front", {"front", "oblique", "explicit"});
+  const std::string projection = im.choice("projection", out.camera.preset == "front" ? "orthographic" : "perspective",
+                                           {"orthographic", "perspective"});
+  out.camera.perspective = projection == "perspective";
+  if (out.camera.preset == "explicit") {
+    const auto eye = im.vec3("eye", {-80, 10, 30}, {-1e6, 1e6});
+    const auto target = im.vec3("target", {10, 10, 30}, {-1e6, 1e6});
+    const auto up = im.vec3("up", {0, 0, 1}, {-1, 1});
+    out.camera.eye = {eye[0], eye[1], eye[2]};
+    out.camera.target = {target[0], target[1], target[2]};
+    out.camera.up = {up[0], up[1], up[2]};
+    if ((out.camera.eye - out.camera.target).norm() < 1e-6) im.fail("eye", "must differ from target");
+    if (out.camera.up.norm() < 1e-6) im.fail("up", "must not be zero");
+    out.camera.ortho_height = im.number("view_height", 0.0, {0.0, 1e6});
+  }
+  out.camera.fov_deg = im.number("fov", 30.0, {1.0, 170.0});
+  out.color = im.choice("color", "vz", {"vz", "speed", "uniform"});
+  out.color_range = im.number("color_range", 2.0 * s.drive.v_scale(), {0.0, kInf, true});
+  out.samples = static_cast<int>(im.integer("samples", 4, 1, 16));
+  out.lighting = im.boolean("lighting", true);
+  out.labels = im.boolean("labels", true);
+  out.legend = im.boolean("legend", true);
+  out.overlay = im.boolean("overlay", true);
+}
 // The paper's pdf positions: Fig. 3 (L/10, 3L/10, L/2, 7L/10, 9L/10) and Fig. 4a (L/30, L/10,
 // L/6, 7L/30, 3L/10, 11L/30, 13L/30, L/2), merged and sorted.
 std::vector<double> paper_pdf_positions(double lz) {
@@ -132,24 +279,13 @@ Scene read_scene(const toml::table& root, const std::string& file,
   s.name = top.string("name", default_name(file));
   if (!std::regex_match(s.name, std::regex("[A-Za-z0-9._-]+")))
     top.fail("name", "use letters, digits, '.', '_' and '-' only (it names the output files)");
-  Section& cell = top.table("cell");
-  const auto size = cell.vec3("size", {20.0, 20.0, 60.0}, {2.0, 1e4});
-  s.gas.box = sim::Vec3(size[0], size[1], size[2]);
-  Section& gas = top.table("gas");
-  Section& drive = top.table("drive");
-  // The drive first: T_init defaults to V_e^2.
-  read_drive(drive, s);
-  const int64_t cap = sim::max_balls(s.gas.box);
-  s.gas.n = static_cast<int>(gas.integer("N", 1200 < cap ? 1200 : cap, 1, cap));
-  s.gas.e = gas.number("e", 0.8, {0.0, 1.0, true, false});
-  s.drive.e_wall = gas.number("e_wall", 1.0, {0.0, 1.0, true, false});
-  s.gas.seed = static_cast<uint64_t>(gas.integer("seed", 1, 0, INT64_MAX));
-  const double ve = s.drive.v_scale();
-  s.gas.t_init = gas.number("T_init", ve > 0 ? ve * ve : 1.0, {0.0, kInf, true});
-  if (s.drive.law != "thermal" && s.drive.law != "static" && s.drive.amplitude == 0.0)
-    drive.fail("amplitude", "must be > 0 for a moving wall (use law = \"static\" for fixed walls)");
-  read_run(top.table("run"), s);
+  read_cells(top, root, s);
   read_stats(top.table("stats"), s);
+  const auto images = top.tables("image");
+  for (size_t i = 0; i < images.size(); ++i) {
+    s.images.emplace_back();
+    read_image(*images[i], s, static_cast<int>(i), s.images.back());
+  }
   Section& data = top.table("data");
   s.data.trajectory = data.boolean("trajectory", true);
   s.data.stats = data.boolean("stats", true);
@@ -181,20 +317,23 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
   return parse_scene(text.str(), path, overrides);
 }
 
-std::string Scene::resolved_toml() const {
-  toml::table t;
-  t.insert("name", name);
-  t.insert("cell", toml::table{{"size", toml::array{gas.box.x(), gas.box.y(), gas.box.z()}}});
-  t.insert("gas", toml::table{{"N", gas.n},
-                              {"e", gas.e},
-                              {"e_wall", drive.e_wall},
-                              {"seed", static_cast<int64_t>(gas.seed)},
-                              {"T_init", gas.t_init}});
-  toml::table d{{"law", drive.law},      {"amplitude", drive.amplitude},
-                {"period", drive.period}, {"asymmetry", drive.asymmetry},
-                {"T0", drive.t_lower},    {"T1", drive.t_upper},
-                {"mode", mode}};
-  t.insert("drive", d);
+namespace {
+
+toml::table gas_table(const CellScene& c) {
+  return toml::table{{"N", c.gas.n},
+          {"e", c.gas.e},
+          {"e_wall", c.drive.e_wall},
+          {"seed", static_cast<int64_t>(c.gas.seed)},
+          {"T_init", c.gas.t_init}};
+}
+
+toml::table drive_table(const CellScene& c, const std::string& mode) {
+  const sim::DriveParams& d = c.drive;
+  return toml::table{{"law", d.law}, {"amplitude", d.amplitude}, {"period", d.period}, {"asymmetry", d.asymmetry},
+          {"T0", d.t_lower}, {"T1", d.t_upper}, {"mode", mode}};
+}
+
+toml::table run_table(const RunSettings& run) {
   toml::table r{{"collisions", static_cast<int64_t>(run.collisions)},
                 {"warmup", static_cast<int64_t>(run.warmup)},
                 {"sampling", run.sampling},
@@ -202,17 +341,70 @@ std::string Scene::resolved_toml() const {
   if (run.time) r.insert("time", *run.time);
   if (run.snapshot_dt) r.insert("snapshot_dt", *run.snapshot_dt);
   if (run.until_converged) r.insert("until_converged", *run.until_converged);
-  t.insert("run", r);
-  toml::array pdf_z;
-  for (double z : stats.pdf_z) pdf_z.push_back(z);
+  return r;
+}
+
+toml::array numbers(const std::vector<double>& x) {
+  toml::array a;
+  for (double v : x) a.push_back(v);
+  return a;
+}
+
+toml::table image_table(const ImageSpec& im) {
+  toml::array phases;
+  for (const auto& p : im.phases) phases.push_back(p);
+  toml::table t{{"name", im.name},         {"phases", phases},
+                {"size", toml::array{im.width, im.height}},
+                {"camera", im.camera.preset},
+                {"projection", im.camera.perspective ? "perspective" : "orthographic"},
+                {"fov", im.camera.fov_deg}, {"color", im.color},
+                {"color_range", im.color_range}, {"samples", im.samples},
+                {"lighting", im.lighting},  {"labels", im.labels},
+                {"legend", im.legend},      {"overlay", im.overlay}};
+  if (!im.times.empty()) t.insert("times", numbers(im.times));
+  if (im.camera.preset == "explicit") {
+    const auto& c = im.camera;
+    t.insert("eye", toml::array{c.eye.x(), c.eye.y(), c.eye.z()});
+    t.insert("target", toml::array{c.target.x(), c.target.y(), c.target.z()});
+    t.insert("up", toml::array{c.up.x(), c.up.y(), c.up.z()});
+    t.insert("view_height", c.ortho_height);
+  }
+  return t;
+}
+
+toml::array size_array(const sim::Vec3& b) { return toml::array{b.x(), b.y(), b.z()}; }
+
+}  // namespace
+
+std::string Scene::resolved_toml() const {
+  toml::table t;
+  t.insert("name", name);
+  if (!multi_cell) {
+    const CellScene& c = cells[0];
+    t.insert("cell", toml::table{{"size", size_array(c.gas.box)}, {"label", c.label}});
+    t.insert("gas", gas_table(c));
+    t.insert("drive", drive_table(c, mode));
+    t.insert("run", run_table(c.run));
+  } else {
+    toml::array a;
+    for (const CellScene& c : cells)
+      a.push_back(toml::table{{"size", size_array(c.gas.box)}, {"label", c.label}, {"gas", gas_table(c)},
+                              {"drive", drive_table(c, mode)}, {"run", run_table(c.run)}});
+    t.insert("cell", a);
+  }
   t.insert("stats", toml::table{{"bins", stats.bins},
-                                {"pdf_z", pdf_z},
+                                {"pdf_z", numbers(stats.pdf_z)},
                                 {"pdf_bins", stats.pdf_bins},
                                 {"pdf_vmax", stats.pdf_vmax},
                                 {"phase_bins", stats.phase_bins},
                                 {"blocks", stats.blocks},
                                 {"frame", stats.frame}});
   t.insert("data", toml::table{{"trajectory", data.trajectory}, {"stats", data.stats}});
+  if (!images.empty()) {
+    toml::array a;
+    for (const auto& im : images) a.push_back(image_table(im));
+    t.insert("image", a);
+  }
   std::ostringstream out;
   out << toml::toml_formatter(t) << "\n";
   return out.str();

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "render/camera.h"
 #include "sim/drive.h"
 #include "sim/h5md.h"
 #include "sim/kernel.h"
@@ -38,13 +39,39 @@ struct DataSettings {
   bool stats = true;
 };
 
+// One cell of a scene: its own gas, drive and run (a scene of several cells, [[cell]], inherits
+// [gas], [drive] and [run] and overrides them per cell).
+struct CellScene {
+  std::string label;  // shown above the cell in images
+  sim::GasParams gas;
+  sim::DriveParams drive;
+  RunSettings run;
+};
+
+// An image the scene asks for ([[image]]): one PNG per phase or time.
+struct ImageSpec {
+  std::string name;                 // file stem; the phase or time is appended
+  std::vector<std::string> phases;  // "perigee", "apogee"
+  std::vector<double> times;        // absolute times
+  int width = 1280, height = 720;
+  render::CameraSpec camera;
+  std::string color = "vz";
+  double color_range = 2.0;
+  int samples = 4;
+  bool lighting = true, labels = true, legend = true, overlay = true;
+};
+
 struct Scene {
   std::string name;
   std::string file;  // where it was read from
+  // The first cell's, for scenes of one cell.
   sim::GasParams gas;
   sim::DriveParams drive;
   std::string mode = "rigid";
   RunSettings run;
+  std::vector<CellScene> cells;  // at least one
+  std::vector<ImageSpec> images;
+  bool multi_cell = false;       // written as [[cell]]
   StatsSettings stats;
   DataSettings data;
 

@@ -28,10 +28,13 @@ struct SamplingRule {
   uint64_t every = 1;  // Collisions: one frame every this many ball-ball collisions
   double dt = 1.0;     // Time: one frame every dt of simulated time
   double phase = 0.0;  // Phase: one frame per drive period, at this phase
+  uint64_t limit = 0;  // stop after this many frames (0: never)
 
   static SamplingRule collisions(uint64_t k) { return {Kind::Collisions, k, 0.0, 0.0}; }
   static SamplingRule time(double dt) { return {Kind::Time, 0, dt, 0.0}; }
   static SamplingRule at_phase(double phase) { return {Kind::Phase, 0, 0.0, phase}; }
+  // One frame, dt from now.
+  static SamplingRule once_after(double dt) { return {Kind::Time, 0, dt, 0.0, 1}; }
 };
 
 using Subscriber = std::function<void(const Frame&)>;

@@ -84,7 +84,8 @@ void Kernel::subscribe(const SamplingRule& rule, Subscriber subscriber) {
       s.next_collision = collisions_ + rule.every;
       break;
     case SamplingRule::Kind::Time:
-      if (!(rule.dt > 0.0)) throw std::invalid_argument("sampling interval must be positive");
+      if (!(rule.dt >= 0.0) || (rule.dt == 0.0 && rule.limit != 1))
+        throw std::invalid_argument("sampling interval must be positive");
       s.origin = now_ + rule.dt;
       s.step = rule.dt;
       break;
@@ -100,7 +101,8 @@ void Kernel::subscribe(const SamplingRule& rule, Subscriber subscriber) {
 }
 
 double Kernel::Subscription::next_time() const {
-  return rule.kind == SamplingRule::Kind::Collisions ? kInf : origin + static_cast<double>(k) * step;
+  if (done() || rule.kind == SamplingRule::Kind::Collisions) return kInf;
+  return origin + static_cast<double>(k) * step;
 }
 
 void Kernel::run(const StopRule& stop) {
@@ -152,7 +154,8 @@ void Kernel::dispatch(int i) {
   if (c.kind == Kind::Pair) {
     pair_collision(i, c.partner);
     for (auto& s : subs_)
-      if (s.rule.kind == SamplingRule::Kind::Collisions && collisions_ == s.next_collision) {
+      if (s.rule.kind == SamplingRule::Kind::Collisions && collisions_ == s.next_collision &&
+          !s.done()) {
         emit(s);
         s.next_collision += s.rule.every;
       }
@@ -219,6 +222,7 @@ void Kernel::cross(int i) {
 }
 
 void Kernel::emit(Subscription& s) {
+  ++s.frames;
   const Frame f = frame();
   s.callback(f);
 }

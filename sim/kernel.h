@@ -89,6 +89,8 @@ class Kernel {
     double origin = 0.0;          // Time and Phase rules: frame k is due at origin + k step (local)
     double step = 0.0;
     uint64_t k = 0;
+    uint64_t frames = 0;
+    bool done() const { return rule.limit && frames >= rule.limit; }
     double next_time() const;
   };
 

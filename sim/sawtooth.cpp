@@ -13,6 +13,7 @@ std::vector<Piece> sawtooth_pieces(double b, double period, double alpha) {
 
 Sawtooth::Sawtooth(WallContact contact, double amplitude, double period, double asymmetry,
                    double e_wall)
-    : PiecewiseLaw(contact, period, e_wall, sawtooth_pieces(amplitude, period, asymmetry)) {}
+    : PiecewiseLaw(contact, period, e_wall, sawtooth_pieces(amplitude, period, asymmetry)),
+      alpha_(asymmetry) {}
 
 }  // namespace sim

@@ -10,6 +10,10 @@ class Sawtooth final : public PiecewiseLaw {
  public:
   Sawtooth(WallContact contact, double amplitude, double period, double asymmetry, double e_wall);
   std::string_view name() const override { return "sawtooth"; }
+  double apogee_phase() const override { return alpha_; }
+
+ private:
+  double alpha_;
 };
 
 }  // namespace sim

@@ -31,6 +31,8 @@ class WallLaw {
   virtual double phase(double t) const = 0;
   // The largest |s(t)|: how far the walls reach beyond their rest positions.
   virtual double reach() const = 0;
+  // Phase of apogee (s maximal); perigee is phase 0.
+  virtual double apogee_phase() const { return 0.5; }
   // The drive's period (a nominal 1 for laws without one), used to keep times relative.
   virtual double period() const = 0;
 

@@ -1,0 +1,123 @@
+#include "app/images.h"
+
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+#include "render/renderer.h"
+
+namespace app {
+namespace {
+
+// The first time at or after t0 at which the drive is at the given phase.
+double next_phase_time(const sim::WallLaw& law, double t0, double phase) {
+  const double T = law.period();
+  double t = (std::floor(t0 / T) + phase) * T;
+  if (t < t0 - 1e-9 * T) t += T;
+  return t;
+}
+
+std::string format(const char* f, double x) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, f, x);
+  return buf;
+}
+
+}  // namespace
+
+ImageJobs::ImageJobs(const Scene& scene, const std::vector<sim::Kernel*>& kernels,
+                     const std::filesystem::path& dir, bool force)
+    : scene_(scene) {
+  double t0 = 0;
+  for (const sim::Kernel* k : kernels) t0 = std::max(t0, k->time());
+  const sim::WallLaw& law = kernels[0]->law();
+  for (const ImageSpec& spec : scene.images) {
+    std::vector<std::pair<std::string, double>> moments;
+    for (const auto& p : spec.phases)
+      moments.emplace_back(p, next_phase_time(law, t0, p == "perigee" ? 0.0 : law.apogee_phase()));
+    for (double t : spec.times) {
+      if (t < t0)
+        throw std::runtime_error("image " + spec.name + ": time " + format("%g", t) +
+                                 " is before the end of the warm-up (t = " + format("%g", t0) + ")");
+      moments.emplace_back("t" + format("%g", t), t);
+    }
+    for (const auto& [moment, time] : moments) {
+      auto job = std::make_unique<Job>(Job{&spec, moment, time, std::vector<Capture>(kernels.size()), nullptr});
+      job->file = std::make_unique<OutputFile>(dir / (spec.name + "-" + moment + ".png"), force);
+      for (size_t i = 0; i < kernels.size(); ++i) {
+        Capture* c = &job->cells[i];
+        const sim::WallLaw* cell_law = &kernels[i]->law();
+        const double period = cell_law->period();
+        kernels[i]->subscribe(sim::SamplingRule::once_after(std::max(0.0, time - kernels[i]->time())),
+                              [c, cell_law, period](const sim::Frame& f) {
+                                c->taken = true;
+                                c->time = f.time, c->phase = f.phase, c->offset = f.wall_offset;
+                                // Which way the cell is about to move (0 at rest).
+                                const double local = f.time - std::floor(f.time / period) * period;
+                                c->direction = cell_law->offset(local + 0.01 * period) - f.wall_offset;
+                                c->r.assign(f.positions.begin(), f.positions.end());
+                                c->v.assign(f.velocities.begin(), f.velocities.end());
+                              });
+      }
+      jobs_.push_back(std::move(job));
+    }
+  }
+}
+
+ImageJobs::~ImageJobs() = default;
+
+void ImageJobs::finish(const std::vector<sim::Kernel*>& kernels, bool quiet) {
+  if (jobs_.empty()) return;
+  // Captures still due: run those kernels on until the moment (past the end of their run).
+  for (const auto& job : jobs_)
+    for (size_t i = 0; i < kernels.size(); ++i)
+      if (!job->cells[i].taken) {
+        // A little past the moment: the capture's own time was rounded when it was scheduled.
+        const double margin = 1e-9 * kernels[i]->law().period();
+        kernels[i]->run({UINT64_MAX, std::max(0.0, job->time - kernels[i]->time()) + margin});
+      }
+  std::unique_ptr<render::GlContext> context = render::make_context();
+  render::Renderer renderer(*context);
+  if (!quiet) std::fprintf(stderr, "vibrobox: rendering with %s\n", context->description().c_str());
+  std::string seeds;
+  for (const auto& c : scene_.cells) seeds += (seeds.empty() ? "" : ",") + std::to_string(c.gas.seed);
+  const render::TextChunks text = {{"Software", "vibrobox 0.1.0"}, {"scene", scene_.resolved_toml()}, {"seed", seeds}};
+  for (const auto& job : jobs_) {
+    const ImageSpec& spec = *job->spec;
+    render::Picture p;
+    p.width = spec.width, p.height = spec.height, p.samples = spec.samples;
+    p.camera = spec.camera;
+    p.style.color_by = spec.color;
+    p.style.color_range = spec.color_range;
+    p.style.lighting = spec.lighting;
+    p.style.labels = spec.labels;
+    p.style.legend = spec.legend;
+    p.style.legend_title = spec.color == "vz" ? "V_z" : "|V|";
+    for (size_t i = 0; i < kernels.size(); ++i) {
+      const Capture& c = job->cells[i];
+      if (!c.taken) throw std::runtime_error("image " + spec.name + ": no frame at t = " + format("%g", job->time));
+      render::CellView v;
+      v.box = scene_.cells[i].gas.box;
+      v.wall_offset = c.offset;
+      v.wall_speed = c.direction;
+      v.reach = kernels[i]->law().reach();
+      v.positions = c.r;
+      v.velocities = c.v;
+      v.label = scene_.cells[i].label;
+      p.cells.push_back(v);
+    }
+    if (spec.overlay) {
+      const CellScene& c0 = scene_.cells[0];
+      const Capture& k0 = job->cells[0];
+      p.text.push_back("t = " + format("%.2f", k0.time) + "   phase " + format("%.2f", k0.phase) +
+                       (job->moment[0] == 't' ? "" : " (" + job->moment + ")"));
+      p.text.push_back("e = " + format("%g", c0.gas.e) + "   " + c0.drive.law + "   V_e = " +
+                       format("%g", c0.drive.v_scale()));
+    }
+    render::write_png(job->file->temp_path().string(), renderer.render(p), text);
+    job->file->commit();
+    if (!quiet) std::fprintf(stderr, "vibrobox: wrote %s\n", job->file->final_path().string().c_str());
+  }
+}
+
+}  // namespace app

@@ -1,0 +1,42 @@
+// The images a scene asks for ([[image]]): each is captured from every cell's kernel at one
+// moment (the first perigee or apogee after the warm-ups, or a given time), then rendered off
+// screen and written as PNG. No GL context exists unless a scene has images.
+#pragma once
+
+#include <filesystem>
+#include <memory>
+#include <vector>
+
+#include "app/output.h"
+#include "app/scene.h"
+#include "sim/kernel.h"
+
+namespace app {
+
+class ImageJobs {
+ public:
+  // Schedules the captures on the kernels (one per cell, all warmed up); checks the outputs.
+  ImageJobs(const Scene& scene, const std::vector<sim::Kernel*>& kernels,
+            const std::filesystem::path& dir, bool force);
+  ~ImageJobs();
+  // Runs on the kernels whose captures are still due, then renders and writes every image.
+  void finish(const std::vector<sim::Kernel*>& kernels, bool quiet);
+
+ private:
+  struct Capture {
+    bool taken = false;
+    double time = 0, phase = 0, offset = 0, direction = 0;
+    std::vector<sim::Vec3> r, v;
+  };
+  struct Job {
+    const ImageSpec* spec;
+    std::string moment;  // "perigee", "apogee" or "t<time>"
+    double time;
+    std::vector<Capture> cells;
+    std::unique_ptr<OutputFile> file;
+  };
+  const Scene& scene_;
+  std::vector<std::unique_ptr<Job>> jobs_;
+};
+
+}  // namespace app

@@ -1,0 +1,34 @@
+# The renderer: OSMesa context, sphere impostors, cairo overlays, PNG. Knows nothing of collisions.
+set(shader_files
+  ${PROJECT_SOURCE_DIR}/shaders/sphere.vert
+  ${PROJECT_SOURCE_DIR}/shaders/sphere.frag
+  ${PROJECT_SOURCE_DIR}/shaders/line.vert
+  ${PROJECT_SOURCE_DIR}/shaders/line.frag
+)
+set(shader_header ${CMAKE_CURRENT_BINARY_DIR}/generated/render/shaders.h)
+add_custom_command(
+  OUTPUT ${shader_header}
+  COMMAND ${CMAKE_COMMAND} -DSHADER_DIR=${PROJECT_SOURCE_DIR}/shaders -DOUTPUT=${shader_header}
+          -P ${PROJECT_SOURCE_DIR}/shaders/embed.cmake
+  DEPENDS ${shader_files} ${PROJECT_SOURCE_DIR}/shaders/embed.cmake
+  COMMENT "Embedding the shaders"
+  VERBATIM)
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+find_package(PNG REQUIRED)
+
+add_library(vibrobox_render STATIC
+  camera.cpp
+  colormap.cpp
+  gl_functions.cpp
+  osmesa_context.cpp
+  overlay.cpp
+  png.cpp
+  renderer.cpp
+  shader.cpp
+  ${shader_header}
+)
+target_include_directories(vibrobox_render PUBLIC ${PROJECT_SOURCE_DIR}
+                           PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_link_libraries(vibrobox_render PUBLIC Eigen3::Eigen PkgConfig::CAIRO PNG::PNG ${CMAKE_DL_LIBS})

@@ -1,0 +1,227 @@
+#include "render/renderer.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "render/overlay.h"
+#include "render/shader.h"
+#include "render/shaders.h"
+
+namespace render {
+
+struct Renderer::Gpu {
+  GLuint sphere = 0, line = 0;           // programs
+  GLuint sphere_vao = 0, quad = 0, instances = 0;
+  GLuint line_vao = 0, lines = 0;
+  GLuint fbo_ms = 0, color_ms = 0, depth_ms = 0;  // multisampled target
+  GLuint fbo = 0, color = 0, depth = 0;           // single-sample (resolve) target
+  int width = 0, height = 0, samples = 0;
+  std::vector<float> instance_data, line_data;
+};
+
+namespace {
+
+constexpr float kRadius = 0.5f;
+
+GLint uniform(const GlFunctions& gl, GLuint program, const char* name) {
+  return gl.GetUniformLocation(program, name);
+}
+
+void set_camera(const GlFunctions& gl, GLuint program, const Camera& cam) {
+  gl.UniformMatrix4fv(uniform(gl, program, "view"), 1, GL_FALSE, cam.view.data());
+  gl.UniformMatrix4fv(uniform(gl, program, "projection"), 1, GL_FALSE, cam.projection.data());
+}
+
+Rgb ball_color(const Style& style, const Eigen::Vector3d& v) {
+  if (style.color_by == "vz") return diverging(v.z() / style.color_range);
+  if (style.color_by == "speed") return sequential(v.norm() / style.color_range);
+  return style.uniform;
+}
+
+// The 12 edges of the cell where it is now.
+void cell_edges(const CellView& c, std::vector<float>& out) {
+  const double z0 = c.wall_offset, z1 = c.wall_offset + c.box.z();
+  const double x[2] = {0.0, c.box.x()}, y[2] = {0.0, c.box.y()}, z[2] = {z0, z1};
+  auto add = [&](double ax, double ay, double az, double bx, double by, double bz) {
+    for (double v : {ax, ay, az, bx, by, bz}) out.push_back(static_cast<float>(v));
+  };
+  for (int i = 0; i < 2; ++i)
+    for (int j = 0; j < 2; ++j) {
+      add(x[i], y[j], z[0], x[i], y[j], z[1]);  // along z
+      add(x[i], y[0], z[j], x[i], y[1], z[j]);  // along y
+      add(x[0], y[i], z[j], x[1], y[i], z[j]);  // along x
+    }
+}
+
+}  // namespace
+
+Renderer::Renderer(GlContext& context) : context_(context), gpu_(std::make_unique<Gpu>()) {
+  const GlFunctions& gl = context_.gl();
+  gpu_->sphere = build_program(gl, shaders::sphere_vert, shaders::sphere_frag, "sphere");
+  gpu_->line = build_program(gl, shaders::line_vert, shaders::line_frag, "line");
+  // The impostor quad, then one (centre, colour) record per ball.
+  const float quad[] = {-1, -1, 1, -1, -1, 1, 1, 1};
+  gl.GenVertexArrays(1, &gpu_->sphere_vao);
+  gl.BindVertexArray(gpu_->sphere_vao);
+  gl.GenBuffers(1, &gpu_->quad);
+  gl.BindBuffer(GL_ARRAY_BUFFER, gpu_->quad);
+  gl.BufferData(GL_ARRAY_BUFFER, sizeof quad, quad, GL_STATIC_DRAW);
+  gl.EnableVertexAttribArray(0);
+  gl.VertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 0, nullptr);
+  gl.GenBuffers(1, &gpu_->instances);
+  gl.BindBuffer(GL_ARRAY_BUFFER, gpu_->instances);
+  for (GLuint a : {1u, 2u}) {
+    gl.EnableVertexAttribArray(a);
+    gl.VertexAttribPointer(a, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float),
+                           reinterpret_cast<void*>(a == 1 ? 0 : 3 * sizeof(float)));
+    gl.VertexAttribDivisor(a, 1);
+  }
+  gl.GenVertexArrays(1, &gpu_->line_vao);
+  gl.BindVertexArray(gpu_->line_vao);
+  gl.GenBuffers(1, &gpu_->lines);
+  gl.BindBuffer(GL_ARRAY_BUFFER, gpu_->lines);
+  gl.EnableVertexAttribArray(0);
+  gl.VertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
+  gl.BindVertexArray(0);
+  gl.check("setting up the renderer");
+}
+
+Renderer::~Renderer() {
+  const GlFunctions& gl = context_.gl();
+  gl.DeleteProgram(gpu_->sphere);
+  gl.DeleteProgram(gpu_->line);
+  GLuint buffers[] = {gpu_->quad, gpu_->instances, gpu_->lines};
+  gl.DeleteBuffers(3, buffers);
+  GLuint vaos[] = {gpu_->sphere_vao, gpu_->line_vao};
+  gl.DeleteVertexArrays(2, vaos);
+  GLuint fbos[] = {gpu_->fbo_ms, gpu_->fbo};
+  gl.DeleteFramebuffers(2, fbos);
+  GLuint rbs[] = {gpu_->color_ms, gpu_->depth_ms, gpu_->color, gpu_->depth};
+  gl.DeleteRenderbuffers(4, rbs);
+}
+
+void Renderer::ensure_targets(int width, int height, int samples) {
+  Gpu& g = *gpu_;
+  if (g.width == width && g.height == height && g.samples == samples) return;
+  const GlFunctions& gl = context_.gl();
+  auto make = [&](GLuint& fbo, GLuint& color, GLuint& depth, int n) {
+    if (!fbo) {
+      gl.GenFramebuffers(1, &fbo);
+      gl.GenRenderbuffers(1, &color);
+      gl.GenRenderbuffers(1, &depth);
+    }
+    gl.BindFramebuffer(GL_FRAMEBUFFER, fbo);
+    gl.BindRenderbuffer(GL_RENDERBUFFER, color);
+    gl.RenderbufferStorageMultisample(GL_RENDERBUFFER, n, GL_RGBA8, width, height);
+    gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color);
+    gl.BindRenderbuffer(GL_RENDERBUFFER, depth);
+    gl.RenderbufferStorageMultisample(GL_RENDERBUFFER, n, GL_DEPTH_COMPONENT24, width, height);
+    gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth);
+    if (gl.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+      throw RenderError("cannot make a " + std::to_string(width) + "x" + std::to_string(height) +
+                        " framebuffer with " + std::to_string(n) + " samples");
+  };
+  make(g.fbo, g.color, g.depth, 0);
+  if (samples > 1) make(g.fbo_ms, g.color_ms, g.depth_ms, samples);
+  g.width = width, g.height = height, g.samples = samples;
+  gl.check("making the framebuffers");
+}
+
+Renderer::Viewport Renderer::cell_viewport(const Picture& p, int i) {
+  const int n = std::max<int>(1, static_cast<int>(p.cells.size()));
+  const int top = p.style.labels ? static_cast<int>(p.height * 0.08) : 0;
+  const bool legend = p.style.legend && p.style.color_by != "uniform";
+  const int bottom = legend || !p.text.empty() ? static_cast<int>(p.height * 0.10) : 0;
+  const int x0 = p.width * i / n, x1 = p.width * (i + 1) / n;
+  return {x0, top, x1 - x0, std::max(1, p.height - top - bottom)};
+}
+
+Camera Renderer::cell_camera(const Picture& p, int i) {
+  const CellView& c = p.cells[i];
+  const Viewport vp = cell_viewport(p, i);
+  return make_camera(p.camera, Eigen::Vector3d(0, 0, -c.reach),
+                     Eigen::Vector3d(c.box.x(), c.box.y(), c.box.z() + c.reach), vp.w, vp.h);
+}
+
+void Renderer::draw_cell(const Picture& p, int i) {
+  const GlFunctions& gl = context_.gl();
+  Gpu& g = *gpu_;
+  const CellView& c = p.cells[i];
+  const Viewport vp = cell_viewport(p, i);
+  gl.Viewport(vp.x, p.height - vp.y - vp.h, vp.w, vp.h);  // GL counts rows from the bottom
+  const Camera cam = cell_camera(p, i);
+  // The cell's edges.
+  g.line_data.clear();
+  cell_edges(c, g.line_data);
+  gl.UseProgram(g.line);
+  set_camera(gl, g.line, cam);
+  gl.Uniform4f(uniform(gl, g.line, "color"), 0.25f, 0.25f, 0.28f, 1.0f);
+  gl.BindVertexArray(g.line_vao);
+  gl.BindBuffer(GL_ARRAY_BUFFER, g.lines);
+  gl.BufferData(GL_ARRAY_BUFFER, g.line_data.size() * sizeof(float), g.line_data.data(), GL_STREAM_DRAW);
+  gl.DrawArrays(GL_LINES, 0, static_cast<GLsizei>(g.line_data.size() / 3));
+  // The balls.
+  const size_t n = c.positions.size();
+  g.instance_data.resize(6 * n);
+  for (size_t k = 0; k < n; ++k) {
+    const Rgb col = k < c.velocities.size() ? ball_color(p.style, c.velocities[k]) : p.style.uniform;
+    float* d = &g.instance_data[6 * k];
+    for (int a = 0; a < 3; ++a) d[a] = static_cast<float>(c.positions[k][a]), d[3 + a] = col[a];
+  }
+  gl.UseProgram(g.sphere);
+  set_camera(gl, g.sphere, cam);
+  gl.Uniform1f(uniform(gl, g.sphere, "radius"), kRadius);
+  gl.Uniform1i(uniform(gl, g.sphere, "ortho"), cam.ortho ? 1 : 0);
+  gl.Uniform1i(uniform(gl, g.sphere, "lighting"), p.style.lighting ? 1 : 0);
+  gl.Uniform1f(uniform(gl, g.sphere, "pixel_size"), static_cast<float>(cam.pixel_size));
+  gl.BindVertexArray(g.sphere_vao);
+  gl.BindBuffer(GL_ARRAY_BUFFER, g.instances);
+  gl.BufferData(GL_ARRAY_BUFFER, g.instance_data.size() * sizeof(float), g.instance_data.data(), GL_STREAM_DRAW);
+  gl.DrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(n));
+}
+
+Image Renderer::render(const Picture& p) {
+  const GlFunctions& gl = context_.gl();
+  if (p.width < 1 || p.height < 1 || p.width > context_.max_size() || p.height > context_.max_size())
+    throw RenderError("image size " + std::to_string(p.width) + "x" + std::to_string(p.height) +
+                      " is beyond this OpenGL's limit of " + std::to_string(context_.max_size()));
+  const int samples = std::clamp(p.samples, 1, std::max(1, context_.max_samples()));
+  ensure_targets(p.width, p.height, samples);
+  Gpu& g = *gpu_;
+  gl.BindFramebuffer(GL_FRAMEBUFFER, samples > 1 ? g.fbo_ms : g.fbo);
+  gl.Viewport(0, 0, p.width, p.height);
+  gl.ClearColor(p.style.background[0], p.style.background[1], p.style.background[2], 1.0f);
+  gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  gl.Enable(GL_DEPTH_TEST);
+  gl.DepthFunc(GL_LESS);
+  if (samples > 1) gl.Enable(GL_SAMPLE_ALPHA_TO_COVERAGE);
+  for (int i = 0; i < static_cast<int>(p.cells.size()); ++i) draw_cell(p, i);
+  gl.Disable(GL_SAMPLE_ALPHA_TO_COVERAGE);
+  if (samples > 1) {
+    gl.BindFramebuffer(GL_READ_FRAMEBUFFER, g.fbo_ms);
+    gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, g.fbo);
+    gl.BlitFramebuffer(0, 0, p.width, p.height, 0, 0, p.width, p.height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  }
+  gl.BindFramebuffer(GL_READ_FRAMEBUFFER, g.fbo);
+  Image img;
+  img.width = p.width, img.height = p.height;
+  img.rgba.resize(static_cast<size_t>(p.width) * p.height * 4);
+  gl.PixelStorei(GL_PACK_ALIGNMENT, 1);
+  gl.ReadPixels(0, 0, p.width, p.height, GL_RGBA, GL_UNSIGNED_BYTE, img.rgba.data());
+  gl.check("rendering");
+  // GL rows run bottom-up; images top-down.
+  const size_t row = static_cast<size_t>(p.width) * 4;
+  std::vector<uint8_t> tmp(row);
+  for (int y = 0; y < p.height / 2; ++y) {
+    uint8_t* a = &img.rgba[y * row];
+    uint8_t* b = &img.rgba[(p.height - 1 - y) * row];
+    std::copy(a, a + row, tmp.data());
+    std::copy(b, b + row, a);
+    std::copy(tmp.data(), tmp.data() + row, b);
+  }
+  for (size_t k = 3; k < img.rgba.size(); k += 4) img.rgba[k] = 255;
+  draw_overlays(img, p);
+  return img;
+}
+
+}  // namespace render

@@ -1,0 +1,75 @@
+// Draws cells of balls off-screen: ray-cast sphere impostors (one instanced quad per ball), the
+// cell's edges where the cell is at that instant (lab frame), colour by a quantity, several
+// cells side by side, and overlays (labels, motion arrows, legend, text) through cairo. Knows
+// nothing of collisions: it gets positions, velocities and the wall offset.
+#pragma once
+
+#include <Eigen/Core>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "render/camera.h"
+#include "render/colormap.h"
+#include "render/gl_context.h"
+#include "render/image.h"
+
+namespace render {
+
+struct CellView {
+  Eigen::Vector3d box{20.0, 20.0, 60.0};
+  double wall_offset = 0.0;  // lab z of the lower wall
+  double wall_speed = 0.0;   // sign gives the arrow
+  double reach = 0.0;        // the drive amplitude: the view frames [-reach, Lz + reach]
+  std::span<const Eigen::Vector3d> positions, velocities;
+  std::string label;  // drawn above the cell
+};
+
+struct Style {
+  std::string color_by = "vz";  // "vz" (diverging), "speed" (sequential) or "uniform"
+  double color_range = 2.0;     // |vz| or |v| at the ends of the map
+  Rgb uniform{0.85f, 0.55f, 0.20f};
+  Rgb background{1.0f, 1.0f, 1.0f};
+  bool lighting = true;
+  bool labels = true;   // cell labels and motion arrows
+  bool legend = true;   // colour legend (not for "uniform")
+  std::string legend_title = "V_z / V_e";
+};
+
+struct Picture {
+  int width = 1280, height = 720;
+  int samples = 4;  // multisampling (llvmpipe offers 4 at most)
+  CameraSpec camera;
+  Style style;
+  std::vector<CellView> cells;
+  std::vector<std::string> text;  // overlay lines, top left
+};
+
+class Renderer {
+ public:
+  explicit Renderer(GlContext& context);
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  // Throws RenderError for a size beyond the context's limits or a GL failure.
+  Image render(const Picture& picture);
+
+  // Pixel rectangle (x, y from the top-left, w, h) of cell i of n in a picture, and its camera.
+  struct Viewport {
+    int x, y, w, h;
+  };
+  static Viewport cell_viewport(const Picture& picture, int i);
+  static Camera cell_camera(const Picture& picture, int i);
+
+ private:
+  struct Gpu;
+  void ensure_targets(int width, int height, int samples);
+  void draw_cell(const Picture& picture, int i);
+
+  GlContext& context_;
+  std::unique_ptr<Gpu> gpu_;
+};
+
+}  // namespace render

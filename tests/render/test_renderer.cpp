@@ -1,0 +1,147 @@
+// The renderer on hand-placed scenes: the pixel at each ball's projected centre has its colour,
+// the background elsewhere, nearer balls hide farther ones, sizes are as asked; the same input
+// gives the same PNG bytes; perigee and apogee differ where the cell moved. No DISPLAY needed.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+
+#include "render/renderer.h"
+
+namespace {
+
+using Eigen::Vector3d;
+
+render::GlContext& context() {
+  static std::unique_ptr<render::GlContext> c = [] {
+    unsetenv("DISPLAY");
+    return render::make_context();
+  }();
+  return *c;
+}
+
+std::string temp_path(const std::string& name) {
+  return (std::filesystem::temp_directory_path() / ("vibrobox_test_" + name)).string();
+}
+
+struct HandScene {
+  std::vector<Vector3d> r, v;
+  render::Picture picture(int w, int h) const {
+    render::Picture p;
+    p.width = w, p.height = h;
+    p.samples = 4;
+    p.style.color_by = "uniform";
+    p.style.lighting = false;
+    p.style.labels = false;
+    p.style.legend = false;
+    render::CellView c;
+    c.positions = r;
+    c.velocities = v;
+    p.cells.push_back(c);
+    return p;
+  }
+};
+
+bool near_color(const uint8_t* px, const render::Rgb& c, int tol = 3) {
+  for (int k = 0; k < 3; ++k)
+    if (std::abs(px[k] - static_cast<int>(std::lround(c[k] * 255))) > tol) return false;
+  return true;
+}
+
+TEST(Renderer, BallsAtTheirProjectedCentresBackgroundElsewhere) {
+  render::Renderer renderer(context());
+  HandScene s{{Vector3d(10, 5, 10), Vector3d(10, 15, 45), Vector3d(3, 10, 30)}, {}};
+  render::Picture p = s.picture(320, 480);
+  const render::Image img = renderer.render(p);
+  ASSERT_EQ(img.width, 320);
+  ASSERT_EQ(img.height, 480);
+  const render::Camera cam = render::Renderer::cell_camera(p, 0);
+  for (const auto& r : s.r) {
+    const Eigen::Vector2d q = render::project(cam, r, 320, 480);
+    EXPECT_TRUE(near_color(img.pixel(int(q.x()), int(q.y())), p.style.uniform))
+        << r.transpose() << " at " << q.transpose();
+  }
+  // Far from every ball: background (white).
+  for (const Vector3d& empty : {Vector3d(10, 10, 20), Vector3d(10, 3, 50)}) {
+    const Eigen::Vector2d q = render::project(cam, empty, 320, 480);
+    EXPECT_TRUE(near_color(img.pixel(int(q.x()), int(q.y())), {1, 1, 1})) << empty.transpose();
+  }
+}
+
+TEST(Renderer, NearerBallHidesFartherOne) {
+  render::Renderer renderer(context());
+  // Both on the same line of sight along x (the front view looks along -x): the one at large x
+  // is in front. Colour by vz to tell them apart: +2 red, -2 blue.
+  HandScene s{{Vector3d(18, 10, 30), Vector3d(8, 10, 30)}, {Vector3d(0, 0, 2), Vector3d(0, 0, -2)}};
+  render::Picture p = s.picture(200, 400);
+  p.style.color_by = "vz";
+  const render::Image img = renderer.render(p);
+  const Eigen::Vector2d q = render::project(render::Renderer::cell_camera(p, 0), s.r[0], 200, 400);
+  EXPECT_TRUE(near_color(img.pixel(int(q.x()), int(q.y())), render::diverging(1.0)));
+  // And swapped.
+  std::swap(s.v[0], s.v[1]);
+  p = s.picture(200, 400);
+  p.style.color_by = "vz";
+  const render::Image img2 = renderer.render(p);
+  EXPECT_TRUE(near_color(img2.pixel(int(q.x()), int(q.y())), render::diverging(-1.0)));
+}
+
+TEST(Renderer, SameInputSamePngBytes) {
+  render::Renderer renderer(context());
+  HandScene s{{Vector3d(10, 5, 10), Vector3d(10, 15, 45)}, {Vector3d(0, 0, 1), Vector3d(0, 0, -1)}};
+  render::Picture p = s.picture(256, 256);
+  p.style.color_by = "vz";
+  p.style.lighting = true;
+  p.style.labels = true;
+  p.style.legend = true;
+  p.cells[0].label = "N = 2";
+  p.text = {"t = 1.5"};
+  const std::string a = temp_path("a.png"), b = temp_path("b.png");
+  render::write_png(a, renderer.render(p), {{"scene", "test"}, {"seed", "1"}});
+  render::write_png(b, renderer.render(p), {{"scene", "test"}, {"seed", "1"}});
+  std::ifstream fa(a, std::ios::binary), fb(b, std::ios::binary);
+  const std::string da((std::istreambuf_iterator<char>(fa)), {}), db((std::istreambuf_iterator<char>(fb)), {});
+  EXPECT_FALSE(da.empty());
+  EXPECT_EQ(da, db);
+  render::TextChunks text;
+  const render::Image back = render::read_png(a, &text);
+  EXPECT_EQ(back.width, 256);
+  ASSERT_EQ(text.size(), 2u);
+  EXPECT_EQ(text[0].first, "scene");
+  EXPECT_EQ(text[1].second, "1");
+}
+
+TEST(Renderer, PerigeeAndApogeeDifferWhereTheCellMoved) {
+  render::Renderer renderer(context());
+  HandScene s{{Vector3d(10, 10, 30)}, {}};
+  render::Picture p = s.picture(200, 500);
+  p.cells[0].reach = 1.0;
+  p.cells[0].wall_offset = -1.0;
+  const render::Image perigee = renderer.render(p);
+  p.cells[0].wall_offset = 1.0;
+  const render::Image apogee = renderer.render(p);
+  // The lower edge of the cell moved up by 2 units: rows near z = -1 and z = +1 change; the
+  // ball in the middle (same lab position) does not.
+  const render::Camera cam = render::Renderer::cell_camera(p, 0);
+  int changed_low = 0, changed_mid = 0;
+  const int y_low0 = int(render::project(cam, Vector3d(0, 10, -1), 200, 500).y());
+  const int y_low1 = int(render::project(cam, Vector3d(0, 10, 1), 200, 500).y());
+  const int y_mid = int(render::project(cam, Vector3d(0, 10, 30), 200, 500).y());
+  for (int y = y_low1 - 2; y <= y_low0 + 2; ++y)
+    for (int x = 0; x < 200; ++x)
+      changed_low += std::memcmp(perigee.pixel(x, y), apogee.pixel(x, y), 3) != 0;
+  for (int x = 0; x < 200; ++x) changed_mid += std::memcmp(perigee.pixel(x, y_mid), apogee.pixel(x, y_mid), 3) != 0;
+  EXPECT_GT(changed_low, 100);
+  EXPECT_EQ(changed_mid, 0);
+}
+
+TEST(Renderer, RefusesImpossibleSizes) {
+  render::Renderer renderer(context());
+  HandScene s{{Vector3d(10, 10, 30)}, {}};
+  render::Picture p = s.picture(100000, 100);
+  EXPECT_THROW(renderer.render(p), render::RenderError);
+}
+
+}  // namespace

@@ -227,7 +227,7 @@ void read_image(Section& im, const Scene& s, int index, ImageSpec& out) {
   out.camera.fov_deg = im.number("fov", 30.0, {1.0, 170.0});
   out.color = im.choice("color", "vz", {"vz", "speed", "uniform"});
   out.color_range = im.number("color_range", 2.0 * s.drive.v_scale(), {0.0, kInf, true});
-  out.samples = static_cast<int>(im.integer("samples", 4, 1, 16));
+  out.samples = static_cast<int>(im.integer("samples", 1, 1, 16));
   out.lighting = im.boolean("lighting", true);
   out.labels = im.boolean("labels", true);
   out.legend = im.boolean("legend", true);

@@ -57,7 +57,7 @@ struct ImageSpec {
   render::CameraSpec camera;
   std::string color = "vz";
   double color_range = 2.0;
-  int samples = 4;
+  int samples = 1;  // 1: analytic edge antialiasing; 2-4: multisampling
   bool lighting = true, labels = true, legend = true, overlay = true;
 };
 

@@ -2,5 +2,6 @@
 add_library(vibrobox_bench STATIC
   bench.cpp
   bench_kernel.cpp
+  bench_render.cpp
 )
-target_link_libraries(vibrobox_bench PUBLIC vibrobox_sim)
+target_link_libraries(vibrobox_bench PUBLIC vibrobox_sim vibrobox_render)

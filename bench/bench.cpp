@@ -4,6 +4,7 @@ namespace bench {
 
 int run(const std::string& what, std::ostream& out) {
   if (what == "kernel") kernel(out);
+  if (what == "render") render(out);
   return 0;
 }
 

@@ -9,6 +9,9 @@ namespace bench {
 // Returns the exit code; unknown names are refused by the command line before this.
 int run(const std::string& what, std::ostream& out);
 
+// Rendering time per frame, readback included.
+void render(std::ostream& out);
+
 // Kernel throughput, single thread, in ball-ball collisions per second.
 void kernel(std::ostream& out);
 

@@ -22,6 +22,7 @@ class RenderError : public std::runtime_error {
   X(PFNGLDISABLEPROC, Disable)                                                                \
   X(PFNGLDEPTHFUNCPROC, DepthFunc)                                                            \
   X(PFNGLBLENDFUNCPROC, BlendFunc)                                                            \
+  X(PFNGLBLENDFUNCSEPARATEPROC, BlendFuncSeparate)                                            \
   X(PFNGLDEPTHMASKPROC, DepthMask)                                                            \
   X(PFNGLVIEWPORTPROC, Viewport)                                                              \
   X(PFNGLSCISSORPROC, Scissor)                                                                \

@@ -9,10 +9,32 @@
 namespace render {
 namespace {
 
-// cairo wants native-endian ARGB (BGRA bytes here); images are RGBA. Swap red and blue.
-void swap_red_blue(Image& img) {
-  for (size_t k = 0; k < img.rgba.size(); k += 4) std::swap(img.rgba[k], img.rgba[k + 2]);
+// cairo wants native-endian ARGB (BGRA bytes here); images are RGBA. Swap red and blue in the
+// rows [y0, y1) that the overlays touch.
+void swap_red_blue(Image& img, int y0, int y1) {
+  const size_t end = static_cast<size_t>(y1) * img.width * 4;
+  for (size_t k = static_cast<size_t>(y0) * img.width * 4; k < end; k += 4) std::swap(img.rgba[k], img.rgba[k + 2]);
 }
+
+// Overlays are drawn in bands of rows: the labels' at the top, legend and text at the bottom.
+void draw_band(Image& img, const Picture& p, int y0, int y1, void (*draw)(cairo_t*, const Picture&)) {
+  if (y1 <= y0) return;
+  swap_red_blue(img, y0, y1);
+  cairo_surface_t* surface = cairo_image_surface_create_for_data(
+      img.rgba.data() + static_cast<size_t>(y0) * img.width * 4, CAIRO_FORMAT_RGB24, img.width, y1 - y0,
+      img.width * 4);
+  cairo_t* cr = cairo_create(surface);
+  cairo_translate(cr, 0, -y0);
+  cairo_set_antialias(cr, CAIRO_ANTIALIAS_GRAY);
+  draw(cr, p);
+  cairo_destroy(cr);
+  cairo_surface_flush(surface);
+  cairo_surface_destroy(surface);
+  swap_red_blue(img, y0, y1);
+  const size_t end = static_cast<size_t>(y1) * img.width * 4;
+  for (size_t k = static_cast<size_t>(y0) * img.width * 4 + 3; k < end; k += 4) img.rgba[k] = 255;
+}
+
 
 void set_font(cairo_t* cr, double size, bool bold) {
   cairo_select_font_face(cr, "DejaVu Sans", CAIRO_FONT_SLANT_NORMAL,
@@ -111,24 +133,18 @@ void text_lines(cairo_t* cr, const Picture& p) {
   }
 }
 
+void bottom_band(cairo_t* cr, const Picture& p) {
+  if (p.style.legend && p.style.color_by != "uniform") legend(cr, p);
+  if (!p.text.empty()) text_lines(cr, p);
+}
+
 }  // namespace
 
 void draw_overlays(Image& img, const Picture& p) {
-  const bool any_legend = p.style.legend && p.style.color_by != "uniform";
-  if (!p.style.labels && !any_legend && p.text.empty()) return;
-  swap_red_blue(img);
-  cairo_surface_t* surface = cairo_image_surface_create_for_data(
-      img.rgba.data(), CAIRO_FORMAT_RGB24, img.width, img.height, img.width * 4);
-  cairo_t* cr = cairo_create(surface);
-  cairo_set_antialias(cr, CAIRO_ANTIALIAS_GRAY);
-  if (p.style.labels) labels(cr, p);
-  if (any_legend) legend(cr, p);
-  if (!p.text.empty()) text_lines(cr, p);
-  cairo_destroy(cr);
-  cairo_surface_flush(surface);
-  cairo_surface_destroy(surface);
-  swap_red_blue(img);
-  for (size_t k = 3; k < img.rgba.size(); k += 4) img.rgba[k] = 255;
+  if (p.cells.empty()) return;
+  const Renderer::Viewport vp = Renderer::cell_viewport(p, 0);
+  if (p.style.labels) draw_band(img, p, 0, vp.y, labels);
+  draw_band(img, p, vp.y + vp.h, p.height, bottom_band);
 }
 
 }  // namespace render

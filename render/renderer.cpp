@@ -16,7 +16,8 @@ struct Renderer::Gpu {
   GLuint fbo_ms = 0, color_ms = 0, depth_ms = 0;  // multisampled target
   GLuint fbo = 0, color = 0, depth = 0;           // single-sample (resolve) target
   int width = 0, height = 0, samples = 0;
-  std::vector<float> instance_data, line_data;
+  std::vector<float> instance_data, line_data, depth_key;
+  std::vector<uint32_t> order;
 };
 
 namespace {
@@ -27,9 +28,13 @@ GLint uniform(const GlFunctions& gl, GLuint program, const char* name) {
   return gl.GetUniformLocation(program, name);
 }
 
+// Rendering upside down (y flipped in clip space) makes glReadPixels return rows top-down.
 void set_camera(const GlFunctions& gl, GLuint program, const Camera& cam) {
+  Eigen::Matrix4f flip = Eigen::Matrix4f::Identity();
+  flip(1, 1) = -1.0f;
+  const Eigen::Matrix4f projection = flip * cam.projection;
   gl.UniformMatrix4fv(uniform(gl, program, "view"), 1, GL_FALSE, cam.view.data());
-  gl.UniformMatrix4fv(uniform(gl, program, "projection"), 1, GL_FALSE, cam.projection.data());
+  gl.UniformMatrix4fv(uniform(gl, program, "projection"), 1, GL_FALSE, projection.data());
 }
 
 Rgb ball_color(const Style& style, const Eigen::Vector3d& v) {
@@ -148,7 +153,7 @@ void Renderer::draw_cell(const Picture& p, int i) {
   Gpu& g = *gpu_;
   const CellView& c = p.cells[i];
   const Viewport vp = cell_viewport(p, i);
-  gl.Viewport(vp.x, p.height - vp.y - vp.h, vp.w, vp.h);  // GL counts rows from the bottom
+  gl.Viewport(vp.x, vp.y, vp.w, vp.h);  // the picture is drawn upside down: rows from the top
   const Camera cam = cell_camera(p, i);
   // The cell's edges.
   g.line_data.clear();
@@ -160,12 +165,26 @@ void Renderer::draw_cell(const Picture& p, int i) {
   gl.BindBuffer(GL_ARRAY_BUFFER, g.lines);
   gl.BufferData(GL_ARRAY_BUFFER, g.line_data.size() * sizeof(float), g.line_data.data(), GL_STREAM_DRAW);
   gl.DrawArrays(GL_LINES, 0, static_cast<GLsizei>(g.line_data.size() / 3));
-  // The balls.
+  // The balls; without multisampling, drawn back to front so that their antialiased edges blend
+  // over what lies behind.
   const size_t n = c.positions.size();
+  g.order.resize(n);
+  for (size_t k = 0; k < n; ++k) g.order[k] = static_cast<uint32_t>(k);
+  if (g.samples <= 1) {
+    const Eigen::Vector4f row = cam.view.row(2);
+    g.depth_key.resize(n);
+    for (size_t k = 0; k < n; ++k)
+      g.depth_key[k] = row.x() * float(c.positions[k].x()) + row.y() * float(c.positions[k].y()) +
+                       row.z() * float(c.positions[k].z());
+    std::sort(g.order.begin(), g.order.end(), [&](uint32_t a, uint32_t b) {
+      return g.depth_key[a] < g.depth_key[b] || (g.depth_key[a] == g.depth_key[b] && a < b);
+    });
+  }
   g.instance_data.resize(6 * n);
-  for (size_t k = 0; k < n; ++k) {
+  for (size_t m = 0; m < n; ++m) {
+    const size_t k = g.order[m];
     const Rgb col = k < c.velocities.size() ? ball_color(p.style, c.velocities[k]) : p.style.uniform;
-    float* d = &g.instance_data[6 * k];
+    float* d = &g.instance_data[6 * m];
     for (int a = 0; a < 3; ++a) d[a] = static_cast<float>(c.positions[k][a]), d[3 + a] = col[a];
   }
   gl.UseProgram(g.sphere);
@@ -194,9 +213,16 @@ Image Renderer::render(const Picture& p) {
   gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   gl.Enable(GL_DEPTH_TEST);
   gl.DepthFunc(GL_LESS);
-  if (samples > 1) gl.Enable(GL_SAMPLE_ALPHA_TO_COVERAGE);
+  // Edge coverage: as a sample mask with multisampling, else blended (alpha kept at 1).
+  if (samples > 1) {
+    gl.Enable(GL_SAMPLE_ALPHA_TO_COVERAGE);
+  } else {
+    gl.Enable(GL_BLEND);
+    gl.BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
+  }
   for (int i = 0; i < static_cast<int>(p.cells.size()); ++i) draw_cell(p, i);
   gl.Disable(GL_SAMPLE_ALPHA_TO_COVERAGE);
+  gl.Disable(GL_BLEND);
   if (samples > 1) {
     gl.BindFramebuffer(GL_READ_FRAMEBUFFER, g.fbo_ms);
     gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, g.fbo);
@@ -209,17 +235,6 @@ Image Renderer::render(const Picture& p) {
   gl.PixelStorei(GL_PACK_ALIGNMENT, 1);
   gl.ReadPixels(0, 0, p.width, p.height, GL_RGBA, GL_UNSIGNED_BYTE, img.rgba.data());
   gl.check("rendering");
-  // GL rows run bottom-up; images top-down.
-  const size_t row = static_cast<size_t>(p.width) * 4;
-  std::vector<uint8_t> tmp(row);
-  for (int y = 0; y < p.height / 2; ++y) {
-    uint8_t* a = &img.rgba[y * row];
-    uint8_t* b = &img.rgba[(p.height - 1 - y) * row];
-    std::copy(a, a + row, tmp.data());
-    std::copy(b, b + row, a);
-    std::copy(tmp.data(), tmp.data() + row, b);
-  }
-  for (size_t k = 3; k < img.rgba.size(); k += 4) img.rgba[k] = 255;
   draw_overlays(img, p);
   return img;
 }

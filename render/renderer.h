@@ -39,7 +39,9 @@ struct Style {
 
 struct Picture {
   int width = 1280, height = 720;
-  int samples = 4;  // multisampling (llvmpipe offers 4 at most)
+  // 1: analytic edge antialiasing (balls sorted back to front and blended); 2-4: multisampling
+  // with alpha to coverage (llvmpipe offers 4 at most).
+  int samples = 1;
   CameraSpec camera;
   Style style;
   std::vector<CellView> cells;

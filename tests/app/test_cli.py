@@ -12,9 +12,12 @@ VIBROBOX = os.environ["VIBROBOX"]
 SOURCE = os.environ["SOURCE"]
 
 
-def vibrobox(*args, cwd=None):
-    return subprocess.run([VIBROBOX, *args], capture_output=True, text=True, cwd=cwd,
-                          env={k: v for k, v in os.environ.items() if k != "DISPLAY"})
+def vibrobox(*args, cwd=None, env_display=None):
+    # No display: rendering must not need one (a bogus DISPLAY must not matter either).
+    env = {k: v for k, v in os.environ.items() if k != "DISPLAY"}
+    if env_display:
+        env["DISPLAY"] = env_display
+    return subprocess.run([VIBROBOX, *args], capture_output=True, text=True, cwd=cwd, env=env)
 
 
 class Cli(unittest.TestCase):
@@ -106,6 +109,47 @@ class Cli(unittest.TestCase):
             r = vibrobox("stats", junk)
             self.assertEqual(r.returncode, 1)
             self.assertIn("not an HDF5 file", r.stderr)
+
+    def test_images_at_perigee_and_apogee(self):
+        scene = '''
+name = "pic"
+[gas]
+N = 300
+[run]
+collisions = 3000
+warmup = 3000
+[data]
+trajectory = false
+[[image]]
+size = [320, 240]
+[[image]]
+name = "late"
+times = [500.0]
+camera = "oblique"
+color = "speed"
+'''
+        with tempfile.TemporaryDirectory() as tmp:
+            path = os.path.join(tmp, "pic.toml")
+            with open(path, "w") as f:
+                f.write(scene)
+            r = vibrobox("run", path, "--out", tmp, env_display=":99")
+            self.assertEqual(r.returncode, 0, r.stderr)
+            for name in ["pic-perigee.png", "pic-apogee.png", "late-t500.png"]:
+                png = os.path.join(tmp, name)
+                self.assertTrue(os.path.exists(png), name)
+                with open(png, "rb") as f:
+                    data = f.read()
+                self.assertEqual(data[:8], b"\x89PNG\r\n\x1a\n")
+                self.assertIn(b"seed", data)  # the text chunks
+            from PIL import Image
+            a = Image.open(os.path.join(tmp, "pic-perigee.png"))
+            self.assertEqual(a.size, (320, 240))
+            b = Image.open(os.path.join(tmp, "pic-apogee.png"))
+            self.assertNotEqual(a.tobytes(), b.tobytes())
+            # No image: no GL context, and the log says so.
+            r = vibrobox("run", os.path.join(SOURCE, "scenes/default.toml"), "--out", tmp,
+                         "--set", "run.collisions=1000", "--set", "run.warmup=0")
+            self.assertIn("no OpenGL context", r.stderr)
 
     def test_single_ball_runs_on_time(self):
         scene = os.path.join(SOURCE, "scenes/default.toml")

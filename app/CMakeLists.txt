@@ -1,6 +1,7 @@
 # The scene pipeline and the command line; the executable itself is one line.
 add_library(vibrobox_app STATIC
   cli.cpp
+  figures.cpp
   images.cpp
   output.cpp
   param_reader.cpp

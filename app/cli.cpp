@@ -2,8 +2,11 @@
 
 #include <CLI/CLI.hpp>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 
+#include "app/figures.h"
+#include "app/output.h"
 #include "app/param_reader.h"
 #include "app/pipeline.h"
 #include "app/scene.h"
@@ -31,6 +34,15 @@ int main_cli(int argc, char** argv) {
   check->add_option("scene", scene_path, "scene file (TOML)")->required();
   check->add_option("--set", overrides, "override a scene key: KEY=VALUE (repeatable)");
 
+  std::vector<std::string> plot_files;
+  std::string figure, format = "png";
+  CLI::App* plot = cli.add_subcommand("plot", "draw a figure from data files, without simulating");
+  plot->add_option("files", plot_files, "data files (.h5)")->required();
+  plot->add_option("--figure", figure, "figure name")->required()->check(CLI::IsMember(figure_names()));
+  plot->add_option("--format", format, "png, pdf or svg")->check(CLI::IsMember({"png", "pdf", "svg"}));
+  plot->add_option("--out", out_dir, "output folder (default: the first file's)");
+  plot->add_flag("--force", force, "overwrite an existing figure");
+
   std::string data_path;
   CLI::App* stats = cli.add_subcommand("stats", "summarise the statistics of a data file");
   stats->add_option("file", data_path, "data file (.h5)")->required();
@@ -54,6 +66,18 @@ int main_cli(int argc, char** argv) {
       std::printf("%s: ok (%s, N = %d, e = %g, drive %s, V_e = %g)\n", scene_path.c_str(),
                   scene.name.c_str(), scene.gas.n, scene.gas.e, scene.drive.law.c_str(),
                   scene.drive.v_scale());
+      return 0;
+    }
+    if (*plot) {
+      std::vector<RunData> runs;
+      for (const auto& f : plot_files) runs.push_back(read_run_data(f));
+      const std::filesystem::path dir =
+          out_dir.empty() ? std::filesystem::path(plot_files[0]).parent_path() : std::filesystem::path(out_dir);
+      if (!dir.empty()) std::filesystem::create_directories(dir);
+      OutputFile file(dir / (figure + "." + format), force);
+      render::save_figure(make_figure(figure, runs), file.temp_path().string(), format);
+      file.commit();
+      std::printf("%s\n", file.final_path().string().c_str());
       return 0;
     }
     if (*stats) {

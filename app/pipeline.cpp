@@ -65,7 +65,12 @@ void attach_outputs(CellRun& c, const Scene& scene, const std::filesystem::path&
                     const RunOptions& options) {
   if (!scene.data.trajectory && !scene.data.stats) return;
   c.data_file = std::make_unique<OutputFile>(path, options.force);
-  sim::H5mdHeader header{std::string("0.1.0"), scene.resolved_toml(), scene.flattened(),
+  // The parameters of this cell, flattened as for a scene of one cell, and the whole scene.
+  Scene single = scene;
+  single.cells = {c.spec};
+  single.gas = c.spec.gas, single.drive = c.spec.drive, single.run = c.spec.run;
+  single.multi_cell = false;
+  sim::H5mdHeader header{std::string("0.1.0"), scene.resolved_toml(), single.flattened(),
                          c.spec.gas.box, c.spec.gas.n, scene.data.trajectory};
   c.writer = std::make_unique<sim::H5mdWriter>(c.data_file->temp_path().string(), header);
   c.kernel.subscribe(snapshot_rule(c.spec.run), [w = c.writer.get()](const sim::Frame& f) { w->write(f); });

@@ -20,6 +20,8 @@ find_package(PNG REQUIRED)
 
 add_library(vibrobox_render STATIC
   camera.cpp
+  plot.cpp
+  ticks.cpp
   colormap.cpp
   gl_functions.cpp
   osmesa_context.cpp

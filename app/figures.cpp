@@ -1,0 +1,226 @@
+#include "app/figures.h"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <stdexcept>
+
+#include "sim/hdf5.h"
+
+namespace app {
+namespace {
+
+using render::Rgb;
+
+// The paper's curve colours, in order: red, blue, blue-green, black, grey, green, purple, yellow.
+const Rgb kColours[] = {{0.85f, 0.10f, 0.10f}, {0.10f, 0.25f, 0.85f}, {0.00f, 0.60f, 0.60f},
+                        {0.00f, 0.00f, 0.00f}, {0.55f, 0.55f, 0.55f}, {0.10f, 0.60f, 0.10f},
+                        {0.55f, 0.10f, 0.65f}, {0.85f, 0.70f, 0.00f}};
+// Line styles of the 4 windows: solid, dashed, dotted, dash-dot.
+const std::vector<double> kDashes[] = {{}, {5, 3}, {1, 2.5}, {6, 2.5, 1, 2.5}};
+
+std::string fmt(const char* f, double x) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, f, x);
+  return buf;
+}
+
+std::string law_short(const sim::DriveParams& d) {
+  const bool sym = std::abs(d.asymmetry - 0.5) < 1e-9;
+  if (d.law == "sawtooth") return sym ? "ST Sym" : "ST Nsym";
+  if (d.law == "biparabolic") return sym ? "BP Sym" : "BP Nsym";
+  if (d.law == "thermal") return "thermal";
+  return d.law;
+}
+
+// The pdf position of a run nearest to z; -1 if none within half a bin.
+int position_near(const sim::PdfTable& p, double z, double bin) {
+  int best = -1;
+  double d = bin / 2 + 1e-9;
+  for (size_t k = 0; k < p.z.size(); ++k)
+    if (std::abs(p.z[k] - z) <= d) d = std::abs(p.z[k] - z), best = static_cast<int>(k);
+  return best;
+}
+
+// A pdf panel: p(v | z) at the given positions (fractions of L), whole run.
+render::Panel pdf_panel(const RunData& r, int component, const std::vector<double>& fractions,
+                        const std::vector<std::string>& names, bool log) {
+  const sim::PdfTable& p = r.stats.pdf[component];
+  const char* comp = component == 0 ? "z" : (component == 1 ? "x" : "y");
+  render::Panel panel;
+  panel.title = r.title;
+  panel.x.label = std::string("V_") + comp + " / V_e";
+  panel.y.label = std::string("p(V_") + comp + " | z)";
+  panel.y.log = log;
+  const double bin = r.stats.z.size() > 1 ? r.stats.z[1] - r.stats.z[0] : 1.0;
+  const double ve = r.meta.v_e > 0 ? r.meta.v_e : 1.0;
+  std::string missing;
+  for (size_t i = 0; i < fractions.size(); ++i) {
+    const int k = position_near(p, fractions[i] * r.height, bin);
+    if (k < 0) {
+      missing += (missing.empty() ? "" : ", ") + names[i];
+      continue;
+    }
+    render::Series s;
+    s.color = kColours[i % 8];
+    s.label = "z = " + names[i];
+    for (int b = 0; b < p.bins; ++b) {
+      s.x.push_back(p.v[b] / ve);
+      s.y.push_back(p.at(p.rows - 1, k, b) * ve);
+    }
+    panel.series.push_back(std::move(s));
+  }
+  if (!missing.empty()) panel.note = panel.series.empty() ? "no pdf at these z in this file" : "";
+  if (log) panel.y.lo = 1e-4;
+  return panel;
+}
+
+// Profiles along z (pair averages) of the 4 windows: name_plus and name_minus.
+render::Panel window_panel(const RunData& r, const std::string& name, const std::string& symbol) {
+  render::Panel panel;
+  panel.title = r.title;
+  panel.x.label = "z";
+  panel.y.label = symbol + "_{+}, " + symbol + "_{−}";
+  for (int sign = 0; sign < 2; ++sign) {
+    const sim::Table& t = r.stats.pairs.at(name + (sign == 0 ? "_plus" : "_minus"));
+    for (int w = 0; w < std::min(4, t.rows - 1); ++w) {
+      render::Series s;
+      s.color = kColours[sign];
+      s.dash = kDashes[w];
+      s.width = 1.3;
+      s.label = symbol + (sign == 0 ? "_{+}" : "_{−}") + " window " + std::to_string(w + 1);
+      for (int c = 0; c < t.cols; ++c) {
+        s.x.push_back(r.stats.z_pair[c]);
+        s.y.push_back(t.at(w, c));
+      }
+      panel.series.push_back(std::move(s));
+    }
+  }
+  return panel;
+}
+
+// Whole-run profiles along z with error bands: each name with its label and colour index.
+render::Panel profile_panel(const RunData& r, const std::vector<std::pair<std::string, std::string>>& names,
+                            const std::string& ylabel) {
+  render::Panel panel;
+  panel.title = r.title;
+  panel.x.label = "z";
+  panel.y.label = ylabel;
+  int colour = 0;
+  for (const auto& [name, label] : names) {
+    const sim::Table& t = r.stats.pairs.at(name);
+    render::Series s;
+    s.color = kColours[colour++ % 8];
+    s.label = label;
+    s.band = true;
+    for (int c = 0; c < t.cols; ++c) {
+      s.x.push_back(r.stats.z_pair[c]);
+      s.y.push_back(t.at(t.rows - 1, c));
+      s.err.push_back(t.err(t.rows - 1, c));
+    }
+    panel.series.push_back(std::move(s));
+  }
+  return panel;
+}
+
+render::Panel drive_panel(const RunData& r) {
+  render::Panel panel;
+  panel.title = "drive laws (b = " + fmt("%g", r.drive.amplitude) + ", T = " + fmt("%g", r.drive.period) + ")";
+  panel.x.label = "t / T";
+  panel.y.label = "s(t) / b";
+  panel.y.lo = -1.15, panel.y.hi = 1.15;
+  const double alpha = std::abs(r.drive.asymmetry - 0.5) > 1e-9 ? r.drive.asymmetry : 0.25;
+  struct Law {
+    const char* law;
+    double a;
+    const char* label;
+  };
+  const Law laws[] = {{"sawtooth", 0.5, "ST Sym"}, {"sawtooth", alpha, "ST Nsym"},
+                      {"biparabolic", 0.5, "BP Sym"}, {"biparabolic", alpha, "BP Nsym"},
+                      {"static", 0.5, "thermal (static walls)"}};
+  int colour = 0;
+  for (const Law& l : laws) {
+    sim::DriveParams d = r.drive;
+    d.law = l.law, d.asymmetry = l.a;
+    const auto w = sim::make_wall_law(d, r.height);
+    render::Series s;
+    s.color = kColours[colour++];
+    s.label = std::string(l.label) + (l.a != 0.5 ? " (α = " + fmt("%g", l.a) + ")" : "");
+    for (int k = 0; k <= 400; ++k) {
+      const double t = k / 400.0;
+      s.x.push_back(t);
+      s.y.push_back(w->offset(t * d.period) / (d.amplitude > 0 ? d.amplitude : 1.0));
+    }
+    panel.series.push_back(std::move(s));
+  }
+  return panel;
+}
+
+const std::vector<double> kFig3 = {1.0 / 10, 3.0 / 10, 1.0 / 2, 7.0 / 10, 9.0 / 10};
+const std::vector<std::string> kFig3Names = {"L/10", "3L/10", "L/2", "7L/10", "9L/10"};
+const std::vector<double> kFig4 = {1.0 / 30, 1.0 / 10, 1.0 / 6, 7.0 / 30, 3.0 / 10, 11.0 / 30, 13.0 / 30, 1.0 / 2};
+const std::vector<std::string> kFig4Names = {"L/30", "L/10", "L/6", "7L/30", "3L/10", "11L/30", "13L/30", "L/2"};
+
+}  // namespace
+
+const std::vector<std::string>& figure_names() {
+  static const std::vector<std::string> names = {"fig3a", "fig3b", "fig3c", "fig4a", "fig4b",
+                                                 "fig4c", "fig5", "fig6"};
+  return names;
+}
+
+int figure_inputs(const std::string& name) { return name == "fig5" || name == "fig6" ? 2 : 1; }
+
+render::Figure make_figure(const std::string& name, const std::vector<RunData>& runs) {
+  const int need = figure_inputs(name);
+  if (static_cast<int>(runs.size()) != need)
+    throw std::runtime_error("figure " + name + " takes " + std::to_string(need) + " data file" +
+                             (need > 1 ? "s" : "") + ", got " + std::to_string(runs.size()));
+  render::Figure f;
+  const RunData& r = runs[0];
+  if (name == "fig3a") f.panels.push_back(drive_panel(r));
+  else if (name == "fig3b") f.panels.push_back(pdf_panel(r, 1, kFig3, kFig3Names, false));
+  else if (name == "fig3c") f.panels.push_back(pdf_panel(r, 0, kFig3, kFig3Names, false));
+  else if (name == "fig4a") f.panels.push_back(pdf_panel(r, 0, kFig4, kFig4Names, true));
+  else if (name == "fig4b") f.panels.push_back(window_panel(r, "P", "P"));
+  else if (name == "fig4c") f.panels.push_back(window_panel(r, "T", "T"));
+  else if (name == "fig5") {
+    f.cols = 2, f.width = 1500;
+    for (const RunData& run : runs) f.panels.push_back(pdf_panel(run, 0, kFig4, kFig4Names, true));
+  } else if (name == "fig6") {
+    f.cols = 2, f.rows = 3, f.width = 1400, f.height = 1500;
+    for (int row = 0; row < 3; ++row)
+      for (const RunData& run : runs) {
+        if (row == 0)
+          f.panels.push_back(profile_panel(run, {{"n", "N"}, {"N_plus", "N_{+}"}, {"N_minus", "N_{−}"}}, "N, N_{+}, N_{−}"));
+        else if (row == 1)
+          f.panels.push_back(profile_panel(run, {{"T_plus", "T_{+}"}, {"T_minus", "T_{−}"}}, "T_{+}, T_{−}"));
+        else
+          f.panels.push_back(profile_panel(run, {{"P_plus", "P_{+}"}, {"P_minus", "P_{−}"}}, "P_{+}, P_{−}"));
+      }
+  } else {
+    throw std::runtime_error("unknown figure '" + name + "'");
+  }
+  return f;
+}
+
+RunData read_run_data(const std::string& path) {
+  if (!std::filesystem::exists(path)) throw std::runtime_error(path + ": no such file");
+  if (H5Fis_hdf5(path.c_str()) <= 0) throw std::runtime_error(path + ": not an HDF5 file");
+  RunData r;
+  r.path = path;
+  sim::h5::Handle file = sim::h5::open_file(path);
+  r.stats = sim::read_stats(file.id(), &r.meta);
+  sim::h5::Handle params = sim::h5::open_group(file.id(), "parameters");
+  r.drive.law = sim::h5::read_string_attribute(params.id(), "drive.law");
+  r.drive.amplitude = sim::h5::read_double_attribute(params.id(), "drive.amplitude");
+  r.drive.period = sim::h5::read_double_attribute(params.id(), "drive.period");
+  r.drive.asymmetry = sim::h5::read_double_attribute(params.id(), "drive.asymmetry");
+  const int n = static_cast<int>(sim::h5::read_double_attribute(params.id(), "gas.N"));
+  const double e = sim::h5::read_double_attribute(params.id(), "gas.e");
+  r.height = r.stats.z.empty() ? 60.0 : r.stats.z.back() + r.stats.z.front();  // bins are symmetric
+  r.title = law_short(r.drive) + ", N = " + std::to_string(n) + ", e = " + fmt("%g", e);
+  return r;
+}
+
+}  // namespace app

@@ -1,0 +1,36 @@
+// The paper's figures from stored statistics (PHYSICS.md gives the positions and colours):
+// fig3a (the drive laws over a period), fig3b / fig3c (linear p(Vx), p(Vz) at five z), fig4a
+// (log-linear p(Vz) at eight z), fig4b / fig4c (P+- and T+- along z for the 4 windows), fig5
+// (log-linear p(Vz) of two runs, e.g. BP Sym and thermal), fig6 (N, N+-, T+-, P+- of two runs
+// side by side).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "render/plot.h"
+#include "sim/drive.h"
+#include "sim/stats_io.h"
+
+namespace app {
+
+// A run as the plots need it: its statistics, and its drive as the data file says.
+struct RunData {
+  std::string path, title;  // title: "ST Sym, N = 1200, e = 0.8"
+  sim::StatsResult stats;
+  sim::StatsMeta meta;
+  sim::DriveParams drive;
+  double height = 60.0;  // Lz
+};
+
+const std::vector<std::string>& figure_names();
+// How many runs (data files) the figure takes.
+int figure_inputs(const std::string& name);
+
+// Throws std::runtime_error when the runs do not fit the figure (how many, what they hold).
+render::Figure make_figure(const std::string& name, const std::vector<RunData>& runs);
+
+// Reads a data file's statistics and drive; throws with a clear message when it is broken.
+RunData read_run_data(const std::string& path);
+
+}  // namespace app

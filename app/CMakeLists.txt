@@ -3,8 +3,10 @@ add_library(vibrobox_app STATIC
   cli.cpp
   figures.cpp
   images.cpp
+  movies.cpp
   output.cpp
   param_reader.cpp
+  picture.cpp
   pipeline.cpp
   progress.cpp
   scene.cpp

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "app/picture.h"
 #include "render/renderer.h"
 
 namespace app {
@@ -47,14 +48,12 @@ ImageJobs::ImageJobs(const Scene& scene, const std::vector<sim::Kernel*>& kernel
       for (size_t i = 0; i < kernels.size(); ++i) {
         Capture* c = &job->cells[i];
         const sim::WallLaw* cell_law = &kernels[i]->law();
-        const double period = cell_law->period();
         kernels[i]->subscribe(sim::SamplingRule::once_after(std::max(0.0, time - kernels[i]->time())),
-                              [c, cell_law, period](const sim::Frame& f) {
+                              [c, cell_law](const sim::Frame& f) {
+                                const CellState state = state_of(f, *cell_law);
                                 c->taken = true;
-                                c->time = f.time, c->phase = f.phase, c->offset = f.wall_offset;
-                                // Which way the cell is about to move (0 at rest).
-                                const double local = f.time - std::floor(f.time / period) * period;
-                                c->direction = cell_law->offset(local + 0.01 * period) - f.wall_offset;
+                                c->time = state.time, c->phase = state.phase, c->offset = state.offset;
+                                c->direction = state.direction;
                                 c->r.assign(f.positions.begin(), f.positions.end());
                                 c->v.assign(f.velocities.begin(), f.velocities.end());
                               });
@@ -84,36 +83,13 @@ void ImageJobs::finish(const std::vector<sim::Kernel*>& kernels, bool quiet) {
   const render::TextChunks text = {{"Software", "vibrobox 0.1.0"}, {"scene", scene_.resolved_toml()}, {"seed", seeds}};
   for (const auto& job : jobs_) {
     const ImageSpec& spec = *job->spec;
-    render::Picture p;
-    p.width = spec.width, p.height = spec.height, p.samples = spec.samples;
-    p.camera = spec.camera;
-    p.style.color_by = spec.color;
-    p.style.color_range = spec.color_range;
-    p.style.lighting = spec.lighting;
-    p.style.labels = spec.labels;
-    p.style.legend = spec.legend;
-    p.style.legend_title = spec.color == "vz" ? "V_z" : "|V|";
+    std::vector<CellState> cells;
     for (size_t i = 0; i < kernels.size(); ++i) {
       const Capture& c = job->cells[i];
       if (!c.taken) throw std::runtime_error("image " + spec.name + ": no frame at t = " + format("%g", job->time));
-      render::CellView v;
-      v.box = scene_.cells[i].gas.box;
-      v.wall_offset = c.offset;
-      v.wall_speed = c.direction;
-      v.reach = kernels[i]->law().reach();
-      v.positions = c.r;
-      v.velocities = c.v;
-      v.label = scene_.cells[i].label;
-      p.cells.push_back(v);
+      cells.push_back({c.r, c.v, c.time, c.phase, c.offset, c.direction});
     }
-    if (spec.overlay) {
-      const CellScene& c0 = scene_.cells[0];
-      const Capture& k0 = job->cells[0];
-      p.text.push_back("t = " + format("%.2f", k0.time) + "   phase " + format("%.2f", k0.phase) +
-                       (job->moment[0] == 't' ? "" : " (" + job->moment + ")"));
-      p.text.push_back("e = " + format("%g", c0.gas.e) + "   " + c0.drive.law + "   V_e = " +
-                       format("%g", c0.drive.v_scale()));
-    }
+    const render::Picture p = picture_of(scene_, spec, kernels, cells, job->moment);
     render::write_png(job->file->temp_path().string(), renderer.render(p), text);
     job->file->commit();
     if (!quiet) std::fprintf(stderr, "vibrobox: wrote %s\n", job->file->final_path().string().c_str());

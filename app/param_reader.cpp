@@ -179,6 +179,8 @@ std::array<double, 3> Section::vec3(const std::string& key, const std::array<dou
 }
 
 Section& Section::table(const std::string& key) {
+  for (auto& [k, child] : children_)
+    if (k == key) return child;  // asked before: the same section, with what it has learnt
   const toml::node* n = lookup(key);
   if (n && !n->is_table()) fail(key, "expected a table [" + qualified(key) + "], got " + type_name(*n));
   children_.emplace_back(key, Section(n ? n->as_table() : nullptr, qualified(key), file_));

@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "app/images.h"
+#include "app/movies.h"
 #include "app/output.h"
 #include "app/progress.h"
 #include "sim/h5md.h"
@@ -43,6 +44,8 @@ struct CellRun {
   std::unique_ptr<OutputFile> data_file;
   std::unique_ptr<sim::H5mdWriter> writer;
   std::unique_ptr<sim::StatsAccumulator> stats;
+  uint64_t start_collisions = 0;  // where the run proper begins (after the warm-up)
+  double start_time = 0.0;
 };
 
 std::string cell_tag(const Scene& scene, size_t i) {
@@ -91,8 +94,8 @@ void attach_outputs(CellRun& c, const Scene& scene, const std::filesystem::path&
 bool run_cell(CellRun& c, const std::string& tag, bool quiet) {
   const RunSettings& run = c.spec.run;
   sim::Kernel& k = c.kernel;
-  const uint64_t c0 = k.collisions();
-  const double t0 = k.time();
+  const uint64_t c0 = c.start_collisions;  // counted from the end of the warm-up
+  const double t0 = c.start_time;
   const bool on_time = run.collisions == 0;
   Progress p("run" + tag, on_time ? *run.time : static_cast<double>(run.collisions), quiet);
   const uint64_t chunk = std::max<uint64_t>(1, run.collisions / 200);
@@ -167,7 +170,7 @@ int run_scene(const Scene& scene, const RunOptions& options) {
   std::vector<std::unique_ptr<CellRun>> cells;
   for (size_t i = 0; i < scene.cells.size(); ++i) {
     const CellScene& spec = scene.cells[i];
-    cells.push_back(std::make_unique<CellRun>(CellRun{spec, make_kernel(spec), nullptr, nullptr, nullptr}));
+    cells.push_back(std::make_unique<CellRun>(CellRun{spec, make_kernel(spec), nullptr, nullptr, nullptr, 0, 0.0}));
     log(quiet, "vibrobox: " + scene.name + cell_tag(scene, i) + ": N = " + std::to_string(spec.gas.n) +
                    ", e = " + std::to_string(spec.gas.e) + ", drive " + spec.drive.law +
                    ", V_e = " + std::to_string(spec.drive.v_scale()));
@@ -177,10 +180,15 @@ int run_scene(const Scene& scene, const RunOptions& options) {
   else if (!scene.data.trajectory)
     log(quiet, "vibrobox: data.trajectory = false: positions and velocities not stored");
   if (!scene.data.stats) log(quiet, "vibrobox: data.stats = false: no statistics accumulated");
-  if (scene.images.empty()) log(quiet, "vibrobox: no [[image]]: no OpenGL context created");
+  if (scene.images.empty() && scene.movies.empty())
+    log(quiet, "vibrobox: no [[image]] or [[movie]]: no OpenGL context created");
 
   // Warm up every cell, then attach the outputs and the image captures.
-  for (size_t i = 0; i < cells.size(); ++i) warm_up(*cells[i], cell_tag(scene, i), quiet);
+  for (size_t i = 0; i < cells.size(); ++i) {
+    warm_up(*cells[i], cell_tag(scene, i), quiet);
+    cells[i]->start_collisions = cells[i]->kernel.collisions();
+    cells[i]->start_time = cells[i]->kernel.time();
+  }
   if (interrupted) return 130;
   for (size_t i = 0; i < cells.size(); ++i) {
     const std::string stem = scene.name + (cells.size() > 1 ? "-cell" + std::to_string(i + 1) : "");
@@ -189,6 +197,11 @@ int run_scene(const Scene& scene, const RunOptions& options) {
   std::vector<sim::Kernel*> kernels;
   for (auto& c : cells) kernels.push_back(&c->kernel);
   ImageJobs images(scene, kernels, dir, options.force);
+  if (!make_movies(scene, kernels, dir, options.force, quiet, interrupted)) {
+    log(quiet, "vibrobox: interrupted; the movies keep the frames encoded so far, no data file kept");
+    return 130;
+  }
+  if (scene.movies.empty()) log(quiet, "vibrobox: no [[movie]]: no frames rendered or encoded");
 
   for (size_t i = 0; i < cells.size(); ++i)
     if (!run_cell(*cells[i], cell_tag(scene, i), quiet)) {

@@ -102,10 +102,12 @@ void read_gas(Section& gas, Section& drive, sim::GasParams& g, sim::DriveParams&
     drive.fail("amplitude", "must be > 0 for a moving wall (use law = \"static\" for fixed walls)");
 }
 
-void read_run(Section& r, int64_t n, double period, RunSettings& run) {
+void read_run(Section& r, int64_t n, double period, const std::string& quality, RunSettings& run) {
   run.time = r.optional_number("time", {0.0, kInf, true});
-  // N = 1 has no ball-ball collisions: such a run stops on time (default 1000 periods).
-  const int64_t default_collisions = run.time ? 0 : (n > 1 ? 100 * n : 0);
+  // N = 1 has no ball-ball collisions: such a run stops on time (default 1000 periods). The
+  // paper's length is 100 N collisions; a draft is 20 N.
+  const int64_t per_ball = quality == "draft" ? 20 : 100;
+  const int64_t default_collisions = run.time ? 0 : (n > 1 ? per_ball * n : 0);
   if (n == 1 && !run.time) run.time = 1000.0 * period;
   run.collisions = r.integer("collisions", default_collisions, 0, INT64_MAX / 2);
   if (n == 1 && run.collisions > 0) r.fail("collisions", "a single ball has no ball-ball collisions: use run.time");
@@ -130,12 +132,12 @@ void read_run(Section& r, int64_t n, double period, RunSettings& run) {
 
 // One cell from its sections (each may fall back on the scene's).
 CellScene read_cell(Section& where, Section& gas, Section& drive, Section& run, const sim::Vec3& box,
-                    std::string& mode) {
+                    const std::string& quality, std::string& mode) {
   CellScene c;
   c.gas.box = box;
   read_drive(drive, box.z(), c.drive, mode);  // first: T_init defaults to V_e^2
   read_gas(gas, drive, c.gas, c.drive);
-  read_run(run, c.gas.n, c.drive.period, c.run);
+  read_run(run, c.gas.n, c.drive.period, quality, c.run);
   c.label = where.string("label", "N = " + std::to_string(c.gas.n));
   return c;
 }
@@ -159,18 +161,20 @@ void read_cells(Section& top, const toml::table& root, Scene& s) {
       cg.set_fallback(&gas);
       cd.set_fallback(&drive);
       cr.set_fallback(&run);
-      s.cells.push_back(read_cell(*c, cg, cd, cr, read_size(*c), s.mode));
+      s.cells.push_back(read_cell(*c, cg, cd, cr, read_size(*c), s.quality, s.mode));
     }
     if (s.cells.empty()) top.fail("cell", "a scene needs at least one cell");
     if (s.cells.size() > 16) top.fail("cell", "at most 16 cells side by side");
   } else {
     Section& c = top.table("cell");
-    s.cells.push_back(read_cell(c, gas, drive, run, read_size(c), s.mode));
+    s.cells.push_back(read_cell(c, gas, drive, run, read_size(c), s.quality, s.mode));
   }
   s.gas = s.cells[0].gas;
   s.drive = s.cells[0].drive;
   s.run = s.cells[0].run;
 }
+
+void read_look(Section& im, const Scene& s, ImageSpec& out, int width, int height);
 
 void read_image(Section& im, const Scene& s, int index, ImageSpec& out) {
   out.name = im.string("name", index == 0 ? s.name : s.name + "-" + std::to_string(index + 1));
@@ -199,6 +203,12 @@ void read_image(Section& im, const Scene& s, int index, ImageSpec& out) {
   }
   im.mark("phases");
   if (out.phases.empty() && out.times.empty()) im.fail("phases", "the image needs a phase or a time");
+  read_look(im, s, out, 1280, 720);
+}
+
+// Size, camera, colours and overlays: shared by [[image]] and [[movie]].
+void read_look(Section& im, const Scene& s, ImageSpec& out, int width, int height) {
+  out.width = width, out.height = height;
   if (im.has("size")) {
     const auto* a = im.raw()["size"].as_array();
     if (!a || a->size() != 2 || !(*a)[0].is_integer() || !(*a)[1].is_integer())
@@ -209,8 +219,9 @@ void read_image(Section& im, const Scene& s, int index, ImageSpec& out) {
       im.fail("size", "width and height must be in [16, 16384]");
   }
   im.mark("size");
-  out.camera.preset = im.choice("camera", "front", {"front", "oblique", "explicit"});
-  const std::string projection = im.choice("projection", out.camera.preset == "front" ? "orthographic" : "perspective",
+  out.camera.preset = im.choice("camera", "front", {"front", "side", "oblique", "explicit"});
+  const bool flat = out.camera.preset == "front" || out.camera.preset == "side";
+  const std::string projection = im.choice("projection", flat ? "orthographic" : "perspective",
                                            {"orthographic", "perspective"});
   out.camera.perspective = projection == "perspective";
   if (out.camera.preset == "explicit") {
@@ -232,6 +243,36 @@ void read_image(Section& im, const Scene& s, int index, ImageSpec& out) {
   out.labels = im.boolean("labels", true);
   out.legend = im.boolean("legend", true);
   out.overlay = im.boolean("overlay", true);
+}
+
+void read_movie(Section& m, const Scene& s, int index, MovieSpec& out) {
+  const bool paper = s.quality == "paper";
+  out.name = m.string("name", index == 0 ? s.name : s.name + "-" + std::to_string(index + 1));
+  if (!std::regex_match(out.name, std::regex("[A-Za-z0-9._-]+")))
+    m.fail("name", "use letters, digits, '.', '_' and '-' only");
+  out.duration = m.number("duration", 10.0, {0.0, 3600.0, true, false});
+  out.fps = static_cast<int>(m.integer("fps", 30, 1, 240));
+  out.frames = m.choice("frames", "time", {"time", "stroboscopic"});
+  out.time_per_second = m.number("time_per_second", s.drive.period, {0.0, kInf, true});
+  out.phase = m.number("phase", 0.0, {0.0, 1.0, false, true});
+  read_look(m, s, out.look, paper ? 1920 : 1280, paper ? 1080 : 720);
+  if (out.look.width % 2 || out.look.height % 2)
+    m.fail("size", "H.264 (yuv420p) needs an even width and height");
+  out.crf = static_cast<int>(m.integer("crf", paper ? 18 : 23, 0, 51));
+  out.preset = m.choice("preset", paper ? "slow" : "veryfast",
+                        {"ultrafast", "superfast", "veryfast", "faster", "fast", "medium", "slow", "slower", "veryslow"});
+  if (out.frame_count() < 1) m.fail("duration", "the movie has no frame at this fps");
+}
+
+void read_plot(Section& p, PlotSpec& out, size_t cells) {
+  const std::vector<std::string> figures = {"fig3a", "fig3b", "fig3c", "fig4a", "fig4b", "fig4c", "fig5", "fig6"};
+  out.figure = p.choice("figure", "fig4a", figures);
+  out.format = p.choice("format", "png", {"png", "pdf", "svg"});
+  out.name = p.string("name", out.figure);
+  if (!std::regex_match(out.name, std::regex("[A-Za-z0-9._-]+")))
+    p.fail("name", "use letters, digits, '.', '_' and '-' only");
+  if ((out.figure == "fig5" || out.figure == "fig6") && cells != 2)
+    p.fail("figure", "compares two runs: the scene needs two [[cell]]s");
 }
 // The paper's pdf positions: Fig. 3 (L/10, 3L/10, L/2, 7L/10, 9L/10) and Fig. 4a (L/30, L/10,
 // L/6, 7L/30, 3L/10, 11L/30, 13L/30, L/2), merged and sorted.
@@ -279,6 +320,8 @@ Scene read_scene(const toml::table& root, const std::string& file,
   s.name = top.string("name", default_name(file));
   if (!std::regex_match(s.name, std::regex("[A-Za-z0-9._-]+")))
     top.fail("name", "use letters, digits, '.', '_' and '-' only (it names the output files)");
+  // Quality first: it changes the defaults of the run length and of movies.
+  s.quality = top.table("run").choice("quality", "", {"", "draft", "paper"});
   read_cells(top, root, s);
   read_stats(top.table("stats"), s);
   const auto images = top.tables("image");
@@ -286,11 +329,21 @@ Scene read_scene(const toml::table& root, const std::string& file,
     s.images.emplace_back();
     read_image(*images[i], s, static_cast<int>(i), s.images.back());
   }
+  const auto movies = top.tables("movie");
+  for (size_t i = 0; i < movies.size(); ++i) {
+    s.movies.emplace_back();
+    read_movie(*movies[i], s, static_cast<int>(i), s.movies.back());
+  }
+  for (Section* p : top.tables("plot")) {
+    s.plots.emplace_back();
+    read_plot(*p, s.plots.back(), s.cells.size());
+  }
   Section& data = top.table("data");
   s.data.trajectory = data.boolean("trajectory", true);
   s.data.stats = data.boolean("stats", true);
   if (s.run.until_converged && !s.data.stats)
     top.table("run").fail("until_converged", "needs the statistics (data.stats = true)");
+  if (!s.plots.empty() && !s.data.stats) top.table("data").fail("stats", "the scene's [[plot]]s need the statistics");
   top.report_unused();
   return s;
 }
@@ -333,7 +386,7 @@ toml::table drive_table(const CellScene& c, const std::string& mode) {
           {"T0", d.t_lower}, {"T1", d.t_upper}, {"mode", mode}};
 }
 
-toml::table run_table(const RunSettings& run) {
+toml::table run_table(const RunSettings& run, const std::string& quality) {
   toml::table r{{"collisions", static_cast<int64_t>(run.collisions)},
                 {"warmup", static_cast<int64_t>(run.warmup)},
                 {"sampling", run.sampling},
@@ -341,6 +394,7 @@ toml::table run_table(const RunSettings& run) {
   if (run.time) r.insert("time", *run.time);
   if (run.snapshot_dt) r.insert("snapshot_dt", *run.snapshot_dt);
   if (run.until_converged) r.insert("until_converged", *run.until_converged);
+  if (!quality.empty()) r.insert("quality", quality);
   return r;
 }
 
@@ -384,12 +438,12 @@ std::string Scene::resolved_toml() const {
     t.insert("cell", toml::table{{"size", size_array(c.gas.box)}, {"label", c.label}});
     t.insert("gas", gas_table(c));
     t.insert("drive", drive_table(c, mode));
-    t.insert("run", run_table(c.run));
+    t.insert("run", run_table(c.run, quality));
   } else {
     toml::array a;
     for (const CellScene& c : cells)
       a.push_back(toml::table{{"size", size_array(c.gas.box)}, {"label", c.label}, {"gas", gas_table(c)},
-                              {"drive", drive_table(c, mode)}, {"run", run_table(c.run)}});
+                              {"drive", drive_table(c, mode)}, {"run", run_table(c.run, quality)}});
     t.insert("cell", a);
   }
   t.insert("stats", toml::table{{"bins", stats.bins},
@@ -404,6 +458,28 @@ std::string Scene::resolved_toml() const {
     toml::array a;
     for (const auto& im : images) a.push_back(image_table(im));
     t.insert("image", a);
+  }
+  if (!movies.empty()) {
+    toml::array a;
+    for (const auto& m : movies) {
+      toml::table mt = image_table(m.look);
+      mt.erase("phases");
+      mt.insert_or_assign("name", m.name);
+      mt.insert("duration", m.duration);
+      mt.insert("fps", m.fps);
+      mt.insert("frames", m.frames);
+      mt.insert("time_per_second", m.time_per_second);
+      mt.insert("phase", m.phase);
+      mt.insert("crf", m.crf);
+      mt.insert("preset", m.preset);
+      a.push_back(mt);
+    }
+    t.insert("movie", a);
+  }
+  if (!plots.empty()) {
+    toml::array a;
+    for (const auto& p : plots) a.push_back(toml::table{{"figure", p.figure}, {"format", p.format}, {"name", p.name}});
+    t.insert("plot", a);
   }
   std::ostringstream out;
   out << toml::toml_formatter(t) << "\n";

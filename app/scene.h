@@ -2,6 +2,7 @@
 // default filled in). scenes/README.md documents each key with its default and range.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -61,6 +62,28 @@ struct ImageSpec {
   bool lighting = true, labels = true, legend = true, overlay = true;
 };
 
+// A movie the scene asks for ([[movie]]), streamed from the kernels through the renderer into
+// the encoder.
+struct MovieSpec {
+  std::string name;
+  double duration = 10.0;        // seconds of video
+  int fps = 30;
+  std::string frames = "time";   // "time": uniform in simulated time; "stroboscopic": one per period
+  double time_per_second = 4.0;  // simulated time per second of video ("time" frames); default T
+  double phase = 0.0;            // drive phase of the stroboscopic frames
+  ImageSpec look;                // size, camera, colours, overlays (its phases/times unused)
+  int crf = 23;
+  std::string preset = "veryfast";
+  int64_t frame_count() const { return static_cast<int64_t>(std::llround(duration * fps)); }
+};
+
+// A figure the scene asks for ([[plot]]), drawn from the run's statistics when it ends.
+struct PlotSpec {
+  std::string figure;
+  std::string format = "png";
+  std::string name;  // file stem, default the figure's name
+};
+
 struct Scene {
   std::string name;
   std::string file;  // where it was read from
@@ -71,6 +94,9 @@ struct Scene {
   RunSettings run;
   std::vector<CellScene> cells;  // at least one
   std::vector<ImageSpec> images;
+  std::vector<MovieSpec> movies;
+  std::vector<PlotSpec> plots;
+  std::string quality = "draft";  // run.quality: presets for movies and run length
   bool multi_cell = false;       // written as [[cell]]
   StatsSettings stats;
   DataSettings data;

@@ -16,6 +16,7 @@ add_custom_command(
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavcodec libavformat libavutil libswscale)
 find_package(PNG REQUIRED)
 
 add_library(vibrobox_render STATIC
@@ -29,8 +30,9 @@ add_library(vibrobox_render STATIC
   png.cpp
   renderer.cpp
   shader.cpp
+  video.cpp
   ${shader_header}
 )
 target_include_directories(vibrobox_render PUBLIC ${PROJECT_SOURCE_DIR}
                            PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(vibrobox_render PUBLIC Eigen3::Eigen PkgConfig::CAIRO PNG::PNG ${CMAKE_DL_LIBS})
+target_link_libraries(vibrobox_render PUBLIC Eigen3::Eigen PkgConfig::CAIRO PkgConfig::FFMPEG PNG::PNG ${CMAKE_DL_LIBS})

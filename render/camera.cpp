@@ -52,6 +52,9 @@ Camera make_camera(const CameraSpec& spec, const Eigen::Vector3d& lo, const Eige
   bool persp = spec.perspective;
   if (spec.preset == "front") {
     eye = centre + Eigen::Vector3d(3.0 * radius, 0, 0);  // looking along -x: y right, z up
+  } else if (spec.preset == "side") {
+    eye = centre + Eigen::Vector3d(3.0 * radius, 0, 0);  // looking along -x: z right, y down
+    up = Eigen::Vector3d(0, -1, 0);
   } else if (spec.preset == "oblique") {
     eye = centre + 3.0 * radius * Eigen::Vector3d(-0.62, -0.50, 0.30).normalized();
     persp = true;

@@ -49,16 +49,17 @@ void centred_text(cairo_t* cr, const std::string& s, double x, double y) {
   cairo_show_text(cr, s.c_str());
 }
 
-// A vertical arrow of the given length centred at (x, y), pointing up when dir > 0.
-void arrow(cairo_t* cr, double x, double y, double length, int dir) {
-  const double tip = y - dir * length / 2, tail = y + dir * length / 2, head = length * 0.35;
+// An arrow of the given length centred at (x, y), pointing along the unit screen vector (dx, dy).
+void arrow(cairo_t* cr, double x, double y, double length, double dx, double dy) {
+  const double head = length * 0.35, half = length / 2;
+  const double tx = x + dx * half, ty = y + dy * half;  // tip
   cairo_set_line_width(cr, std::max(1.5, length * 0.09));
-  cairo_move_to(cr, x, tail);
-  cairo_line_to(cr, x, tip + dir * head * 0.6);
+  cairo_move_to(cr, x - dx * half, y - dy * half);
+  cairo_line_to(cr, tx - dx * head * 0.6, ty - dy * head * 0.6);
   cairo_stroke(cr);
-  cairo_move_to(cr, x, tip);
-  cairo_line_to(cr, x - head * 0.55, tip + dir * head);
-  cairo_line_to(cr, x + head * 0.55, tip + dir * head);
+  cairo_move_to(cr, tx, ty);
+  cairo_line_to(cr, tx - dx * head - dy * head * 0.55, ty - dy * head + dx * head * 0.55);
+  cairo_line_to(cr, tx - dx * head + dy * head * 0.55, ty - dy * head - dx * head * 0.55);
   cairo_close_path(cr);
   cairo_fill(cr);
 }
@@ -76,8 +77,13 @@ void labels(cairo_t* cr, const Picture& p) {
     cairo_text_extents(cr, c.label.c_str(), &e);
     const int dir = c.wall_speed > 0 ? 1 : (c.wall_speed < 0 ? -1 : 0);
     if (dir != 0) {
+      // The motion is along z: its direction on screen comes from the camera.
+      const Camera cam = Renderer::cell_camera(p, i);
+      const Eigen::Vector2d a = project(cam, Eigen::Vector3d(0, 0, 0), vp.w, vp.h);
+      const Eigen::Vector2d b = project(cam, Eigen::Vector3d(0, 0, 1), vp.w, vp.h);
+      const Eigen::Vector2d d = (b - a).normalized() * dir;
       cairo_set_source_rgb(cr, 0.75, 0.2, 0.1);
-      arrow(cr, cx + e.width / 2 + band * 0.45, cy, band * 0.62, dir);
+      arrow(cr, cx + e.width / 2 + band * 0.5, cy, band * 0.62, d.x(), d.y());
     }
   }
 }
@@ -121,21 +127,52 @@ void legend(cairo_t* cr, const Picture& p) {
 
 // Lines of text in the bottom-left corner, clear of the cells (their band is kept free when a
 // legend or text is drawn).
-void text_lines(cairo_t* cr, const Picture& p) {
+double text_lines(cairo_t* cr, const Picture& p) {
   const double size = std::max(9.0, p.height * 0.022);
   set_font(cr, size, false);
   cairo_set_source_rgb(cr, 0.15, 0.15, 0.15);
   double y = p.height - size * (0.5 + 1.3 * (p.text.size() - 1));
+  double right = 0;
   for (const auto& line : p.text) {
     cairo_move_to(cr, size * 0.6, y);
     cairo_show_text(cr, line.c_str());
+    cairo_text_extents_t e;
+    cairo_text_extents(cr, line.c_str(), &e);
+    right = std::max(right, size * 0.6 + e.x_advance);
     y += size * 1.3;
   }
+  return right;  // where the text ends
+}
+
+// A small plot of the drive over one period with a dot at the present phase, right of the text.
+void phase_indicator(cairo_t* cr, const Picture& p, double x0) {
+  const double band = p.height * 0.10, w = band * 1.6, h = band * 0.6;
+  const double y0 = p.height - band * 0.8;
+  cairo_set_source_rgb(cr, 0.6, 0.6, 0.6);
+  cairo_set_line_width(cr, 1.0);
+  cairo_rectangle(cr, x0, y0, w, h);
+  cairo_stroke(cr);
+  const size_t n = p.drive_curve.size();
+  cairo_set_source_rgb(cr, 0.25, 0.25, 0.3);
+  cairo_set_line_width(cr, std::max(1.0, band * 0.025));
+  for (size_t k = 0; k < n; ++k) {
+    const double x = x0 + w * k / (n - 1), y = y0 + h * (0.5 - 0.42 * p.drive_curve[k]);
+    if (k == 0) cairo_move_to(cr, x, y); else cairo_line_to(cr, x, y);
+  }
+  cairo_stroke(cr);
+  const double f = p.phase * (n - 1);
+  const size_t k = std::min(n - 2, static_cast<size_t>(f));
+  const double s = p.drive_curve[k] + (f - k) * (p.drive_curve[k + 1] - p.drive_curve[k]);
+  cairo_set_source_rgb(cr, 0.75, 0.2, 0.1);
+  cairo_arc(cr, x0 + w * p.phase, y0 + h * (0.5 - 0.42 * s), std::max(2.0, band * 0.06), 0, 2 * M_PI);
+  cairo_fill(cr);
 }
 
 void bottom_band(cairo_t* cr, const Picture& p) {
   if (p.style.legend && p.style.color_by != "uniform") legend(cr, p);
-  if (!p.text.empty()) text_lines(cr, p);
+  double right = 0;
+  if (!p.text.empty()) right = text_lines(cr, p);
+  if (p.phase >= 0 && p.drive_curve.size() >= 2) phase_indicator(cr, p, right + p.height * 0.03);
 }
 
 }  // namespace

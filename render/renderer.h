@@ -45,7 +45,10 @@ struct Picture {
   CameraSpec camera;
   Style style;
   std::vector<CellView> cells;
-  std::vector<std::string> text;  // overlay lines, top left
+  std::vector<std::string> text;  // overlay lines, bottom left
+  // Phase indicator (drawn when phase >= 0): the drive's offset over one period, in [-1, 1].
+  std::vector<double> drive_curve;
+  double phase = -1.0;
 };
 
 class Renderer {

@@ -73,9 +73,10 @@ int main_cli(int argc, char** argv) {
       for (const auto& f : plot_files) runs.push_back(read_run_data(f));
       const std::filesystem::path dir =
           out_dir.empty() ? std::filesystem::path(plot_files[0]).parent_path() : std::filesystem::path(out_dir);
+      const render::Figure fig = make_figure(figure, runs);  // refuses unfit inputs first
       if (!dir.empty()) std::filesystem::create_directories(dir);
       OutputFile file(dir / (figure + "." + format), force);
-      render::save_figure(make_figure(figure, runs), file.temp_path().string(), format);
+      render::save_figure(fig, file.temp_path().string(), format);
       file.commit();
       std::printf("%s\n", file.final_path().string().c_str());
       return 0;

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <memory>
 
+#include "app/figures.h"
 #include "app/images.h"
 #include "app/movies.h"
 #include "app/output.h"
@@ -141,6 +142,31 @@ void finish_outputs(CellRun& c, const Scene& scene, bool quiet) {
                  std::to_string(c.kernel.time()));
 }
 
+// The scene's figures, from the data files just written: a figure of one run for each cell, a
+// comparison of two runs from cells 1 and 2.
+void make_plots(const Scene& scene, const std::vector<std::unique_ptr<CellRun>>& cells,
+                const std::filesystem::path& dir, const RunOptions& options) {
+  if (scene.plots.empty()) return;
+  std::vector<RunData> runs;
+  for (const auto& c : cells) runs.push_back(read_run_data(c->data_file->final_path().string()));
+  for (const PlotSpec& p : scene.plots) {
+    std::vector<std::pair<std::string, std::vector<RunData>>> outputs;
+    if (figure_inputs(p.figure) == 2) {
+      outputs.emplace_back(p.name, std::vector<RunData>{runs[0], runs[1]});
+    } else {
+      for (size_t i = 0; i < runs.size(); ++i)
+        outputs.emplace_back(p.name + (runs.size() > 1 ? "-cell" + std::to_string(i + 1) : ""),
+                             std::vector<RunData>{runs[i]});
+    }
+    for (const auto& [stem, inputs] : outputs) {
+      OutputFile file(dir / (stem + "." + p.format), options.force);
+      render::save_figure(make_figure(p.figure, inputs), file.temp_path().string(), p.format);
+      file.commit();
+      log(options.quiet, "vibrobox: wrote " + file.final_path().string());
+    }
+  }
+}
+
 }  // namespace
 
 sim::StatsConfig stats_config(const Scene& scene) {
@@ -210,6 +236,7 @@ int run_scene(const Scene& scene, const RunOptions& options) {
     }
   images.finish(kernels, quiet);
   for (auto& c : cells) finish_outputs(*c, scene, quiet);
+  make_plots(scene, cells, dir, options);
   return 0;
 }
 

@@ -1,5 +1,6 @@
 # One gtest binary for every unit and physics test; the folders mirror the sources.
 add_executable(vibrobox_tests
+  render/test_plot.cpp
   render/test_renderer.cpp
   app/test_scene.cpp
   sim/test_event_queue.cpp
@@ -16,7 +17,7 @@ include(GoogleTest)
 gtest_discover_tests(vibrobox_tests DISCOVERY_TIMEOUT 60)
 
 # Tests written in Python run on Debian's interpreter, which has h5py and MDAnalysis.
-foreach(name cli h5md)
+foreach(name cli h5md outputs)
   add_test(NAME python.${name}
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/app/test_${name}.py -v)
   set_tests_properties(python.${name} PROPERTIES TIMEOUT 300

@@ -1,0 +1,168 @@
+"""Figures and movies as a user gets them: `vibrobox plot` in PNG, PDF and SVG; movie scenes checked
+with ffprobe and by decoding frames; Ctrl-C during a movie leaves a valid MP4 or none.
+
+Run by CTest with Debian's /usr/bin/python3; VIBROBOX names the binary, SOURCE the source tree.
+"""
+import json
+import os
+import signal
+import subprocess
+import tempfile
+import time
+import unittest
+import xml.etree.ElementTree as ET
+
+from PIL import Image
+
+VIBROBOX = os.environ["VIBROBOX"]
+SOURCE = os.environ["SOURCE"]
+
+
+def vibrobox(*args, **kw):
+    return subprocess.run([VIBROBOX, *args], capture_output=True, text=True, **kw)
+
+
+def ffprobe(path):
+    r = subprocess.run(["ffprobe", "-v", "error", "-count_frames", "-show_entries",
+                        "stream=codec_name,pix_fmt,width,height,nb_read_frames:format=duration",
+                        "-of", "json", path], capture_output=True, text=True)
+    if r.returncode != 0:
+        return None
+    info = json.loads(r.stdout)
+    return info["streams"][0], float(info["format"]["duration"])
+
+
+class Figures(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = tempfile.TemporaryDirectory()
+        scene = os.path.join(SOURCE, "scenes/default.toml")
+        r = vibrobox("run", scene, "--out", cls.tmp.name, "--quiet", "--set", "run.collisions=24000")
+        assert r.returncode == 0, r.stderr
+        cls.data = os.path.join(cls.tmp.name, "default.h5")
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.tmp.cleanup()
+
+    def test_every_single_run_figure_as_png(self):
+        for fig in ["fig3a", "fig3b", "fig3c", "fig4a", "fig4b", "fig4c"]:
+            r = vibrobox("plot", self.data, "--figure", fig, "--out", self.tmp.name, "--force")
+            self.assertEqual(r.returncode, 0, r.stderr)
+            with Image.open(os.path.join(self.tmp.name, fig + ".png")) as im:
+                self.assertEqual(im.size, (900, 600))
+                # Not blank: curves in colour.
+                colours = im.convert("RGB").getcolors(1 << 20)
+            self.assertGreater(len(colours), 50, fig)
+
+    def test_pdf_renders_with_pdftoppm(self):
+        r = vibrobox("plot", self.data, "--figure", "fig4a", "--format", "pdf", "--out", self.tmp.name, "--force")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        pdf = os.path.join(self.tmp.name, "fig4a.pdf")
+        out = os.path.join(self.tmp.name, "page")
+        subprocess.run(["pdftoppm", "-png", "-r", "50", pdf, out], check=True)
+        page = Image.open(out + "-1.png").convert("RGB")
+        self.assertGreater(len(page.getcolors(1 << 20)), 20)
+
+    def test_svg_is_well_formed_xml(self):
+        r = vibrobox("plot", self.data, "--figure", "fig4c", "--format", "svg", "--out", self.tmp.name, "--force")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        root = ET.parse(os.path.join(self.tmp.name, "fig4c.svg")).getroot()
+        self.assertTrue(root.tag.endswith("svg"))
+        self.assertGreater(len(list(root.iter())), 100)
+
+    def test_two_run_figures_and_bad_requests(self):
+        r = vibrobox("plot", self.data, self.data, "--figure", "fig6", "--out", self.tmp.name, "--force")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        with Image.open(os.path.join(self.tmp.name, "fig6.png")) as im:
+            self.assertEqual(im.size, (1400, 1500))
+        r = vibrobox("plot", self.data, "--figure", "fig6", "--out", self.tmp.name)
+        self.assertEqual(r.returncode, 1)
+        self.assertIn("takes 2 data files", r.stderr)
+        r = vibrobox("plot", self.data, "--figure", "fig4a", "--out", self.tmp.name)
+        self.assertNotEqual(r.returncode, 0)
+        self.assertIn("--force", r.stderr)  # exists already
+        r = vibrobox("plot", self.data, "--figure", "nope")
+        self.assertNotEqual(r.returncode, 0)
+
+
+MOVIE = """
+name = "clip"
+[gas]
+N = 600
+[run]
+warmup = 6000
+collisions = 600
+[data]
+trajectory = false
+stats = false
+[[movie]]
+duration = {duration}
+fps = 10
+size = [320, 240]
+camera = "side"
+preset = "ultrafast"
+"""
+
+
+class Movies(unittest.TestCase):
+    def test_movie_has_the_asked_codec_size_frames_and_duration(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            path = os.path.join(tmp, "clip.toml")
+            with open(path, "w") as f:
+                f.write(MOVIE.format(duration=2.0))
+            r = vibrobox("run", path, "--out", tmp)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            stream, duration = ffprobe(os.path.join(tmp, "clip.mp4"))
+            self.assertEqual(stream["codec_name"], "h264")
+            self.assertEqual(stream["pix_fmt"], "yuv420p")
+            self.assertEqual((stream["width"], stream["height"]), (320, 240))
+            self.assertEqual(int(stream["nb_read_frames"]), 20)
+            self.assertAlmostEqual(duration, 2.0, places=2)
+            # A decoded frame shows the balls: saturated colours inside the picture.
+            png = os.path.join(tmp, "f.png")
+            subprocess.run(["ffmpeg", "-v", "error", "-y", "-ss", "1.0", "-i",
+                            os.path.join(tmp, "clip.mp4"), "-frames:v", "1", png], check=True)
+            im = Image.open(png).convert("RGB")
+            w, h = im.size
+            pixels = [im.getpixel((x, y)) for x in range(20, w - 20, 2) for y in range(h // 4, 3 * h // 4, 2)]
+            coloured = [p for p in pixels if max(p) - min(p) > 60]
+            self.assertGreater(len(coloured), 50)
+            self.assertEqual(sorted(os.listdir(tmp)), ["clip.mp4", "clip.toml", "f.png"])
+
+    def test_odd_size_is_refused(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            path = os.path.join(tmp, "clip.toml")
+            with open(path, "w") as f:
+                f.write(MOVIE.format(duration=1.0).replace("[320, 240]", "[321, 240]"))
+            r = vibrobox("check", path)
+            self.assertEqual(r.returncode, 2)
+            self.assertIn("even width and height", r.stderr)
+
+    def test_ctrl_c_leaves_a_valid_movie_or_none(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            path = os.path.join(tmp, "clip.toml")
+            with open(path, "w") as f:
+                f.write(MOVIE.format(duration=600.0))
+            p = subprocess.Popen([VIBROBOX, "run", path, "--out", tmp, "--quiet"],
+                                 stderr=subprocess.PIPE, text=True)
+            deadline = time.time() + 60
+            # Wait until frames are being encoded, then interrupt.
+            while time.time() < deadline:
+                parts = [n for n in os.listdir(tmp) if n.startswith(".clip.mp4.part")]
+                if parts and os.path.getsize(os.path.join(tmp, parts[0])) > 20000:
+                    break
+                time.sleep(0.1)
+            p.send_signal(signal.SIGINT)
+            _, err = p.communicate(timeout=60)
+            self.assertEqual(p.returncode, 130, err)
+            names = os.listdir(tmp)
+            self.assertFalse([n for n in names if ".part" in n], names)
+            if "clip.mp4" in names:
+                probed = ffprobe(os.path.join(tmp, "clip.mp4"))
+                self.assertIsNotNone(probed, "the interrupted movie does not open")
+                self.assertGreater(int(probed[0]["nb_read_frames"]), 0)
+
+
+if __name__ == "__main__":
+    unittest.main()

@@ -1,0 +1,142 @@
+// Ticks, and figures drawn from known data: each curve's colour lies where its data map to.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "render/plot.h"
+#include "render/ticks.h"
+
+namespace {
+
+TEST(Ticks, LinearNiceSteps) {
+  const render::Ticks t = render::linear_ticks(0.0, 1.0);
+  EXPECT_DOUBLE_EQ(t.lo, 0.0);
+  EXPECT_DOUBLE_EQ(t.hi, 1.0);
+  ASSERT_EQ(t.major.size(), 6u);  // step 0.2
+  EXPECT_NEAR(t.major[1], 0.2, 1e-12);
+  EXPECT_EQ(t.labels[1], "0.2");
+  EXPECT_EQ(t.labels[0], "0.0");
+  EXPECT_EQ(t.minor.size(), 5u * 3u);  // a step of 2x10^k is cut in 4: 3 minors between majors
+}
+
+TEST(Ticks, LinearRangeSnapsOutward) {
+  const render::Ticks t = render::linear_ticks(-2.7, 5.3);
+  EXPECT_LE(t.lo, -2.7);
+  EXPECT_GE(t.hi, 5.3);
+  EXPECT_DOUBLE_EQ(t.lo, -4.0);
+  EXPECT_DOUBLE_EQ(t.hi, 6.0);
+  EXPECT_EQ(t.labels.front(), "-4");
+}
+
+TEST(Ticks, TinyAndHugeRanges) {
+  const render::Ticks tiny = render::linear_ticks(1.0, 1.0 + 3e-9);
+  EXPECT_GE(tiny.major.size(), 3u);
+  EXPECT_LE(tiny.major.size(), 12u);
+  for (size_t k = 1; k < tiny.major.size(); ++k) EXPECT_GT(tiny.major[k], tiny.major[k - 1]);
+  const render::Ticks huge = render::linear_ticks(0.0, 3e12);
+  EXPECT_DOUBLE_EQ(huge.hi, 3e12);
+  EXPECT_EQ(huge.labels.back(), "3e+12");
+}
+
+TEST(Ticks, SingleValueAndReversedAndNonFinite) {
+  const render::Ticks one = render::linear_ticks(5.0, 5.0);
+  EXPECT_LT(one.lo, 5.0);
+  EXPECT_GT(one.hi, 5.0);
+  const render::Ticks zero = render::linear_ticks(0.0, 0.0);
+  EXPECT_LT(zero.lo, 0.0);
+  EXPECT_GT(zero.hi, 0.0);
+  const render::Ticks rev = render::linear_ticks(3.0, 1.0);
+  EXPECT_LE(rev.lo, 1.0);
+  EXPECT_GE(rev.hi, 3.0);
+  const render::Ticks nan = render::linear_ticks(NAN, INFINITY);
+  EXPECT_TRUE(std::isfinite(nan.lo) && std::isfinite(nan.hi));
+}
+
+TEST(Ticks, LogDecadesWithMinors) {
+  const render::Ticks t = render::log_ticks(3e-4, 0.8);
+  EXPECT_DOUBLE_EQ(t.lo, 1e-4);
+  EXPECT_DOUBLE_EQ(t.hi, 1.0);
+  ASSERT_EQ(t.major.size(), 5u);
+  EXPECT_EQ(t.labels[0], "10^{-4}");
+  EXPECT_EQ(t.labels.back(), "10^{0}");
+  EXPECT_EQ(t.minor.size(), 4u * 8u);  // 2..9 in each decade
+  // Many decades: labelled every few, no minor 2..9.
+  const render::Ticks wide = render::log_ticks(1e-30, 1e10);
+  EXPECT_LE(wide.major.size(), 9u);
+  // A single value, zero or negative bounds: still a valid decade.
+  const render::Ticks one = render::log_ticks(10.0, 10.0);
+  EXPECT_LT(one.lo, one.hi);
+  const render::Ticks bad = render::log_ticks(0.0, -1.0);
+  EXPECT_GT(bad.lo, 0.0);
+  EXPECT_LT(bad.lo, bad.hi);
+}
+
+bool has_colour_near(const render::Image& img, double x, double y, const render::Rgb& c, int radius = 2) {
+  for (int dy = -radius; dy <= radius; ++dy)
+    for (int dx = -radius; dx <= radius; ++dx) {
+      const int px = static_cast<int>(std::lround(x)) + dx, py = static_cast<int>(std::lround(y)) + dy;
+      if (px < 0 || py < 0 || px >= img.width || py >= img.height) continue;
+      const uint8_t* p = img.pixel(px, py);
+      bool close = true;
+      for (int k = 0; k < 3; ++k) close = close && std::abs(p[k] - static_cast<int>(c[k] * 255)) < 40;
+      if (close) return true;
+    }
+  return false;
+}
+
+TEST(Plot, CurvesLandWhereTheirDataMap) {
+  render::Figure f;
+  render::Panel p;
+  p.x.label = "V_z";
+  p.y.label = "p(V_z)";
+  render::Series a, b;
+  a.color = {0.85f, 0.1f, 0.1f};
+  b.color = {0.1f, 0.25f, 0.85f};
+  for (int k = 0; k <= 50; ++k) {
+    const double x = -2 + 4.0 * k / 50;
+    a.x.push_back(x), a.y.push_back(x * x);
+    b.x.push_back(x), b.y.push_back(4 - x * x);
+  }
+  a.label = "x^{2}", b.label = "4 - x^{2}";
+  p.series = {a, b};
+  p.legend = false;
+  f.panels = {p};
+  const render::Image img = render::rasterize(f);
+  EXPECT_EQ(img.width, 900);
+  EXPECT_EQ(img.height, 600);
+  const render::PlotArea area = render::plot_area(f, 0);
+  for (double x : {-1.5, -0.7, 0.3, 1.1}) {
+    EXPECT_TRUE(has_colour_near(img, area.map_x(x), area.map_y(x * x), a.color)) << x;
+    EXPECT_TRUE(has_colour_near(img, area.map_x(x), area.map_y(4 - x * x), b.color)) << x;
+    // And not elsewhere: midway between the two curves is background.
+    const double mid = 0.5 * (x * x + 4 - x * x);
+    if (std::abs(x * x - 2) > 0.6) {
+      const uint8_t* px = img.pixel(int(area.map_x(x)), int(area.map_y(mid)));
+      EXPECT_GT(px[0] + px[1] + px[2], 3 * 240) << x;
+    }
+  }
+}
+
+TEST(Plot, LogAxisSkipsZerosAndNaNsAndEmptyPanelsSayNoData) {
+  render::Figure f;
+  render::Panel p;
+  p.y.log = true;
+  render::Series s;
+  s.x = {0, 1, 2, 3, 4};
+  s.y = {1e-3, 0.0, NAN, -1.0, 1e-1};
+  p.series = {s};
+  f.panels = {p};
+  EXPECT_TRUE(render::has_data(p));
+  EXPECT_NO_THROW(render::rasterize(f));
+  render::Panel empty;
+  empty.y.log = true;
+  render::Series z;
+  z.x = {1, 2};
+  z.y = {0, 0};
+  empty.series = {z};
+  EXPECT_FALSE(render::has_data(empty));
+  f.panels = {empty};
+  EXPECT_NO_THROW(render::rasterize(f));
+}
+
+}  // namespace

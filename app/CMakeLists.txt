@@ -1,6 +1,6 @@
-# The scene pipeline and the command line; the executable itself is one line.
+# The scene pipeline (a library), the command line on top of it and of bench/, and the
+# executable itself, one line.
 add_library(vibrobox_app STATIC
-  cli.cpp
   figures.cpp
   images.cpp
   movies.cpp
@@ -12,9 +12,12 @@ add_library(vibrobox_app STATIC
   scene.cpp
   summary.cpp
 )
-target_link_libraries(vibrobox_app PUBLIC vibrobox_sim vibrobox_render vibrobox_bench tomlplusplus::tomlplusplus
-                      CLI11::CLI11)
+target_link_libraries(vibrobox_app PUBLIC vibrobox_sim vibrobox_render tomlplusplus::tomlplusplus
+                      Threads::Threads)
+
+add_library(vibrobox_cli STATIC cli.cpp)
+target_link_libraries(vibrobox_cli PUBLIC vibrobox_app vibrobox_bench CLI11::CLI11)
 
 add_executable(vibrobox main.cpp)
-target_link_libraries(vibrobox PRIVATE vibrobox_app)
+target_link_libraries(vibrobox PRIVATE vibrobox_cli)
 set_target_properties(vibrobox PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

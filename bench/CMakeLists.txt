@@ -2,6 +2,8 @@
 add_library(vibrobox_bench STATIC
   bench.cpp
   bench_kernel.cpp
+  bench_movie.cpp
+  bench_plot.cpp
   bench_render.cpp
 )
-target_link_libraries(vibrobox_bench PUBLIC vibrobox_sim vibrobox_render)
+target_link_libraries(vibrobox_bench PUBLIC vibrobox_app)

@@ -5,6 +5,8 @@ namespace bench {
 int run(const std::string& what, std::ostream& out) {
   if (what == "kernel") kernel(out);
   if (what == "render") render(out);
+  if (what == "plot") plot(out);
+  if (what == "movie") movie(out);
   return 0;
 }
 

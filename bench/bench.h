@@ -9,6 +9,11 @@ namespace bench {
 // Returns the exit code; unknown names are refused by the command line before this.
 int run(const std::string& what, std::ostream& out);
 
+// Milliseconds per figure (fig4a alone, and the figure set of one case).
+void plot(std::ostream& out);
+// End-to-end frames per second of the movie scene (simulation, rendering, encoding).
+void movie(std::ostream& out);
+
 // Rendering time per frame, readback included.
 void render(std::ostream& out);
 

@@ -21,5 +21,9 @@ using TextChunks = std::vector<std::pair<std::string, std::string>>;
 void write_png(const std::string& path, const Image& image, const TextChunks& text,
                int compression = 3);
 Image read_png(const std::string& path, TextChunks* text = nullptr);
+// The same from cairo's native RGB24 rows (B, G, R, unused bytes on little-endian machines),
+// without a conversion pass.
+void write_png_cairo(const std::string& path, const unsigned char* data, int width, int height,
+                     int stride, const TextChunks& text, int compression = 1);
 
 }  // namespace render

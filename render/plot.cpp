@@ -318,7 +318,19 @@ Image rasterize(const Figure& f) {
 
 void save_figure(const Figure& f, const std::string& path, const std::string& format) {
   if (format == "png") {
-    write_png(path, rasterize(f), {{"Software", "vibrobox 0.1.0"}}, 1);
+    cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_RGB24, f.width, f.height);
+    cairo_t* cr = cairo_create(surface);
+    draw_figure(cr, f);
+    cairo_destroy(cr);
+    cairo_surface_flush(surface);
+    try {
+      write_png_cairo(path, cairo_image_surface_get_data(surface), f.width, f.height,
+                      cairo_image_surface_get_stride(surface), {{"Software", "vibrobox 0.1.0"}}, 1);
+    } catch (...) {
+      cairo_surface_destroy(surface);
+      throw;
+    }
+    cairo_surface_destroy(surface);
     return;
   }
   cairo_surface_t* surface = nullptr;

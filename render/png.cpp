@@ -1,5 +1,9 @@
 #include <png.h>
 
+// libpng reports errors with longjmp; every object live across the setjmp below is only destroyed
+// after it, never used, so the clobbering gcc warns of cannot happen.
+#pragma GCC diagnostic ignored "-Wclobbered"
+
 #include <csetjmp>
 #include <cstdio>
 #include <memory>
@@ -27,7 +31,12 @@ void png_error_message(png_structp png, png_const_charp message) {
 
 }  // namespace
 
-void write_png(const std::string& path, const Image& image, const TextChunks& text, int compression) {
+namespace {
+
+// Writes rows given by row(y) (bytes as set up by setup) with the common settings.
+template <class Setup, class Row>
+void write_rows(const std::string& path, int width, int height, const TextChunks& text, int compression,
+                Setup setup, Row row) {
   File file{std::fopen(path.c_str(), "wb")};
   if (!file.f) throw RenderError("cannot write " + path);
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, png_error_message, nullptr);
@@ -38,12 +47,12 @@ void write_png(const std::string& path, const Image& image, const TextChunks& te
     ~Guard() { png_destroy_write_struct(p, i); }
   } guard{&png, &info};
   std::vector<png_text> chunks(text.size());
-  std::vector<uint8_t> row(static_cast<size_t>(image.width) * 3);
   if (setjmp(png_jmpbuf(png))) throw RenderError("PNG: " + png_message + " (" + path + ")");
   png_init_io(png, file.f);
   png_set_compression_level(png, compression);
-  png_set_filter(png, 0, compression <= 1 ? PNG_FILTER_SUB : PNG_ALL_FILTERS);
-  png_set_IHDR(png, info, image.width, image.height, 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
+  // Fast settings leave the rows unfiltered: zlib alone does well on flat backgrounds.
+  png_set_filter(png, 0, compression <= 1 ? PNG_FILTER_NONE : PNG_ALL_FILTERS);
+  png_set_IHDR(png, info, width, height, 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
                PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   for (size_t i = 0; i < text.size(); ++i) {
     chunks[i].compression = PNG_TEXT_COMPRESSION_NONE;
@@ -53,13 +62,28 @@ void write_png(const std::string& path, const Image& image, const TextChunks& te
   }
   if (!chunks.empty()) png_set_text(png, info, chunks.data(), static_cast<int>(chunks.size()));
   png_write_info(png, info);
-  for (int y = 0; y < image.height; ++y) {
-    const uint8_t* src = image.pixel(0, y);
-    for (int x = 0; x < image.width; ++x)
-      for (int c = 0; c < 3; ++c) row[x * 3 + c] = src[x * 4 + c];
-    png_write_row(png, row.data());
-  }
+  setup(png);
+  for (int y = 0; y < height; ++y) png_write_row(png, row(y));
   png_write_end(png, nullptr);
+}
+
+}  // namespace
+
+void write_png(const std::string& path, const Image& image, const TextChunks& text, int compression) {
+  // RGBA rows: libpng drops the fourth byte.
+  write_rows(path, image.width, image.height, text, compression,
+             [](png_structp png) { png_set_filler(png, 0, PNG_FILLER_AFTER); },
+             [&](int y) { return const_cast<uint8_t*>(image.pixel(0, y)); });
+}
+
+void write_png_cairo(const std::string& path, const unsigned char* data, int width, int height,
+                     int stride, const TextChunks& text, int compression) {
+  write_rows(path, width, height, text, compression,
+             [](png_structp png) {
+               png_set_filler(png, 0, PNG_FILLER_AFTER);
+               png_set_bgr(png);
+             },
+             [&](int y) { return const_cast<unsigned char*>(data + static_cast<size_t>(y) * stride); });
 }
 
 Image read_png(const std::string& path, TextChunks* text) {

@@ -11,7 +11,7 @@ add_executable(vibrobox_tests
   sim/test_thermal_gas.cpp
   sim/test_wall_laws.cpp
 )
-target_link_libraries(vibrobox_tests PRIVATE vibrobox_app vibrobox_render GTest::gtest_main)
+target_link_libraries(vibrobox_tests PRIVATE vibrobox_app GTest::gtest_main)
 target_compile_definitions(vibrobox_tests PRIVATE VIBROBOX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 include(GoogleTest)
 gtest_discover_tests(vibrobox_tests DISCOVERY_TIMEOUT 60)

@@ -38,6 +38,17 @@ class Cli(unittest.TestCase):
             self.assertEqual(r.returncode, 0, path + r.stderr)
             self.assertIn("ok", r.stdout)
 
+    def test_shipped_scenes_run(self):
+        # Every shipped scene is fast enough to run here (the long ones are short drafts of the
+        # paper's protocol or few cells); each writes its outputs and leaves no temporary.
+        for path in sorted(glob.glob(os.path.join(SOURCE, "scenes/*.toml"))):
+            with tempfile.TemporaryDirectory() as tmp:
+                r = vibrobox("run", path, "--out", tmp, "--quiet")
+                self.assertEqual(r.returncode, 0, path + r.stderr)
+                names = os.listdir(tmp)
+                self.assertTrue(names, path)
+                self.assertFalse([n for n in names if ".part" in n], path)
+
     def test_missing_file_and_bad_arguments(self):
         r = vibrobox("check", "/nonexistent/scene.toml")
         self.assertNotEqual(r.returncode, 0)
@@ -46,7 +57,7 @@ class Cli(unittest.TestCase):
         self.assertNotEqual(vibrobox("run").returncode, 0)
 
     def test_run_writes_outputs_and_refuses_to_overwrite(self):
-        scene = os.path.join(SOURCE, "scenes/default.toml")
+        scene = os.path.join(SOURCE, "tests/data/minimal.toml")
         with tempfile.TemporaryDirectory() as tmp:
             out = os.path.join(tmp, "o")
             args = ["run", scene, "--out", out, "--set", "run.collisions=2000",
@@ -65,7 +76,7 @@ class Cli(unittest.TestCase):
             self.assertEqual(r.stderr, "")
 
     def test_default_out_dir_and_no_trajectory(self):
-        scene = os.path.join(SOURCE, "scenes/default.toml")
+        scene = os.path.join(SOURCE, "tests/data/minimal.toml")
         with tempfile.TemporaryDirectory() as tmp:
             r = vibrobox("run", scene, "--set", "run.collisions=2000", "--set", "run.warmup=0",
                          "--quiet", cwd=tmp)
@@ -90,7 +101,7 @@ class Cli(unittest.TestCase):
             self.assertIn("no statistics", r.stderr)
 
     def test_stats_summary(self):
-        scene = os.path.join(SOURCE, "scenes/default.toml")
+        scene = os.path.join(SOURCE, "tests/data/minimal.toml")
         with tempfile.TemporaryDirectory() as tmp:
             r = vibrobox("run", scene, "--set", "run.collisions=6000", "--set", "run.warmup=0",
                          "--out", tmp, "--quiet")
@@ -147,12 +158,12 @@ color = "speed"
             b = Image.open(os.path.join(tmp, "pic-apogee.png"))
             self.assertNotEqual(a.tobytes(), b.tobytes())
             # No image: no GL context, and the log says so.
-            r = vibrobox("run", os.path.join(SOURCE, "scenes/default.toml"), "--out", tmp,
+            r = vibrobox("run", os.path.join(SOURCE, "tests/data/minimal.toml"), "--out", tmp,
                          "--set", "run.collisions=1000", "--set", "run.warmup=0")
             self.assertIn("no OpenGL context", r.stderr)
 
     def test_single_ball_runs_on_time(self):
-        scene = os.path.join(SOURCE, "scenes/default.toml")
+        scene = os.path.join(SOURCE, "tests/data/minimal.toml")
         with tempfile.TemporaryDirectory() as tmp:
             r = vibrobox("run", scene, "--set", "gas.N=1", "--set", "run.sampling=time",
                          "--set", "run.collisions=0", "--set", "run.time=40", "--set",

@@ -36,7 +36,7 @@ class Figures(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         cls.tmp = tempfile.TemporaryDirectory()
-        scene = os.path.join(SOURCE, "scenes/default.toml")
+        scene = os.path.join(SOURCE, "tests/data/minimal.toml")
         r = vibrobox("run", scene, "--out", cls.tmp.name, "--quiet", "--set", "run.collisions=24000")
         assert r.returncode == 0, r.stderr
         cls.data = os.path.join(cls.tmp.name, "default.h5")

@@ -44,8 +44,9 @@ TEST(WallLaws, ShapeOverAPeriod) {
       s_min = std::min(s_min, w->offset(t));
       const double h = 1e-6;
       const double numeric = (w->offset(t + h) - w->offset(t - h)) / (2 * h);
-      if (std::string(c.name) == "biparabolic")
+      if (std::string(c.name) == "biparabolic") {
         EXPECT_NEAR(numeric, w->speed(t), 1e-5) << c.name << " t=" << t;
+      }
       EXPECT_NEAR(w->offset(t + 1e-9), w->offset(t), 1e-7) << c.name << " t=" << t;
     }
     EXPECT_NEAR(mean_speed, 1.0, 1e-4) << c.name;

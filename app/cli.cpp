@@ -1,6 +1,7 @@
 #include "app/cli.h"
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -11,6 +12,7 @@
 #include "app/pipeline.h"
 #include "app/scene.h"
 #include "app/summary.h"
+#include "render/video.h"
 #include "bench/bench.h"
 
 namespace app {
@@ -38,8 +40,14 @@ int main_cli(int argc, char** argv) {
   std::string figure, format = "png";
   CLI::App* plot = cli.add_subcommand("plot", "draw a figure from data files, without simulating");
   plot->add_option("files", plot_files, "data files (.h5)")->required();
-  plot->add_option("--figure", figure, "figure name")->required()->check(CLI::IsMember(figure_names()));
-  plot->add_option("--format", format, "png, pdf or svg")->check(CLI::IsMember({"png", "pdf", "svg"}));
+  std::vector<std::string> all_figures = figure_names();
+  for (const auto& n : animated_figure_names()) all_figures.push_back(n);
+  plot->add_option("--figure", figure, "figure name")->required()->check(CLI::IsMember(all_figures));
+  plot->add_option("--format", format, "png, pdf, svg; mp4 for the phase animations")
+      ->check(CLI::IsMember({"png", "pdf", "svg", "mp4"}));
+  int cycles = 4, fps = 12;
+  plot->add_option("--cycles", cycles, "mp4: drive cycles shown")->check(CLI::Range(1, 1000));
+  plot->add_option("--fps", fps, "mp4: frames per second")->check(CLI::Range(1, 120));
   plot->add_option("--out", out_dir, "output folder (default: the first file's)");
   plot->add_flag("--force", force, "overwrite an existing figure");
 
@@ -73,6 +81,28 @@ int main_cli(int argc, char** argv) {
       for (const auto& f : plot_files) runs.push_back(read_run_data(f));
       const std::filesystem::path dir =
           out_dir.empty() ? std::filesystem::path(plot_files[0]).parent_path() : std::filesystem::path(out_dir);
+      const bool animated = std::find(animated_figure_names().begin(), animated_figure_names().end(), figure) !=
+                            animated_figure_names().end();
+      if (animated != (format == "mp4"))
+        throw std::runtime_error(animated ? "figure " + figure + " is a movie: use --format mp4"
+                                          : "--format mp4 is for the phase animations (" +
+                                                animated_figure_names()[0] + ", " + animated_figure_names()[1] + ")");
+      if (animated) {
+        if (runs.size() != 1) throw std::runtime_error("figure " + figure + " takes 1 data file");
+        const auto frames = make_animation(figure, runs[0]);
+        const std::filesystem::path dir =
+            out_dir.empty() ? std::filesystem::path(plot_files[0]).parent_path() : std::filesystem::path(out_dir);
+        if (!dir.empty()) std::filesystem::create_directories(dir);
+        OutputFile file(dir / (figure + ".mp4"), force);
+        render::VideoEncoder video(file.temp_path().string(),
+                                   {frames[0].width, frames[0].height, fps, 20, "veryfast"});
+        for (int c = 0; c < cycles; ++c)
+          for (const auto& f : frames) video.add(render::rasterize(f));
+        video.finish();
+        file.commit();
+        std::printf("%s\n", file.final_path().string().c_str());
+        return 0;
+      }
       const render::Figure fig = make_figure(figure, runs);  // refuses unfit inputs first
       if (!dir.empty()) std::filesystem::create_directories(dir);
       OutputFile file(dir / (figure + "." + format), force);

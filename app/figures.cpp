@@ -204,6 +204,59 @@ render::Figure make_figure(const std::string& name, const std::vector<RunData>& 
   return f;
 }
 
+const std::vector<std::string>& animated_figure_names() {
+  static const std::vector<std::string> names = {"phase_pdf_vz", "phase_profiles"};
+  return names;
+}
+
+std::vector<render::Figure> make_animation(const std::string& name, const RunData& r) {
+  const int k = static_cast<int>(r.stats.phase.size());
+  if (k == 0)
+    throw std::runtime_error(r.path + ": no phase-resolved statistics (run the scene with stats.phase_bins > 0)");
+  std::vector<render::Figure> frames;
+  for (int j = 0; j < k; ++j) {
+    RunData at = r;  // this phase bin as a run of its own (row "whole run" = the bin)
+    render::Figure f;
+    if (name == "phase_pdf_vz") {
+      sim::PdfTable one = r.stats.phase_pdf_vz;
+      const size_t per = static_cast<size_t>(one.positions) * one.bins;
+      one.value.assign(r.stats.phase_pdf_vz.value.begin() + j * per, r.stats.phase_pdf_vz.value.begin() + (j + 1) * per);
+      one.count.assign(r.stats.phase_pdf_vz.count.begin() + j * per, r.stats.phase_pdf_vz.count.begin() + (j + 1) * per);
+      one.rows = 1;
+      at.stats.pdf[0] = one;
+      render::Panel p = pdf_panel(at, 0, kFig4, kFig4Names, true);
+      p.y.lo = 1e-4, p.y.hi = 10.0;
+      p.x.lo = -r.stats.phase_pdf_vz.v.back() / (r.meta.v_e > 0 ? r.meta.v_e : 1.0);
+      p.x.hi = -*p.x.lo;
+      p.title = r.title + ", phase " + fmt("%.3f", r.stats.phase[j]);
+      f.panels.push_back(p);
+    } else if (name == "phase_profiles") {
+      for (const auto& [key, table] : r.stats.phase_profiles) {
+        sim::Table one{1, table.cols, std::vector<double>(table.value.begin() + j * table.cols, table.value.begin() + (j + 1) * table.cols),
+                       std::vector<double>(table.cols, NAN)};
+        at.stats.pairs[key] = one;  // plotted against the raw bins below
+      }
+      at.stats.z_pair = r.stats.z;
+      render::Panel p = profile_panel(at, {{"n", "N"}, {"T_plus", "T_{+} x 10"}, {"T_minus", "T_{−} x 10"}}, "N, 10 T_{+}, 10 T_{−}");
+      for (size_t s = 1; s < p.series.size(); ++s)
+        for (double& y : p.series[s].y) y *= 10;
+      p.y.lo = 0.0;
+      double top = 1.0;
+      for (const auto& [key, table] : r.stats.phase_profiles)
+        if (key == "n" || key == "T_plus" || key == "T_minus")
+          for (double v : table.value)
+            if (std::isfinite(v)) top = std::max(top, key == "n" ? v : 10 * v);
+      p.y.hi = top * 1.05;
+      p.title = r.title + ", phase " + fmt("%.3f", r.stats.phase[j]);
+      f.panels.push_back(p);
+    } else {
+      throw std::runtime_error("unknown animated figure '" + name + "'");
+    }
+    frames.push_back(std::move(f));
+  }
+  return frames;
+}
+
 RunData read_run_data(const std::string& path) {
   if (!std::filesystem::exists(path)) throw std::runtime_error(path + ": no such file");
   if (H5Fis_hdf5(path.c_str()) <= 0) throw std::runtime_error(path + ": not an HDF5 file");

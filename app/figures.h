@@ -30,6 +30,12 @@ int figure_inputs(const std::string& name);
 // Throws std::runtime_error when the runs do not fit the figure (how many, what they hold).
 render::Figure make_figure(const std::string& name, const std::vector<RunData>& runs);
 
+// Animated figures over the drive phase, from /stats/phase (scenes with stats.phase_bins > 0):
+// "phase_pdf_vz" (log-linear p(Vz) at the Fig. 4a positions) and "phase_profiles" (n, T+, T-
+// along z). frame k of n shows phase bin k; the axes stay fixed over the movie.
+const std::vector<std::string>& animated_figure_names();
+std::vector<render::Figure> make_animation(const std::string& name, const RunData& run);
+
 // Reads a data file's statistics and drive; throws with a clear message when it is broken.
 RunData read_run_data(const std::string& path);
 

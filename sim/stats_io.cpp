@@ -98,6 +98,16 @@ StatsResult read_stats(hid_t file, StatsMeta* meta) {
   const char* pdf_names[3] = {"pdf_vz", "pdf_vx", "pdf_vy"};
   for (int c = 0; c < 3; ++c)
     if (h5::exists(s, pdf_names[c])) r.pdf[c] = read_pdf(s, pdf_names[c]);
+  if (h5::exists(s, "phase")) {
+    h5::Handle ph = h5::open_group(s, "phase");
+    r.phase = h5::read_doubles(ph.id(), "phase", nullptr);
+    for (const auto& name : profile_names()) {
+      r.phase_profiles[name] = read_table(ph.id(), name);
+      if (r.phase_profiles[name].rows != static_cast<int>(r.phase.size()))
+        throw h5::Error("HDF5: /stats/phase/" + name + " does not match /stats/phase/phase");
+    }
+    if (h5::exists(ph.id(), "pdf_vz")) r.phase_pdf_vz = read_pdf(ph.id(), "pdf_vz");
+  }
   return r;
 }
 

@@ -86,6 +86,31 @@ class Figures(unittest.TestCase):
         self.assertNotEqual(r.returncode, 0)
 
 
+class PhaseAnimations(unittest.TestCase):
+    def test_phase_movies_have_the_asked_frames_and_duration(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            r = vibrobox("run", os.path.join(SOURCE, "tests/data/minimal.toml"), "--out", tmp, "--quiet",
+                         "--set", "stats.phase_bins=8")
+            self.assertEqual(r.returncode, 0, r.stderr)
+            data = os.path.join(tmp, "default.h5")
+            for fig in ["phase_pdf_vz", "phase_profiles"]:
+                r = vibrobox("plot", data, "--figure", fig, "--format", "mp4", "--cycles", "3", "--fps", "6")
+                self.assertEqual(r.returncode, 0, r.stderr)
+                stream, duration = ffprobe(os.path.join(tmp, fig + ".mp4"))
+                self.assertEqual(int(stream["nb_read_frames"]), 24)  # 8 phase bins x 3 cycles
+                self.assertAlmostEqual(duration, 4.0, places=2)
+                self.assertEqual((stream["width"], stream["height"]), (900, 600))
+            # Without phase-resolved statistics: a clear refusal.
+            r = vibrobox("run", os.path.join(SOURCE, "tests/data/minimal.toml"), "--out",
+                         os.path.join(tmp, "flat"), "--quiet")
+            r = vibrobox("plot", os.path.join(tmp, "flat/default.h5"), "--figure", "phase_pdf_vz",
+                         "--format", "mp4")
+            self.assertEqual(r.returncode, 1)
+            self.assertIn("stats.phase_bins", r.stderr)
+            r = vibrobox("plot", data, "--figure", "fig4a", "--format", "mp4", "--out", tmp)
+            self.assertEqual(r.returncode, 1)
+
+
 MOVIE = """
 name = "clip"
 [gas]

@@ -130,7 +130,14 @@ void finish_outputs(CellRun& c, const Scene& scene, bool quiet) {
     log(quiet, "vibrobox: statistics from " + std::to_string(result.samples) +
                    " snapshots, convergence " + std::to_string(result.convergence));
   }
+  const sim::KernelCounters& counts = c.kernel.counters();
   if (c.writer) {
+    // What the run did, and how often the guards acted (not a per-frame observable).
+    sim::h5::Handle g = sim::h5::create_group(c.writer->file(), "run");
+    sim::h5::write_attribute(g.id(), "collisions", static_cast<int64_t>(c.kernel.collisions()));
+    sim::h5::write_attribute(g.id(), "wall_events", static_cast<int64_t>(c.kernel.wall_events()));
+    sim::h5::write_attribute(g.id(), "time", c.kernel.time());
+    sim::h5::write_attribute(g.id(), "tc_elastic", static_cast<int64_t>(counts.tc_elastic));
     const uint64_t frames = c.writer->frames();
     c.writer->close();
     c.data_file->commit();
@@ -139,7 +146,8 @@ void finish_outputs(CellRun& c, const Scene& scene, bool quiet) {
   }
   log(quiet, "vibrobox: " + std::to_string(c.kernel.collisions()) + " collisions, " +
                  std::to_string(c.kernel.wall_events()) + " wall events, t = " +
-                 std::to_string(c.kernel.time()));
+                 std::to_string(c.kernel.time()) + "; TC model made " + std::to_string(counts.tc_elastic) +
+                 " collisions elastic (tc = " + std::to_string(c.spec.gas.tc) + ")");
 }
 
 // The scene's figures, from the data files just written: a figure of one run for each cell, a

@@ -13,7 +13,7 @@ namespace app {
 namespace {
 
 constexpr double kInf = sim::kInf;
-const std::vector<std::string> kLaws = {"static", "sawtooth", "biparabolic", "thermal"};
+const std::vector<std::string> kLaws = {"static", "sawtooth", "biparabolic", "sine", "thermal"};
 
 // Puts value at the dotted path under t, creating tables on the way; an array of tables takes a
 // 1-based index as the next component (cell.2.gas.N).
@@ -87,6 +87,7 @@ void read_drive(Section& d, double lz, sim::DriveParams& p, std::string& mode) {
   const double ve2 = p.v_scale() * p.v_scale();
   p.t_lower = d.number("T0", ve2, {0.0, kInf, true});
   p.t_upper = d.number("T1", 2.0 * p.t_lower, {0.0, kInf, true});
+  p.sine_tolerance = d.number("tolerance", 1e-12, {0.0, 1e-3, true, false});
   mode = d.choice("mode", "rigid", {"rigid"});
 }
 
@@ -98,6 +99,7 @@ void read_gas(Section& gas, Section& drive, sim::GasParams& g, sim::DriveParams&
   g.seed = static_cast<uint64_t>(gas.integer("seed", 1, 0, INT64_MAX));
   const double ve = d.v_scale();
   g.t_init = gas.number("T_init", ve > 0 ? ve * ve : 1.0, {0.0, kInf, true});
+  g.tc = gas.number("tc", 1e-6, {0.0, kInf});
   if (d.law != "thermal" && d.law != "static" && d.amplitude == 0.0)
     drive.fail("amplitude", "must be > 0 for a moving wall (use law = \"static\" for fixed walls)");
 }
@@ -377,13 +379,14 @@ toml::table gas_table(const CellScene& c) {
           {"e", c.gas.e},
           {"e_wall", c.drive.e_wall},
           {"seed", static_cast<int64_t>(c.gas.seed)},
-          {"T_init", c.gas.t_init}};
+          {"T_init", c.gas.t_init},
+          {"tc", c.gas.tc}};
 }
 
 toml::table drive_table(const CellScene& c, const std::string& mode) {
   const sim::DriveParams& d = c.drive;
   return toml::table{{"law", d.law}, {"amplitude", d.amplitude}, {"period", d.period}, {"asymmetry", d.asymmetry},
-          {"T0", d.t_lower}, {"T1", d.t_upper}, {"mode", mode}};
+          {"T0", d.t_lower}, {"T1", d.t_upper}, {"tolerance", d.sine_tolerance}, {"mode", mode}};
 }
 
 toml::table run_table(const RunSettings& run, const std::string& quality) {

@@ -12,6 +12,7 @@ add_library(vibrobox_sim STATIC
   piecewise_law.cpp
   rng.cpp
   sawtooth.cpp
+  sine.cpp
   static_wall.cpp
   stats.cpp
   stats_io.cpp

@@ -9,13 +9,14 @@
 namespace sim {
 
 struct DriveParams {
-  std::string law = "sawtooth";  // static | sawtooth | biparabolic | thermal
+  std::string law = "sawtooth";  // static | sawtooth | biparabolic | sine | thermal
   double amplitude = 1.0;        // b
   double period = 4.0;           // T
   double asymmetry = 0.5;        // alpha; 0.5 is symmetric
   double t_lower = 1.0;          // T0, thermal only
   double t_upper = 2.0;          // T1, thermal only
   double e_wall = 1.0;
+  double sine_tolerance = 1e-12;  // sine law: gap at which a closing ball counts as touching
 
   // The drive's speed scale V_e = 4b/T: the wall's mean speed over a period.
   double v_scale() const { return 4.0 * amplitude / period; }

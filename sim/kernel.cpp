@@ -54,6 +54,7 @@ void Kernel::place_balls(const GasParams& gas) {
   }
   cand_.assign(gas.n, Candidate{});
   cross_t_.assign(gas.n, kInf);
+  last_collision_.assign(gas.n, -kInf);
   cross_dir_.assign(gas.n, -1);
   grid_.clear(gas.n);
   for (int i = 0; i < gas.n; ++i) grid_.insert(i, grid_.cell_of(balls_[i].r));
@@ -176,7 +177,14 @@ void Kernel::pair_collision(int i, int j) {
                            std::to_string(j) + " at distance " + std::to_string(std::sqrt(d2)));
   // v1' = v1 - (1+e)/2 (g.n) n, v2' = v2 + (1+e)/2 (g.n) n.
   const Vec3 n = dr / std::sqrt(d2);
-  const Vec3 dv = (0.5 * (1.0 + gas_.e) * (a.v - b.v).dot(n)) * n;
+  // The TC model: elastic if either ball collided less than tc ago.
+  double e = gas_.e;
+  if (e < 1.0 && (now_ - last_collision_[i] < gas_.tc || now_ - last_collision_[j] < gas_.tc)) {
+    e = 1.0;
+    ++counters_.tc_elastic;
+  }
+  last_collision_[i] = last_collision_[j] = now_;
+  const Vec3 dv = (0.5 * (1.0 + e) * (a.v - b.v).dot(n)) * n;
   CollisionRecord record;
   if (observer_) record = {i, j, a.v, b.v, a.v - dv, b.v + dv, n};
   a.v -= dv;
@@ -256,6 +264,7 @@ void Kernel::rebase() {
     balls_[i].t -= shift;
     cand_[i].t -= shift;
     cross_t_[i] -= shift;
+    last_collision_[i] -= shift;
   }
   queue_.shift(shift);
   for (auto& s : subs_) s.origin -= shift;

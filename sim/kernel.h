@@ -23,6 +23,9 @@ struct GasParams {
   uint64_t seed = 1;
   double t_init = 1.0;   // initial temperature (variance of each velocity component)
   double t_start = 0.0;  // absolute time of the first state
+  // TC model (Luding & McNamara 1998) against inelastic collapse: a collision is elastic when
+  // either ball collided less than tc ago. 0 turns it off; KernelCounters says how often it acted.
+  double tc = 1e-6;
 };
 
 // What a ball-ball collision did: velocities before and after, the unit normal at contact.
@@ -37,6 +40,7 @@ struct KernelCounters {
   uint64_t stale = 0;        // popped candidates whose partner had moved on
   uint64_t full_scans = 0;   // predictions over the 27 cells around a ball
   uint64_t layer_scans = 0;  // predictions over the 9 cells a crossing brings in range
+  uint64_t tc_elastic = 0;   // ball-ball collisions the TC model made elastic
 };
 
 class Kernel {
@@ -123,6 +127,7 @@ class Kernel {
   std::vector<Ball> balls_;
   std::vector<Candidate> cand_;
   std::vector<double> cross_t_;
+  std::vector<double> last_collision_;  // per ball, local time (TC model)
   std::vector<int8_t> cross_dir_;  // axis * 2 + (dir > 0)
   std::vector<uint8_t> near_lo_, near_hi_;  // per z index: the z wall can reach a ball there
   std::vector<Subscription> subs_;

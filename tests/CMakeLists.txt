@@ -14,7 +14,8 @@ add_executable(vibrobox_tests
 target_link_libraries(vibrobox_tests PRIVATE vibrobox_app GTest::gtest_main)
 target_compile_definitions(vibrobox_tests PRIVATE VIBROBOX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 include(GoogleTest)
-gtest_discover_tests(vibrobox_tests DISCOVERY_TIMEOUT 60)
+# Each test bounded by CTest (the kernel guards are tested to finish, never timed).
+gtest_discover_tests(vibrobox_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
 # Tests written in Python run on Debian's interpreter, which has h5py and MDAnalysis.
 foreach(name cli h5md outputs)

@@ -73,7 +73,7 @@ TEST(Kernel, InelasticCollisionsLoseTheEnergyTheFormulaSays) {
 
 // A driven dissipative run, the paper's case: no overlap, every ball inside the moving cell.
 TEST(Kernel, DrivenRunsKeepEveryBallInsideTheMovingCell) {
-  for (const char* law : {"sawtooth", "biparabolic"}) {
+  for (const char* law : {"sawtooth", "biparabolic", "sine"}) {
     sim::Kernel k = make(law, 1200, 0.8, 5);
     double min_distance = sim::kInf;
     bool inside = true;
@@ -133,6 +133,40 @@ TEST(Kernel, RebasingKeepsAbsoluteTimeAndPhase) {
   const sim::Frame f = k.frame();  // 1000 = 250 periods of 4: perigee
   EXPECT_NEAR(std::min(f.phase, 1.0 - f.phase), 0.0, 1e-9);
   EXPECT_NEAR(f.wall_offset, -1.0, 1e-9);
+}
+
+}  // namespace
+
+namespace {
+
+// e = 0.1, dense: without a guard the gas collapses (collisions pile up with time standing still);
+// the TC model keeps time going, and no overlap appears. Bounded by CTest's TIMEOUT.
+TEST(Kernel, TcModelStopsInelasticCollapse) {
+  auto run = [](double tc, double* elapsed, uint64_t* elastic, double* min_distance) {
+    sim::GasParams gas;
+    gas.n = 4500;
+    gas.e = 0.1;
+    gas.seed = 7;
+    gas.tc = tc;
+    sim::DriveParams drive;
+    sim::Kernel k(gas, sim::make_wall_law(drive, gas.box.z()));
+    k.run({1500000});
+    const double t0 = k.time();
+    k.run({200000});
+    *elapsed = k.time() - t0;
+    *elastic = k.counters().tc_elastic;
+    *min_distance = k.min_pair_distance();
+    EXPECT_TRUE(k.all_inside(1e-9));
+  };
+  double elapsed = 0, min_distance = 0;
+  uint64_t elastic = 0;
+  run(0.0, &elapsed, &elastic, &min_distance);
+  EXPECT_LT(elapsed, 1e-3);  // collapsed: 200 000 collisions in no time
+  EXPECT_EQ(elastic, 0u);
+  run(1e-6, &elapsed, &elastic, &min_distance);
+  EXPECT_GT(elapsed, 0.01);  // the guard lets the clock run
+  EXPECT_GT(elastic, 0u);
+  EXPECT_GE(min_distance, 1.0 - 1e-9);
 }
 
 }  // namespace

@@ -26,7 +26,7 @@ struct LawCase {
   double alpha;
 };
 const LawCase kCases[] = {{"sawtooth", 0.5}, {"sawtooth", 0.3}, {"biparabolic", 0.5},
-                          {"biparabolic", 0.25}};
+                          {"biparabolic", 0.25}, {"sine", 0.5}};
 
 TEST(WallLaws, ShapeOverAPeriod) {
   for (const auto& c : kCases) {
@@ -44,7 +44,7 @@ TEST(WallLaws, ShapeOverAPeriod) {
       s_min = std::min(s_min, w->offset(t));
       const double h = 1e-6;
       const double numeric = (w->offset(t + h) - w->offset(t - h)) / (2 * h);
-      if (std::string(c.name) == "biparabolic") {
+      if (std::string(c.name) != "sawtooth") {
         EXPECT_NEAR(numeric, w->speed(t), 1e-5) << c.name << " t=" << t;
       }
       EXPECT_NEAR(w->offset(t + 1e-9), w->offset(t), 1e-7) << c.name << " t=" << t;
@@ -53,7 +53,7 @@ TEST(WallLaws, ShapeOverAPeriod) {
     EXPECT_NEAR(s_max, 1.0, 1e-4) << c.name;
     EXPECT_NEAR(s_min, -1.0, 1e-4) << c.name;
     // Apogee (s = +b): at phase alpha for the saw-tooth, at phase 1/2 for the bi-parabola.
-    const bool bp = std::string(c.name) == "biparabolic";
+    const bool bp = std::string(c.name) != "sawtooth";  // bi-parabola and sine: apogee at 1/2
     EXPECT_NEAR(w->offset((bp ? 0.5 : c.alpha) * T), 1.0, 1e-9) << c.name;
   }
 }
@@ -90,11 +90,13 @@ double brute_hit(const sim::WallLaw& w, double z, double vz, double t, double sp
 TEST(WallLaws, HitTimesMatchBruteForceScanAcrossPieces) {
   for (const auto& c : kCases) {
     auto w = law(c.name, c.alpha);
-    const auto& pieces = dynamic_cast<const sim::PiecewiseLaw&>(*w).pieces();
+    const auto* piecewise = dynamic_cast<const sim::PiecewiseLaw*>(w.get());
+    // The sine has no pieces: count its quarter periods instead.
     auto piece_of = [&](double t) {
       const double f = w->phase(t);
+      if (!piecewise) return static_cast<int>(f * 4);
       int k = 0;
-      while (k + 1 < static_cast<int>(pieces.size()) && f >= pieces[k].u1) ++k;
+      while (k + 1 < static_cast<int>(piecewise->pieces().size()) && f >= piecewise->pieces()[k].u1) ++k;
       return k;
     };
     sim::Rng rng(99);
@@ -187,6 +189,80 @@ TEST(WallLaws, ThermalReemissionFollowsTheFluxLaw) {
   sim::Vec3 v(0, 0, 1);
   w->apply(v, 0.0, Side::Upper, rng);
   EXPECT_LT(v.z(), 0.0);
+}
+
+}  // namespace
+
+namespace {
+
+// The sine's safe steps skip no root, however fast the wall or slow the ball: a fast shaking
+// (b = 5, T = 0.5: peak wall speed 63) against balls of 1e-3 to 1, by a very fine scan.
+TEST(SineWall, NoRootSkippedWithAFastWallAndSlowBalls) {
+  sim::DriveParams d;
+  d.law = "sine";
+  d.amplitude = 5.0;
+  d.period = 0.5;
+  auto w = sim::make_wall_law(d, 60.0);
+  sim::Rng rng(31);
+  int hits = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    const Side side = trial % 2 ? Side::Upper : Side::Lower;
+    const double t = rng.uniform();
+    const double s = w->offset(t);
+    const double gap = 0.01 + 9.0 * rng.uniform();
+    const double z = side == Side::Lower ? s + 0.5 + gap : s + 59.5 - gap;
+    const double speed = std::pow(10.0, -3.0 * rng.uniform());
+    const double vz = (rng.uniform() < 0.5 ? -1 : 1) * speed;
+    const double exact = w->next_hit(z, vz, t, t + 2.0, side);
+    // Fine scan: the wall moves at most 63 * 2e-6 = 1.3e-4 per step.
+    const double lo = w->contact().lo, hi = w->contact().hi;
+    auto g = [&](double u) {
+      const double zb = z + vz * u, sw = w->offset(t + u);
+      return side == Side::Lower ? zb - (sw + lo) : (sw + hi) - zb;
+    };
+    double brute = kInf;
+    for (double u = 2e-6; u <= 2.0; u += 2e-6)
+      if (g(u) <= 0.0) {
+        double a = u - 2e-6, b = u;
+        for (int k = 0; k < 60; ++k) (g(0.5 * (a + b)) <= 0.0 ? b : a) = 0.5 * (a + b);
+        brute = t + b;
+        break;
+      }
+    if (brute == kInf) {
+      EXPECT_EQ(exact, kInf) << trial;
+    } else {
+      ASSERT_NE(exact, kInf) << trial;
+      EXPECT_NEAR(exact, brute, 1e-9) << trial;
+      ++hits;
+    }
+  }
+  EXPECT_GT(hits, 100);
+}
+
+// The contact time is within tolerance / closing speed of the true root.
+TEST(SineWall, ContactTimeWithinTheStatedTolerance) {
+  for (double tol : {1e-6, 1e-9, 1e-12}) {
+    sim::DriveParams d;
+    d.law = "sine";
+    d.sine_tolerance = tol;
+    auto w = sim::make_wall_law(d, 60.0);
+    sim::Rng rng(3);
+    for (int trial = 0; trial < 200; ++trial) {
+      const double t = 4.0 * rng.uniform();
+      const double z = w->offset(t) + 0.5 + 0.5 + rng.uniform();
+      const double vz = -0.2 - rng.uniform();
+      const double hit = w->next_hit(z, vz, t, kInf, Side::Lower);
+      ASSERT_NE(hit, kInf);
+      // Bisection to machine precision on the true gap.
+      auto g = [&](double u) { return z + vz * (u - t) - (w->offset(u) + 0.5); };
+      double a = t, b = hit + 1e-3;
+      while (g(b) > 0) b += 1e-3;
+      for (int k = 0; k < 200; ++k) (g(0.5 * (a + b)) <= 0 ? b : a) = 0.5 * (a + b);
+      const double closing = std::abs(vz - w->speed(b));
+      EXPECT_LE(std::abs(hit - b), tol / closing * 1.01 + 1e-14) << "tol " << tol;
+      EXPECT_LE(hit, b + 1e-14);  // from the safe side: never after the contact
+    }
+  }
 }
 
 }  // namespace

@@ -1,0 +1,66 @@
+#include "sim/sine.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+namespace sim {
+
+Sine::Sine(WallContact contact, double amplitude, double period, double e_wall, double tolerance)
+    : WallLaw(contact), b_(amplitude), period_(period), omega_(2.0 * std::numbers::pi / period),
+      e_wall_(e_wall), tolerance_(tolerance) {
+  if (!(period > 0.0)) throw std::invalid_argument("drive period must be positive");
+  if (!(tolerance > 0.0)) throw std::invalid_argument("sine root tolerance must be positive");
+}
+
+double Sine::offset(double t) const { return -b_ * std::cos(omega_ * t); }
+double Sine::speed(double t) const { return b_ * omega_ * std::sin(omega_ * t); }
+
+double Sine::phase(double t) const {
+  const double x = t / period_;
+  const double f = x - std::floor(x);
+  return f < 1.0 ? f : 0.0;
+}
+
+double Sine::next_hit(double z, double vz, double t, double horizon, Side side) const {
+  const double envelope = envelope_horizon(z, vz, t, side);
+  if (envelope == kInf) return kInf;
+  horizon = std::min(horizon, envelope);
+  const bool lower = side == Side::Lower;
+  const double a = b_ * omega_ * omega_;  // bound on |g''|
+  // The gap and its rate at time t + u.
+  auto gap = [&](double u, double* rate) {
+    const double s = offset(t + u), w = speed(t + u), zb = z + vz * u;
+    *rate = lower ? vz - w : w - vz;
+    return lower ? zb - (s + contact_.lo) : (s + contact_.hi) - zb;
+  };
+  double u = 0.0, rate = 0.0;
+  double g = gap(0.0, &rate);
+  if (g <= 0.0 && rate < 0.0) return t;  // overlapping and closing: now
+  if (g < 0.0) g = 0.0;                  // leaving a contact: rounding below zero
+  const double span = horizon - t;
+  for (int step = 0; step < 1000000; ++step) {
+    if (g <= tolerance_ && rate < 0.0) return t + u;
+    // First zero of the lower bound g + rate s - a s^2 / 2: no root before it.
+    const double s = a > 0.0 ? (rate + std::sqrt(rate * rate + 2.0 * a * g)) / a
+                             : (rate < 0.0 ? g / -rate : kInf);
+    if (!(s > 0.0)) {
+      // Touching, not closing (a graze): step over it by the smallest representable amount.
+      u = std::nextafter(u, kInf) + 1e-15 * period_;
+    } else {
+      u += s;
+    }
+    if (u > span) return kInf;
+    g = gap(u, &rate);
+    if (g <= 0.0) return t + u;  // the bound is tight here: the root
+  }
+  throw std::logic_error("sine wall: root search did not converge");
+}
+
+void Sine::apply(Vec3& v, double t, Side, Rng&) const {
+  const double w = speed(t);
+  v.z() = w - e_wall_ * (v.z() - w);
+}
+
+}  // namespace sim

@@ -10,7 +10,9 @@ add_library(vibrobox_app STATIC
   pipeline.cpp
   progress.cpp
   scene.cpp
+  study_report.cpp
   summary.cpp
+  sweep.cpp
 )
 target_link_libraries(vibrobox_app PUBLIC vibrobox_sim vibrobox_render tomlplusplus::tomlplusplus
                       Threads::Threads)

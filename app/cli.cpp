@@ -12,6 +12,7 @@
 #include "app/pipeline.h"
 #include "app/scene.h"
 #include "app/summary.h"
+#include "app/sweep.h"
 #include "render/video.h"
 #include "bench/bench.h"
 
@@ -50,6 +51,14 @@ int main_cli(int argc, char** argv) {
   plot->add_option("--fps", fps, "mp4: frames per second")->check(CLI::Range(1, 120));
   plot->add_option("--out", out_dir, "output folder (default: the first file's)");
   plot->add_flag("--force", force, "overwrite an existing figure");
+
+  std::string sweep_path;
+  int jobs = 0;
+  CLI::App* sweep = cli.add_subcommand("sweep", "run a study: many cases, one figure set");
+  sweep->add_option("sweep", sweep_path, "sweep file (TOML)")->required();
+  sweep->add_option("--out", out_dir, "output folder (default out/<sweep name>)");
+  sweep->add_option("--jobs", jobs, "cases at once (default: one per core)")->check(CLI::Range(1, 256));
+  sweep->add_flag("--quiet", quiet, "no progress on stderr");
 
   std::string data_path;
   CLI::App* stats = cli.add_subcommand("stats", "summarise the statistics of a data file");
@@ -110,6 +119,10 @@ int main_cli(int argc, char** argv) {
       file.commit();
       std::printf("%s\n", file.final_path().string().c_str());
       return 0;
+    }
+    if (*sweep) {
+      const Sweep sw = load_sweep(sweep_path);
+      return run_sweep(sw, {out_dir, jobs, quiet}, std::filesystem::read_symlink("/proc/self/exe").string());
     }
     if (*stats) {
       print_stats_summary(data_path, std::cout);

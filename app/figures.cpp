@@ -30,6 +30,7 @@ std::string law_short(const sim::DriveParams& d) {
   if (d.law == "sawtooth") return sym ? "ST Sym" : "ST Nsym";
   if (d.law == "biparabolic") return sym ? "BP Sym" : "BP Nsym";
   if (d.law == "thermal") return "thermal";
+  if (d.law == "sine") return "sine";
   return d.law;
 }
 
@@ -165,7 +166,7 @@ const std::vector<std::string> kFig4Names = {"L/30", "L/10", "L/6", "7L/30", "3L
 
 const std::vector<std::string>& figure_names() {
   static const std::vector<std::string> names = {"fig3a", "fig3b", "fig3c", "fig4a", "fig4b",
-                                                 "fig4c", "fig5", "fig6"};
+                                                 "fig4c", "fig5", "fig6", "profiles"};
   return names;
 }
 
@@ -198,6 +199,12 @@ render::Figure make_figure(const std::string& name, const std::vector<RunData>& 
         else
           f.panels.push_back(profile_panel(run, {{"P_plus", "P_{+}"}, {"P_minus", "P_{−}"}}, "P_{+}, P_{−}"));
       }
+  } else if (name == "profiles") {
+    // One run's N, N+-, T+-, P+- along z, stacked.
+    f.rows = 3, f.height = 1500;
+    f.panels.push_back(profile_panel(r, {{"n", "N"}, {"N_plus", "N_{+}"}, {"N_minus", "N_{−}"}}, "N, N_{+}, N_{−}"));
+    f.panels.push_back(profile_panel(r, {{"T_plus", "T_{+}"}, {"T_minus", "T_{−}"}}, "T_{+}, T_{−}"));
+    f.panels.push_back(profile_panel(r, {{"P_plus", "P_{+}"}, {"P_minus", "P_{−}"}}, "P_{+}, P_{−}"));
   } else {
     throw std::runtime_error("unknown figure '" + name + "'");
   }

@@ -267,7 +267,8 @@ void read_movie(Section& m, const Scene& s, int index, MovieSpec& out) {
 }
 
 void read_plot(Section& p, PlotSpec& out, size_t cells) {
-  const std::vector<std::string> figures = {"fig3a", "fig3b", "fig3c", "fig4a", "fig4b", "fig4c", "fig5", "fig6"};
+  const std::vector<std::string> figures = {"fig3a", "fig3b", "fig3c", "fig4a", "fig4b", "fig4c", "fig5", "fig6",
+                                            "profiles"};
   out.figure = p.choice("figure", "fig4a", figures);
   out.format = p.choice("format", "png", {"png", "pdf", "svg"});
   out.name = p.string("name", out.figure);

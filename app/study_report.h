@@ -1,0 +1,24 @@
+// What a sweep leaves besides its cases: summary figures across the cases (T+/T- and N+/N- next
+// to the lower wall against the first varied key, one curve per group), manifest.json (every
+// case, its parameters, convergence number and files) and index.html (a contact sheet of
+// thumbnails grouped by drive and e, each linking to its figures and data; works offline).
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace app {
+
+struct Sweep;
+
+struct CaseStatus {
+  std::filesystem::path dir;
+  std::string state = "pending";  // "done", "cached", "failed"
+  std::string message;
+};
+
+void write_study_report(const Sweep& sweep, const std::vector<CaseStatus>& status,
+                        const std::filesystem::path& out, bool quiet);
+
+}  // namespace app

@@ -1,0 +1,305 @@
+#include "app/sweep.h"
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <charconv>
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <thread>
+
+#include "app/param_reader.h"
+#include "app/scene.h"
+#include "app/study_report.h"
+
+extern char** environ;
+
+namespace app {
+namespace {
+
+constexpr const char* kVersion = "vibrobox 0.1.0 study 1";
+
+std::string fnv1a(const std::string& s) {
+  uint64_t h = 1469598103934665603ULL;
+  for (unsigned char c : s) h = (h ^ c) * 1099511628211ULL;
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  return buf;
+}
+
+// A value as TOML text; floating-point numbers in their shortest exact form (0.8, not 0.8000...04).
+std::string toml_value(const toml::node& n) {
+  if (auto d = n.as_floating_point()) {
+    char buf[64];
+    const auto end = std::to_chars(buf, buf + sizeof buf, d->get()).ptr;
+    std::string s(buf, end);
+    if (s.find_first_of(".eEn") == std::string::npos) s += ".0";  // stays a float in TOML
+    return s;
+  }
+  std::ostringstream out;
+  if (auto s = n.as_string()) out << '"' << s->get() << '"';
+  else n.visit([&](auto&& v) { out << v; });
+  return out.str();
+}
+
+std::string slug_part(const std::string& key, const toml::node& v) {
+  std::string last = key.substr(key.rfind('.') + 1);
+  std::string val = v.is_string() ? v.as_string()->get() : toml_value(v);
+  std::string out = last + val;
+  for (char& c : out)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '-' || c == '_')) c = '-';
+  return out;
+}
+
+// The study's additions to every case: its figure set and a thumbnail.
+const char* kCaseOutputs = R"(
+[[plot]]
+figure = "fig3b"
+[[plot]]
+figure = "fig3c"
+[[plot]]
+figure = "fig4a"
+[[plot]]
+figure = "fig4b"
+[[plot]]
+figure = "fig4c"
+[[plot]]
+figure = "profiles"
+[[plot]]
+figure = "fig3b"
+format = "pdf"
+[[plot]]
+figure = "fig3c"
+format = "pdf"
+[[plot]]
+figure = "fig4a"
+format = "pdf"
+[[plot]]
+figure = "fig4b"
+format = "pdf"
+[[plot]]
+figure = "fig4c"
+format = "pdf"
+[[plot]]
+figure = "profiles"
+format = "pdf"
+[[image]]
+name = "thumb"
+phases = ["perigee"]
+size = [320, 180]
+camera = "side"
+labels = false
+legend = false
+overlay = false
+)";
+
+struct Entry {
+  std::string key;
+  const toml::node* value;
+};
+
+}  // namespace
+
+Sweep load_sweep(const std::string& path) {
+  Sweep sw;
+  sw.file = path;
+  toml::table root;
+  try {
+    root = toml::parse_file(path);
+  } catch (const toml::parse_error& e) {
+    throw SceneError(e.source(), std::string(e.description()));
+  }
+  Section top(&root, "", path);
+  const std::string base = top.string("base", "");
+  if (base.empty()) top.fail("base", "the sweep needs a base scene: base = \"scene.toml\"");
+  sw.base = std::filesystem::path(base).is_absolute() ? std::filesystem::path(base)
+                                                       : std::filesystem::path(path).parent_path() / base;
+  std::ifstream in(sw.base);
+  if (!in) top.fail("base", "cannot read " + sw.base.string());
+  std::ostringstream text;
+  text << in.rdbuf();
+  // [vary]: lists; [set]: values; [[case]]: tables of overrides (and an optional name).
+  std::vector<std::pair<std::string, std::vector<const toml::node*>>> vary;
+  if (const toml::table* v = root.get_as<toml::table>("vary")) {
+    for (auto&& [k, node] : *v) {
+      const toml::array* a = node.as_array();
+      if (!a || a->empty()) throw SceneError(node.source(), "vary." + std::string(k.str()) + ": expected a non-empty list");
+      std::vector<const toml::node*> values;
+      for (const auto& e : *a) values.push_back(&e);
+      vary.emplace_back(std::string(k.str()), values);
+    }
+  }
+  top.mark("vary");
+  std::vector<Entry> fixed;
+  if (const toml::table* s = root.get_as<toml::table>("set"))
+    for (auto&& [k, node] : *s) fixed.push_back({std::string(k.str()), &node});
+  top.mark("set");
+  std::vector<std::pair<std::string, std::vector<Entry>>> tables;
+  if (const toml::array* cs = root.get_as<toml::array>("case")) {
+    for (size_t i = 0; i < cs->size(); ++i) {
+      const toml::table* t = cs->get(i)->as_table();
+      if (!t) throw SceneError(cs->get(i)->source(), "case: expected [[case]] tables");
+      std::string name = "case" + std::to_string(i + 1);
+      std::vector<Entry> entries;
+      for (auto&& [k, node] : *t) {
+        if (k.str() == "name" && node.is_string()) name = node.as_string()->get();
+        else entries.push_back({std::string(k.str()), &node});
+      }
+      tables.emplace_back(name, entries);
+    }
+  }
+  top.mark("case");
+  top.report_unused();
+  if (tables.empty()) tables.emplace_back("", std::vector<Entry>{});
+  if (!vary.empty()) sw.first_key = vary[0].first;
+  // The cartesian product: case tables x each varied list.
+  size_t combos = 1;
+  for (const auto& [k, values] : vary) combos *= values.size();
+  for (const auto& [case_name, entries] : tables) {
+    for (size_t c = 0; c < combos; ++c) {
+      SweepCase sc;
+      std::vector<std::string> parts;
+      if (!case_name.empty()) parts.push_back(case_name);
+      for (const Entry& e : fixed) sc.overrides.push_back(e.key + "=" + toml_value(*e.value));
+      for (const Entry& e : entries) sc.overrides.push_back(e.key + "=" + toml_value(*e.value));
+      std::string group = case_name;
+      size_t rest = c;
+      for (size_t k = 0; k < vary.size(); ++k) {
+        const auto& [key, values] = vary[k];
+        const toml::node* v = values[rest % values.size()];
+        rest /= values.size();
+        sc.overrides.push_back(key + "=" + toml_value(*v));
+        parts.push_back(slug_part(key, *v));
+        if (k == 0) {
+          sc.order_key = toml_value(*v);
+          sc.order_value = v->value<double>().value_or(0.0);
+        } else {
+          group += (group.empty() ? "" : ", ") + key + " = " + toml_value(*v);
+        }
+      }
+      for (const auto& p : parts) sc.name += (sc.name.empty() ? "" : "_") + p;
+      if (sc.name.empty()) sc.name = "case";
+      sc.group = group.empty() ? "all cases" : group;
+      std::vector<std::string> all = sc.overrides;
+      all.push_back("name=\"" + sc.name + "\"");
+      // Validated now: a bad key or value stops the sweep before any work.
+      const Scene scene = parse_scene(text.str(), sw.base.string(), all);
+      sc.scene_toml = scene.resolved_toml() + kCaseOutputs;
+      sc.hash = fnv1a(sc.scene_toml + kVersion);
+      sw.cases.push_back(std::move(sc));
+    }
+  }
+  return sw;
+}
+
+namespace {
+
+// A case is done when its folder holds a marker with the case's hash.
+bool is_done(const std::filesystem::path& dir, const std::string& hash) {
+  std::ifstream in(dir / "done");
+  std::string h;
+  return in && std::getline(in, h) && h == hash;
+}
+
+pid_t spawn_case(const std::string& self, const std::filesystem::path& dir) {
+  const std::string scene = (dir / "scene.toml").string(), log = (dir / "case.log").string();
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&actions, 1, 2);
+  posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
+  std::vector<std::string> args = {self, "run", scene, "--out", dir.string(), "--force"};
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  pid_t pid = -1;
+  const int err = posix_spawn(&pid, self.c_str(), &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  return err == 0 ? pid : -1;
+}
+
+std::string seconds(double s) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, s < 60 ? "%.0fs" : "%.1fmin", s < 60 ? s : s / 60);
+  return buf;
+}
+
+}  // namespace
+
+int run_sweep(const Sweep& sw, const SweepOptions& options, const std::string& self) {
+  const std::filesystem::path out =
+      options.out_dir.empty() ? std::filesystem::path("out") / sw.file.stem() : options.out_dir;
+  std::filesystem::create_directories(out / "cases");
+  const int jobs = options.jobs > 0 ? options.jobs : std::max(1u, std::thread::hardware_concurrency());
+  std::vector<CaseStatus> status(sw.cases.size());
+  std::vector<size_t> pending;
+  for (size_t i = 0; i < sw.cases.size(); ++i) {
+    const auto dir = out / "cases" / sw.cases[i].name;
+    status[i].dir = dir;
+    if (is_done(dir, sw.cases[i].hash)) {
+      status[i].state = "cached";
+    } else {
+      pending.push_back(i);
+    }
+  }
+  if (!options.quiet)
+    std::fprintf(stderr, "vibrobox sweep: %zu cases, %zu done already, %zu to run on %d jobs\n",
+                 sw.cases.size(), sw.cases.size() - pending.size(), pending.size(), jobs);
+  const auto start = std::chrono::steady_clock::now();
+  std::map<pid_t, size_t> running;
+  size_t next = 0, finished = 0;
+  bool failed = false;
+  while (next < pending.size() || !running.empty()) {
+    while (next < pending.size() && static_cast<int>(running.size()) < jobs) {
+      const size_t i = pending[next++];
+      const SweepCase& c = sw.cases[i];
+      std::filesystem::remove_all(status[i].dir);  // a stale or half-done case starts afresh
+      std::filesystem::create_directories(status[i].dir);
+      std::ofstream(status[i].dir / "scene.toml") << c.scene_toml;
+      const pid_t pid = spawn_case(self, status[i].dir);
+      if (pid < 0) {
+        status[i].state = "failed";
+        status[i].message = "cannot start " + self;
+        failed = true;
+        continue;
+      }
+      running[pid] = i;
+    }
+    if (running.empty()) break;
+    int ws = 0;
+    const pid_t pid = waitpid(-1, &ws, 0);
+    if (pid < 0) break;
+    auto it = running.find(pid);
+    if (it == running.end()) continue;
+    const size_t i = it->second;
+    running.erase(it);
+    ++finished;
+    const bool ok = WIFEXITED(ws) && WEXITSTATUS(ws) == 0;
+    if (ok) {
+      std::ofstream(status[i].dir / "done") << sw.cases[i].hash << "\n";
+      status[i].state = "done";
+    } else {
+      failed = true;
+      status[i].state = "failed";
+      status[i].message = WIFSIGNALED(ws) ? "killed by signal " + std::to_string(WTERMSIG(ws))
+                                          : "exit code " + std::to_string(WEXITSTATUS(ws));
+    }
+    if (!options.quiet) {
+      const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      const double eta = elapsed / finished * (pending.size() - finished);
+      std::fprintf(stderr, "vibrobox sweep: [%zu/%zu] %s %s%s (%s elapsed, ETA %s)\n", finished, pending.size(),
+                   sw.cases[i].name.c_str(), status[i].state.c_str(),
+                   ok ? "" : (": " + status[i].message + ", see " + (status[i].dir / "case.log").string()).c_str(),
+                   seconds(elapsed).c_str(), seconds(eta).c_str());
+    }
+  }
+  write_study_report(sw, status, out, options.quiet);
+  return failed ? 1 : 0;
+}
+
+}  // namespace app

@@ -13,6 +13,7 @@ add_library(vibrobox_app STATIC
   study_report.cpp
   summary.cpp
   sweep.cpp
+  thumbs.cpp
 )
 target_link_libraries(vibrobox_app PUBLIC vibrobox_sim vibrobox_render tomlplusplus::tomlplusplus
                       Threads::Threads)

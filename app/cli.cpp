@@ -13,6 +13,7 @@
 #include "app/scene.h"
 #include "app/summary.h"
 #include "app/sweep.h"
+#include "app/thumbs.h"
 #include "render/video.h"
 #include "bench/bench.h"
 
@@ -59,6 +60,16 @@ int main_cli(int argc, char** argv) {
   sweep->add_option("--out", out_dir, "output folder (default out/<sweep name>)");
   sweep->add_option("--jobs", jobs, "cases at once (default: one per core)")->check(CLI::Range(1, 256));
   sweep->add_flag("--quiet", quiet, "no progress on stderr");
+
+  std::vector<std::string> thumb_inputs;
+  std::string size = "320x180", thumb_phase = "perigee";
+  CLI::App* thumbs = cli.add_subcommand("thumbs", "batch thumbnails of scenes or data files");
+  thumbs->add_option("inputs", thumb_inputs, "scenes (.toml) or data files (.h5)")->required();
+  thumbs->add_option("--size", size, "WxH (default 320x180)");
+  thumbs->add_option("--out", out_dir, "output folder (default out/thumbs)");
+  thumbs->add_option("--phase", thumb_phase, "scenes: perigee or apogee")->check(CLI::IsMember({"perigee", "apogee"}));
+  thumbs->add_flag("--force", force, "overwrite existing thumbnails");
+  thumbs->add_flag("--quiet", quiet, "no summary on stderr");
 
   std::string data_path;
   CLI::App* stats = cli.add_subcommand("stats", "summarise the statistics of a data file");
@@ -119,6 +130,17 @@ int main_cli(int argc, char** argv) {
       file.commit();
       std::printf("%s\n", file.final_path().string().c_str());
       return 0;
+    }
+    if (*thumbs) {
+      ThumbOptions o;
+      int w = 0, h = 0;
+      char x = 0, extra = 0;
+      if (std::sscanf(size.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || x != 'x' || w < 16 || h < 16 ||
+          w > 16384 || h > 16384)
+        throw std::runtime_error("--size " + size + ": expected WxH, each in [16, 16384], e.g. 320x180");
+      o.width = w, o.height = h, o.phase = thumb_phase, o.force = force, o.quiet = quiet;
+      if (!out_dir.empty()) o.out_dir = out_dir;
+      return make_thumbnails(thumb_inputs, o);
     }
     if (*sweep) {
       const Sweep sw = load_sweep(sweep_path);

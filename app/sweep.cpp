@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <charconv>
 #include <chrono>
 #include <cstdio>
@@ -133,6 +134,12 @@ Sweep load_sweep(const std::string& path) {
       for (const auto& e : *a) values.push_back(&e);
       vary.emplace_back(std::string(k.str()), values);
     }
+    // In the order of the file (toml++ keeps tables sorted by key): the first is the x axis.
+    std::sort(vary.begin(), vary.end(), [&](const auto& a, const auto& b) {
+      const auto& sa = v->get(a.first)->source().begin;
+      const auto& sb = v->get(b.first)->source().begin;
+      return sa.line != sb.line ? sa.line < sb.line : sa.column < sb.column;
+    });
   }
   top.mark("vary");
   std::vector<Entry> fixed;

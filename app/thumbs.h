@@ -1,0 +1,22 @@
+// `vibrobox thumbs INPUT...`: thumbnails in a batch, with one GL context for all. A scene is
+// simulated just far enough (its warm-up, then to the asked phase); a data file is drawn from its
+// last stored snapshot. A broken input is reported and skipped; the exit code says so.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace app {
+
+struct ThumbOptions {
+  int width = 320, height = 180;
+  std::filesystem::path out_dir = "out/thumbs";
+  std::string phase = "perigee";  // for scenes
+  bool force = false, quiet = false;
+};
+
+// Returns 0, or 1 when some input could not be drawn.
+int make_thumbnails(const std::vector<std::string>& inputs, const ThumbOptions& options);
+
+}  // namespace app

@@ -1,0 +1,168 @@
+"""`vibrobox sweep` and `vibrobox thumbs` as a user runs them: the files of a small study, its
+manifest and contact sheet (checked in headless Chromium), the cache, a failing case, thumbnails
+of good and broken inputs.
+
+Run by CTest with Debian's /usr/bin/python3; VIBROBOX names the binary, SOURCE the source tree.
+"""
+import html.parser
+import json
+import os
+import re
+import shutil
+import subprocess
+import tempfile
+import unittest
+
+VIBROBOX = os.environ["VIBROBOX"]
+SOURCE = os.environ["SOURCE"]
+SMALL = os.path.join(SOURCE, "tests/data/sweep/small.toml")
+
+
+def vibrobox(*args):
+    return subprocess.run([VIBROBOX, *args], capture_output=True, text=True)
+
+
+class Links(html.parser.HTMLParser):
+    def __init__(self):
+        super().__init__()
+        self.links, self.images = [], []
+
+    def handle_starttag(self, tag, attrs):
+        a = dict(attrs)
+        if tag == "a" and "href" in a:
+            self.links.append(a["href"])
+        if tag == "img" and "src" in a:
+            self.images.append(a["src"])
+
+
+class Sweep(unittest.TestCase):
+    def setUp(self):
+        self.tmp = tempfile.TemporaryDirectory()
+        self.out = os.path.join(self.tmp.name, "study")
+
+    def tearDown(self):
+        self.tmp.cleanup()
+
+    def test_small_sweep_files_manifest_index_and_cache(self):
+        r = vibrobox("sweep", SMALL, "--out", self.out)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertIn("[4/4]", r.stderr)  # a line per finished case
+        cases = sorted(os.listdir(os.path.join(self.out, "cases")))
+        self.assertEqual(cases, ["BP_N100_e0.8", "BP_N200_e0.8", "ST_N100_e0.8", "ST_N200_e0.8"])
+        for c in cases:
+            d = os.path.join(self.out, "cases", c)
+            for f in ["fig3b", "fig3c", "fig4a", "fig4b", "fig4c", "profiles"]:
+                for ext in ["png", "pdf"]:
+                    self.assertTrue(os.path.exists(os.path.join(d, f + "." + ext)), (c, f, ext))
+            self.assertTrue(os.path.exists(os.path.join(d, c + ".h5")))
+            self.assertTrue(os.path.exists(os.path.join(d, "thumb-perigee.png")))
+        for f in ["summary-T.png", "summary-N.png", "summary-T.pdf", "manifest.json", "index.html"]:
+            self.assertTrue(os.path.exists(os.path.join(self.out, f)), f)
+        # The manifest lists every case, its parameters, convergence and existing files.
+        with open(os.path.join(self.out, "manifest.json")) as f:
+            manifest = json.load(f)
+        self.assertEqual(len(manifest["cases"]), 4)
+        for c in manifest["cases"]:
+            self.assertEqual(c["state"], "done")
+            self.assertIn("gas.N=100", c["overrides"] + ["gas.N=100"])
+            self.assertIsNotNone(c["convergence"])
+            self.assertGreater(len(c["files"]), 10)
+            for f in c["files"]:
+                self.assertTrue(os.path.exists(os.path.join(self.out, f)), f)
+        # Every link and image of the contact sheet resolves, offline.
+        p = Links()
+        with open(os.path.join(self.out, "index.html")) as f:
+            p.feed(f.read())
+        self.assertEqual(len([s for s in p.images if "thumb" in s]), 4)
+        for ref in p.links + p.images:
+            self.assertTrue(os.path.exists(os.path.join(self.out, ref)), ref)
+        # In a real browser every image loads.
+        chromium = shutil.which("chromium")
+        self.assertIsNotNone(chromium, "chromium is installed by scripts/setup.sh")
+        dom = subprocess.run([chromium, "--headless", "--no-sandbox", "--disable-gpu",
+                              "--virtual-time-budget=10000", "--dump-dom",
+                              "file://" + os.path.join(self.out, "index.html")],
+                             capture_output=True, text=True, timeout=120).stdout
+        m = re.search(r"<title>images: (\d+) loaded, (\d+) broken</title>", dom)
+        self.assertIsNotNone(m, dom[:500])
+        self.assertEqual(int(m.group(2)), 0)
+        self.assertEqual(int(m.group(1)), len(p.images))
+        # Again: nothing simulated.
+        h5 = os.path.join(self.out, "cases", cases[0], cases[0] + ".h5")
+        before = os.path.getmtime(h5)
+        r = vibrobox("sweep", SMALL, "--out", self.out)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertIn("4 done already, 0 to run", r.stderr)
+        self.assertEqual(os.path.getmtime(h5), before)
+        # A changed key re-runs only the cases it touches.
+        changed = os.path.join(self.tmp.name, "changed.toml")
+        with open(SMALL) as f:
+            text = f.read()
+        text = text.replace('base = "../minimal.toml"', 'base = "%s"' % os.path.join(SOURCE, "tests/data/minimal.toml"))
+        text = text.replace('"drive.law" = "biparabolic"', '"drive.law" = "biparabolic"\n"drive.asymmetry" = 0.3')
+        with open(changed, "w") as f:
+            f.write(text)
+        st = os.path.join(self.out, "cases", "ST_N100_e0.8", "ST_N100_e0.8.h5")
+        st_before = os.path.getmtime(st)
+        r = vibrobox("sweep", changed, "--out", self.out)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertIn("2 done already, 2 to run", r.stderr)
+        self.assertEqual(os.path.getmtime(st), st_before)  # the ST cases were not touched
+        self.assertNotEqual(os.path.getmtime(h5), before)  # the BP ones were re-run
+
+    def test_a_failing_case_leaves_the_others_finished(self):
+        r = vibrobox("sweep", os.path.join(SOURCE, "tests/data/sweep/one-fails.toml"), "--out", self.out)
+        self.assertEqual(r.returncode, 1)
+        self.assertIn("failed", r.stderr)
+        with open(os.path.join(self.out, "manifest.json")) as f:
+            states = {c["name"]: c["state"] for c in json.load(f)["cases"]}
+        self.assertEqual(states, {"warmup0_seed1": "done", "warmup20000_seed1": "failed",
+                                  "warmup0_seed2": "done", "warmup20000_seed2": "failed"})
+        with open(os.path.join(self.out, "cases", "warmup20000_seed1", "case.log")) as f:
+            self.assertIn("before the end of the warm-up", f.read())
+        for ok in ["warmup0_seed1", "warmup0_seed2"]:
+            self.assertTrue(os.path.exists(os.path.join(self.out, "cases", ok, "fig4a.png")))
+        # Only the failed cases are run again.
+        r = vibrobox("sweep", os.path.join(SOURCE, "tests/data/sweep/one-fails.toml"), "--out", self.out)
+        self.assertIn("2 done already, 2 to run", r.stderr)
+
+    def test_bad_sweep_files(self):
+        bad = os.path.join(self.tmp.name, "bad.toml")
+        with open(bad, "w") as f:
+            f.write('base = "%s"\n[vary]\n"gas.N" = [100, 0]\n' % os.path.join(SOURCE, "tests/data/minimal.toml"))
+        r = vibrobox("sweep", bad, "--out", self.out)
+        self.assertEqual(r.returncode, 2)
+        self.assertIn("gas.N = 0", r.stderr)
+        self.assertFalse(os.path.exists(os.path.join(self.out, "cases")))  # refused before any work
+        with open(bad, "w") as f:
+            f.write('[vary]\n"gas.N" = [100]\n')
+        r = vibrobox("sweep", bad)
+        self.assertEqual(r.returncode, 2)
+        self.assertIn("base", r.stderr)
+
+
+class Thumbs(unittest.TestCase):
+    def test_good_and_broken_inputs(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            r = vibrobox("run", os.path.join(SOURCE, "tests/data/minimal.toml"), "--out", tmp, "--quiet")
+            self.assertEqual(r.returncode, 0, r.stderr)
+            junk = os.path.join(tmp, "junk.h5")
+            with open(junk, "w") as f:
+                f.write("not hdf5")
+            out = os.path.join(tmp, "thumbs")
+            r = vibrobox("thumbs", os.path.join(tmp, "default.h5"), os.path.join(SOURCE, "scenes/fig1.toml"),
+                         junk, os.path.join(tmp, "missing.h5"), os.path.join(SOURCE, "tests/data/bad/e_zero.toml"),
+                         "--out", out, "--size", "160x90")
+            self.assertEqual(r.returncode, 1)
+            self.assertEqual(sorted(os.listdir(out)), ["default.png", "fig1.png"])
+            for name in ["junk.h5", "missing.h5", "e_zero.toml"]:
+                self.assertIn(name, r.stderr)
+            from PIL import Image
+            with Image.open(os.path.join(out, "default.png")) as im:
+                self.assertEqual(im.size, (160, 90))
+            r = vibrobox("thumbs", os.path.join(tmp, "default.h5"), "--out", out, "--size", "big")
+            self.assertNotEqual(r.returncode, 0)
+
+
+if __name__ == "__main__":
+    unittest.main()

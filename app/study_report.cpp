@@ -86,25 +86,26 @@ void summary_figures(const Sweep& sw, const std::vector<CaseResult>& res, const 
   const std::vector<double> dashes[] = {{}, {5, 3}, {1, 2.5}};
   for (const auto& [what, label] : {std::pair<std::string, std::string>{"T", "T_{+} / T_{−}"}, {"N", "N_{+} / N_{−}"}}) {
     render::Figure f;
-    f.width = 1100, f.height = 700;
+    f.width = 1300, f.height = 700;
     render::Panel p;
     p.title = label + " next to the lower wall (z = 1.5)";
     p.x.label = sw.first_key.empty() ? "case" : sw.first_key;
     p.y.label = label;
-    int k = 0;
+    p.legend_outside = true;
     for (const auto& [group, idx] : groups) {
       std::vector<size_t> sorted = idx;
       std::sort(sorted.begin(), sorted.end(), [&](size_t a, size_t b) { return sw.cases[a].order_value < sw.cases[b].order_value; });
       render::Series s;
       s.label = group;
-      s.color = colours[k % 8];
-      s.dash = dashes[(k / 8) % 3];
+      // Colour by [[case]] (the drive), line style by the other varied keys (e).
+      const SweepCase& first = sw.cases[sorted.front()];
+      s.color = colours[first.table % 8];
+      s.dash = dashes[first.variant % 3];
       for (size_t i : sorted) {
         s.x.push_back(sw.cases[i].order_value);
         s.y.push_back(what == "T" ? res[i].t_ratio : res[i].n_ratio);
       }
       p.series.push_back(std::move(s));
-      ++k;
     }
     f.panels.push_back(std::move(p));
     for (const char* format : {"png", "pdf"}) {

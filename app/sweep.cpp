@@ -167,9 +167,12 @@ Sweep load_sweep(const std::string& path) {
   // The cartesian product: case tables x each varied list.
   size_t combos = 1;
   for (const auto& [k, values] : vary) combos *= values.size();
-  for (const auto& [case_name, entries] : tables) {
+  for (size_t ti = 0; ti < tables.size(); ++ti) {
+    const auto& [case_name, entries] = tables[ti];
     for (size_t c = 0; c < combos; ++c) {
       SweepCase sc;
+      sc.table = static_cast<int>(ti);
+      sc.variant = static_cast<int>(vary.empty() ? 0 : c / vary[0].second.size());
       std::vector<std::string> parts;
       if (!case_name.empty()) parts.push_back(case_name);
       for (const Entry& e : fixed) sc.overrides.push_back(e.key + "=" + toml_value(*e.value));

@@ -17,6 +17,7 @@ struct SweepCase {
   std::string name;                    // folder name under cases/
   std::vector<std::string> overrides;  // KEY=VALUE, as --set takes them
   std::string group;                   // for the contact sheet: the case's drive and e, say
+  int table = 0, variant = 0;          // index of its [[case]] table, and of its other varied keys
   std::string order_key;               // within a group: the first varied key's value
   double order_value = 0;
   std::string scene_toml;              // the resolved case scene, with its figures and thumbnail

@@ -210,7 +210,7 @@ void draw_legend(cairo_t* cr, const PlotArea& a, const Panel& p, double sc) {
   double w = 0;
   for (const Series* s : labelled) w = std::max(w, markup_width(cr, s->label, font));
   const double bw = w + swatch + font * 1.6, bh = line * labelled.size() + font * 0.6;
-  const double bx = a.x1 - bw - font * 0.6, by = a.y0 + font * 0.6;
+  const double bx = p.legend_outside ? a.x1 + font * 0.8 : a.x1 - bw - font * 0.6, by = a.y0 + font * 0.6;
   cairo_set_source_rgba(cr, 1, 1, 1, 0.85);
   cairo_rectangle(cr, bx, by, bw, bh);
   cairo_fill_preserve(cr);
@@ -259,7 +259,7 @@ PlotArea plot_area(const Figure& f, int i) {
   const double cw = double(f.width) / f.cols, ch = double(f.height) / f.rows;
   const double cx = (i % f.cols) * cw, cy = (i / f.cols) * ch;
   PlotArea a;
-  a.x0 = cx + 78 * sc, a.x1 = cx + cw - 18 * sc;
+  a.x0 = cx + 78 * sc, a.x1 = cx + cw - (p.legend_outside ? 0.28 * cw : 18 * sc);
   a.y0 = cy + (p.title.empty() ? 16 : 34) * sc, a.y1 = cy + ch - 58 * sc;
   a.xlog = p.x.log, a.ylog = p.y.log;
   a.xt = axis_ticks(p.x, data_range(p, false));

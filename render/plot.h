@@ -35,6 +35,7 @@ struct Panel {
   Axis x, y;
   std::vector<Series> series;
   bool legend = true;
+  bool legend_outside = false;  // to the right of the plot area (for many curves)
   std::string note;  // drawn in the middle, e.g. "no data"
 };
 

@@ -86,10 +86,19 @@ int main_cli(int argc, char** argv) {
 
   try {
     if (*run) {
+      if (is_sweep_file(scene_path))
+        throw SceneError(scene_path + ": a sweep file (it names a base scene): use vibrobox sweep");
       const Scene scene = load_scene(scene_path, overrides);
       return run_scene(scene, {out_dir, force, quiet});
     }
     if (*check) {
+      if (is_sweep_file(scene_path)) {
+        if (!overrides.empty()) throw SceneError("--set applies to scenes, not to sweep files");
+        const Sweep sw = load_sweep(scene_path);  // validates every case
+        std::printf("%s: ok (a sweep of %zu cases over %s)\n", scene_path.c_str(), sw.cases.size(),
+                    sw.base.string().c_str());
+        return 0;
+      }
       const Scene scene = load_scene(scene_path, overrides);
       std::printf("%s: ok (%s, N = %d, e = %g, drive %s, V_e = %g)\n", scene_path.c_str(),
                   scene.name.c_str(), scene.gas.n, scene.gas.e, scene.drive.law.c_str(),

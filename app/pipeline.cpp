@@ -138,6 +138,7 @@ void finish_outputs(CellRun& c, const Scene& scene, bool quiet) {
     sim::h5::write_attribute(g.id(), "wall_events", static_cast<int64_t>(c.kernel.wall_events()));
     sim::h5::write_attribute(g.id(), "time", c.kernel.time());
     sim::h5::write_attribute(g.id(), "tc_elastic", static_cast<int64_t>(counts.tc_elastic));
+    sim::h5::write_attribute(g.id(), "wall_guard", static_cast<int64_t>(counts.wall_guard));
     const uint64_t frames = c.writer->frames();
     c.writer->close();
     c.data_file->commit();
@@ -147,7 +148,8 @@ void finish_outputs(CellRun& c, const Scene& scene, bool quiet) {
   log(quiet, "vibrobox: " + std::to_string(c.kernel.collisions()) + " collisions, " +
                  std::to_string(c.kernel.wall_events()) + " wall events, t = " +
                  std::to_string(c.kernel.time()) + "; TC model made " + std::to_string(counts.tc_elastic) +
-                 " collisions elastic (tc = " + std::to_string(c.spec.gas.tc) + ")");
+                 " collisions elastic (tc = " + std::to_string(c.spec.gas.tc) + "), the resting-contact guard acted " +
+                 std::to_string(counts.wall_guard) + " times");
 }
 
 // The scene's figures, from the data files just written: a figure of one run for each cell, a

@@ -100,6 +100,7 @@ void read_gas(Section& gas, Section& drive, sim::GasParams& g, sim::DriveParams&
   const double ve = d.v_scale();
   g.t_init = gas.number("T_init", ve > 0 ? ve * ve : 1.0, {0.0, kInf, true});
   g.tc = gas.number("tc", 1e-6, {0.0, kInf});
+  g.wall_rest_speed = gas.number("wall_rest_speed", 1e-3 * (ve > 0 ? ve : 1.0), {0.0, kInf});
   if (d.law != "thermal" && d.law != "static" && d.amplitude == 0.0)
     drive.fail("amplitude", "must be > 0 for a moving wall (use law = \"static\" for fixed walls)");
 }
@@ -381,7 +382,8 @@ toml::table gas_table(const CellScene& c) {
           {"e_wall", c.drive.e_wall},
           {"seed", static_cast<int64_t>(c.gas.seed)},
           {"T_init", c.gas.t_init},
-          {"tc", c.gas.tc}};
+          {"tc", c.gas.tc},
+          {"wall_rest_speed", c.gas.wall_rest_speed}};
 }
 
 toml::table drive_table(const CellScene& c, const std::string& mode) {

@@ -106,6 +106,14 @@ struct Entry {
 
 }  // namespace
 
+bool is_sweep_file(const std::string& path) {
+  try {
+    return toml::parse_file(path).contains("base");
+  } catch (const toml::parse_error&) {
+    return false;  // the scene reader reports the syntax error with its place
+  }
+}
+
 Sweep load_sweep(const std::string& path) {
   Sweep sw;
   sw.file = path;

@@ -30,6 +30,9 @@ struct Sweep {
   std::string first_key;  // the first varied key (summary figures plot against it)
 };
 
+// Whether a TOML file is a sweep file (it names a base scene) rather than a scene.
+bool is_sweep_file(const std::string& path);
+
 // Reads the sweep file and resolves every case (each case's scene is validated here, before any
 // work). Throws SceneError with file:line:column.
 Sweep load_sweep(const std::string& path);

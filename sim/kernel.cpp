@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <span>
 #include <stdexcept>
 #include <string>
 
@@ -52,17 +53,35 @@ void Kernel::place_balls(const GasParams& gas) {
     b.v = Vec3(rng_.normal(), rng_.normal(), rng_.normal()) * sigma;
     b.count = 0;
   }
-  cand_.assign(gas.n, Candidate{});
-  cross_t_.assign(gas.n, kInf);
-  last_collision_.assign(gas.n, -kInf);
-  cross_dir_.assign(gas.n, -1);
-  grid_.clear(gas.n);
-  for (int i = 0; i < gas.n; ++i) grid_.insert(i, grid_.cell_of(balls_[i].r));
-  queue_.reset(gas.n);
-  for (int i = 0; i < gas.n; ++i) {
+  reset_events();
+}
+
+void Kernel::reset_events() {
+  const int n = size();
+  cand_.assign(n, Candidate{});
+  cross_t_.assign(n, kInf);
+  last_collision_.assign(n, -kInf);
+  cross_dir_.assign(n, -1);
+  grid_.clear(n);
+  for (int i = 0; i < n; ++i) grid_.insert(i, grid_.cell_of(balls_[i].r));
+  queue_.reset(n);
+  for (int i = 0; i < n; ++i) {
     full_scan(i);
     push(i);
   }
+}
+
+void Kernel::place(std::span<const Vec3> positions, std::span<const Vec3> velocities) {
+  if (positions.size() != balls_.size() || velocities.size() != balls_.size())
+    throw std::invalid_argument("place: need one position and one velocity per ball");
+  for (size_t i = 0; i < balls_.size(); ++i) {
+    balls_[i].r = positions[i];
+    balls_[i].v = velocities[i];
+    balls_[i].t = now_;
+  }
+  if (!all_inside(1e-12)) throw std::invalid_argument("place: a ball is outside the cell");
+  reset_events();
+  if (size() > 1 && min_pair_distance() < 1.0 - 1e-12) throw std::invalid_argument("place: balls overlap");
 }
 
 double Kernel::time() const { return epoch_ + now_; }
@@ -206,7 +225,18 @@ void Kernel::wall_event(int i, const Candidate& c) {
     const int axis = c.partner / 2;
     b.v[axis] = -b.v[axis];  // fixed specular side wall
   } else {
-    law_->apply(b.v, now_, static_cast<Side>(c.partner), rng_);
+    const Side side = static_cast<Side>(c.partner);
+    law_->apply(b.v, now_, side, rng_);
+    // The resting-contact guard (moving walls only): leave at least at wall_rest_speed.
+    if (law_->reach() > 0.0) {
+      const double w = law_->speed(now_);
+      const double leaving = side == Side::Lower ? b.v.z() - w : w - b.v.z();
+      if (leaving < gas_.wall_rest_speed) {
+        b.v.z() = side == Side::Lower ? w + gas_.wall_rest_speed : w - gas_.wall_rest_speed;
+        ++counters_.wall_guard;
+      }
+    }
+    if (wall_observer_) wall_observer_(i, side, time(), b.v);
   }
   ++b.count;
   ++wall_events_;

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <functional>
+#include <span>
 #include <memory>
 #include <vector>
 
@@ -26,6 +27,11 @@ struct GasParams {
   // TC model (Luding & McNamara 1998) against inelastic collapse: a collision is elastic when
   // either ball collided less than tc ago. 0 turns it off; KernelCounters says how often it acted.
   double tc = 1e-6;
+  // Resting-contact guard on moving walls: a ball that leaves a moving wall slower than this
+  // (relative to the wall) leaves at this speed. Without it a ball at rest on an accelerating
+  // wall (or collapsing onto it with e_wall < 1) would meet it again at once, forever; with it,
+  // it rides the wall in hops of height v^2 / 2a. Counted in KernelCounters::wall_guard.
+  double wall_rest_speed = 1e-3;
 };
 
 // What a ball-ball collision did: velocities before and after, the unit normal at contact.
@@ -41,17 +47,26 @@ struct KernelCounters {
   uint64_t full_scans = 0;   // predictions over the 27 cells around a ball
   uint64_t layer_scans = 0;  // predictions over the 9 cells a crossing brings in range
   uint64_t tc_elastic = 0;   // ball-ball collisions the TC model made elastic
+  uint64_t wall_guard = 0;   // wall events where the resting-contact guard set the leaving speed
 };
 
 class Kernel {
  public:
   Kernel(const GasParams& gas, std::unique_ptr<WallLaw> law);
 
+  // Replaces the state by hand-placed balls (tests, diagnostics): same count, inside the cell,
+  // not overlapping (throws std::invalid_argument otherwise).
+  void place(std::span<const Vec3> positions, std::span<const Vec3> velocities);
+
   // Frames for this subscriber from now on, by its rule.
   void subscribe(const SamplingRule& rule, Subscriber subscriber);
   // Called at every ball-ball collision (for tests and diagnostics; empty by default).
   void observe_collisions(std::function<void(const CollisionRecord&)> observer) {
     observer_ = std::move(observer);
+  }
+  // Called at every z-wall event with the ball's id, the wall, the time and the new velocity.
+  void observe_walls(std::function<void(int, Side, double, const Vec3&)> observer) {
+    wall_observer_ = std::move(observer);
   }
   // Run until the rule stops it, counted from this call.
   void run(const StopRule& stop);
@@ -99,6 +114,7 @@ class Kernel {
   };
 
   void place_balls(const GasParams& gas);
+  void reset_events();
   Vec3 position_now(int i) const { return balls_[i].r + balls_[i].v * (now_ - balls_[i].t); }
   void advance(int i);
   bool valid(const Candidate& c) const;
@@ -132,6 +148,7 @@ class Kernel {
   std::vector<uint8_t> near_lo_, near_hi_;  // per z index: the z wall can reach a ball there
   std::vector<Subscription> subs_;
   std::function<void(const CollisionRecord&)> observer_;
+  std::function<void(int, Side, double, const Vec3&)> wall_observer_;
   std::vector<Vec3> frame_r_, frame_v_;
 
   double now_ = 0.0;           // local time

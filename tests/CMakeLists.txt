@@ -4,6 +4,7 @@ add_executable(vibrobox_tests
   render/test_renderer.cpp
   app/test_scene.cpp
   sim/test_event_queue.cpp
+  sim/test_extremes.cpp
   sim/test_kernel.cpp
   sim/test_roots.cpp
   sim/test_stats.cpp

@@ -42,12 +42,23 @@ class Cli(unittest.TestCase):
         # Every shipped scene is fast enough to run here (the long ones are short drafts of the
         # paper's protocol or few cells); each writes its outputs and leaves no temporary.
         for path in sorted(glob.glob(os.path.join(SOURCE, "scenes/*.toml"))):
+            if "paper-study" in path:
+                continue  # a sweep file (the 144-case study is a benchmark, bench/RESULTS.md)
             with tempfile.TemporaryDirectory() as tmp:
                 r = vibrobox("run", path, "--out", tmp, "--quiet")
                 self.assertEqual(r.returncode, 0, path + r.stderr)
                 names = os.listdir(tmp)
                 self.assertTrue(names, path)
                 self.assertFalse([n for n in names if ".part" in n], path)
+
+    def test_sweep_files_are_checked_as_sweeps(self):
+        study = os.path.join(SOURCE, "scenes/paper-study.toml")
+        r = vibrobox("check", study)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertIn("144 cases", r.stdout)
+        r = vibrobox("run", study)
+        self.assertEqual(r.returncode, 2)
+        self.assertIn("use vibrobox sweep", r.stderr)
 
     def test_missing_file_and_bad_arguments(self):
         r = vibrobox("check", "/nonexistent/scene.toml")

@@ -8,6 +8,7 @@
 
 #include "app/param_reader.h"
 #include "app/scene.h"
+#include "app/sweep.h"
 
 namespace {
 
@@ -63,6 +64,10 @@ TEST(Scene, ShippedScenesAreValid) {
   int n = 0;
   for (const auto& entry : fs::directory_iterator(VIBROBOX_SOURCE_DIR "/scenes")) {
     if (entry.path().extension() != ".toml") continue;
+    if (app::is_sweep_file(entry.path().string())) {
+      EXPECT_NO_THROW(app::load_sweep(entry.path().string())) << entry.path();
+      continue;
+    }
     EXPECT_NO_THROW(app::load_scene(entry.path().string())) << entry.path();
     ++n;
   }

@@ -5,5 +5,6 @@ add_library(vibrobox_bench STATIC
   bench_movie.cpp
   bench_plot.cpp
   bench_render.cpp
+  bench_tradeoff.cpp
 )
 target_link_libraries(vibrobox_bench PUBLIC vibrobox_app)

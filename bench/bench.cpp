@@ -7,6 +7,7 @@ int run(const std::string& what, std::ostream& out) {
   if (what == "render") render(out);
   if (what == "plot") plot(out);
   if (what == "movie") movie(out);
+  if (what == "tradeoff") tradeoff(out);
   return 0;
 }
 

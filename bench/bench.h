@@ -14,6 +14,9 @@ void plot(std::ostream& out);
 // End-to-end frames per second of the movie scene (simulation, rendering, encoding).
 void movie(std::ostream& out);
 
+// Speed against accuracy: every knob that buys one with the other, measured.
+void tradeoff(std::ostream& out);
+
 // Rendering time per frame, readback included.
 void render(std::ostream& out);
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 
@@ -40,8 +41,12 @@ double Sine::next_hit(double z, double vz, double t, double horizon, Side side) 
   if (g <= 0.0 && rate < 0.0) return t;  // overlapping and closing: now
   if (g < 0.0) g = 0.0;                  // leaving a contact: rounding below zero
   const double span = horizon - t;
+  // The gap cannot be resolved below a few ulps of the heights it is computed from.
+  const double floor = 8.0 * std::numeric_limits<double>::epsilon() *
+                       (std::abs(z) + b_ + std::max(std::abs(contact_.lo), std::abs(contact_.hi)));
+  const double tol = std::max(tolerance_, floor);
   for (int step = 0; step < 1000000; ++step) {
-    if (g <= tolerance_ && rate < 0.0) return t + u;
+    if (g <= tol && rate < 0.0) return t + u;
     // First zero of the lower bound g + rate s - a s^2 / 2: no root before it.
     const double s = a > 0.0 ? (rate + std::sqrt(rate * rate + 2.0 * a * g)) / a
                              : (rate < 0.0 ? g / -rate : kInf);

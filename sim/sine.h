@@ -3,7 +3,8 @@
 // With |g''| <= A = b (2 pi / T)^2, the parabola g(t) + g'(t) u - A u^2 / 2 bounds g from below,
 // so no root lies before its first zero: stepping there never skips one. A contact is declared
 // once the gap is below the tolerance while closing; the time error is then at most tolerance
-// over the closing speed.
+// over the closing speed. A tolerance below the resolution of the heights (a few ulps) is raised
+// to it.
 #pragma once
 
 #include "sim/wall_law.h"

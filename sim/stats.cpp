@@ -15,6 +15,16 @@ uint32_t pack(int component, int position, int bin) {
          static_cast<uint32_t>(bin);
 }
 
+// value = count / (total at that row and position x speed bin width): each pdf integrates to 1.
+void normalise(PdfTable& p, double dv) {
+  p.value.assign(p.count.size(), 0.0);
+  for (size_t off = 0; off + p.bins <= p.count.size(); off += p.bins) {
+    double total = 0;
+    for (int b = 0; b < p.bins; ++b) total += p.count[off + b];
+    for (int b = 0; b < p.bins; ++b) p.value[off + b] = total > 0 ? p.count[off + b] / (total * dv) : 0.0;
+  }
+}
+
 }  // namespace
 
 double profile_value(const std::string& name, const double* s, int stride, double m) {
@@ -202,16 +212,7 @@ StatsResult StatsAccumulator::result() const {
         out.pdf[c].count[(static_cast<size_t>(r) * npos + pos) * nb + bin] += 1.0;
       }
   }
-  for (auto& p : out.pdf) {
-    p.value.assign(p.count.size(), 0.0);
-    for (int r = 0; r < rows; ++r)
-      for (int pos = 0; pos < npos; ++pos) {
-        const size_t off = (static_cast<size_t>(r) * npos + pos) * nb;
-        double total = 0;
-        for (int b = 0; b < nb; ++b) total += p.count[off + b];
-        for (int b = 0; b < nb; ++b) p.value[off + b] = total > 0 ? p.count[off + b] / (total * dv) : 0.0;
-      }
-  }
+  for (auto& p : out.pdf) normalise(p, dv);
   // Convergence: how far the last two windows differ relative to their errors.
   double z2 = 0;
   int terms = 0;
@@ -238,14 +239,7 @@ StatsResult StatsAccumulator::result() const {
     PdfTable& p = out.phase_pdf_vz;
     p.rows = kp, p.positions = npos, p.bins = nb, p.z = out.pdf[0].z, p.v = out.pdf[0].v;
     p.count = phase_pdf_;
-    p.value.assign(p.count.size(), 0.0);
-    for (int k = 0; k < kp; ++k)
-      for (int pos = 0; pos < npos; ++pos) {
-        const size_t off = (static_cast<size_t>(k) * npos + pos) * nb;
-        double total = 0;
-        for (int b = 0; b < nb; ++b) total += p.count[off + b];
-        for (int b = 0; b < nb; ++b) p.value[off + b] = total > 0 ? p.count[off + b] / (total * dv) : 0.0;
-      }
+    normalise(p, dv);
   }
   return out;
 }

@@ -1,6 +1,7 @@
 # The scene pipeline (a library), the command line on top of it and of bench/, and the
 # executable itself, one line.
 add_library(vibrobox_app STATIC
+  data_file.cpp
   figures.cpp
   images.cpp
   movies.cpp

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "app/data_file.h"
 #include "sim/hdf5.h"
 
 namespace app {
@@ -265,12 +266,15 @@ std::vector<render::Figure> make_animation(const std::string& name, const RunDat
 }
 
 RunData read_run_data(const std::string& path) {
-  if (!std::filesystem::exists(path)) throw std::runtime_error(path + ": no such file");
-  if (H5Fis_hdf5(path.c_str()) <= 0) throw std::runtime_error(path + ": not an HDF5 file");
   RunData r;
   r.path = path;
-  sim::h5::Handle file = sim::h5::open_file(path);
-  r.stats = sim::read_stats(file.id(), &r.meta);
+  sim::h5::Handle file = open_data_file(path);
+  try {
+    r.stats = sim::read_stats(file.id(), &r.meta);
+  } catch (const std::exception& e) {
+    throw std::runtime_error(path + ": " + e.what());
+  }
+  if (!sim::h5::exists(file.id(), "parameters")) throw std::runtime_error(path + ": no /parameters");
   sim::h5::Handle params = sim::h5::open_group(file.id(), "parameters");
   r.drive.law = sim::h5::read_string_attribute(params.id(), "drive.law");
   r.drive.amplitude = sim::h5::read_double_attribute(params.id(), "drive.amplitude");

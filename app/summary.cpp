@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "app/data_file.h"
 #include "sim/stats_io.h"
 
 namespace app {
@@ -19,11 +20,14 @@ std::string fmt(double x) {
 }  // namespace
 
 void print_stats_summary(const std::string& path, std::ostream& out) {
-  if (!std::filesystem::exists(path)) throw std::runtime_error(path + ": no such file");
-  if (H5Fis_hdf5(path.c_str()) <= 0) throw std::runtime_error(path + ": not an HDF5 file");
-  sim::h5::Handle file = sim::h5::open_file(path);
+  sim::h5::Handle file = open_data_file(path);
   sim::StatsMeta meta;
-  const sim::StatsResult r = sim::read_stats(file.id(), &meta);
+  sim::StatsResult r;
+  try {
+    r = sim::read_stats(file.id(), &meta);
+  } catch (const std::exception& e) {
+    throw std::runtime_error(path + ": " + e.what());
+  }
   const int bins = static_cast<int>(r.z.size());
   if (bins < 3) throw std::runtime_error(path + ": /stats has fewer than 3 bins");
   // The bins next to each wall and the centre.

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "app/data_file.h"
 #include "app/output.h"
 #include "app/picture.h"
 #include "app/pipeline.h"
@@ -52,9 +53,7 @@ render::Image scene_thumb(const std::string& path, render::Renderer& renderer, c
 
 // A data file: its last snapshot, drawn where the cell was then.
 render::Image data_thumb(const std::string& path, render::Renderer& renderer, const ThumbOptions& o) {
-  if (!std::filesystem::exists(path)) throw std::runtime_error("no such file");
-  if (H5Fis_hdf5(path.c_str()) <= 0) throw std::runtime_error("not an HDF5 file");
-  h5::Handle f = h5::open_file(path);
+  h5::Handle f = open_data_file(path);
   std::vector<hsize_t> shape;
   const auto r = h5::read_record(f.id(), "/particles/all/position/value", -1, &shape);
   if (shape.size() != 2 || shape[1] != 3) throw std::runtime_error("positions are not [N][3]");
@@ -107,7 +106,9 @@ int make_thumbnails(const std::vector<std::string>& inputs, const ThumbOptions& 
       file.commit();
     } catch (const std::exception& e) {
       ++failed;
-      std::fprintf(stderr, "vibrobox thumbs: %s: %s (skipped)\n", input.c_str(), e.what());
+      const std::string what = e.what();
+      std::fprintf(stderr, "vibrobox thumbs: %s (skipped)\n",
+                   (what.rfind(input, 0) == 0 ? what : input + ": " + what).c_str());
     }
   }
   if (!o.quiet) {

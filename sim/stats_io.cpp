@@ -1,5 +1,7 @@
 #include "sim/stats_io.h"
 
+#include <cmath>
+
 namespace sim {
 namespace {
 
@@ -40,8 +42,13 @@ PdfTable read_pdf(hid_t loc, const std::string& name) {
   p.value = h5::read_doubles(loc, name + "/value", &shape);
   p.count = h5::read_doubles(loc, name + "/count", nullptr);
   if (shape.size() != 3 || shape[1] != p.z.size() || shape[2] != p.v.size() ||
-      p.count.size() != p.value.size())
+      p.count.size() != p.value.size() || p.v.size() < 2)
     throw h5::Error("HDF5: /stats/" + name + " has inconsistent shapes");
+  for (size_t i = 0; i < p.v.size(); ++i)
+    if (!std::isfinite(p.v[i]) || (i && !(p.v[i] > p.v[i - 1])))
+      throw h5::Error("HDF5: /stats/" + name + "/v is not a finite increasing axis");
+  for (double c : p.count)
+    if (!(c >= 0.0) || !std::isfinite(c)) throw h5::Error("HDF5: /stats/" + name + "/count holds a negative or non-finite count");
   p.rows = static_cast<int>(shape[0]);
   p.positions = static_cast<int>(shape[1]);
   p.bins = static_cast<int>(shape[2]);
@@ -89,6 +96,15 @@ StatsResult read_stats(hid_t file, StatsMeta* meta) {
   r.z = h5::read_doubles(s, "z", nullptr);
   r.z_pair = h5::read_doubles(s, "z_pair", nullptr);
   r.window_edges = h5::read_doubles(s, "window_edges", nullptr);
+  // Axes must be finite and increasing (values may hold NaN where undefined; axes never do).
+  auto check_axis = [](const std::vector<double>& a, const char* name) {
+    for (size_t i = 0; i < a.size(); ++i)
+      if (!std::isfinite(a[i]) || (i && !(a[i] > a[i - 1])))
+        throw h5::Error(std::string("HDF5: /stats/") + name + " is not a finite increasing axis");
+  };
+  check_axis(r.z, "z");
+  check_axis(r.z_pair, "z_pair");
+  if (r.z.size() < 2 || r.z_pair.size() + 1 != r.z.size()) throw h5::Error("HDF5: /stats/z and z_pair do not match");
   for (const auto& name : profile_names()) {
     r.profiles[name] = read_table(s, name);
     r.pairs[name] = read_table(s, name + "_pair");

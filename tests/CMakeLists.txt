@@ -19,9 +19,24 @@ include(GoogleTest)
 gtest_discover_tests(vibrobox_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
 # Tests written in Python run on Debian's interpreter, which has h5py and MDAnalysis.
-foreach(name cli h5md outputs sweep)
+foreach(name cli h5md hostile outputs sweep)
   add_test(NAME python.${name}
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/app/test_${name}.py -v)
   set_tests_properties(python.${name} PROPERTIES TIMEOUT 300
     ENVIRONMENT "VIBROBOX=$<TARGET_FILE:vibrobox>;SOURCE=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1")
 endforeach()
+
+# The fuzz run (sanitizer builds with clang only): the scene reader on the committed corpus and
+# what libFuzzer derives from it, for a bounded number of runs.
+if(VIBROBOX_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  add_executable(fuzz_scene fuzz/fuzz_scene.cpp)
+  target_link_libraries(fuzz_scene PRIVATE vibrobox_app)
+  target_compile_options(fuzz_scene PRIVATE -fsanitize=fuzzer)
+  target_link_options(fuzz_scene PRIVATE -fsanitize=fuzzer)
+  add_test(NAME fuzz.scene
+           COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=0
+                   $<TARGET_FILE:fuzz_scene> -runs=30000 -max_total_time=240 -timeout=10 -rss_limit_mb=2048
+                   ${CMAKE_CURRENT_BINARY_DIR}/fuzz_new ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus)
+  set_tests_properties(fuzz.scene PROPERTIES TIMEOUT 400)
+  file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/fuzz_new)
+endif()

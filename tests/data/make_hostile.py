@@ -1,0 +1,78 @@
+"""Makes the corpus of hostile data files from one good data file: truncated at several offsets,
+not HDF5 at all, datasets missing, wrong shapes and types, NaN where no NaN may be, a file from a
+newer vibrobox. Usage: make_hostile.py GOOD.h5 OUTDIR; prints the names it wrote."""
+import os
+import shutil
+import sys
+
+import h5py
+import numpy as np
+
+
+def copy(good, out, name):
+    path = os.path.join(out, name)
+    shutil.copy(good, path)
+    return path
+
+
+def main(good, out):
+    os.makedirs(out, exist_ok=True)
+    data = open(good, "rb").read()
+    made = []
+    for pct in [0, 1, 10, 25, 50, 75, 90, 99]:
+        name = "truncated_%02d.h5" % pct
+        with open(os.path.join(out, name), "wb") as f:
+            f.write(data[: len(data) * pct // 100])
+        made.append(name)
+    with open(os.path.join(out, "not_hdf5.h5"), "w") as f:
+        f.write("this is not a data file\n")
+    made.append("not_hdf5.h5")
+    with h5py.File(os.path.join(out, "not_h5md.h5"), "w") as f:
+        f["x"] = np.arange(3.0)
+    made.append("not_h5md.h5")
+
+    def edit(name, change):
+        with h5py.File(copy(good, out, name), "r+") as f:
+            change(f)
+        made.append(name)
+
+    edit("missing_stats.h5", lambda f: f.__delitem__("stats"))
+    edit("missing_positions.h5", lambda f: f["particles/all/position"].__delitem__("value"))
+    edit("missing_parameters.h5", lambda f: f.__delitem__("parameters"))
+    edit("missing_pdf_values.h5", lambda f: f["stats/pdf_vz"].__delitem__("value"))
+
+    def replace(path, value):
+        def change(f):
+            del f[path]
+            f[path] = value
+        return change
+
+    edit("wrong_shape_z.h5", replace("stats/z", np.zeros((2, 2))))
+    edit("wrong_shape_profile.h5", replace("stats/n", np.zeros((3, 7))))
+    edit("wrong_type_profile.h5", replace("stats/T_plus", np.array([b"a", b"b"])))
+    edit("wrong_shape_positions.h5", replace("particles/all/position/value", np.zeros((2, 5))))
+    edit("nan_axis.h5", replace("stats/z", np.full(59, np.nan)))
+    edit("infinite_speed_axis.h5", replace("stats/pdf_vz/v", np.full(100, np.inf)))
+    edit("negative_counts.h5", replace("stats/pdf_vz/count", -np.ones(f_shape(good, "stats/pdf_vz/count"))))
+
+    def nan_positions(f):
+        v = f["particles/all/position/value"]
+        v[-1, 0, 0] = np.nan
+    edit("nan_positions.h5", nan_positions)
+
+    def newer(f):
+        g = f["h5md/creator"]
+        del g.attrs["version"]
+        g.attrs["version"] = np.bytes_("9.0.0")
+    edit("newer_version.h5", newer)
+    for name in made:
+        print(name)
+
+
+def f_shape(path, name):
+    with h5py.File(path, "r") as f:
+        return f[name].shape
+
+
+if __name__ == "__main__":
+    main(sys.argv[1], sys.argv[2])

@@ -2,7 +2,7 @@
 # Installs every Debian 12 package vibrobox needs to build, run and test. Idempotent; run as root.
 set -euo pipefail
 packages=(
-  build-essential cmake ninja-build pkg-config git
+  build-essential cmake ninja-build pkg-config git clang libclang-rt-14-dev
   libeigen3-dev libhdf5-dev libtomlplusplus-dev libcli11-dev libgtest-dev
   python3 python3-h5py python3-numpy python3-mdanalysis python3-pil
   libosmesa6-dev libpng-dev libcairo2-dev libavcodec-dev libavformat-dev libswscale-dev libavutil-dev

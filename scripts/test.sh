@@ -1,8 +1,19 @@
 #!/usr/bin/env bash
-# Set-up command 2: install what is missing, build, run the whole suite through CTest.
+# Set-up command 2: install what is missing, build, run the whole suite through CTest; then the
+# same suite built with clang's AddressSanitizer and UndefinedBehaviorSanitizer (any report is
+# fatal), with the bounded fuzz run of the scene reader.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 bash scripts/build.sh
-cd build
-ctest --output-on-failure -j "$(nproc)" --timeout 900
+(cd build && ctest --output-on-failure -j "$(nproc)" --timeout 900)
+
+echo "== sanitizer build (clang, ASan + UBSan) =="
+CC=clang CXX=clang++ cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DVIBROBOX_SANITIZE=ON -DPython3_EXECUTABLE=/usr/bin/python3
+cmake --build build-asan -j "$(nproc)"
+# Leaks are reported too, except those of the system libraries listed in tests/lsan.supp.
+export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1"
+export LSAN_OPTIONS="suppressions=$PWD/tests/lsan.supp:print_suppressions=0"
+export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+(cd build-asan && ctest --output-on-failure -j "$(nproc)" --timeout 1200)

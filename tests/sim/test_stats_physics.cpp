@@ -54,13 +54,19 @@ double combined(double a, double b) { return std::sqrt(a * a + b * b); }
 TEST(StatsPhysics, CellFrameFluxVanishesWhileTheDirectionsDifferAtTheWalls) {
   const sim::StatsResult& cell = paper_case().cell_result;
   const sim::Table& flux = cell.profiles.at("flux");
+  // Each bin within 5 errors (59 bins: a Bonferroni-safe bound for block errors from 40 blocks),
+  // and the bins together as a chi^2: mean z^2 within 4 standard deviations of 1.
   int checked = 0;
+  double z2 = 0;
   for (int c = 0; c < flux.cols; ++c) {
     ASSERT_GT(flux.err(kWhole, c), 0.0) << c;
-    EXPECT_LT(std::abs(flux.at(kWhole, c)), 4 * flux.err(kWhole, c)) << "bin " << c;
+    const double z = flux.at(kWhole, c) / flux.err(kWhole, c);
+    EXPECT_LT(std::abs(z), 5.0) << "bin " << c;
+    z2 += z * z;
     ++checked;
   }
   EXPECT_EQ(checked, 59);
+  EXPECT_LT(z2 / checked, 1.0 + 4.0 * std::sqrt(2.0 / checked));
   // Lab frame, next to each wall: N+ != N- and T+ != T- by more than 5 errors.
   const sim::StatsResult& lab = paper_case().lab_result;
   for (const char* pair : {"N", "T"}) {

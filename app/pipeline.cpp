@@ -7,6 +7,8 @@
 #include <cstdio>
 #include <memory>
 
+#include <unistd.h>
+
 #include "app/figures.h"
 #include "app/images.h"
 #include "app/movies.h"
@@ -177,6 +179,36 @@ void make_plots(const Scene& scene, const std::vector<std::unique_ptr<CellRun>>&
   }
 }
 
+std::string gib(double bytes) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3g GiB", bytes / (1024.0 * 1024 * 1024));
+  return buf;
+}
+
+// Refuses, before any work, a run whose data would not fit: the trajectory on the disk, the
+// statistics' per-snapshot sums in memory. Throws with the estimate and what to change.
+void check_resources(const Scene& scene, const std::filesystem::path& dir) {
+  double disk = 0, memory = 0;
+  for (const CellScene& c : scene.cells) {
+    const RunSettings& r = c.run;
+    double frames = r.sampling == "time" ? (r.time ? *r.time / *r.snapshot_dt : 0.0)
+                                         : static_cast<double>(r.collisions) / r.snapshot_every;
+    if (r.sampling == "time" && !r.time) frames = static_cast<double>(r.collisions) / std::max(1, c.gas.n / 10);
+    if (scene.data.trajectory) disk += frames * (48.0 * c.gas.n + 64.0);
+    // Per snapshot: 9 sums per bin, and about a fifth of the balls in some pdf bin, 3 components.
+    if (scene.data.stats) memory += frames * (72.0 * scene.stats.bins + 12.0 * 0.2 * c.gas.n);
+  }
+  const auto space = std::filesystem::space(dir);
+  if (disk > 0.9 * static_cast<double>(space.available))
+    throw std::runtime_error("the trajectory would need about " + gib(disk) + " and " + dir.string() + " has " +
+                             gib(static_cast<double>(space.available)) +
+                             " free: set data.trajectory = false, or snapshot less often (run.snapshot_every)");
+  const double ram = static_cast<double>(sysconf(_SC_PHYS_PAGES)) * sysconf(_SC_PAGE_SIZE);
+  if (memory > 0.8 * ram)
+    throw std::runtime_error("the statistics would hold about " + gib(memory) + " in memory and the machine has " +
+                             gib(ram) + ": snapshot less often (run.snapshot_every) or keep fewer pdf positions");
+}
+
 }  // namespace
 
 sim::StatsConfig stats_config(const Scene& scene) {
@@ -200,6 +232,7 @@ int run_scene(const Scene& scene, const RunOptions& options) {
   const std::filesystem::path dir =
       options.out_dir.empty() ? std::filesystem::path("out") / scene.name : options.out_dir;
   std::filesystem::create_directories(dir);
+  check_resources(scene, dir);
   SigintGuard guard;
   const bool quiet = options.quiet;
 

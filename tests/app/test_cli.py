@@ -173,6 +173,20 @@ color = "speed"
                          "--set", "run.collisions=1000", "--set", "run.warmup=0")
             self.assertIn("no OpenGL context", r.stderr)
 
+    def test_requests_that_would_exhaust_the_machine_are_refused_before_work(self):
+        scene = os.path.join(SOURCE, "tests/data/minimal.toml")
+        with tempfile.TemporaryDirectory() as tmp:
+            r = vibrobox("run", scene, "--out", tmp, "--set", "gas.N=20000", "--set", "run.collisions=1000000000000",
+                         "--set", "run.snapshot_every=1")
+            self.assertEqual(r.returncode, 1)
+            self.assertIn("the trajectory would need about", r.stderr)
+            self.assertIn("GiB", r.stderr)
+            r = vibrobox("run", scene, "--out", tmp, "--set", "gas.N=20000", "--set", "run.collisions=1000000000000",
+                         "--set", "run.snapshot_every=1", "--set", "data.trajectory=false")
+            self.assertEqual(r.returncode, 1)
+            self.assertIn("the statistics would hold about", r.stderr)
+            self.assertEqual(os.listdir(tmp), [])  # nothing started
+
     def test_single_ball_runs_on_time(self):
         scene = os.path.join(SOURCE, "tests/data/minimal.toml")
         with tempfile.TemporaryDirectory() as tmp:

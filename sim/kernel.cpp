@@ -118,6 +118,19 @@ void Kernel::subscribe(const SamplingRule& rule, Subscriber subscriber) {
     }
   }
   subs_.push_back(std::move(s));
+  update_schedule();
+}
+
+void Kernel::update_schedule() {
+  next_sample_ = -1;
+  next_sample_time_ = kInf;
+  next_collision_sample_ = UINT64_MAX;
+  for (size_t k = 0; k < subs_.size(); ++k) {
+    const Subscription& s = subs_[k];
+    if (s.next_time() < next_sample_time_) next_sample_time_ = s.next_time(), next_sample_ = static_cast<int>(k);
+    if (s.rule.kind == SamplingRule::Kind::Collisions && !s.done())
+      next_collision_sample_ = std::min(next_collision_sample_, s.next_collision);
+  }
 }
 
 double Kernel::Subscription::next_time() const {
@@ -130,17 +143,15 @@ void Kernel::run(const StopRule& stop) {
                                                                   : collisions_ + stop.collisions;
   stop_time_ = now_ + stop.time;
   while (collisions_ < end) {
-    // The earliest time-sampled frame due, if any.
-    Subscription* due = nullptr;
-    double t_sample = kInf;
-    for (auto& s : subs_)
-      if (s.next_time() < t_sample) t_sample = s.next_time(), due = &s;
+    // The earliest time-sampled frame due, if any, comes before the next event.
     const int i = queue_.top();
     const double t_event = queue_.key(i);
-    if (due && t_sample <= t_event && t_sample <= stop_time_) {
-      now_ = std::max(now_, t_sample);
-      emit(*due);
-      ++due->k;
+    if (next_sample_ >= 0 && next_sample_time_ <= t_event && next_sample_time_ <= stop_time_) {
+      now_ = std::max(now_, next_sample_time_);
+      Subscription& due = subs_[next_sample_];
+      emit(due);
+      ++due.k;
+      update_schedule();
       continue;
     }
     if (stop_time_ <= t_event) {
@@ -173,12 +184,14 @@ void Kernel::dispatch(int i) {
   }
   if (c.kind == Kind::Pair) {
     pair_collision(i, c.partner);
-    for (auto& s : subs_)
-      if (s.rule.kind == SamplingRule::Kind::Collisions && collisions_ == s.next_collision &&
-          !s.done()) {
-        emit(s);
-        s.next_collision += s.rule.every;
-      }
+    if (collisions_ == next_collision_sample_) {
+      for (auto& s : subs_)
+        if (s.rule.kind == SamplingRule::Kind::Collisions && collisions_ == s.next_collision && !s.done()) {
+          emit(s);
+          s.next_collision += s.rule.every;
+        }
+      update_schedule();
+    }
   } else {
     wall_event(i, c);
   }
@@ -298,6 +311,7 @@ void Kernel::rebase() {
   }
   queue_.shift(shift);
   for (auto& s : subs_) s.origin -= shift;
+  update_schedule();
   now_ -= shift;
   epoch_ += shift;
   stop_time_ -= shift;

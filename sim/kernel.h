@@ -133,6 +133,7 @@ class Kernel {
   void wall_event(int i, const Candidate& c);
   void cross(int i);
   void emit(Subscription& s);
+  void update_schedule();  // the next frame due by time, and by collisions, over all subscribers
   void rebase();
 
   GasParams gas_;
@@ -147,6 +148,9 @@ class Kernel {
   std::vector<int8_t> cross_dir_;  // axis * 2 + (dir > 0)
   std::vector<uint8_t> near_lo_, near_hi_;  // per z index: the z wall can reach a ball there
   std::vector<Subscription> subs_;
+  int next_sample_ = -1;  // subscriber with the earliest time-sampled frame, -1 if none
+  double next_sample_time_ = kInf;
+  uint64_t next_collision_sample_ = UINT64_MAX;
   std::function<void(const CollisionRecord&)> observer_;
   std::function<void(int, Side, double, const Vec3&)> wall_observer_;
   std::vector<Vec3> frame_r_, frame_v_;

@@ -1,5 +1,7 @@
 #include "sim/stats.h"
 
+#include "sim/block_average.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -127,6 +129,112 @@ std::vector<int> StatsAccumulator::window_starts() const {
   return first;
 }
 
+// Rows of the tables: the windows, then the whole run; [first, last) snapshots of row r.
+std::pair<int, int> StatsAccumulator::row_span(const std::vector<int>& first, int r) const {
+  const int w = config_.windows;
+  return r < w ? std::pair{first[r], first[r + 1]} : std::pair{0, static_cast<int>(times_.size())};
+}
+
+void StatsAccumulator::fill_profiles(StatsResult& out, int r, int a, int b) const {
+  const int bins = config_.bins, w = config_.windows;
+  // The row's snapshots cut into blocks of equal count for the errors.
+  const int nblocks = std::min(b - a, r < w ? config_.blocks : config_.blocks * w);
+  std::vector<Sums> block(nblocks, Sums(kSums * bins, 0.0));
+  std::vector<double> block_m(nblocks, 0.0);
+  Sums total(kSums * bins, 0.0);
+  for (int s = a; s < b; ++s) {
+    const int k = static_cast<int>(static_cast<int64_t>(s - a) * nblocks / (b - a));
+    for (int q = 0; q < kSums * bins; ++q) block[k][q] += snapshot_sums_[s][q];
+    block_m[k] += 1.0;
+  }
+  for (int k = 0; k < nblocks; ++k)
+    for (int q = 0; q < kSums * bins; ++q) total[q] += block[k][q];
+  // Pair sums: bins i and i + 1 together, over twice the snapshots (an average of the two).
+  auto pair_sums = [&](const Sums& s) {
+    Sums p(kSums * (bins - 1));
+    for (int q = 0; q < kSums; ++q)
+      for (int i = 0; i + 1 < bins; ++i) p[q * (bins - 1) + i] = s[q * bins + i] + s[q * bins + i + 1];
+    return p;
+  };
+  std::vector<Sums> block_pair;
+  for (const auto& s : block) block_pair.push_back(pair_sums(s));
+  const Sums total_pair = pair_sums(total);
+  for (const auto& name : profile_names()) {
+    for (const bool pair : {false, true}) {
+      const int cols = pair ? bins - 1 : bins, factor = pair ? 2 : 1;
+      Table& t = pair ? out.pairs[name] : out.profiles[name];
+      for (int c = 0; c < cols; ++c) {
+        t.value[r * cols + c] = profile_value(name, (pair ? total_pair : total).data() + c, cols, factor * double(b - a));
+        // Block error: the spread of the block values over the square root of their number.
+        std::vector<double> x;
+        for (int k = 0; k < nblocks; ++k) {
+          const double v = profile_value(name, (pair ? block_pair[k] : block[k]).data() + c, cols, factor * block_m[k]);
+          if (std::isfinite(v)) x.push_back(v);
+        }
+        if (x.size() >= 2) t.error[r * cols + c] = block_estimate(x, static_cast<int>(x.size())).error;
+      }
+    }
+  }
+}
+
+void StatsAccumulator::fill_pdfs(StatsResult& out, const std::vector<int>& first) const {
+  const int rows = config_.windows + 1, npos = static_cast<int>(pdf_bin_.size()), nb = config_.pdf_bins;
+  const double dv = 2.0 * config_.pdf_vmax / nb;
+  for (PdfTable& p : out.pdf) {
+    p.rows = rows, p.positions = npos, p.bins = nb;
+    for (int k : pdf_bin_) p.z.push_back(out.z[k]);
+    for (int b = 0; b < nb; ++b) p.v.push_back(-config_.pdf_vmax + (b + 0.5) * dv);
+    p.count.assign(static_cast<size_t>(rows) * npos * nb, 0.0);
+  }
+  for (int r = 0; r < rows; ++r) {
+    const auto [a, b] = row_span(first, r);
+    for (int s = a; s < b; ++s)
+      for (uint32_t e : snapshot_pdf_[s]) {
+        const int c = e >> 28, pos = (e >> 16) & 0xfff, bin = e & 0xffff;
+        out.pdf[c].count[(static_cast<size_t>(r) * npos + pos) * nb + bin] += 1.0;
+      }
+  }
+  for (auto& p : out.pdf) normalise(p, dv);
+}
+
+namespace {
+
+// How far the last two windows differ relative to their errors: RMS z-score of n, T+, T-.
+double convergence_of(const StatsResult& out, int windows) {
+  double z2 = 0;
+  int terms = 0;
+  for (const char* name : {"n", "T_plus", "T_minus"}) {
+    const Table& t = out.profiles.at(name);
+    for (int c = 0; c < t.cols && windows >= 2; ++c) {
+      const double d = t.at(windows - 1, c) - t.at(windows - 2, c);
+      const double e2 = t.err(windows - 1, c) * t.err(windows - 1, c) + t.err(windows - 2, c) * t.err(windows - 2, c);
+      if (std::isfinite(d) && std::isfinite(e2) && e2 > 0) z2 += d * d / e2, ++terms;
+    }
+  }
+  return terms ? std::sqrt(z2 / terms) : kNaN;
+}
+
+}  // namespace
+
+void StatsAccumulator::fill_phase(StatsResult& out) const {
+  // One accumulation per phase bin: values without errors.
+  const int kp = config_.phase_bins, bins = config_.bins;
+  for (int k = 0; k < kp; ++k) out.phase.push_back((k + 0.5) / kp);
+  if (kp == 0) return;
+  for (const auto& name : profile_names()) {
+    Table t{kp, bins, std::vector<double>(kp * bins, kNaN), std::vector<double>(kp * bins, kNaN)};
+    for (int k = 0; k < kp; ++k)
+      for (int c = 0; c < bins; ++c)
+        t.value[k * bins + c] = profile_value(name, phase_sums_[k].data() + c, bins, phase_samples_[k]);
+    out.phase_profiles[name] = std::move(t);
+  }
+  PdfTable& p = out.phase_pdf_vz;
+  p.rows = kp, p.positions = static_cast<int>(pdf_bin_.size()), p.bins = config_.pdf_bins;
+  p.z = out.pdf[0].z, p.v = out.pdf[0].v;
+  p.count = phase_pdf_;
+  normalise(p, 2.0 * config_.pdf_vmax / config_.pdf_bins);
+}
+
 StatsResult StatsAccumulator::result() const {
   StatsResult out;
   const int bins = config_.bins, w = config_.windows, rows = w + 1;
@@ -135,112 +243,20 @@ StatsResult StatsAccumulator::result() const {
   for (int k = 0; k + 1 < bins; ++k) out.z_pair.push_back(0.5 + (k + 1) * width);
   out.samples = times_.size();
   const std::vector<int> first = window_starts();
-  if (!times_.empty()) {
-    for (int j = 0; j <= w; ++j)
-      out.window_edges.push_back(times_.front() + (times_.back() - times_.front()) * j / w);
-  }
+  if (!times_.empty())
+    for (int j = 0; j <= w; ++j) out.window_edges.push_back(times_.front() + (times_.back() - times_.front()) * j / w);
   for (const auto& name : profile_names()) {
     out.profiles[name] = {rows, bins, std::vector<double>(rows * bins, kNaN), std::vector<double>(rows * bins, kNaN)};
-    out.pairs[name] = {rows, bins - 1, std::vector<double>(rows * (bins - 1), kNaN), std::vector<double>(rows * (bins - 1), kNaN)};
+    out.pairs[name] = {rows, bins - 1, std::vector<double>(rows * (bins - 1), kNaN),
+                       std::vector<double>(rows * (bins - 1), kNaN)};
   }
   for (int r = 0; r < rows; ++r) {
-    // Snapshots of this row, cut into blocks of equal count for the errors.
-    const int a = r < w ? first[r] : 0, b = r < w ? first[r + 1] : static_cast<int>(times_.size());
-    const int nblocks = std::min(b - a, r < w ? config_.blocks : config_.blocks * w);
-    if (b <= a) continue;
-    std::vector<Sums> block(nblocks, Sums(kSums * bins, 0.0));
-    std::vector<double> block_m(nblocks, 0.0);
-    Sums total(kSums * bins, 0.0);
-    for (int s = a; s < b; ++s) {
-      const int k = static_cast<int>(static_cast<int64_t>(s - a) * nblocks / (b - a));
-      for (int q = 0; q < kSums * bins; ++q) block[k][q] += snapshot_sums_[s][q];
-      block_m[k] += 1.0;
-    }
-    for (int k = 0; k < nblocks; ++k)
-      for (int q = 0; q < kSums * bins; ++q) total[q] += block[k][q];
-    const double m = b - a;
-    // Pair sums: bins i and i + 1 together, over twice the snapshots (an average of the two).
-    auto pair_sums = [&](const Sums& s) {
-      Sums p(kSums * (bins - 1));
-      for (int q = 0; q < kSums; ++q)
-        for (int i = 0; i + 1 < bins; ++i) p[q * (bins - 1) + i] = s[q * bins + i] + s[q * bins + i + 1];
-      return p;
-    };
-    std::vector<Sums> block_pair;
-    for (const auto& s : block) block_pair.push_back(pair_sums(s));
-    const Sums total_pair = pair_sums(total);
-    for (const auto& name : profile_names()) {
-      for (int pass = 0; pass < 2; ++pass) {
-        const bool pair = pass == 1;
-        const int cols = pair ? bins - 1 : bins, factor = pair ? 2 : 1;
-        Table& t = pair ? out.pairs[name] : out.profiles[name];
-        for (int c = 0; c < cols; ++c) {
-          const Sums& tot = pair ? total_pair : total;
-          t.value[r * cols + c] = profile_value(name, tot.data() + c, cols, factor * m);
-          // Block error: spread of the block values over sqrt(valid blocks).
-          double sum = 0, sum2 = 0;
-          int valid = 0;
-          for (int k = 0; k < nblocks; ++k) {
-            const Sums& bs = pair ? block_pair[k] : block[k];
-            const double x = profile_value(name, bs.data() + c, cols, factor * block_m[k]);
-            if (!std::isfinite(x)) continue;
-            sum += x, sum2 += x * x, ++valid;
-          }
-          if (valid >= 2) {
-            const double mean = sum / valid, var = std::max(0.0, sum2 / valid - mean * mean);
-            t.error[r * cols + c] = std::sqrt(var * valid / (valid - 1) / valid);
-          }
-        }
-      }
-    }
+    const auto [a, b] = row_span(first, r);
+    if (b > a) fill_profiles(out, r, a, b);
   }
-  // Local pdfs per row, normalised to 1 over the speed range.
-  const int npos = static_cast<int>(pdf_bin_.size()), nb = config_.pdf_bins;
-  const double dv = 2.0 * config_.pdf_vmax / nb;
-  for (int c = 0; c < 3; ++c) {
-    PdfTable& p = out.pdf[c];
-    p.rows = rows, p.positions = npos, p.bins = nb;
-    for (int k : pdf_bin_) p.z.push_back(out.z[k]);
-    for (int b = 0; b < nb; ++b) p.v.push_back(-config_.pdf_vmax + (b + 0.5) * dv);
-    p.count.assign(static_cast<size_t>(rows) * npos * nb, 0.0);
-  }
-  for (int r = 0; r < rows; ++r) {
-    const int a = r < w ? first[r] : 0, b = r < w ? first[r + 1] : static_cast<int>(times_.size());
-    for (int s = a; s < b; ++s)
-      for (uint32_t e : snapshot_pdf_[s]) {
-        const int c = e >> 28, pos = (e >> 16) & 0xfff, bin = e & 0xffff;
-        out.pdf[c].count[(static_cast<size_t>(r) * npos + pos) * nb + bin] += 1.0;
-      }
-  }
-  for (auto& p : out.pdf) normalise(p, dv);
-  // Convergence: how far the last two windows differ relative to their errors.
-  double z2 = 0;
-  int terms = 0;
-  for (const char* name : {"n", "T_plus", "T_minus"}) {
-    const Table& t = out.profiles[name];
-    for (int c = 0; c < bins && w >= 2; ++c) {
-      const double d = t.at(w - 1, c) - t.at(w - 2, c);
-      const double e2 = t.err(w - 1, c) * t.err(w - 1, c) + t.err(w - 2, c) * t.err(w - 2, c);
-      if (std::isfinite(d) && std::isfinite(e2) && e2 > 0) z2 += d * d / e2, ++terms;
-    }
-  }
-  out.convergence = terms ? std::sqrt(z2 / terms) : kNaN;
-  // Phase-resolved profiles and vz pdfs (no errors: one accumulation per phase bin).
-  const int kp = config_.phase_bins;
-  for (int k = 0; k < kp; ++k) out.phase.push_back((k + 0.5) / kp);
-  if (kp > 0) {
-    for (const auto& name : profile_names()) {
-      Table t{kp, bins, std::vector<double>(kp * bins, kNaN), std::vector<double>(kp * bins, kNaN)};
-      for (int k = 0; k < kp; ++k)
-        for (int c = 0; c < bins; ++c)
-          t.value[k * bins + c] = profile_value(name, phase_sums_[k].data() + c, bins, phase_samples_[k]);
-      out.phase_profiles[name] = std::move(t);
-    }
-    PdfTable& p = out.phase_pdf_vz;
-    p.rows = kp, p.positions = npos, p.bins = nb, p.z = out.pdf[0].z, p.v = out.pdf[0].v;
-    p.count = phase_pdf_;
-    normalise(p, dv);
-  }
+  fill_pdfs(out, first);
+  out.convergence = convergence_of(out, w);
+  fill_phase(out);
   return out;
 }
 

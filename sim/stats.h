@@ -83,8 +83,11 @@ class StatsAccumulator {
   int bin_of(double z_cell) const;
   void accumulate(const Frame& f, Sums& sums, std::vector<uint32_t>* pdf_entries,
                   std::vector<double>* pdf_counts) const;
-  Table window_table(const std::string& name, bool pair, const std::vector<int>& first) const;
   std::vector<int> window_starts() const;
+  std::pair<int, int> row_span(const std::vector<int>& first, int row) const;
+  void fill_profiles(StatsResult& out, int row, int first, int last) const;
+  void fill_pdfs(StatsResult& out, const std::vector<int>& first) const;
+  void fill_phase(StatsResult& out) const;
 
   StatsConfig config_;
   std::vector<int> pdf_bin_;  // raw bin of each pdf position

@@ -133,6 +133,7 @@ int main_cli(int argc, char** argv) {
         return 0;
       }
       const render::Figure fig = make_figure(figure, runs);  // refuses unfit inputs first
+      warn_if_empty(fig, figure);
       if (!dir.empty()) std::filesystem::create_directories(dir);
       OutputFile file(dir / (figure + "." + format), force);
       render::save_figure(fig, file.temp_path().string(), format);

@@ -212,6 +212,12 @@ render::Figure make_figure(const std::string& name, const std::vector<RunData>& 
   return f;
 }
 
+void warn_if_empty(const render::Figure& figure, const std::string& name) {
+  for (const auto& p : figure.panels)
+    if (!render::has_data(p))
+      std::fprintf(stderr, "vibrobox: %s: panel \"%s\" has no data to draw\n", name.c_str(), p.title.c_str());
+}
+
 const std::vector<std::string>& animated_figure_names() {
   static const std::vector<std::string> names = {"phase_pdf_vz", "phase_profiles"};
   return names;

@@ -36,6 +36,9 @@ render::Figure make_figure(const std::string& name, const std::vector<RunData>& 
 const std::vector<std::string>& animated_figure_names();
 std::vector<render::Figure> make_animation(const std::string& name, const RunData& run);
 
+// Says on stderr which panels of a figure have nothing to draw (the figure says "no data" too).
+void warn_if_empty(const render::Figure& figure, const std::string& name);
+
 // Reads a data file's statistics and drive; throws with a clear message when it is broken.
 RunData read_run_data(const std::string& path);
 

@@ -172,7 +172,9 @@ void make_plots(const Scene& scene, const std::vector<std::unique_ptr<CellRun>>&
     }
     for (const auto& [stem, inputs] : outputs) {
       OutputFile file(dir / (stem + "." + p.format), options.force);
-      render::save_figure(make_figure(p.figure, inputs), file.temp_path().string(), p.format);
+      const render::Figure fig = make_figure(p.figure, inputs);
+      warn_if_empty(fig, stem);
+      render::save_figure(fig, file.temp_path().string(), p.format);
       file.commit();
       log(options.quiet, "vibrobox: wrote " + file.final_path().string());
     }

@@ -89,7 +89,10 @@ std::pair<double, double> data_range(const Panel& p, bool y_axis) {
 
 Ticks axis_ticks(const Axis& a, std::pair<double, double> range) {
   double lo = a.lo.value_or(range.first), hi = a.hi.value_or(range.second);
-  if (!std::isfinite(lo) || !std::isfinite(hi)) lo = a.log ? 0.1 : 0.0, hi = a.log ? 1.0 : 1.0;
+  // No data: a default range, kept around a bound that was given.
+  if (!std::isfinite(lo) && !std::isfinite(hi)) lo = a.log ? 0.1 : 0.0, hi = 1.0;
+  else if (!std::isfinite(hi)) hi = a.log ? lo * 1e4 : lo + 1.0;
+  else if (!std::isfinite(lo)) lo = a.log ? hi * 1e-4 : hi - 1.0;
   Ticks t = a.log ? log_ticks(lo, hi) : linear_ticks(lo, hi);
   if (a.lo) t.lo = *a.lo;
   if (a.hi) t.hi = *a.hi;

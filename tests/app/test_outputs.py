@@ -71,6 +71,17 @@ class Figures(unittest.TestCase):
         self.assertTrue(root.tag.endswith("svg"))
         self.assertGreater(len(list(root.iter())), 100)
 
+    def test_a_figure_with_nothing_to_draw_says_so(self):
+        # A run without pdf positions: the pdf figures are drawn, saying "no data", and stderr too.
+        with tempfile.TemporaryDirectory() as tmp:
+            r = vibrobox("run", os.path.join(SOURCE, "tests/data/minimal.toml"), "--out", tmp, "--quiet",
+                         "--set", "stats.pdf_z=[]", "--set", "run.collisions=3000")
+            self.assertEqual(r.returncode, 0, r.stderr)
+            r = vibrobox("plot", os.path.join(tmp, "default.h5"), "--figure", "fig4a", "--out", tmp)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            self.assertIn("no data", r.stderr)
+            self.assertTrue(os.path.exists(os.path.join(tmp, "fig4a.png")))
+
     def test_two_run_figures_and_bad_requests(self):
         r = vibrobox("plot", self.data, self.data, "--figure", "fig6", "--out", self.tmp.name, "--force")
         self.assertEqual(r.returncode, 0, r.stderr)

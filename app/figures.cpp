@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "app/data_file.h"
+#include "app/text.h"
 #include "sim/hdf5.h"
 
 namespace app {
@@ -20,11 +21,6 @@ const Rgb kColours[] = {{0.85f, 0.10f, 0.10f}, {0.10f, 0.25f, 0.85f}, {0.00f, 0.
 // Line styles of the 4 windows: solid, dashed, dotted, dash-dot.
 const std::vector<double> kDashes[] = {{}, {5, 3}, {1, 2.5}, {6, 2.5, 1, 2.5}};
 
-std::string fmt(const char* f, double x) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, f, x);
-  return buf;
-}
 
 std::string law_short(const sim::DriveParams& d) {
   const bool sym = std::abs(d.asymmetry - 0.5) < 1e-9;

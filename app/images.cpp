@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "app/picture.h"
+#include "app/text.h"
 #include "render/renderer.h"
 
 namespace app {
@@ -18,11 +19,6 @@ double next_phase_time(const sim::WallLaw& law, double t0, double phase) {
   return t;
 }
 
-std::string format(const char* f, double x) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, f, x);
-  return buf;
-}
 
 }  // namespace
 
@@ -38,9 +34,9 @@ ImageJobs::ImageJobs(const Scene& scene, const std::vector<sim::Kernel*>& kernel
       moments.emplace_back(p, next_phase_time(law, t0, p == "perigee" ? 0.0 : law.apogee_phase()));
     for (double t : spec.times) {
       if (t < t0)
-        throw std::runtime_error("image " + spec.name + ": time " + format("%g", t) +
-                                 " is before the end of the warm-up (t = " + format("%g", t0) + ")");
-      moments.emplace_back("t" + format("%g", t), t);
+        throw std::runtime_error("image " + spec.name + ": time " + fmt("%g", t) +
+                                 " is before the end of the warm-up (t = " + fmt("%g", t0) + ")");
+      moments.emplace_back("t" + fmt("%g", t), t);
     }
     for (const auto& [moment, time] : moments) {
       auto job = std::make_unique<Job>(Job{&spec, moment, time, std::vector<Capture>(kernels.size()), nullptr});
@@ -86,7 +82,7 @@ void ImageJobs::finish(const std::vector<sim::Kernel*>& kernels, bool quiet) {
     std::vector<CellState> cells;
     for (size_t i = 0; i < kernels.size(); ++i) {
       const Capture& c = job->cells[i];
-      if (!c.taken) throw std::runtime_error("image " + spec.name + ": no frame at t = " + format("%g", job->time));
+      if (!c.taken) throw std::runtime_error("image " + spec.name + ": no frame at t = " + fmt("%g", job->time));
       cells.push_back({c.r, c.v, c.time, c.phase, c.offset, c.direction});
     }
     const render::Picture p = picture_of(scene_, spec, kernels, cells, job->moment);

@@ -3,16 +3,9 @@
 #include <cmath>
 #include <cstdio>
 
+#include "app/text.h"
+
 namespace app {
-namespace {
-
-std::string format(const char* f, double x) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, f, x);
-  return buf;
-}
-
-}  // namespace
 
 CellState state_of(const sim::Frame& f, const sim::WallLaw& law) {
   CellState c;
@@ -52,10 +45,10 @@ render::Picture picture_of(const Scene& scene, const ImageSpec& look,
   if (look.overlay && !cells.empty()) {
     const CellScene& c0 = scene.cells[0];
     const CellState& k0 = cells[0];
-    p.text.push_back("t = " + format("%.2f", k0.time) + "   phase " + format("%.2f", k0.phase) +
+    p.text.push_back("t = " + fmt("%.2f", k0.time) + "   phase " + fmt("%.2f", k0.phase) +
                      (moment.empty() || moment[0] == 't' ? "" : " (" + moment + ")"));
-    p.text.push_back("e = " + format("%g", c0.gas.e) + "   " + c0.drive.law + "   V_e = " +
-                     format("%g", c0.drive.v_scale()));
+    p.text.push_back("e = " + fmt("%g", c0.gas.e) + "   " + c0.drive.law + "   V_e = " +
+                     fmt("%g", c0.drive.v_scale()));
     // The phase indicator: the drive over one period, a dot at the present.
     const sim::WallLaw& law = kernels[0]->law();
     const double reach = law.reach() > 0 ? law.reach() : 1.0;

@@ -56,8 +56,20 @@ Handle open_file(const std::string& path) {
   return {check(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), "open " + path), H5Fclose};
 }
 
+namespace {
+
+// Object creation properties without time stamps: the same run gives the same bytes.
+Handle untimed(hid_t kind) {
+  Handle p(check(H5Pcreate(kind), "create properties"), H5Pclose);
+  check(H5Pset_obj_track_times(p.id(), false), "set track times");
+  return p;
+}
+
+}  // namespace
+
 Handle create_group(hid_t loc, const std::string& name) {
-  return {check(H5Gcreate2(loc, name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+  const Handle gcpl = untimed(H5P_GROUP_CREATE);
+  return {check(H5Gcreate2(loc, name.c_str(), H5P_DEFAULT, gcpl.id(), H5P_DEFAULT),
                 "create group " + name),
           H5Gclose};
 }
@@ -105,8 +117,9 @@ void write_dataset(hid_t loc, const std::string& name, const std::vector<hsize_t
   Handle space(check(H5Screate_simple(static_cast<int>(shape.size()), shape.data(), nullptr),
                      "create space for " + name),
                H5Sclose);
+  const Handle dcpl = untimed(H5P_DATASET_CREATE);
   Handle set(check(H5Dcreate2(loc, name.c_str(), H5T_NATIVE_DOUBLE, space.id(), H5P_DEFAULT,
-                              H5P_DEFAULT, H5P_DEFAULT),
+                              dcpl.id(), H5P_DEFAULT),
                    "create dataset " + name),
              H5Dclose);
   check(H5Dwrite(set.id(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data),
@@ -218,7 +231,7 @@ Series::Series(hid_t loc, const std::string& name, hid_t type, std::vector<hsize
   Handle space(check(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), max.data()),
                      "create space for " + name),
                H5Sclose);
-  Handle props(check(H5Pcreate(H5P_DATASET_CREATE), "create dataset properties"), H5Pclose);
+  Handle props = untimed(H5P_DATASET_CREATE);
   check(H5Pset_chunk(props.id(), static_cast<int>(chunk.size()), chunk.data()), "set chunk");
   set_ = Handle(check(H5Dcreate2(loc, name.c_str(), type, space.id(), H5P_DEFAULT, props.id(),
                                  H5P_DEFAULT),

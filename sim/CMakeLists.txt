@@ -2,12 +2,14 @@
 add_library(vibrobox_sim STATIC
   biparabolic.cpp
   cell_grid.cpp
+  checkpoint.cpp
   drive.cpp
   event_queue.cpp
   h5md.cpp
   hdf5.cpp
   initial_state.cpp
   kernel.cpp
+  kernel_checkpoint.cpp
   kernel_predict.cpp
   piecewise_law.cpp
   rng.cpp

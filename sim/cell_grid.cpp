@@ -1,5 +1,7 @@
 #include "sim/cell_grid.h"
 
+#include <stdexcept>
+
 #include <algorithm>
 #include <cmath>
 
@@ -71,6 +73,34 @@ void CellGrid::remove(int ball) {
   const int p = prev_[ball], n = next_[ball];
   if (p >= 0) next_[p] = n; else head_[cell_[ball]] = n;
   if (n >= 0) prev_[n] = p;
+}
+
+namespace {
+
+std::vector<int64_t> widen(const std::vector<int32_t>& v) { return {v.begin(), v.end()}; }
+
+void narrow(const std::vector<int64_t>& from, std::vector<int32_t>& to, int64_t lo, int64_t hi,
+            const std::string& what) {
+  for (int64_t x : from)
+    if (x < lo || x >= hi) throw std::runtime_error("checkpoint: " + what + " out of range");
+  to.assign(from.begin(), from.end());
+}
+
+}  // namespace
+
+void CellGrid::save(Checkpoint& c, const std::string& prefix) const {
+  c.put(prefix + "head", widen(head_));
+  c.put(prefix + "next", widen(next_));
+  c.put(prefix + "prev", widen(prev_));
+  c.put(prefix + "cell", widen(cell_));
+}
+
+void CellGrid::restore(const Checkpoint& c, const std::string& prefix) {
+  const int64_t balls = static_cast<int64_t>(cell_.size()), cells = static_cast<int64_t>(head_.size());
+  narrow(c.ints(prefix + "head", head_.size()), head_, -1, balls, "cell list heads");
+  narrow(c.ints(prefix + "next", next_.size()), next_, -1, balls, "cell list links");
+  narrow(c.ints(prefix + "prev", prev_.size()), prev_, -1, balls, "cell list links");
+  narrow(c.ints(prefix + "cell", cell_.size()), cell_, 0, cells, "ball cells");
 }
 
 }  // namespace sim

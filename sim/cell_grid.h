@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "sim/checkpoint.h"
 #include "sim/types.h"
 
 namespace sim {
@@ -43,6 +44,10 @@ class CellGrid {
   int head(int cell) const { return head_[cell]; }
   int next(int ball) const { return next_[ball]; }
   int cell(int ball) const { return cell_[ball]; }
+
+  // The lists as they are (their order decides which of equal-time candidates wins), and back.
+  void save(Checkpoint& c, const std::string& prefix) const;
+  void restore(const Checkpoint& c, const std::string& prefix);
 
  private:
   Vec3 origin_, size_;

@@ -1,5 +1,7 @@
 #include "sim/event_queue.h"
 
+#include <stdexcept>
+
 #include "sim/types.h"
 
 namespace sim {
@@ -28,6 +30,23 @@ void TournamentTree::update(int i, double key) {
 
 void TournamentTree::shift(double delta) {
   for (Node& node : node_) node.key -= delta;
+}
+
+void TournamentTree::save(Checkpoint& c, const std::string& prefix) const {
+  std::vector<double> keys;
+  std::vector<int64_t> index;
+  for (const Node& node : node_) keys.push_back(node.key), index.push_back(node.index);
+  c.put(prefix + "keys", keys);
+  c.put(prefix + "index", index);
+}
+
+void TournamentTree::restore(const Checkpoint& c, const std::string& prefix) {
+  const auto& keys = c.reals(prefix + "keys", node_.size());
+  const auto& index = c.ints(prefix + "index", node_.size());
+  for (size_t k = 0; k < node_.size(); ++k) {
+    if (index[k] < 0 || index[k] >= leaves_) throw std::runtime_error("checkpoint: queue index out of range");
+    node_[k] = {keys[k], static_cast<int32_t>(index[k])};
+  }
 }
 
 }  // namespace sim

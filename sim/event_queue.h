@@ -4,7 +4,10 @@
 
 #include <concepts>
 #include <cstdint>
+#include <string>
 #include <vector>
+
+#include "sim/checkpoint.h"
 
 namespace sim {
 
@@ -28,6 +31,9 @@ class TournamentTree {
   double key(int i) const { return node_[leaves_ + i].key; }
   void shift(double delta);
   int size() const { return n_; }
+  // Every node as it is (ties were settled by the order of past updates), and back.
+  void save(Checkpoint& c, const std::string& prefix) const;
+  void restore(const Checkpoint& c, const std::string& prefix);
 
  private:
   struct Node {

@@ -56,16 +56,11 @@ Handle open_file(const std::string& path) {
   return {check(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), "open " + path), H5Fclose};
 }
 
-namespace {
-
-// Object creation properties without time stamps: the same run gives the same bytes.
 Handle untimed(hid_t kind) {
   Handle p(check(H5Pcreate(kind), "create properties"), H5Pclose);
   check(H5Pset_obj_track_times(p.id(), false), "set track times");
   return p;
 }
-
-}  // namespace
 
 Handle create_group(hid_t loc, const std::string& name) {
   const Handle gcpl = untimed(H5P_GROUP_CREATE);

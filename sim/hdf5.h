@@ -38,6 +38,10 @@ class Handle {
   herr_t (*close_)(hid_t) = nullptr;
 };
 
+// Object creation properties (H5P_GROUP_CREATE, H5P_DATASET_CREATE) without time stamps: the
+// same run gives the same bytes.
+Handle untimed(hid_t kind);
+
 Handle create_file(const std::string& path);  // truncates
 Handle open_file(const std::string& path);    // read-only
 Handle create_group(hid_t loc, const std::string& name);

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "sim/cell_grid.h"
+#include "sim/checkpoint.h"
 #include "sim/event_queue.h"
 #include "sim/frame.h"
 #include "sim/rng.h"
@@ -85,6 +86,12 @@ class Kernel {
   // Smallest centre distance over all pairs (cell lists), and whether every ball is inside.
   double min_pair_distance();
   bool all_inside(double tol);
+
+  // The whole state (balls, candidates, cell lists, queue, clock, random generator, counters,
+  // the subscribers' schedules), so that a kernel made from the same parameters, with the same
+  // subscribers attached in the same order, continues bit for bit (kernel_checkpoint.cpp).
+  void save(Checkpoint& c, const std::string& prefix) const;
+  void restore(const Checkpoint& c, const std::string& prefix);
 
  private:
   struct alignas(64) Ball {  // one cache line

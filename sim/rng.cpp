@@ -1,5 +1,6 @@
 #include "sim/rng.h"
 
+#include <bit>
 #include <cmath>
 #include <numbers>
 
@@ -48,6 +49,16 @@ double Rng::normal() {
   spare_ = radius * std::sin(angle);
   has_spare_ = true;
   return radius * std::cos(angle);
+}
+
+std::array<uint64_t, 6> Rng::save() const {
+  return {s_[0], s_[1], s_[2], s_[3], std::bit_cast<uint64_t>(spare_), has_spare_ ? 1u : 0u};
+}
+
+void Rng::restore(const std::array<uint64_t, 6>& saved) {
+  for (int i = 0; i < 4; ++i) s_[i] = saved[i];
+  spare_ = std::bit_cast<double>(saved[4]);
+  has_spare_ = saved[5] != 0;
 }
 
 }  // namespace sim

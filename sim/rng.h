@@ -18,6 +18,9 @@ class Rng {
   double normal();
 
   std::array<uint64_t, 4> state() const { return s_; }
+  // Everything the next numbers depend on (the spare normal included), and back.
+  std::array<uint64_t, 6> save() const;
+  void restore(const std::array<uint64_t, 6>& saved);
 
  private:
   std::array<uint64_t, 4> s_;

@@ -262,4 +262,56 @@ StatsResult StatsAccumulator::result() const {
 
 double StatsAccumulator::convergence() const { return result().convergence; }
 
+void StatsAccumulator::save(Checkpoint& c, const std::string& p) const {
+  const size_t width = static_cast<size_t>(kSums) * config_.bins;
+  std::vector<double> sums;
+  sums.reserve(snapshot_sums_.size() * width);
+  for (const Sums& s : snapshot_sums_) sums.insert(sums.end(), s.begin(), s.end());
+  // The packed pdf entries of all snapshots, and where each snapshot's begin.
+  std::vector<int64_t> entries, starts;
+  for (const auto& e : snapshot_pdf_) {
+    starts.push_back(static_cast<int64_t>(entries.size()));
+    entries.insert(entries.end(), e.begin(), e.end());
+  }
+  c.put(p + "times", times_);
+  c.put(p + "sums", sums);
+  c.put(p + "pdf_entries", entries);
+  c.put(p + "pdf_starts", starts);
+  std::vector<double> phase;
+  for (const Sums& s : phase_sums_) phase.insert(phase.end(), s.begin(), s.end());
+  c.put(p + "phase_sums", phase);
+  c.put(p + "phase_pdf", phase_pdf_);
+  c.put(p + "phase_samples", std::vector<int64_t>(phase_samples_.begin(), phase_samples_.end()));
+}
+
+void StatsAccumulator::restore(const Checkpoint& c, const std::string& p) {
+  const size_t width = static_cast<size_t>(kSums) * config_.bins;
+  times_ = c.reals(p + "times");
+  const size_t m = times_.size();
+  const auto& sums = c.reals(p + "sums", m * width);
+  const auto& entries = c.ints(p + "pdf_entries");
+  const auto& starts = c.ints(p + "pdf_starts", m);
+  snapshot_sums_.assign(m, Sums());
+  snapshot_pdf_.assign(m, {});
+  for (size_t k = 0; k < m; ++k) {
+    snapshot_sums_[k].assign(sums.begin() + k * width, sums.begin() + (k + 1) * width);
+    const int64_t end = k + 1 < m ? starts[k + 1] : static_cast<int64_t>(entries.size());
+    if (starts[k] < 0 || starts[k] > end || end > static_cast<int64_t>(entries.size()))
+      throw std::runtime_error("checkpoint: pdf entries out of order");
+    for (int64_t e = starts[k]; e < end; ++e) {
+      const uint32_t x = static_cast<uint32_t>(entries[e]);
+      if (entries[e] < 0 || (x >> 28) > 2 || ((x >> 16) & 0xfff) >= pdf_bin_.size() ||
+          static_cast<int>(x & 0xffff) >= config_.pdf_bins)
+        throw std::runtime_error("checkpoint: a pdf entry is out of range");
+      snapshot_pdf_[k].push_back(x);
+    }
+  }
+  const auto& phase = c.reals(p + "phase_sums", phase_sums_.size() * width);
+  for (size_t k = 0; k < phase_sums_.size(); ++k)
+    phase_sums_[k].assign(phase.begin() + k * width, phase.begin() + (k + 1) * width);
+  phase_pdf_ = c.reals(p + "phase_pdf", phase_pdf_.size());
+  const auto& samples = c.ints(p + "phase_samples", phase_samples_.size());
+  phase_samples_.assign(samples.begin(), samples.end());
+}
+
 }  // namespace sim

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/checkpoint.h"
 #include "sim/frame.h"
 
 namespace sim {
@@ -74,6 +75,10 @@ class StatsAccumulator {
   double convergence() const;  // the same number as result().convergence, cheaper
   uint64_t samples() const { return times_.size(); }
   const StatsConfig& config() const { return config_; }
+
+  // Every snapshot's sums as they are, and back (into an accumulator of the same config).
+  void save(Checkpoint& c, const std::string& prefix) const;
+  void restore(const Checkpoint& c, const std::string& prefix);
 
  private:
   // Per-bin sums of one or many snapshots.

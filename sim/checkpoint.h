@@ -1,0 +1,45 @@
+// A checkpoint: the state needed to continue a run exactly, as named flat arrays of doubles and
+// of 64-bit integers (the kernel, the statistics, the app's own progress each add theirs under a
+// prefix). Stored as a group of datasets in the data file; values are kept bit for bit.
+#pragma once
+
+#include <hdf5.h>
+
+#include <cstdint>
+#include <map>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace sim {
+
+class Checkpoint {
+ public:
+  void put(const std::string& key, std::span<const double> values);
+  void put(const std::string& key, std::span<const int64_t> values);
+  void put(const std::string& key, double value) { put(key, std::span<const double>(&value, 1)); }
+  void put_int(const std::string& key, int64_t value) {
+    put(key, std::span<const int64_t>(&value, 1));
+  }
+
+  // Each throws std::runtime_error naming the key when it is missing or of another length.
+  const std::vector<double>& reals(const std::string& key, size_t size) const;
+  const std::vector<int64_t>& ints(const std::string& key, size_t size) const;
+  const std::vector<double>& reals(const std::string& key) const;  // any length
+  const std::vector<int64_t>& ints(const std::string& key) const;
+  double real(const std::string& key) const { return reals(key, 1)[0]; }
+  int64_t integer(const std::string& key) const { return ints(key, 1)[0]; }
+  bool has(const std::string& key) const { return reals_.count(key) || ints_.count(key); }
+
+  // Into (and from) a group of the given name under loc, a dataset per key.
+  void write(hid_t loc, const std::string& group) const;
+  static Checkpoint read(hid_t loc, const std::string& group);
+
+  bool operator==(const Checkpoint&) const = default;
+
+ private:
+  std::map<std::string, std::vector<double>> reals_;
+  std::map<std::string, std::vector<int64_t>> ints_;
+};
+
+}  // namespace sim

@@ -1,0 +1,118 @@
+// Saving and restoring the kernel's state exactly: every array the next events depend on, as it
+// is (not recomputed: predictions made from other time stamps would round differently).
+#include <bit>
+#include <stdexcept>
+
+#include "sim/kernel.h"
+
+namespace sim {
+
+void Kernel::save(Checkpoint& c, const std::string& p) const {
+  const size_t n = balls_.size();
+  c.put_int(p + "n", static_cast<int64_t>(n));
+  // The clock, the counts and the generator.
+  c.put(p + "clock", std::vector<double>{now_, epoch_, rebase_after_});
+  c.put(
+      p + "counts",
+      std::vector<int64_t>{
+          static_cast<int64_t>(collisions_), static_cast<int64_t>(wall_events_),
+          static_cast<int64_t>(counters_.crossings), static_cast<int64_t>(counters_.stale),
+          static_cast<int64_t>(counters_.full_scans), static_cast<int64_t>(counters_.layer_scans),
+          static_cast<int64_t>(counters_.tc_elastic), static_cast<int64_t>(counters_.wall_guard)});
+  std::vector<int64_t> rng;
+  for (uint64_t w : rng_.save()) rng.push_back(std::bit_cast<int64_t>(w));
+  c.put(p + "rng", rng);
+  // Per ball: position at its time stamp, velocity, counter; its candidate and next crossing.
+  std::vector<double> r, v, t, cand_t;
+  std::vector<int64_t> count, partner, partner_count, kind, dir;
+  for (size_t i = 0; i < n; ++i) {
+    const Ball& b = balls_[i];
+    r.insert(r.end(), {b.r.x(), b.r.y(), b.r.z()});
+    v.insert(v.end(), {b.v.x(), b.v.y(), b.v.z()});
+    t.push_back(b.t);
+    count.push_back(b.count);
+    cand_t.push_back(cand_[i].t);
+    partner.push_back(cand_[i].partner);
+    partner_count.push_back(cand_[i].partner_count);
+    kind.push_back(static_cast<int64_t>(cand_[i].kind));
+    dir.push_back(cross_dir_[i]);
+  }
+  c.put(p + "r", r), c.put(p + "v", v), c.put(p + "t", t), c.put(p + "count", count);
+  c.put(p + "cand_t", cand_t), c.put(p + "cand_partner", partner);
+  c.put(p + "cand_partner_count", partner_count), c.put(p + "cand_kind", kind);
+  c.put(p + "cross_t", cross_t_), c.put(p + "cross_dir", dir);
+  c.put(p + "last_collision", last_collision_);
+  grid_.save(c, p + "grid.");
+  queue_.save(c, p + "queue.");
+  // The subscribers' schedules (the callbacks are attached again by whoever resumes).
+  std::vector<int64_t> sub_ints;
+  std::vector<double> sub_reals;
+  for (const Subscription& s : subs_) {
+    sub_ints.insert(sub_ints.end(),
+                    {static_cast<int64_t>(s.rule.kind), static_cast<int64_t>(s.next_collision),
+                     static_cast<int64_t>(s.k), static_cast<int64_t>(s.frames)});
+    sub_reals.insert(sub_reals.end(), {s.origin, s.step});
+  }
+  c.put(p + "subscriptions", sub_ints);
+  c.put(p + "subscription_times", sub_reals);
+}
+
+void Kernel::restore(const Checkpoint& c, const std::string& p) {
+  const size_t n = balls_.size();
+  if (c.integer(p + "n") != static_cast<int64_t>(n))
+    throw std::runtime_error("checkpoint: " + std::to_string(c.integer(p + "n")) +
+                             " balls, the scene has " + std::to_string(n));
+  const auto& clock = c.reals(p + "clock", 3);
+  now_ = clock[0], epoch_ = clock[1], rebase_after_ = clock[2];
+  const auto& counts = c.ints(p + "counts", 8);
+  collisions_ = counts[0], wall_events_ = counts[1];
+  counters_ = {static_cast<uint64_t>(counts[2]), static_cast<uint64_t>(counts[3]),
+               static_cast<uint64_t>(counts[4]), static_cast<uint64_t>(counts[5]),
+               static_cast<uint64_t>(counts[6]), static_cast<uint64_t>(counts[7])};
+  std::array<uint64_t, 6> rng;
+  const auto& saved = c.ints(p + "rng", 6);
+  for (int k = 0; k < 6; ++k) rng[k] = std::bit_cast<uint64_t>(saved[k]);
+  rng_.restore(rng);
+  const auto &r = c.reals(p + "r", 3 * n), &v = c.reals(p + "v", 3 * n), &t = c.reals(p + "t", n);
+  const auto& count = c.ints(p + "count", n);
+  const auto& cand_t = c.reals(p + "cand_t", n);
+  const auto& partner = c.ints(p + "cand_partner", n);
+  const auto& partner_count = c.ints(p + "cand_partner_count", n);
+  const auto& kind = c.ints(p + "cand_kind", n);
+  const auto& dir = c.ints(p + "cross_dir", n);
+  cross_t_ = c.reals(p + "cross_t", n);
+  last_collision_ = c.reals(p + "last_collision", n);
+  for (size_t i = 0; i < n; ++i) {
+    if (kind[i] < 0 || kind[i] > static_cast<int64_t>(Kind::ZWall) || partner[i] < -1 ||
+        partner[i] >= static_cast<int64_t>(n) || dir[i] < -1 || dir[i] > 5)
+      throw std::runtime_error("checkpoint: a ball's next event is out of range");
+    Ball& b = balls_[i];
+    b.r = Vec3(r[3 * i], r[3 * i + 1], r[3 * i + 2]);
+    b.v = Vec3(v[3 * i], v[3 * i + 1], v[3 * i + 2]);
+    b.t = t[i];
+    b.count = static_cast<uint32_t>(count[i]);
+    cand_[i] = {cand_t[i], static_cast<int32_t>(partner[i]),
+                static_cast<uint32_t>(partner_count[i]), static_cast<Kind>(kind[i])};
+    cross_dir_[i] = static_cast<int8_t>(dir[i]);
+  }
+  grid_.restore(c, p + "grid.");
+  queue_.restore(c, p + "queue.");
+  const auto& sub_ints = c.ints(p + "subscriptions");
+  const auto& sub_reals = c.reals(p + "subscription_times");
+  if (sub_ints.size() != 4 * subs_.size() || sub_reals.size() != 2 * subs_.size())
+    throw std::runtime_error("checkpoint: " + std::to_string(sub_ints.size() / 4) +
+                             " frame subscribers, the run has " + std::to_string(subs_.size()));
+  for (size_t k = 0; k < subs_.size(); ++k) {
+    Subscription& s = subs_[k];
+    if (sub_ints[4 * k] != static_cast<int64_t>(s.rule.kind))
+      throw std::runtime_error("checkpoint: frame subscriber " + std::to_string(k) +
+                               " is of another kind");
+    s.next_collision = static_cast<uint64_t>(sub_ints[4 * k + 1]);
+    s.k = static_cast<uint64_t>(sub_ints[4 * k + 2]);
+    s.frames = static_cast<uint64_t>(sub_ints[4 * k + 3]);
+    s.origin = sub_reals[2 * k], s.step = sub_reals[2 * k + 1];
+  }
+  update_schedule();
+}
+
+}  // namespace sim

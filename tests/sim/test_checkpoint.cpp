@@ -1,0 +1,144 @@
+// Checkpoints: a kernel (and its statistics) saved mid-run, written to HDF5, read back and
+// restored into a fresh kernel continues bit for bit: the same frames, the same counters, the
+// same statistics as the run that was never stopped.
+#include <gtest/gtest.h>
+
+#include <bit>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "sim/checkpoint.h"
+#include "sim/drive.h"
+#include "sim/hdf5.h"
+#include "sim/kernel.h"
+#include "sim/stats.h"
+
+namespace {
+
+struct Recorded {
+  std::vector<uint64_t> bits;  // every frame's time, positions and velocities, bit for bit
+  void add(const sim::Frame& f) {
+    bits.push_back(std::bit_cast<uint64_t>(f.time));
+    bits.push_back(f.collisions);
+    for (size_t i = 0; i < f.positions.size(); ++i)
+      for (int a = 0; a < 3; ++a) {
+        bits.push_back(std::bit_cast<uint64_t>(f.positions[i][a]));
+        bits.push_back(std::bit_cast<uint64_t>(f.velocities[i][a]));
+      }
+  }
+};
+
+struct GasRun {
+  sim::Kernel kernel;
+  sim::StatsAccumulator stats;
+  Recorded frames;
+
+  GasRun(const std::string& law, double e)
+      : kernel(gas(e), sim::make_wall_law(drive(law), 60.0)), stats(config()) {
+    // Subscribers of every kind, attached in the same order by both runs.
+    kernel.subscribe(sim::SamplingRule::collisions(97),
+                     [this](const sim::Frame& f) { frames.add(f); });
+    kernel.subscribe(sim::SamplingRule::time(0.37), [this](const sim::Frame& f) { stats.add(f); });
+    kernel.subscribe(sim::SamplingRule::at_phase(0.25),
+                     [this](const sim::Frame& f) { stats.add_phase(f); });
+    kernel.subscribe(sim::SamplingRule::once_after(40.0),
+                     [this](const sim::Frame& f) { frames.add(f); });
+  }
+  static sim::GasParams gas(double e) {
+    sim::GasParams g;
+    g.n = 301, g.e = e, g.seed = 5;  // odd: 3n normals leave a spare pending
+    return g;
+  }
+  static sim::DriveParams drive(const std::string& law) {
+    sim::DriveParams d;
+    d.law = law, d.amplitude = 1.0, d.period = 2.0;
+    return d;
+  }
+  static sim::StatsConfig config() {
+    sim::StatsConfig c;
+    c.pdf_z = {5.0, 30.0};
+    c.phase_bins = 4;
+    return c;
+  }
+};
+
+std::vector<uint64_t> bits_of(const sim::StatsResult& r) {
+  std::vector<uint64_t> out{r.samples};
+  for (const auto& [name, t] : r.profiles)
+    for (double x : t.value) out.push_back(std::bit_cast<uint64_t>(x));
+  for (const auto& p : r.pdf)
+    for (double x : p.count) out.push_back(std::bit_cast<uint64_t>(x));
+  for (const auto& [name, t] : r.phase_profiles)
+    for (double x : t.value) out.push_back(std::bit_cast<uint64_t>(x));
+  return out;
+}
+
+class CheckpointResume : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(CheckpointResume, ContinuesBitForBitThroughAnHdf5File) {
+  const std::string law = GetParam();
+  const double e = law == "static" ? 1.0 : 0.9;
+  GasRun a(law, e);
+  a.kernel.run({30000});
+  sim::Checkpoint saved;
+  a.kernel.save(saved, "kernel.");
+  a.stats.save(saved, "stats.");
+  const size_t frames_at_save = a.frames.bits.size();
+  a.kernel.run({60000});
+
+  // Through a file, as `run --resume` reads it.
+  const std::string path =
+      (std::filesystem::temp_directory_path() / ("vibrobox-ckpt-" + law + ".h5")).string();
+  {
+    sim::h5::Handle f = sim::h5::create_file(path);
+    saved.write(f.id(), "checkpoint");
+  }
+  sim::Checkpoint loaded;
+  {
+    sim::h5::Handle f = sim::h5::open_file(path);
+    loaded = sim::Checkpoint::read(f.id(), "checkpoint");
+  }
+  std::filesystem::remove(path);
+  EXPECT_TRUE(loaded == saved);
+
+  GasRun b(law, e);
+  b.kernel.restore(loaded, "kernel.");
+  b.stats.restore(loaded, "stats.");
+  b.kernel.run({60000});
+
+  ASSERT_EQ(a.kernel.collisions(), b.kernel.collisions());
+  EXPECT_EQ(std::bit_cast<uint64_t>(a.kernel.time()), std::bit_cast<uint64_t>(b.kernel.time()));
+  EXPECT_EQ(a.kernel.wall_events(), b.kernel.wall_events());
+  EXPECT_EQ(a.kernel.counters().crossings, b.kernel.counters().crossings);
+  const std::vector<uint64_t> after(a.frames.bits.begin() + frames_at_save, a.frames.bits.end());
+  EXPECT_GT(after.size(), 1000u);
+  EXPECT_TRUE(after == b.frames.bits) << law << ": frames after the checkpoint differ";
+  EXPECT_TRUE(bits_of(a.stats.result()) == bits_of(b.stats.result()))
+      << law << ": statistics differ";
+  EXPECT_GT(a.stats.samples(), 10u);
+}
+
+INSTANTIATE_TEST_SUITE_P(Laws, CheckpointResume,
+                         ::testing::Values("static", "sawtooth", "biparabolic", "sine", "thermal"));
+
+TEST(Checkpoint, RefusesAStateOfAnotherSizeOrWithLinksOutOfRange) {
+  GasRun a("sawtooth", 0.9);
+  a.kernel.run({1000});
+  sim::Checkpoint c;
+  a.kernel.save(c, "k.");
+  sim::GasParams g = GasRun::gas(0.9);
+  g.n = 302;
+  sim::Kernel other(g, sim::make_wall_law(GasRun::drive("sawtooth"), 60.0));
+  EXPECT_THROW(other.restore(c, "k."), std::runtime_error);  // 301 balls into 302
+  std::vector<int64_t> bad = c.ints("k.grid.next");
+  bad[3] = 100000;
+  c.put("k.grid.next", bad);
+  GasRun b("sawtooth", 0.9);
+  EXPECT_THROW(b.kernel.restore(c, "k."), std::runtime_error);
+  sim::Checkpoint missing;
+  EXPECT_THROW(b.kernel.restore(missing, "k."), std::runtime_error);
+}
+
+}  // namespace

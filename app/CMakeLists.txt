@@ -9,11 +9,16 @@ add_library(vibrobox_app STATIC
   param_reader.cpp
   picture.cpp
   pipeline.cpp
+  process.cpp
   progress.cpp
   scene.cpp
+  slurm.cpp
+  slurm_task.cpp
   study_report.cpp
   summary.cpp
   sweep.cpp
+  sweep_case.cpp
+  sweep_status.cpp
   thumbs.cpp
 )
 target_link_libraries(vibrobox_app PUBLIC vibrobox_sim vibrobox_render tomlplusplus::tomlplusplus

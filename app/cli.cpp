@@ -11,8 +11,11 @@
 #include "app/param_reader.h"
 #include "app/pipeline.h"
 #include "app/scene.h"
+#include "app/slurm.h"
+#include "app/slurm_task.h"
 #include "app/summary.h"
 #include "app/sweep.h"
+#include "app/sweep_status.h"
 #include "app/thumbs.h"
 #include "render/video.h"
 #include "bench/bench.h"
@@ -60,6 +63,24 @@ int main_cli(int argc, char** argv) {
   sweep->add_option("--out", out_dir, "output folder (default out/<sweep name>)");
   sweep->add_option("--jobs", jobs, "cases at once (default: one per core)")->check(CLI::Range(1, 256));
   sweep->add_flag("--quiet", quiet, "no progress on stderr");
+  std::string backend = "local";
+  SlurmOptions slurm;
+  bool sweep_status = false, assemble = false;
+  std::string run_cases;
+  int task = -1;
+  sweep->add_option("--backend", backend, "local (default) or slurm (a job array through sbatch)")
+      ->check(CLI::IsMember({"local", "slurm"}));
+  sweep->add_option("--partition", slurm.partition, "slurm: the partition");
+  sweep->add_option("--time", slurm.time, "slurm: time limit per task (sbatch --time)");
+  sweep->add_option("--mem", slurm.mem, "slurm: memory per task (sbatch --mem)");
+  sweep->add_option("--cases-per-task", slurm.cases_per_task, "slurm: cases run by one array task (default 1)")
+      ->check(CLI::Range(1, 100000));
+  sweep->add_option("--emit-script", slurm.emit_script, "slurm: write the sbatch scripts there, submit nothing");
+  sweep->add_flag("--status", sweep_status, "print each case's state (done, running, queued, failed, pending)");
+  // Internal: what the Slurm jobs run.
+  sweep->add_option("--run-cases", run_cases)->group("");
+  sweep->add_option("--task", task)->group("");
+  sweep->add_flag("--assemble", assemble)->group("");
 
   std::vector<std::string> thumb_inputs;
   std::string size = "320x180", thumb_phase = "perigee";
@@ -154,7 +175,16 @@ int main_cli(int argc, char** argv) {
     }
     if (*sweep) {
       const Sweep sw = load_sweep(sweep_path);
-      return run_sweep(sw, {out_dir, jobs, quiet}, std::filesystem::read_symlink("/proc/self/exe").string());
+      const std::string self = std::filesystem::read_symlink("/proc/self/exe").string();
+      const std::filesystem::path out = sweep_out_dir(sw, out_dir);
+      if (sweep_status) return print_sweep_status(sw, out);
+      if (assemble) return assemble_sweep(sw, out, quiet);
+      if (!run_cases.empty()) return run_slurm_task(sw, out, run_cases, task, slurm.cases_per_task, self, quiet);
+      if (!slurm.emit_script.empty()) backend = "slurm";
+      if (backend == "slurm") return submit_sweep(sw, out, slurm, self);
+      for (const char* o : {"--partition", "--time", "--mem", "--cases-per-task"})
+        if (sweep->count(o)) throw std::runtime_error(std::string(o) + " is for --backend slurm");
+      return run_sweep(sw, {out_dir, jobs, quiet}, self);
     }
     if (*stats) {
       print_stats_summary(data_path, std::cout);

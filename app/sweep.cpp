@@ -1,9 +1,6 @@
 #include "app/sweep.h"
 
-#include <fcntl.h>
-#include <spawn.h>
 #include <sys/wait.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <charconv>
@@ -15,10 +12,10 @@
 #include <thread>
 
 #include "app/param_reader.h"
+#include "app/process.h"
 #include "app/scene.h"
 #include "app/study_report.h"
-
-extern char** environ;
+#include "app/sweep_case.h"
 
 namespace app {
 namespace {
@@ -217,30 +214,6 @@ Sweep load_sweep(const std::string& path) {
 
 namespace {
 
-// A case is done when its folder holds a marker with the case's hash.
-bool is_done(const std::filesystem::path& dir, const std::string& hash) {
-  std::ifstream in(dir / "done");
-  std::string h;
-  return in && std::getline(in, h) && h == hash;
-}
-
-pid_t spawn_case(const std::string& self, const std::filesystem::path& dir) {
-  const std::string scene = (dir / "scene.toml").string(), log = (dir / "case.log").string();
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&actions, 1, 2);
-  posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
-  std::vector<std::string> args = {self, "run", scene, "--out", dir.string(), "--force"};
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  pid_t pid = -1;
-  const int err = posix_spawn(&pid, self.c_str(), &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  return err == 0 ? pid : -1;
-}
-
 std::string seconds(double s) {
   char buf[32];
   std::snprintf(buf, sizeof buf, s < 60 ? "%.0fs" : "%.1fmin", s < 60 ? s : s / 60);
@@ -249,15 +222,18 @@ std::string seconds(double s) {
 
 }  // namespace
 
+std::filesystem::path sweep_out_dir(const Sweep& sw, const std::filesystem::path& out_dir) {
+  return out_dir.empty() ? std::filesystem::path("out") / sw.file.stem() : out_dir;
+}
+
 int run_sweep(const Sweep& sw, const SweepOptions& options, const std::string& self) {
-  const std::filesystem::path out =
-      options.out_dir.empty() ? std::filesystem::path("out") / sw.file.stem() : options.out_dir;
+  const std::filesystem::path out = sweep_out_dir(sw, options.out_dir);
   std::filesystem::create_directories(out / "cases");
   const int jobs = options.jobs > 0 ? options.jobs : std::max(1u, std::thread::hardware_concurrency());
   std::vector<CaseStatus> status(sw.cases.size());
   std::vector<size_t> pending;
   for (size_t i = 0; i < sw.cases.size(); ++i) {
-    const auto dir = out / "cases" / sw.cases[i].name;
+    const auto dir = case_dir(out, sw.cases[i]);
     status[i].dir = dir;
     if (is_done(dir, sw.cases[i].hash)) {
       status[i].state = "cached";
@@ -276,13 +252,12 @@ int run_sweep(const Sweep& sw, const SweepOptions& options, const std::string& s
     while (next < pending.size() && static_cast<int>(running.size()) < jobs) {
       const size_t i = pending[next++];
       const SweepCase& c = sw.cases[i];
-      std::filesystem::remove_all(status[i].dir);  // a stale or half-done case starts afresh
-      std::filesystem::create_directories(status[i].dir);
-      std::ofstream(status[i].dir / "scene.toml") << c.scene_toml;
+      prepare_case(status[i].dir, c);  // a stale or half-done case starts afresh
       const pid_t pid = spawn_case(self, status[i].dir);
       if (pid < 0) {
         status[i].state = "failed";
         status[i].message = "cannot start " + self;
+        record_end(status[i].dir, c, status[i].message);
         failed = true;
         continue;
       }
@@ -297,16 +272,11 @@ int run_sweep(const Sweep& sw, const SweepOptions& options, const std::string& s
     const size_t i = it->second;
     running.erase(it);
     ++finished;
-    const bool ok = WIFEXITED(ws) && WEXITSTATUS(ws) == 0;
-    if (ok) {
-      std::ofstream(status[i].dir / "done") << sw.cases[i].hash << "\n";
-      status[i].state = "done";
-    } else {
-      failed = true;
-      status[i].state = "failed";
-      status[i].message = WIFSIGNALED(ws) ? "killed by signal " + std::to_string(WTERMSIG(ws))
-                                          : "exit code " + std::to_string(WEXITSTATUS(ws));
-    }
+    status[i].message = exit_message(ws);
+    const bool ok = status[i].message.empty();
+    record_end(status[i].dir, sw.cases[i], status[i].message);
+    status[i].state = ok ? "done" : "failed";
+    failed |= !ok;
     if (!options.quiet) {
       const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       const double eta = elapsed / finished * (pending.size() - finished);

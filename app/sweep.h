@@ -43,6 +43,9 @@ struct SweepOptions {
   bool quiet = false;
 };
 
+// The study's folder: out_dir, or out/<sweep file name> when it is empty.
+std::filesystem::path sweep_out_dir(const Sweep& sweep, const std::filesystem::path& out_dir);
+
 // Runs what is not done yet; returns the exit code (0, or 1 if some case failed).
 int run_sweep(const Sweep& sweep, const SweepOptions& options, const std::string& self);
 

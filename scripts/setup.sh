@@ -7,6 +7,7 @@ packages=(
   python3 python3-h5py python3-numpy python3-mdanalysis python3-pil
   libosmesa6-dev libpng-dev libcairo2-dev libavcodec-dev libavformat-dev libswscale-dev libavutil-dev
   ffmpeg poppler-utils fonts-dejavu-core chromium
+  slurm-wlm munge
 )
 missing=()
 for p in "${packages[@]}"; do

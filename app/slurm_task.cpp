@@ -1,0 +1,57 @@
+#include "app/slurm_task.h"
+
+#include <cstdio>
+#include <stdexcept>
+
+#include "app/slurm.h"
+#include "app/study_report.h"
+#include "app/sweep.h"
+#include "app/sweep_case.h"
+
+namespace app {
+
+namespace fs = std::filesystem;
+
+int run_slurm_task(const Sweep& sw, const fs::path& out, const fs::path& cases_file, int task,
+                   int per_task, const std::string& self, bool quiet) {
+  const std::vector<std::string> names = read_case_list(cases_file);
+  if (names.empty()) throw std::runtime_error("no cases in " + cases_file.string());
+  const size_t first = static_cast<size_t>(task) * per_task;
+  if (task < 0 || first >= names.size())
+    throw std::runtime_error("task " + std::to_string(task) + " is past the " +
+                             std::to_string(names.size()) + " cases of " + cases_file.string());
+  bool failed = false;
+  for (size_t k = first; k < std::min(names.size(), first + per_task); ++k) {
+    // The case as the sweep file says now (its folder and scene written again).
+    const SweepCase* c = nullptr;
+    for (const auto& sc : sw.cases)
+      if (sc.name == names[k]) c = &sc;
+    if (!c) {
+      std::fprintf(stderr, "vibrobox sweep: %s is no longer a case of %s\n", names[k].c_str(),
+                   sw.file.c_str());
+      failed = true;
+      continue;
+    }
+    const std::string message = run_case(self, case_dir(out, *c), *c);
+    failed |= !message.empty();
+    if (!quiet)
+      std::fprintf(
+          stderr, "vibrobox sweep: %s %s%s\n", c->name.c_str(), message.empty() ? "done" : "failed",
+          message.empty()
+              ? ""
+              : (": " + message + ", see " + (case_dir(out, *c) / "case.log").string()).c_str());
+  }
+  return failed ? 1 : 0;
+}
+
+int assemble_sweep(const Sweep& sw, const fs::path& out, bool quiet) {
+  const std::vector<CaseStatus> st = case_states(sw, out);
+  size_t done = 0;
+  for (const auto& s : st) done += s.state == "done";
+  write_study_report(sw, st, out, quiet);
+  if (!quiet)
+    std::fprintf(stderr, "vibrobox sweep: %zu of %zu cases done\n", done, sw.cases.size());
+  return done == sw.cases.size() ? 0 : 1;
+}
+
+}  // namespace app

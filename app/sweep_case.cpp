@@ -1,0 +1,76 @@
+#include "app/sweep_case.h"
+
+#include <fstream>
+#include <sstream>
+
+#include "app/process.h"
+#include "app/sweep.h"
+
+namespace app {
+
+namespace fs = std::filesystem;
+
+fs::path case_dir(const fs::path& out, const SweepCase& c) {
+  return out / "cases" / c.name;
+}
+
+bool is_done(const fs::path& dir, const std::string& hash) {
+  std::ifstream in(dir / "done");
+  std::string h;
+  return in && std::getline(in, h) && h == hash;
+}
+
+std::string failure_of(const fs::path& dir) {
+  std::ifstream in(dir / "failed");
+  if (!in) return "";
+  std::string line;
+  std::getline(in, line);
+  return line.empty() ? "failed" : line;
+}
+
+void prepare_case(const fs::path& dir, const SweepCase& c) {
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ofstream scene(dir / "scene.toml");
+  scene << c.scene_toml;
+  if (!scene.flush()) throw std::runtime_error("cannot write " + (dir / "scene.toml").string());
+}
+
+pid_t spawn_case(const std::string& self, const fs::path& dir) {
+  return spawn_logged(
+      {self, "run", (dir / "scene.toml").string(), "--out", dir.string(), "--force"},
+      dir / "case.log");
+}
+
+void record_end(const fs::path& dir, const SweepCase& c, const std::string& message) {
+  // One record at a time: a done case has no failure record, and the reverse.
+  fs::remove(dir / (message.empty() ? "failed" : "done"));
+  if (message.empty())
+    std::ofstream(dir / "done") << c.hash << "\n";
+  else
+    std::ofstream(dir / "failed") << message << "\n";
+}
+
+std::string run_case(const std::string& self, const fs::path& dir, const SweepCase& c) {
+  prepare_case(dir, c);
+  const pid_t pid = spawn_case(self, dir);
+  const std::string message = pid < 0 ? "cannot start " + self : wait_child(pid);
+  record_end(dir, c, message);
+  return message;
+}
+
+std::vector<CaseStatus> case_states(const Sweep& sw, const fs::path& out) {
+  std::vector<CaseStatus> st(sw.cases.size());
+  for (size_t i = 0; i < sw.cases.size(); ++i) {
+    st[i].dir = case_dir(out, sw.cases[i]);
+    if (is_done(st[i].dir, sw.cases[i].hash)) {
+      st[i].state = "done";
+    } else if (std::string m = failure_of(st[i].dir); !m.empty()) {
+      st[i].state = "failed";
+      st[i].message = m;
+    }
+  }
+  return st;
+}
+
+}  // namespace app

@@ -26,6 +26,11 @@ foreach(name cli h5md hostile outputs sweep)
     ENVIRONMENT "VIBROBOX=$<TARGET_FILE:vibrobox>;SOURCE=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1")
 endforeach()
 
+# Sweeps through a real one-node Slurm that the test starts and stops (tests/slurm/cluster.py).
+add_test(NAME python.slurm COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/app/test_slurm.py -v)
+set_tests_properties(python.slurm PROPERTIES TIMEOUT 600 LABELS slurm
+  ENVIRONMENT "VIBROBOX=$<TARGET_FILE:vibrobox>;SOURCE=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1")
+
 # The fuzz run (sanitizer builds with clang only): the scene reader on the committed corpus and
 # what libFuzzer derives from it, for a bounded number of runs.
 if(VIBROBOX_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "Clang")

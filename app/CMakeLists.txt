@@ -5,6 +5,7 @@ add_library(vibrobox_app STATIC
   figures.cpp
   images.cpp
   movies.cpp
+  checkpoints.cpp
   output.cpp
   param_reader.cpp
   picture.cpp

@@ -36,6 +36,8 @@ int main_cli(int argc, char** argv) {
   run->add_option("--set", overrides, "override a scene key: KEY=VALUE (repeatable)");
   run->add_flag("--quiet", quiet, "no progress on stderr");
   run->add_flag("--force", force, "overwrite existing outputs");
+  bool resume = false;
+  run->add_flag("--resume", resume, "continue an interrupted run from its last checkpoint (<name>.partial.h5)");
 
   CLI::App* check = cli.add_subcommand("check", "validate a scene and exit");
   check->add_option("scene", scene_path, "scene file (TOML)")->required();
@@ -110,7 +112,7 @@ int main_cli(int argc, char** argv) {
       if (is_sweep_file(scene_path))
         throw SceneError(scene_path + ": a sweep file (it names a base scene): use vibrobox sweep");
       const Scene scene = load_scene(scene_path, overrides);
-      return run_scene(scene, {out_dir, force, quiet});
+      return run_scene(scene, {out_dir, force, quiet, resume});
     }
     if (*check) {
       if (is_sweep_file(scene_path)) {

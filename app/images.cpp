@@ -22,11 +22,9 @@ double next_phase_time(const sim::WallLaw& law, double t0, double phase) {
 
 }  // namespace
 
-ImageJobs::ImageJobs(const Scene& scene, const std::vector<sim::Kernel*>& kernels,
+ImageJobs::ImageJobs(const Scene& scene, const std::vector<sim::Kernel*>& kernels, double t0,
                      const std::filesystem::path& dir, bool force)
     : scene_(scene) {
-  double t0 = 0;
-  for (const sim::Kernel* k : kernels) t0 = std::max(t0, k->time());
   const sim::WallLaw& law = kernels[0]->law();
   for (const ImageSpec& spec : scene.images) {
     std::vector<std::pair<std::string, double>> moments;
@@ -60,6 +58,35 @@ ImageJobs::ImageJobs(const Scene& scene, const std::vector<sim::Kernel*>& kernel
 }
 
 ImageJobs::~ImageJobs() = default;
+
+void ImageJobs::save(sim::Checkpoint& c, size_t cell) const {
+  for (size_t j = 0; j < jobs_.size(); ++j) {
+    const Capture& k = jobs_[j]->cells[cell];
+    const std::string p = "image." + std::to_string(j) + ".";
+    c.put_int(p + "taken", k.taken ? 1 : 0);
+    c.put(p + "state", std::vector<double>{k.time, k.phase, k.offset, k.direction});
+    c.put(p + "r", std::span<const double>(k.r.empty() ? nullptr : k.r[0].data(), 3 * k.r.size()));
+    c.put(p + "v", std::span<const double>(k.v.empty() ? nullptr : k.v[0].data(), 3 * k.v.size()));
+  }
+}
+
+void ImageJobs::restore(const sim::Checkpoint& c, size_t cell) {
+  for (size_t j = 0; j < jobs_.size(); ++j) {
+    Capture& k = jobs_[j]->cells[cell];
+    const std::string p = "image." + std::to_string(j) + ".";
+    k.taken = c.integer(p + "taken") != 0;
+    const auto& state = c.reals(p + "state", 4);
+    k.time = state[0], k.phase = state[1], k.offset = state[2], k.direction = state[3];
+    const size_t n = k.taken ? 3 * static_cast<size_t>(scene_.cells[cell].gas.n) : 0;
+    const auto& r = c.reals(p + "r", n);
+    const auto& v = c.reals(p + "v", n);
+    k.r.resize(n / 3), k.v.resize(n / 3);
+    for (size_t i = 0; i < n / 3; ++i) {
+      k.r[i] = sim::Vec3(r[3 * i], r[3 * i + 1], r[3 * i + 2]);
+      k.v[i] = sim::Vec3(v[3 * i], v[3 * i + 1], v[3 * i + 2]);
+    }
+  }
+}
 
 void ImageJobs::finish(const std::vector<sim::Kernel*>& kernels, bool quiet) {
   if (jobs_.empty()) return;

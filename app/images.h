@@ -9,18 +9,23 @@
 
 #include "app/output.h"
 #include "app/scene.h"
+#include "sim/checkpoint.h"
 #include "sim/kernel.h"
 
 namespace app {
 
 class ImageJobs {
  public:
-  // Schedules the captures on the kernels (one per cell, all warmed up); checks the outputs.
-  ImageJobs(const Scene& scene, const std::vector<sim::Kernel*>& kernels,
+  // Schedules the captures on the kernels (one per cell), the phases counted from t0 (the end
+  // of the warm-ups); checks the outputs.
+  ImageJobs(const Scene& scene, const std::vector<sim::Kernel*>& kernels, double t0,
             const std::filesystem::path& dir, bool force);
   ~ImageJobs();
   // Runs on the kernels whose captures are still due, then renders and writes every image.
   void finish(const std::vector<sim::Kernel*>& kernels, bool quiet);
+  // The captures of one cell, into and out of its checkpoint.
+  void save(sim::Checkpoint& c, size_t cell) const;
+  void restore(const sim::Checkpoint& c, size_t cell);
 
  private:
   struct Capture {

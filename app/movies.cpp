@@ -13,6 +13,7 @@
 #include "app/progress.h"
 #include "render/renderer.h"
 #include "render/video.h"
+#include "render/video_concat.h"
 
 namespace app {
 namespace {
@@ -81,13 +82,6 @@ class EncoderThread {
   std::thread worker_;
 };
 
-struct MovieRun {
-  const MovieSpec* spec;
-  std::vector<double> times;  // absolute, one per frame
-  std::unique_ptr<OutputFile> file;
-  std::unique_ptr<EncoderThread> encoder;
-};
-
 std::vector<double> frame_times(const MovieSpec& m, const sim::WallLaw& law, double t0) {
   std::vector<double> t;
   const int64_t n = m.frame_count();
@@ -105,53 +99,147 @@ std::vector<double> frame_times(const MovieSpec& m, const sim::WallLaw& law, dou
 
 }  // namespace
 
-bool make_movies(const Scene& scene, const std::vector<sim::Kernel*>& kernels,
-                 const std::filesystem::path& dir, bool force, bool quiet,
-                 const std::atomic<bool>& interrupted) {
-  if (scene.movies.empty()) return true;
-  double t0 = 0;
-  for (const sim::Kernel* k : kernels) t0 = std::max(t0, k->time());
-  std::vector<MovieRun> movies;
-  for (const MovieSpec& m : scene.movies) {
-    MovieRun run{&m, frame_times(m, kernels[0]->law(), t0), nullptr, nullptr};
-    run.file = std::make_unique<OutputFile>(dir / (m.name + ".mp4"), force);
-    movies.push_back(std::move(run));
+struct Movies::Movie {
+  const MovieSpec* spec;
+  std::unique_ptr<OutputFile> file;
+  std::unique_ptr<EncoderThread> encoder;  // the open segment (or the whole movie)
+  int64_t closed = 0;                      // segments finished
+  int64_t frames = 0;                      // frames encoded, in all segments
+  std::filesystem::path segment(const std::filesystem::path& dir, int64_t k) const {
+    return dir / (spec->name + ".partial-" + std::to_string(k) + ".mp4");
   }
+  render::VideoSettings settings() const {
+    return {spec->look.width, spec->look.height, spec->fps, spec->crf, spec->preset};
+  }
+};
+
+Movies::Movies(const Scene& scene, const std::vector<sim::Kernel*>& kernels, double t0,
+               const std::filesystem::path& dir, bool force, bool segmented)
+    : scene_(scene), kernels_(kernels), dir_(dir), segmented_(segmented) {
+  for (size_t i = 0; i < scene.movies.size(); ++i) {
+    const MovieSpec& m = scene.movies[i];
+    auto movie = std::make_unique<Movie>(Movie{&m, nullptr, nullptr, 0, 0});
+    movie->file = std::make_unique<OutputFile>(dir / (m.name + ".mp4"), force);
+    for (double t : frame_times(m, kernels[0]->law(), t0)) schedule_.emplace_back(t, i);
+    movies_.push_back(std::move(movie));
+  }
+  std::stable_sort(schedule_.begin(), schedule_.end());
+}
+
+Movies::~Movies() = default;
+
+void Movies::open_segments() {
+  for (auto& m : movies_)
+    if (!m->encoder) {
+      const std::filesystem::path path = segmented_ ? m->segment(dir_, m->closed) : m->file->temp_path();
+      m->encoder = std::make_unique<EncoderThread>(path.string(), m->settings());
+    }
+}
+
+void Movies::close_segments() {
+  for (auto& m : movies_)
+    if (m->encoder) {
+      m->encoder->finish();
+      const bool any = m->encoder->frames() > 0;
+      m->encoder.reset();
+      if (any) ++m->closed;
+      else std::filesystem::remove(m->segment(dir_, m->closed));
+    }
+}
+
+void Movies::finish(bool quiet) {
+  if (segmented_) close_segments();
+  for (auto& m : movies_) {
+    if (segmented_) {
+      std::vector<std::string> parts;
+      for (int64_t k = 0; k < m->closed; ++k) parts.push_back(m->segment(dir_, k).string());
+      render::concat_mp4(parts, m->file->temp_path().string());
+    } else {
+      m->encoder->finish();
+    }
+    m->file->commit();
+    if (segmented_)
+      for (int64_t k = 0; k < m->closed; ++k) std::filesystem::remove(m->segment(dir_, k));
+    if (!quiet)
+      std::fprintf(stderr, "vibrobox: wrote %s (%lld frames)\n", m->file->final_path().string().c_str(),
+                   static_cast<long long>(m->frames));
+  }
+}
+
+bool Movies::make(const std::atomic<bool>& interrupted, bool quiet, const std::function<bool()>& checkpoint_due,
+                  const std::function<void()>& write_checkpoint) {
+  if (movies_.empty()) return true;
   auto context = render::make_context();
   render::Renderer renderer(*context);
-  for (MovieRun& m : movies)
-    m.encoder = std::make_unique<EncoderThread>(
-        m.file->temp_path().string(),
-        render::VideoSettings{m.spec->look.width, m.spec->look.height, m.spec->fps, m.spec->crf, m.spec->preset});
-  // Every frame of every movie, in time order.
-  std::vector<std::pair<double, size_t>> schedule;
-  for (size_t i = 0; i < movies.size(); ++i)
-    for (double t : movies[i].times) schedule.emplace_back(t, i);
-  std::stable_sort(schedule.begin(), schedule.end());
-  Progress progress("movie", static_cast<double>(schedule.size()), quiet);
-  size_t done = 0;
-  for (const auto& [t, i] : schedule) {
-    if (interrupted) break;
+  Progress progress("movie", static_cast<double>(schedule_.size()), quiet);
+  progress.update(static_cast<double>(done_));
+  for (; done_ < schedule_.size() && !interrupted; ++done_) {
+    if (segmented_ && checkpoint_due()) {
+      close_segments();
+      write_checkpoint();
+    }
+    const auto& [t, i] = schedule_[done_];
     std::vector<sim::Frame> frames;
-    for (sim::Kernel* k : kernels) {
+    for (sim::Kernel* k : kernels_) {
       // A hair past the frame time: the schedule was computed in absolute time.
       if (t > k->time()) k->run({UINT64_MAX, t - k->time()});
       frames.push_back(k->frame());
     }
-    const render::Picture p = picture_of(scene, movies[i].spec->look, kernels, frames, "");
-    movies[i].encoder->push(renderer.render(p));
-    progress.update(static_cast<double>(++done));
+    const render::Picture p = picture_of(scene_, movies_[i]->spec->look, kernels_, frames, "");
+    open_segments();
+    movies_[i]->encoder->push(renderer.render(p));
+    ++movies_[i]->frames;
+    progress.update(static_cast<double>(done_ + 1));
   }
-  if (!interrupted) progress.finish();
-  for (MovieRun& m : movies) {
-    m.encoder->finish();
-    m.file->commit();
+  if (!interrupted) {
+    progress.finish();
+    finish(quiet);
+    return true;
+  }
+  if (segmented_) {
+    close_segments();
+    return false;
+  }
+  // Not resumable: each movie is finished with the frames it has, a valid MP4.
+  open_segments();
+  for (auto& m : movies_) {
+    m->encoder->finish();
+    m->file->commit();
     if (!quiet)
-      std::fprintf(stderr, "%svibrobox: wrote %s (%lld frames%s)\n", interrupted ? "\n" : "",
-                   m.file->final_path().string().c_str(), static_cast<long long>(m.encoder->frames()),
-                   interrupted ? ", interrupted" : "");
+      std::fprintf(stderr, "\nvibrobox: wrote %s (%lld frames, interrupted)\n", m->file->final_path().string().c_str(),
+                   static_cast<long long>(m->frames));
   }
-  return !interrupted;
+  return false;
+}
+
+void Movies::save(sim::Checkpoint& c) const {
+  std::vector<int64_t> closed, frames;
+  for (const auto& m : movies_) {
+    closed.push_back(m->closed);
+    frames.push_back(m->frames);
+  }
+  c.put_int("movies.done", static_cast<int64_t>(done_));
+  c.put("movies.segments", closed);
+  c.put("movies.frames", frames);
+}
+
+void Movies::restore(const sim::Checkpoint& c) {
+  const int64_t done = c.integer("movies.done");
+  if (done < 0 || done > static_cast<int64_t>(schedule_.size()))
+    throw std::runtime_error("checkpoint: movies.done is out of range");
+  done_ = static_cast<size_t>(done);
+  const auto& closed = c.ints("movies.segments", movies_.size());
+  const auto& frames = c.ints("movies.frames", movies_.size());
+  for (size_t i = 0; i < movies_.size(); ++i) {
+    Movie& m = *movies_[i];
+    m.closed = closed[i], m.frames = frames[i];
+    for (int64_t k = 0; k < m.closed; ++k)
+      if (!std::filesystem::exists(m.segment(dir_, k)))
+        throw std::runtime_error("the movie segment " + m.segment(dir_, k).string() + " is missing");
+    // Segments begun after the checkpoint are dropped: their frames are made again.
+    for (int64_t k = m.closed; std::filesystem::exists(m.segment(dir_, k)); ++k)
+      std::filesystem::remove(m.segment(dir_, k));
+  }
 }
 
 }  // namespace app

@@ -2,22 +2,57 @@
 // to each frame's time in turn) through the renderer into the H.264 encoder, which runs on a
 // second thread with a short queue, so rendering and encoding overlap. No image files, bounded
 // memory however long the movie.
+//
+// In a checkpointed run a movie is made in segments: at each checkpoint every movie closes its
+// segment (<movie>.partial-<k>.mp4, a valid MP4) and opens the next; a resumed run keeps the
+// segments its checkpoint counts and continues at the next frame; the finished segments are
+// joined into <movie>.mp4 without decoding.
 #pragma once
 
 #include <atomic>
 #include <filesystem>
+#include <functional>
+#include <memory>
 #include <vector>
 
+#include "app/output.h"
 #include "app/scene.h"
+#include "sim/checkpoint.h"
 #include "sim/kernel.h"
 
 namespace app {
 
-// Makes every movie of the scene, advancing the kernels (already warmed up) as far as the movies
-// need. Returns false when interrupted (each movie then holds the frames encoded so far and is
-// kept: a valid MP4).
-bool make_movies(const Scene& scene, const std::vector<sim::Kernel*>& kernels,
-                 const std::filesystem::path& dir, bool force, bool quiet,
-                 const std::atomic<bool>& interrupted);
+class Movies {
+ public:
+  // Plans the frames (counted from t0, the end of the warm-ups) and checks the outputs.
+  Movies(const Scene& scene, const std::vector<sim::Kernel*>& kernels, double t0,
+         const std::filesystem::path& dir, bool force, bool segmented);
+  ~Movies();
+
+  // Renders and encodes the frames still to do, advancing the kernels. Between frames, calls
+  // checkpoint_due(); when it says yes, closes the segments and calls write_checkpoint(). Returns
+  // false when interrupted: a segmented movie then closes its segment (the run can be resumed),
+  // a single one is finished as a valid MP4 with the frames encoded so far.
+  bool make(const std::atomic<bool>& interrupted, bool quiet, const std::function<bool()>& checkpoint_due,
+            const std::function<void()>& write_checkpoint);
+
+  // The frames done and each movie's closed segments, into and out of a checkpoint.
+  void save(sim::Checkpoint& c) const;
+  void restore(const sim::Checkpoint& c);
+
+ private:
+  struct Movie;
+  void open_segments();
+  void close_segments();
+  void finish(bool quiet);
+
+  const Scene& scene_;
+  std::vector<sim::Kernel*> kernels_;
+  std::filesystem::path dir_;
+  bool segmented_;
+  std::vector<std::unique_ptr<Movie>> movies_;
+  std::vector<std::pair<double, size_t>> schedule_;  // every frame of every movie, in time order
+  size_t done_ = 0;                                  // frames of the schedule made
+};
 
 }  // namespace app

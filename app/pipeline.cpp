@@ -5,10 +5,13 @@
 #include <cmath>
 #include <csignal>
 #include <cstdio>
+#include <functional>
 #include <memory>
 
 #include <unistd.h>
 
+#include "app/cell_run.h"
+#include "app/checkpoints.h"
 #include "app/figures.h"
 #include "app/images.h"
 #include "app/movies.h"
@@ -40,16 +43,6 @@ sim::SamplingRule snapshot_rule(const RunSettings& run) {
                                 : sim::SamplingRule::collisions(run.snapshot_every);
 }
 
-// One cell's simulation and the outputs attached to it.
-struct CellRun {
-  const CellScene& spec;
-  sim::Kernel kernel;
-  std::unique_ptr<OutputFile> data_file;
-  std::unique_ptr<sim::H5mdWriter> writer;
-  std::unique_ptr<sim::StatsAccumulator> stats;
-  uint64_t start_collisions = 0;  // where the run proper begins (after the warm-up)
-  double start_time = 0.0;
-};
 
 std::string cell_tag(const Scene& scene, size_t i) {
   return scene.cells.size() > 1 ? " (cell " + std::to_string(i + 1) + ")" : "";
@@ -67,10 +60,15 @@ void warm_up(CellRun& c, const std::string& tag, bool quiet) {
   p.finish();
 }
 
-void attach_outputs(CellRun& c, const Scene& scene, const std::filesystem::path& path,
-                    const RunOptions& options) {
+// The data file (resumable when checkpointed; on resume, the partial file cut back to the
+// checkpoint's frames) and the statistics, as frame subscribers in a fixed order.
+void attach_outputs(CellRun& c, const Scene& scene, const std::filesystem::path& dir, const std::string& stem,
+                    const RunOptions& options, bool checkpointed, const sim::Checkpoint* resume_from) {
   if (!scene.data.trajectory && !scene.data.stats) return;
-  c.data_file = std::make_unique<OutputFile>(path, options.force);
+  const std::filesystem::path path = dir / (stem + ".h5");
+  c.data_file = checkpointed ? OutputFile::resumable(path, dir / (stem + ".partial.h5"), options.force,
+                                                     resume_from != nullptr)
+                             : std::make_unique<OutputFile>(path, options.force);
   // The parameters of this cell, flattened as for a scene of one cell, and the whole scene.
   Scene single = scene;
   single.cells = {c.spec};
@@ -78,7 +76,17 @@ void attach_outputs(CellRun& c, const Scene& scene, const std::filesystem::path&
   single.multi_cell = false;
   sim::H5mdHeader header{std::string("0.1.0"), scene.resolved_toml(), single.flattened(),
                          c.spec.gas.box, c.spec.gas.n, scene.data.trajectory};
-  c.writer = std::make_unique<sim::H5mdWriter>(c.data_file->temp_path().string(), header);
+  const std::string file = c.data_file->temp_path().string();
+  if (resume_from) {
+    try {
+      const auto frames = static_cast<uint64_t>(resume_from->integer("cell.frames"));
+      c.writer = std::make_unique<sim::H5mdWriter>(file, header, sim::H5mdWriter::Resume{frames});
+    } catch (const std::exception& e) {
+      throw std::runtime_error("cannot resume from " + file + ": " + e.what());
+    }
+  } else {
+    c.writer = std::make_unique<sim::H5mdWriter>(file, header, checkpointed);
+  }
   c.kernel.subscribe(snapshot_rule(c.spec.run), [w = c.writer.get()](const sim::Frame& f) { w->write(f); });
   if (!scene.data.stats) return;
   sim::StatsConfig config = stats_config(scene);
@@ -94,7 +102,7 @@ void attach_outputs(CellRun& c, const Scene& scene, const std::filesystem::path&
 
 // The run proper: stop on collisions or on time, whichever the scene names first, or once
 // converged. Returns false when interrupted.
-bool run_cell(CellRun& c, const std::string& tag, bool quiet) {
+bool run_cell(CellRun& c, const std::string& tag, bool quiet, const std::function<void()>& after_chunk) {
   const RunSettings& run = c.spec.run;
   sim::Kernel& k = c.kernel;
   const uint64_t c0 = c.start_collisions;  // counted from the end of the warm-up
@@ -119,6 +127,7 @@ bool run_cell(CellRun& c, const std::string& tag, bool quiet) {
                      " < " + std::to_string(*run.until_converged) + ")");
       break;
     }
+    after_chunk();
   }
   if (interrupted) return false;
   p.finish();
@@ -134,6 +143,8 @@ void finish_outputs(CellRun& c, const Scene& scene, bool quiet) {
   }
   const sim::KernelCounters& counts = c.kernel.counters();
   if (c.writer) {
+    // The checkpoints are not needed any more.
+    if (sim::h5::exists(c.writer->file(), "/checkpoint")) sim::h5::delete_link(c.writer->file(), "/checkpoint");
     // What the run did, and how often the guards acted (not a per-frame observable).
     sim::h5::Handle g = sim::h5::create_group(c.writer->file(), "run");
     sim::h5::write_attribute(g.id(), "collisions", static_cast<int64_t>(c.kernel.collisions()));
@@ -230,6 +241,43 @@ sim::Kernel make_kernel(const CellScene& cell) {
   return sim::Kernel(cell.gas, sim::make_wall_law(cell.drive, cell.gas.box.z()));
 }
 
+namespace {
+
+uint64_t total_collisions(const std::vector<std::unique_ptr<CellRun>>& cells) {
+  uint64_t n = 0;
+  for (const auto& c : cells) n += c->kernel.collisions();
+  return n;
+}
+
+std::string cell_stem(const Scene& scene, size_t i) {
+  return scene.name + (scene.cells.size() > 1 ? "-cell" + std::to_string(i + 1) : "");
+}
+
+// The checkpoints to resume from: those of the partial files, or none (a fresh start, said so).
+std::vector<sim::Checkpoint> checkpoints_to_resume(const Scene& scene, const std::filesystem::path& dir,
+                                                   bool checkpointed, RunProgress& progress, bool quiet) {
+  if (!checkpointed) {
+    log(quiet, scene.data.trajectory || scene.data.stats
+                   ? "vibrobox: --resume: the scene makes no checkpoints ([checkpoint] every = minutes = 0): "
+                     "running from the start"
+                   : "vibrobox: --resume: the scene keeps no data file, so no checkpoint: running from the start");
+    return {};
+  }
+  std::vector<std::filesystem::path> files;
+  for (size_t i = 0; i < scene.cells.size(); ++i) files.push_back(dir / (cell_stem(scene, i) + ".partial.h5"));
+  if (!std::filesystem::exists(files[0])) {
+    log(quiet, "vibrobox: --resume: no " + files[0].string() + ": running from the start");
+    return {};
+  }
+  std::vector<sim::Checkpoint> out = read_checkpoints(files, progress);
+  log(quiet, "vibrobox: resuming from checkpoint " + std::to_string(progress.serial) + " of " + files[0].string() +
+                 (progress.stage == RunProgress::kMovies ? " (making the movies)"
+                                                         : " (running cell " + std::to_string(progress.cell + 1) + ")"));
+  return out;
+}
+
+}  // namespace
+
 int run_scene(const Scene& scene, const RunOptions& options) {
   const std::filesystem::path dir =
       options.out_dir.empty() ? std::filesystem::path("out") / scene.name : options.out_dir;
@@ -237,6 +285,8 @@ int run_scene(const Scene& scene, const RunOptions& options) {
   check_resources(scene, dir);
   SigintGuard guard;
   const bool quiet = options.quiet;
+  const bool keeps_data = scene.data.trajectory || scene.data.stats;
+  const bool checkpointed = keeps_data && scene.checkpoint.enabled();
 
   std::vector<std::unique_ptr<CellRun>> cells;
   for (size_t i = 0; i < scene.cells.size(); ++i) {
@@ -246,7 +296,7 @@ int run_scene(const Scene& scene, const RunOptions& options) {
                    ", e = " + std::to_string(spec.gas.e) + ", drive " + spec.drive.law +
                    ", V_e = " + std::to_string(spec.drive.v_scale()));
   }
-  if (!scene.data.trajectory && !scene.data.stats)
+  if (!keeps_data)
     log(quiet, "vibrobox: data.trajectory and data.stats are false: no data file");
   else if (!scene.data.trajectory)
     log(quiet, "vibrobox: data.trajectory = false: positions and velocities not stored");
@@ -254,31 +304,88 @@ int run_scene(const Scene& scene, const RunOptions& options) {
   if (scene.images.empty() && scene.movies.empty())
     log(quiet, "vibrobox: no [[image]] or [[movie]]: no OpenGL context created");
 
-  // Warm up every cell, then attach the outputs and the image captures.
-  for (size_t i = 0; i < cells.size(); ++i) {
-    warm_up(*cells[i], cell_tag(scene, i), quiet);
-    cells[i]->start_collisions = cells[i]->kernel.collisions();
-    cells[i]->start_time = cells[i]->kernel.time();
+  RunProgress progress;
+  std::vector<sim::Checkpoint> restored;
+  if (options.resume) restored = checkpoints_to_resume(scene, dir, checkpointed, progress, quiet);
+  const bool resuming = !restored.empty();
+  if (!resuming) {
+    // Warm up every cell; the run proper, the images and the movies begin at the end.
+    for (size_t i = 0; i < cells.size(); ++i) {
+      warm_up(*cells[i], cell_tag(scene, i), quiet);
+      cells[i]->start_collisions = cells[i]->kernel.collisions();
+      cells[i]->start_time = cells[i]->kernel.time();
+      progress.t0 = std::max(progress.t0, cells[i]->kernel.time());
+    }
+    if (interrupted) return 130;
   }
-  if (interrupted) return 130;
-  for (size_t i = 0; i < cells.size(); ++i) {
-    const std::string stem = scene.name + (cells.size() > 1 ? "-cell" + std::to_string(i + 1) : "");
-    attach_outputs(*cells[i], scene, dir / (stem + ".h5"), options);
-  }
+  // The outputs and the image captures, attached as in the run a checkpoint comes from.
+  for (size_t i = 0; i < cells.size(); ++i)
+    attach_outputs(*cells[i], scene, dir, cell_stem(scene, i), options, checkpointed,
+                   resuming ? &restored[i] : nullptr);
   std::vector<sim::Kernel*> kernels;
   for (auto& c : cells) kernels.push_back(&c->kernel);
-  ImageJobs images(scene, kernels, dir, options.force);
-  if (!make_movies(scene, kernels, dir, options.force, quiet, interrupted)) {
-    log(quiet, "vibrobox: interrupted; the movies keep the frames encoded so far, no data file kept");
-    return 130;
-  }
-  if (scene.movies.empty()) log(quiet, "vibrobox: no [[movie]]: no frames rendered or encoded");
-
-  for (size_t i = 0; i < cells.size(); ++i)
-    if (!run_cell(*cells[i], cell_tag(scene, i), quiet)) {
-      log(quiet, "\nvibrobox: interrupted; no partial file kept");
-      return 130;
+  ImageJobs images(scene, kernels, progress.t0, dir, options.force);
+  std::unique_ptr<Movies> movies;
+  if (progress.stage == RunProgress::kMovies && !scene.movies.empty())
+    movies = std::make_unique<Movies>(scene, kernels, progress.t0, dir, options.force, checkpointed);
+  if (resuming) {
+    for (size_t i = 0; i < cells.size(); ++i) {
+      try {
+        restore_cell(*cells[i], restored[i]);
+        images.restore(restored[i], i);
+        if (movies) movies->restore(restored[i]);
+      } catch (const std::exception& e) {
+        throw std::runtime_error("cannot resume from " + cells[i]->data_file->temp_path().string() + ": " + e.what());
+      }
     }
+  }
+
+  // Checkpoints: now (so that the partial files exist), at the scene's interval, when interrupted.
+  CheckpointClock clock(scene.checkpoint, total_collisions(cells));
+  auto checkpoint = [&]() {
+    if (!checkpointed) return;
+    ++progress.serial;
+    write_checkpoints(cells, progress, [&](sim::Checkpoint& c, size_t i) {
+      images.save(c, i);
+      if (movies) movies->save(c);
+    });
+    for (auto& c : cells) c->data_file->keep();
+    clock.reset(total_collisions(cells));
+  };
+  auto checkpoint_if_due = [&]() {
+    if (checkpointed && clock.due(total_collisions(cells))) checkpoint();
+  };
+  auto stopped = [&](const std::string& what) {
+    if (checkpointed) {
+      checkpoint();
+      log(quiet, "\nvibrobox: interrupted " + what + "; checkpoint " + std::to_string(progress.serial) + " in " +
+                     cells[0]->data_file->temp_path().string() + ": continue with `vibrobox run " + scene.file +
+                     " --resume` (and the same --out and --set)");
+    } else {
+      log(quiet, "\nvibrobox: interrupted " + what + "; no data file kept");
+    }
+    return 130;
+  };
+  if (!resuming) checkpoint();
+
+  if (movies) {
+    if (!movies->make(interrupted, quiet, [&] { return clock.due(total_collisions(cells)); }, checkpoint))
+      return stopped("while making the movies");
+    movies.reset();
+    progress.stage = RunProgress::kRun;
+    checkpoint();
+  } else {
+    progress.stage = RunProgress::kRun;
+    if (scene.movies.empty()) log(quiet, "vibrobox: no [[movie]]: no frames rendered or encoded");
+  }
+
+  for (size_t i = static_cast<size_t>(progress.cell); i < cells.size(); ++i) {
+    progress.cell = static_cast<int64_t>(i);
+    if (cells[i]->finished) continue;
+    if (!run_cell(*cells[i], cell_tag(scene, i), quiet, checkpoint_if_due)) return stopped("during the run");
+    cells[i]->finished = true;
+    checkpoint();
+  }
   images.finish(kernels, quiet);
   for (auto& c : cells) finish_outputs(*c, scene, quiet);
   make_plots(scene, cells, dir, options);

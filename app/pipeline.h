@@ -14,6 +14,7 @@ struct RunOptions {
   std::filesystem::path out_dir;  // empty: out/<scene name>
   bool force = false;
   bool quiet = false;
+  bool resume = false;  // continue from the partial data files' last checkpoint
 };
 
 // The statistics a scene asks for.

@@ -35,6 +35,14 @@ struct StatsSettings {
   std::string frame = "lab";
 };
 
+// How a run protects itself ([checkpoint]): not what it computes, so not part of the resolved
+// scene (nor of /parameters, nor of a sweep case's hash).
+struct CheckpointSettings {
+  uint64_t every = 0;    // ball-ball collisions (over all cells) between checkpoints; 0: none
+  double minutes = 10;   // wall-clock minutes between checkpoints; 0: none
+  bool enabled() const { return every > 0 || minutes > 0; }
+};
+
 struct DataSettings {
   bool trajectory = true;
   bool stats = true;
@@ -100,6 +108,7 @@ struct Scene {
   bool multi_cell = false;       // written as [[cell]]
   StatsSettings stats;
   DataSettings data;
+  CheckpointSettings checkpoint;
 
   // The resolved scene as TOML text, and flattened ("gas.N" -> 1200), for the data file.
   std::string resolved_toml() const;

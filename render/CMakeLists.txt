@@ -31,6 +31,7 @@ add_library(vibrobox_render STATIC
   renderer.cpp
   shader.cpp
   video.cpp
+  video_concat.cpp
   ${shader_header}
 )
 target_include_directories(vibrobox_render PUBLIC ${PROJECT_SOURCE_DIR}

@@ -1,5 +1,7 @@
 #include "sim/h5md.h"
 
+#include <optional>
+
 
 namespace sim {
 
@@ -9,16 +11,19 @@ struct H5mdWriter::TimeSeries {
   h5::Handle group;
   std::unique_ptr<h5::Series> value, step, time;
 
+  // A new element, or (resume) the existing one cut back to `rows` records.
   TimeSeries(hid_t file, const std::string& path, hid_t type, std::vector<hsize_t> shape,
-             const std::string& clock_of) {
-    group = h5::create_group(file, path);
-    value = std::make_unique<h5::Series>(group.id(), "value", type, std::move(shape));
+             const std::string& clock_of, const std::optional<hsize_t>& resume_rows) {
+    auto series = [&](const char* name, hid_t t, std::vector<hsize_t> record) {
+      return resume_rows ? std::make_unique<h5::Series>(h5::Series::open(group.id(), name, t, record, *resume_rows))
+                         : std::make_unique<h5::Series>(group.id(), name, t, record);
+    };
+    group = resume_rows ? h5::open_group(file, path) : h5::create_group(file, path);
+    value = series("value", type, std::move(shape));
     if (clock_of.empty()) {
-      step = std::make_unique<h5::Series>(group.id(), "step", H5T_NATIVE_INT64,
-                                          std::vector<hsize_t>{});
-      time = std::make_unique<h5::Series>(group.id(), "time", H5T_NATIVE_DOUBLE,
-                                          std::vector<hsize_t>{});
-    } else {
+      step = series("step", H5T_NATIVE_INT64, {});
+      time = series("time", H5T_NATIVE_DOUBLE, {});
+    } else if (!resume_rows) {
       h5::hard_link(file, clock_of + "/step", path + "/step");
       h5::hard_link(file, clock_of + "/time", path + "/time");
     }
@@ -36,8 +41,23 @@ void write_parameter(hid_t loc, const std::string& key, const ParamValue& v) {
 
 }  // namespace
 
-H5mdWriter::H5mdWriter(const std::string& path, const H5mdHeader& header) : header_(header) {
-  file_ = h5::create_file(path);
+H5mdWriter::H5mdWriter(const std::string& path, const H5mdHeader& header, bool crash_safe)
+    : header_(header) {
+  file_ = h5::create_file(path, crash_safe);
+  write_header();
+  add_series({});
+}
+
+H5mdWriter::H5mdWriter(const std::string& path, const H5mdHeader& header, Resume resume)
+    : header_(header), frames_(resume.frames) {
+  file_ = h5::open_file_rw(path, true);
+  if (!h5::exists(file_.id(), "/h5md")) throw h5::Error(path + " is not a data file of vibrobox (no /h5md)");
+  const std::string scene = h5::read_string_attribute(h5::open_group(file_.id(), "/parameters").id(), "scene");
+  if (scene != header.scene_toml) throw h5::Error(path + " was written for another scene");
+  add_series(static_cast<hsize_t>(resume.frames));
+}
+
+void H5mdWriter::write_header() {
   const hid_t f = file_.id();
   {
     h5::Handle h5md = h5::create_group(f, "h5md");
@@ -46,42 +66,38 @@ H5mdWriter::H5mdWriter(const std::string& path, const H5mdHeader& header) : head
     h5::write_attribute(author.id(), "name", std::string("vibrobox"));
     h5::Handle creator = h5::create_group(h5md.id(), "creator");
     h5::write_attribute(creator.id(), "name", std::string("vibrobox"));
-    h5::write_attribute(creator.id(), "version", header.creator_version);
+    h5::write_attribute(creator.id(), "version", header_.creator_version);
   }
   {
     h5::Handle params = h5::create_group(f, "parameters");
-    h5::write_attribute(params.id(), "scene", header.scene_toml);
-    for (const auto& [key, value] : header.parameters) write_parameter(params.id(), key, value);
+    h5::write_attribute(params.id(), "scene", header_.scene_toml);
+    for (const auto& [key, value] : header_.parameters) write_parameter(params.id(), key, value);
   }
   h5::Handle particles = h5::create_group(f, "particles");
   h5::Handle all = h5::create_group(particles.id(), "all");
-  const hsize_t n = static_cast<hsize_t>(header.n);
+  h5::Handle box = h5::create_group(all.id(), "box");
+  h5::write_attribute(box.id(), "dimension", static_cast<int64_t>(3));
+  h5::write_attribute(box.id(), "boundary", std::vector<std::string>{"none", "none", "none"});
+  h5::create_group(f, "observables");
+}
+
+void H5mdWriter::add_series(const std::optional<hsize_t>& resume_rows) {
+  const hid_t f = file_.id();
+  const hsize_t n = static_cast<hsize_t>(header_.n);
   std::string clock = "/observables/wall_offset";
-  if (header.trajectory) {
+  auto add = [&](const std::string& path, hid_t type, std::vector<hsize_t> shape, const std::string& clock_of) {
+    series_.push_back(std::make_unique<TimeSeries>(f, path, type, std::move(shape), clock_of, resume_rows));
+  };
+  if (header_.trajectory) {
     clock = "/particles/all/position";
-    series_.push_back(std::make_unique<TimeSeries>(f, clock, H5T_NATIVE_DOUBLE,
-                                                   std::vector<hsize_t>{n, 3}, ""));
-    series_.push_back(std::make_unique<TimeSeries>(f, "/particles/all/velocity", H5T_NATIVE_DOUBLE,
-                                                   std::vector<hsize_t>{n, 3}, clock));
+    add(clock, H5T_NATIVE_DOUBLE, {n, 3}, "");
+    add("/particles/all/velocity", H5T_NATIVE_DOUBLE, {n, 3}, clock);
   }
-  {
-    h5::Handle box = h5::create_group(all.id(), "box");
-    h5::write_attribute(box.id(), "dimension", static_cast<int64_t>(3));
-    h5::write_attribute(box.id(), "boundary", std::vector<std::string>{"none", "none", "none"});
-  }
-  h5::Handle observables = h5::create_group(f, "observables");
-  const bool own_clock = !header.trajectory;
-  series_.push_back(std::make_unique<TimeSeries>(f, "/observables/wall_offset", H5T_NATIVE_DOUBLE,
-                                                 std::vector<hsize_t>{},
-                                                 own_clock ? "" : clock));
-  series_.push_back(std::make_unique<TimeSeries>(f, "/particles/all/box/edges", H5T_NATIVE_DOUBLE,
-                                                 std::vector<hsize_t>{3}, clock));
-  series_.push_back(std::make_unique<TimeSeries>(f, "/observables/drive_phase", H5T_NATIVE_DOUBLE,
-                                                 std::vector<hsize_t>{}, clock));
-  series_.push_back(std::make_unique<TimeSeries>(f, "/observables/collisions", H5T_NATIVE_INT64,
-                                                 std::vector<hsize_t>{}, clock));
-  series_.push_back(std::make_unique<TimeSeries>(f, "/observables/wall_events", H5T_NATIVE_INT64,
-                                                 std::vector<hsize_t>{}, clock));
+  add("/observables/wall_offset", H5T_NATIVE_DOUBLE, {}, header_.trajectory ? clock : "");
+  add("/particles/all/box/edges", H5T_NATIVE_DOUBLE, {3}, clock);
+  add("/observables/drive_phase", H5T_NATIVE_DOUBLE, {}, clock);
+  add("/observables/collisions", H5T_NATIVE_INT64, {}, clock);
+  add("/observables/wall_events", H5T_NATIVE_INT64, {}, clock);
 }
 
 void H5mdWriter::write(const Frame& frame) {

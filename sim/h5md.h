@@ -3,6 +3,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <variant>
 #include <vector>
@@ -25,7 +26,14 @@ struct H5mdHeader {
 
 class H5mdWriter {
  public:
-  H5mdWriter(const std::string& path, const H5mdHeader& header);
+  // A new file (crash safe: see h5::create_file).
+  H5mdWriter(const std::string& path, const H5mdHeader& header, bool crash_safe = false);
+  // An existing file written for the same scene, cut back to its first `frames` frames: a run
+  // resumed from a checkpoint. Throws h5::Error when the file is not such a file.
+  struct Resume {
+    uint64_t frames;
+  };
+  H5mdWriter(const std::string& path, const H5mdHeader& header, Resume resume);
   ~H5mdWriter();
   void write(const Frame& frame);
   hid_t file() const { return file_.id(); }  // for other writers (statistics) to add groups
@@ -34,6 +42,8 @@ class H5mdWriter {
 
  private:
   struct TimeSeries;  // a step/time/value group
+  void write_header();
+  void add_series(const std::optional<hsize_t>& resume_rows);
   h5::Handle file_;
   std::vector<std::unique_ptr<TimeSeries>> series_;
   H5mdHeader header_;

@@ -47,13 +47,49 @@ void Handle::reset() {
   id_ = -1;
 }
 
-Handle create_file(const std::string& path) {
-  return {check(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), "create " + path),
+namespace {
+
+// File access properties; crash safe: the metadata cache neither evicts nor writes entries
+// except on an explicit flush (and it grows as needed meanwhile).
+Handle file_access(bool crash_safe) {
+  Handle fapl(check(H5Pcreate(H5P_FILE_ACCESS), "create file access properties"), H5Pclose);
+  if (!crash_safe) return fapl;
+  H5AC_cache_config_t config;
+  config.version = H5AC__CURR_CACHE_CONFIG_VERSION;
+  check(H5Pget_mdc_config(fapl.id(), &config), "get metadata cache configuration");
+  config.evictions_enabled = false;
+  config.incr_mode = H5C_incr__off;
+  config.flash_incr_mode = H5C_flash_incr__off;
+  config.decr_mode = H5C_decr__off;
+  check(H5Pset_mdc_config(fapl.id(), &config), "set metadata cache configuration");
+  return fapl;
+}
+
+}  // namespace
+
+Handle create_file(const std::string& path, bool crash_safe) {
+  const Handle fapl = file_access(crash_safe);
+  return {check(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.id()), "create " + path),
           H5Fclose};
 }
 
 Handle open_file(const std::string& path) {
   return {check(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), "open " + path), H5Fclose};
+}
+
+Handle open_file_rw(const std::string& path, bool crash_safe) {
+  const Handle fapl = file_access(crash_safe);
+  return {check(H5Fopen(path.c_str(), H5F_ACC_RDWR, fapl.id()), "open " + path + " for writing"), H5Fclose};
+}
+
+void flush(hid_t file) { check(H5Fflush(file, H5F_SCOPE_GLOBAL), "flush the file"); }
+
+void delete_link(hid_t loc, const std::string& name) {
+  check(H5Ldelete(loc, name.c_str(), H5P_DEFAULT), "delete " + name);
+}
+
+void move_link(hid_t loc, const std::string& from, const std::string& to) {
+  check(H5Lmove(loc, from.c_str(), loc, to.c_str(), H5P_DEFAULT, H5P_DEFAULT), "move " + from + " to " + to);
 }
 
 Handle untimed(hid_t kind) {
@@ -232,6 +268,32 @@ Series::Series(hid_t loc, const std::string& name, hid_t type, std::vector<hsize
                                  H5P_DEFAULT),
                       "create dataset " + name),
                 H5Dclose);
+}
+
+Series Series::open(hid_t loc, const std::string& name, hid_t type, std::vector<hsize_t> record_shape,
+                    hsize_t rows) {
+  if (!exists(loc, name)) throw Error("HDF5: missing dataset " + name);
+  Series s;
+  s.type_ = type;
+  s.record_ = std::move(record_shape);
+  s.set_ = Handle(check(H5Dopen2(loc, name.c_str(), H5P_DEFAULT), "open dataset " + name), H5Dclose);
+  Handle file_type(check(H5Dget_type(s.set_.id()), "get type of " + name), H5Tclose);
+  if (H5Tequal(file_type.id(), type) <= 0) throw Error("HDF5: " + name + " is not of the type written");
+  Handle space(check(H5Dget_space(s.set_.id()), "get space of " + name), H5Sclose);
+  const int rank = H5Sget_simple_extent_ndims(space.id());
+  if (rank != static_cast<int>(s.record_.size()) + 1) throw Error("HDF5: " + name + " has another shape");
+  std::vector<hsize_t> dims(rank);
+  H5Sget_simple_extent_dims(space.id(), dims.data(), nullptr);
+  if (!std::equal(s.record_.begin(), s.record_.end(), dims.begin() + 1))
+    throw Error("HDF5: " + name + " has another record shape");
+  if (dims[0] < rows)
+    throw Error("HDF5: " + name + " holds " + std::to_string(dims[0]) + " records, fewer than the checkpoint's " +
+                std::to_string(rows));
+  // Records past the checkpoint's were written after it: drop them.
+  dims[0] = rows;
+  check(H5Dset_extent(s.set_.id(), dims.data()), "cut back " + name);
+  s.rows_ = rows;
+  return s;
 }
 
 void Series::append(const void* record) {

@@ -42,8 +42,15 @@ class Handle {
 // same run gives the same bytes.
 Handle untimed(hid_t kind);
 
-Handle create_file(const std::string& path);  // truncates
-Handle open_file(const std::string& path);    // read-only
+// Crash-safe files (checkpointed runs) keep all metadata in memory between flushes: killed at
+// any moment outside H5Fflush, the file on disk is the one of the last flush (raw data written
+// since lies past its end or in records beyond the flushed extents).
+Handle create_file(const std::string& path, bool crash_safe = false);  // truncates
+Handle open_file(const std::string& path);                             // read-only
+Handle open_file_rw(const std::string& path, bool crash_safe = false);
+void flush(hid_t file);
+void delete_link(hid_t loc, const std::string& name);
+void move_link(hid_t loc, const std::string& from, const std::string& to);
 Handle create_group(hid_t loc, const std::string& name);
 Handle open_group(hid_t loc, const std::string& name);
 
@@ -70,6 +77,10 @@ std::string read_string_attribute(hid_t loc, const std::string& name);
 class Series {
  public:
   Series(hid_t loc, const std::string& name, hid_t type, std::vector<hsize_t> record_shape);
+  // An existing series, cut back to its first `rows` records (those of a checkpoint). Throws
+  // Error when it is missing, of another type or record shape, or shorter than that.
+  static Series open(hid_t loc, const std::string& name, hid_t type, std::vector<hsize_t> record_shape,
+                     hsize_t rows);
   void append(const void* record);
   hsize_t size() const { return rows_; }
 
@@ -78,6 +89,7 @@ class Series {
   hid_t type_;
   std::vector<hsize_t> record_;
   hsize_t rows_ = 0;
+  Series() = default;
 };
 
 }  // namespace sim::h5

@@ -1,0 +1,26 @@
+// One cell's simulation and the outputs attached to it, as the pipeline runs it.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+
+#include "app/output.h"
+#include "app/scene.h"
+#include "sim/h5md.h"
+#include "sim/kernel.h"
+#include "sim/stats.h"
+
+namespace app {
+
+struct CellRun {
+  const CellScene& spec;
+  sim::Kernel kernel;
+  std::unique_ptr<OutputFile> data_file;
+  std::unique_ptr<sim::H5mdWriter> writer;
+  std::unique_ptr<sim::StatsAccumulator> stats;
+  uint64_t start_collisions = 0;  // where the run proper begins (after the warm-up)
+  double start_time = 0.0;
+  bool finished = false;  // its run proper is done
+};
+
+}  // namespace app

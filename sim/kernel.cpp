@@ -11,8 +11,7 @@
 namespace sim {
 namespace {
 
-constexpr double kMinCell = 1.0 + 1e-6;  // cells just over one diameter: fewest pair tests  // cells a little over one diameter  // cells a little over one diameter  // cells a little over one diameter  // cells a little over one diameter  // cells a little over one diameter  // cells a little over one diameter
-constexpr double kOverlapTol = 1e-6;     // always-on check at every ball-ball collision
+constexpr double kMinCell = 1.0 + 1e-6;  // cells a little over one diameter: fewest pair tests
 constexpr int kRebasePeriods = 64;
 
 CellGrid make_grid(const Vec3& box, double reach) {

@@ -18,6 +18,9 @@
 
 namespace sim {
 
+// Slack on the squared centre distance (in diameters²) of the always-on overlap check.
+inline constexpr double kOverlapTol = 1e-6;
+
 struct GasParams {
   Vec3 box{20.0, 20.0, 60.0};
   int n = 1200;
@@ -140,7 +143,8 @@ class Kernel {
   void wall_event(int i, const Candidate& c);
   void cross(int i);
   void emit(Subscription& s);
-  void update_schedule();  // the next frame due by time, and by collisions, over all subscribers
+  void update_schedule();
+  void validate_restored();  // throws std::runtime_error for a state the kernel cannot be in  // the next frame due by time, and by collisions, over all subscribers
   void rebase();
 
   GasParams gas_;

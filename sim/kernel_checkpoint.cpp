@@ -5,6 +5,8 @@
 
 #include "sim/kernel.h"
 
+#include <cmath>
+
 namespace sim {
 
 void Kernel::save(Checkpoint& c, const std::string& p) const {
@@ -55,6 +57,31 @@ void Kernel::save(Checkpoint& c, const std::string& p) const {
   }
   c.put(p + "subscriptions", sub_ints);
   c.put(p + "subscription_times", sub_reals);
+}
+
+// A checkpoint read from a file must give a state the kernel can be in: finite numbers, time
+// stamps not in the future, every ball inside the cell, no two overlapping.
+void Kernel::validate_restored() {
+  auto bad = [](const std::string& what) { throw std::runtime_error("checkpoint: " + what); };
+  if (!std::isfinite(now_) || !std::isfinite(epoch_) || !(rebase_after_ > 0)) bad("the clock is not finite");
+  for (size_t i = 0; i < balls_.size(); ++i) {
+    const Ball& b = balls_[i];
+    if (!b.r.allFinite() || !b.v.allFinite() || !std::isfinite(b.t) || b.t > now_)
+      bad("ball " + std::to_string(i) + " has a position, velocity or time stamp that cannot be");
+    if (std::isnan(cand_[i].t) || std::isnan(cross_t_[i]) || std::isnan(last_collision_[i]))
+      bad("ball " + std::to_string(i) + " has an event time that is not a number");
+  }
+  for (const Subscription& s : subs_)
+    if (!std::isfinite(s.origin) || !std::isfinite(s.step) || s.step < 0) bad("a frame schedule is not finite");
+  if (!all_inside(1e-9)) bad("a ball is outside the cell");
+  // Every pair (not only neighbours by the cell lists: those come from the file too).
+  const int n = size();
+  std::vector<Vec3> r(n);
+  for (int i = 0; i < n; ++i) r[i] = position_now(i);
+  for (int i = 0; i < n; ++i)
+    for (int j = i + 1; j < n; ++j)
+      if ((r[i] - r[j]).squaredNorm() < 1.0 - kOverlapTol)
+        bad("balls " + std::to_string(i) + " and " + std::to_string(j) + " overlap");
 }
 
 void Kernel::restore(const Checkpoint& c, const std::string& p) {
@@ -112,6 +139,7 @@ void Kernel::restore(const Checkpoint& c, const std::string& p) {
     s.frames = static_cast<uint64_t>(sub_ints[4 * k + 3]);
     s.origin = sub_reals[2 * k], s.step = sub_reals[2 * k + 1];
   }
+  validate_restored();
   update_schedule();
 }
 

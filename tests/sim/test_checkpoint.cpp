@@ -1,6 +1,8 @@
 // Checkpoints: a kernel (and its statistics) saved mid-run, written to HDF5, read back and
 // restored into a fresh kernel continues bit for bit: the same frames, the same counters, the
 // same statistics as the run that was never stopped.
+#include <limits>
+#include <cmath>
 #include <gtest/gtest.h>
 
 #include <bit>
@@ -139,6 +141,31 @@ TEST(Checkpoint, RefusesAStateOfAnotherSizeOrWithLinksOutOfRange) {
   EXPECT_THROW(b.kernel.restore(c, "k."), std::runtime_error);
   sim::Checkpoint missing;
   EXPECT_THROW(b.kernel.restore(missing, "k."), std::runtime_error);
+}
+
+// A state the kernel cannot be in (from a damaged or forged file) is refused, whatever the
+// arrays' sizes: NaN, a ball outside the cell, two balls overlapping, a time stamp ahead.
+TEST(Checkpoint, RefusesAStateTheKernelCannotBeIn) {
+  GasRun a("sawtooth", 0.9);
+  a.kernel.run({1000});
+  sim::Checkpoint good;
+  a.kernel.save(good, "k.");
+  auto refused = [&](const std::string& key, auto change) {
+    sim::Checkpoint c = good;
+    std::vector<double> x = c.reals(key);
+    change(x);
+    c.put(key, x);
+    GasRun b("sawtooth", 0.9);
+    EXPECT_THROW(b.kernel.restore(c, "k."), std::runtime_error) << key;
+  };
+  refused("k.v", [](std::vector<double>& v) { v[4] = std::nan(""); });
+  refused("k.r", [](std::vector<double>& r) { r[0] = -3.0; });                     // x outside
+  refused("k.r", [](std::vector<double>& r) { for (int k = 0; k < 3; ++k) r[3 + k] = r[k]; });  // 1 on 0
+  refused("k.t", [&](std::vector<double>& t) { t[7] = good.reals("k.clock")[0] + 1.0; });
+  refused("k.clock", [](std::vector<double>& c) { c[0] = std::numeric_limits<double>::infinity(); });
+  // The untouched state is taken.
+  GasRun b("sawtooth", 0.9);
+  EXPECT_NO_THROW(b.kernel.restore(good, "k."));
 }
 
 }  // namespace

@@ -152,11 +152,7 @@ void finish_outputs(CellRun& c, const Scene& scene, bool quiet) {
     sim::h5::write_attribute(g.id(), "time", c.kernel.time());
     sim::h5::write_attribute(g.id(), "tc_elastic", static_cast<int64_t>(counts.tc_elastic));
     sim::h5::write_attribute(g.id(), "wall_guard", static_cast<int64_t>(counts.wall_guard));
-    const uint64_t frames = c.writer->frames();
     c.writer->close();
-    c.data_file->commit();
-    log(quiet, "vibrobox: wrote " + c.data_file->final_path().string() + " (" + std::to_string(frames) +
-                   " frames)");
   }
   log(quiet, "vibrobox: " + std::to_string(c.kernel.collisions()) + " collisions, " +
                  std::to_string(c.kernel.wall_events()) + " wall events, t = " +
@@ -167,11 +163,11 @@ void finish_outputs(CellRun& c, const Scene& scene, bool quiet) {
 
 // The scene's figures, from the data files just written: a figure of one run for each cell, a
 // comparison of two runs from cells 1 and 2.
-void make_plots(const Scene& scene, const std::vector<std::unique_ptr<CellRun>>& cells,
+void make_plots(const Scene& scene, const std::vector<std::filesystem::path>& data_files,
                 const std::filesystem::path& dir, const RunOptions& options) {
   if (scene.plots.empty()) return;
   std::vector<RunData> runs;
-  for (const auto& c : cells) runs.push_back(read_run_data(c->data_file->final_path().string()));
+  for (const auto& path : data_files) runs.push_back(read_run_data(path.string()));
   for (const PlotSpec& p : scene.plots) {
     std::vector<std::pair<std::string, std::vector<RunData>>> outputs;
     if (figure_inputs(p.figure) == 2) {
@@ -254,8 +250,38 @@ std::string cell_stem(const Scene& scene, size_t i) {
 }
 
 // The checkpoints to resume from: those of the partial files, or none (a fresh start, said so).
+// A run killed after completing its data files and before putting all of them in place: puts
+// the rest in place. Returns false (touching nothing) unless every cell's file is either done
+// in place or complete under its partial name (no checkpoint left, the run's record written).
+bool finish_completed(const Scene& scene, const std::filesystem::path& dir,
+                      const std::vector<std::filesystem::path>& partials, bool quiet) {
+  bool any = false;
+  for (size_t i = 0; i < partials.size(); ++i) {
+    const std::filesystem::path final_path = dir / (cell_stem(scene, i) + ".h5");
+    if (!std::filesystem::exists(partials[i])) {
+      if (!std::filesystem::exists(final_path)) return false;
+      continue;
+    }
+    try {
+      sim::h5::Handle f = sim::h5::open_file(partials[i].string());
+      if (sim::h5::exists(f.id(), "/checkpoint") || !sim::h5::exists(f.id(), "/run")) return false;
+    } catch (const sim::h5::Error&) {
+      return false;  // read_checkpoints says what is wrong with it
+    }
+    any = true;
+  }
+  if (!any) return false;
+  for (size_t i = 0; i < partials.size(); ++i)
+    if (std::filesystem::exists(partials[i])) {
+      std::filesystem::rename(partials[i], dir / (cell_stem(scene, i) + ".h5"));
+      log(quiet, "vibrobox: --resume: the run had completed " + partials[i].string() + ": put in place");
+    }
+  return true;
+}
+
 std::vector<sim::Checkpoint> checkpoints_to_resume(const Scene& scene, const std::filesystem::path& dir,
-                                                   bool checkpointed, RunProgress& progress, bool quiet) {
+                                                   bool checkpointed, RunProgress& progress, bool quiet,
+                                                   bool& finished) {
   if (!checkpointed) {
     log(quiet, scene.data.trajectory || scene.data.stats
                    ? "vibrobox: --resume: the scene makes no checkpoints ([checkpoint] every = minutes = 0): "
@@ -265,11 +291,23 @@ std::vector<sim::Checkpoint> checkpoints_to_resume(const Scene& scene, const std
   }
   std::vector<std::filesystem::path> files;
   for (size_t i = 0; i < scene.cells.size(); ++i) files.push_back(dir / (cell_stem(scene, i) + ".partial.h5"));
+  if (finish_completed(scene, dir, files, quiet)) {
+    finished = true;
+    return {};
+  }
   if (!std::filesystem::exists(files[0])) {
     log(quiet, "vibrobox: --resume: no " + files[0].string() + ": running from the start");
     return {};
   }
   std::vector<sim::Checkpoint> out = read_checkpoints(files, progress);
+  // Read only, so that a refusal leaves the files as they are.
+  const std::string text = scene.resolved_toml();
+  for (const auto& f : files)
+    if (sim::h5::read_string_attribute(sim::h5::open_group(sim::h5::open_file(f.string()).id(), "/parameters").id(),
+                                       "scene") != text)
+      throw std::runtime_error("cannot resume from " + f.string() +
+                               ": it was written for another scene (resume with the scene file and --set "
+                               "options it was begun with, or start again with --force)");
   log(quiet, "vibrobox: resuming from checkpoint " + std::to_string(progress.serial) + " of " + files[0].string() +
                  (progress.stage == RunProgress::kMovies ? " (making the movies)"
                                                          : " (running cell " + std::to_string(progress.cell + 1) + ")"));
@@ -306,7 +344,16 @@ int run_scene(const Scene& scene, const RunOptions& options) {
 
   RunProgress progress;
   std::vector<sim::Checkpoint> restored;
-  if (options.resume) restored = checkpoints_to_resume(scene, dir, checkpointed, progress, quiet);
+  if (options.resume) {
+    bool finished = false;
+    restored = checkpoints_to_resume(scene, dir, checkpointed, progress, quiet, finished);
+    if (finished) {
+      std::vector<std::filesystem::path> data_files;
+      for (size_t i = 0; i < cells.size(); ++i) data_files.push_back(dir / (cell_stem(scene, i) + ".h5"));
+      make_plots(scene, data_files, dir, options);
+      return 0;
+    }
+  }
   const bool resuming = !restored.empty();
   if (!resuming) {
     // Warm up every cell; the run proper, the images and the movies begin at the end.
@@ -387,8 +434,18 @@ int run_scene(const Scene& scene, const RunOptions& options) {
     checkpoint();
   }
   images.finish(kernels, quiet);
+  // Every data file completed, then all put in place (a run killed in between is finished by
+  // --resume: see finish_completed).
   for (auto& c : cells) finish_outputs(*c, scene, quiet);
-  make_plots(scene, cells, dir, options);
+  std::vector<std::filesystem::path> data_files;
+  for (auto& c : cells)
+    if (c->data_file) {
+      c->data_file->commit();
+      data_files.push_back(c->data_file->final_path());
+      log(quiet, "vibrobox: wrote " + data_files.back().string() + " (" + std::to_string(c->writer->frames()) +
+                     " frames)");
+    }
+  make_plots(scene, data_files, dir, options);
   return 0;
 }
 

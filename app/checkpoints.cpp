@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "app/data_file.h"
 #include "sim/hdf5.h"
 
 namespace app {
@@ -90,7 +91,7 @@ std::vector<sim::Checkpoint> read_checkpoints(const std::vector<std::filesystem:
   std::vector<int64_t> common;
   for (size_t i = 0; i < files.size(); ++i) {
     try {
-      h5::Handle f = h5::open_file(files[i].string());
+      h5::Handle f = open_data_file(files[i].string());  // H5MD, not from a newer vibrobox
       const std::vector<int64_t> s = serials(f.id());
       if (s.empty()) throw std::runtime_error("it holds no checkpoint");
       if (i == 0) common = s;
@@ -98,7 +99,9 @@ std::vector<sim::Checkpoint> read_checkpoints(const std::vector<std::filesystem:
       std::set_intersection(common.begin(), common.end(), s.begin(), s.end(), std::back_inserter(both));
       common = both;
     } catch (const std::exception& e) {
-      throw std::runtime_error("cannot resume from " + files[i].string() + ": " + e.what());
+      std::string what = e.what();
+      if (what.rfind(files[i].string() + ": ", 0) == 0) what = what.substr(files[i].string().size() + 2);
+      throw std::runtime_error("cannot resume from " + files[i].string() + ": " + what);
     }
   }
   if (common.empty())

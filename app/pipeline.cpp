@@ -12,6 +12,7 @@
 
 #include "app/cell_run.h"
 #include "app/checkpoints.h"
+#include "app/data_file.h"
 #include "app/figures.h"
 #include "app/images.h"
 #include "app/movies.h"
@@ -263,9 +264,12 @@ bool finish_completed(const Scene& scene, const std::filesystem::path& dir,
       continue;
     }
     try {
-      sim::h5::Handle f = sim::h5::open_file(partials[i].string());
-      if (sim::h5::exists(f.id(), "/checkpoint") || !sim::h5::exists(f.id(), "/run")) return false;
-    } catch (const sim::h5::Error&) {
+      sim::h5::Handle f = open_data_file(partials[i].string());
+      if (sim::h5::exists(f.id(), "/checkpoint") || !sim::h5::exists(f.id(), "/run") ||
+          sim::h5::read_string_attribute(sim::h5::open_group(f.id(), "/parameters").id(), "scene") !=
+              scene.resolved_toml())
+        return false;
+    } catch (const std::runtime_error&) {
       return false;  // read_checkpoints says what is wrong with it
     }
     any = true;

@@ -15,9 +15,14 @@ struct H5mdWriter::TimeSeries {
   TimeSeries(hid_t file, const std::string& path, hid_t type, std::vector<hsize_t> shape,
              const std::string& clock_of, const std::optional<hsize_t>& resume_rows) {
     auto series = [&](const char* name, hid_t t, std::vector<hsize_t> record) {
-      return resume_rows ? std::make_unique<h5::Series>(h5::Series::open(group.id(), name, t, record, *resume_rows))
-                         : std::make_unique<h5::Series>(group.id(), name, t, record);
+      if (!resume_rows) return std::make_unique<h5::Series>(group.id(), name, t, record);
+      try {
+        return std::make_unique<h5::Series>(h5::Series::open(group.id(), name, t, record, *resume_rows));
+      } catch (const h5::Error& e) {
+        throw h5::Error(path + "/" + name + ": " + e.what());
+      }
     };
+    if (resume_rows && !h5::exists(file, path)) throw h5::Error("HDF5: missing group " + path);
     group = resume_rows ? h5::open_group(file, path) : h5::create_group(file, path);
     value = series("value", type, std::move(shape));
     if (clock_of.empty()) {

@@ -74,7 +74,8 @@ Handle create_file(const std::string& path, bool crash_safe) {
 }
 
 Handle open_file(const std::string& path) {
-  return {check(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), "open " + path), H5Fclose};
+  return {check(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), "open " + path + " (truncated or damaged?)"),
+          H5Fclose};
 }
 
 Handle open_file_rw(const std::string& path, bool crash_safe) {

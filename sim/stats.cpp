@@ -312,6 +312,14 @@ void StatsAccumulator::restore(const Checkpoint& c, const std::string& p) {
   phase_pdf_ = c.reals(p + "phase_pdf", phase_pdf_.size());
   const auto& samples = c.ints(p + "phase_samples", phase_samples_.size());
   phase_samples_.assign(samples.begin(), samples.end());
+  // Sums and counts from a file: finite, the counts not negative, the times increasing.
+  auto finite = [](const std::vector<double>& x) {
+    return std::all_of(x.begin(), x.end(), [](double v) { return std::isfinite(v); });
+  };
+  if (!finite(times_) || !finite(sums) || !finite(phase) || !finite(phase_pdf_) ||
+      std::any_of(samples.begin(), samples.end(), [](int64_t n) { return n < 0; }) ||
+      !std::is_sorted(times_.begin(), times_.end()))
+    throw std::runtime_error("checkpoint: the statistics hold values that cannot be (not finite, negative, out of order)");
 }
 
 }  // namespace sim

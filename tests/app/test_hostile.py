@@ -1,9 +1,12 @@
 """Every command that reads a data file, on every hostile file of the corpus (made by
-tests/data/make_hostile.py): a non-zero exit, a message on stderr, never a signal.
+tests/data/make_hostile.py): a non-zero exit, a message on stderr, never a signal. `run --resume`
+gets every file of the corpus, and every broken partial file, as its partial file.
 
 Run by CTest with Debian's /usr/bin/python3; VIBROBOX names the binary, SOURCE the source tree.
 """
 import os
+import shutil
+import signal
 import subprocess
 import sys
 import tempfile
@@ -11,6 +14,24 @@ import unittest
 
 VIBROBOX = os.environ["VIBROBOX"]
 SOURCE = os.environ["SOURCE"]
+
+
+# The interrupted run whose partial file the partial corpus is made from, and that every
+# `run --resume` below tries to continue.
+RESUMED = ["--set", "run.collisions=60000", "--set", "run.warmup=0", "--set", "checkpoint.every=5000", "--quiet"]
+
+
+def interrupted_run(out):
+    """Runs minimal.toml and kills it (SIGKILL) halfway; returns its partial file."""
+    scene = os.path.join(SOURCE, "tests/data/minimal.toml")
+    p = subprocess.Popen([VIBROBOX, "run", scene, "--out", out] + RESUMED[:-1], stderr=subprocess.PIPE, text=True)
+    for line in p.stderr:
+        if "run:  50%" in line:
+            p.send_signal(signal.SIGKILL)
+            break
+    p.stderr.close()
+    assert p.wait(timeout=120) == -signal.SIGKILL
+    return os.path.join(out, "default.partial.h5")
 
 
 class Hostile(unittest.TestCase):
@@ -22,8 +43,12 @@ class Hostile(unittest.TestCase):
             self.assertEqual(r.returncode, 0, r.stderr)
             good = os.path.join(tmp, "default.h5")
             corpus = os.path.join(tmp, "hostile")
-            names = subprocess.run([sys.executable, os.path.join(SOURCE, "tests/data/make_hostile.py"), good, corpus],
-                                   capture_output=True, text=True, check=True).stdout.split()
+            partial = interrupted_run(os.path.join(tmp, "interrupted"))
+            names = subprocess.run([sys.executable, os.path.join(SOURCE, "tests/data/make_hostile.py"), good, corpus,
+                                    partial], capture_output=True, text=True, check=True).stdout.split()
+            partials = [n for n in names if n.startswith("partial_")]
+            names = [n for n in names if not n.startswith("partial_")]
+            self.assertGreaterEqual(len(partials), 20)
             self.assertGreaterEqual(len(names), 20)
             commands = [["stats"], ["plot", "--figure", "fig4a", "--out", os.path.join(tmp, "figs"), "--force"],
                         ["plot", "--figure", "phase_pdf_vz", "--format", "mp4", "--out", os.path.join(tmp, "figs"),
@@ -41,6 +66,27 @@ class Hostile(unittest.TestCase):
                         self.assertTrue(r.stderr.strip(), "%s %s: no message" % (cmd[0], name))
                         self.assertNotIn("terminate called", r.stderr, (cmd[0], name))
                         self.assertNotIn("Assertion", r.stderr, (cmd[0], name))
+            # run --resume, with each file as the partial file of the interrupted run: refused
+            # (a data file holds no checkpoint, a broken partial file is broken), naming it.
+            resume_dir = os.path.join(tmp, "resume")
+            for name in names + partials:
+                shutil.rmtree(resume_dir, ignore_errors=True)
+                os.makedirs(resume_dir)
+                shutil.copy(os.path.join(corpus, name), os.path.join(resume_dir, "default.partial.h5"))
+                r = subprocess.run([VIBROBOX, "run", os.path.join(SOURCE, "tests/data/minimal.toml"), "--out",
+                                    resume_dir, "--resume"] + RESUMED, capture_output=True, text=True, timeout=120)
+                self.assertEqual(r.returncode, 1, (name, r.stderr))
+                self.assertIn("cannot resume from " + os.path.join(resume_dir, "default.partial.h5"), r.stderr, name)
+                self.assertEqual(len(r.stderr.strip().splitlines()), 1, (name, r.stderr))
+                self.assertNotIn("default.h5", os.listdir(resume_dir), name)
+            # The good partial file itself resumes.
+            shutil.rmtree(resume_dir)
+            os.makedirs(resume_dir)
+            shutil.copy(partial, os.path.join(resume_dir, "default.partial.h5"))
+            r = subprocess.run([VIBROBOX, "run", os.path.join(SOURCE, "tests/data/minimal.toml"), "--out", resume_dir,
+                                "--resume"] + RESUMED, capture_output=True, text=True, timeout=120)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            self.assertEqual(os.listdir(resume_dir), ["default.h5"])
             # Broken for every command, or for what a command reads: refused, naming the file.
             everywhere = ["not_hdf5.h5", "truncated_00.h5", "truncated_50.h5", "not_h5md.h5", "newer_version.h5"]
             refused = [(c, n) for c in commands for n in everywhere]

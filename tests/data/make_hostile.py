@@ -1,6 +1,9 @@
 """Makes the corpus of hostile data files from one good data file: truncated at several offsets,
 not HDF5 at all, datasets missing, wrong shapes and types, NaN where no NaN may be, a file from a
-newer vibrobox. Usage: make_hostile.py GOOD.h5 OUTDIR; prints the names it wrote."""
+newer vibrobox. Given also a good partial file (an interrupted run's, holding checkpoints), makes
+broken partial files too (partial_*.h5: truncated, checkpoint missing or misnamed, arrays missing,
+short, NaN or out of range, another format). Usage: make_hostile.py GOOD.h5 OUTDIR
+[GOOD.partial.h5]; prints the names it wrote."""
 import os
 import shutil
 import sys
@@ -69,6 +72,61 @@ def main(good, out):
         print(name)
 
 
+def partial_variants(good, out):
+    """Broken copies of a good partial file, each with one thing wrong."""
+    os.makedirs(out, exist_ok=True)
+    data = open(good, "rb").read()
+    made = []
+    for pct in [1, 10, 50, 90, 99]:
+        name = "partial_truncated_%02d.h5" % pct
+        with open(os.path.join(out, name), "wb") as f:
+            f.write(data[: len(data) * pct // 100])
+        made.append(name)
+
+    def last(f):
+        return "checkpoint/" + max(f["checkpoint"], key=lambda n: int(n[1:]))
+
+    def edit(name, change):
+        with h5py.File(copy(good, out, name), "r+") as f:
+            change(f)
+        made.append(name)
+
+    def replace(key, fn):
+        def change(f):
+            for s in list(f["checkpoint"]):
+                g = f["checkpoint/" + s]
+                value = fn(g[key][()])
+                del g[key]
+                g[key] = value
+        return change
+
+    edit("partial_no_checkpoint.h5", lambda f: f.__delitem__("checkpoint"))
+    edit("partial_misnamed_checkpoint.h5", lambda f: f.move(last(f), "checkpoint/latest"))
+    edit("partial_missing_velocities.h5", lambda f: [f["checkpoint/" + s].__delitem__("kernel.v") for s in list(f["checkpoint"])])
+    edit("partial_missing_positions.h5", lambda f: f["particles/all/position"].__delitem__("value"))
+    edit("partial_nan_velocities.h5", replace("kernel.v", lambda v: v * np.nan))
+    edit("partial_infinite_clock.h5", replace("kernel.clock", lambda c: np.full_like(c, np.inf)))
+    edit("partial_short_positions.h5", replace("kernel.r", lambda r: r[:-3]))
+    edit("partial_strings_for_velocities.h5", replace("kernel.v", lambda v: np.array([b"x"] * len(v))))
+    edit("partial_grid_out_of_range.h5", replace("kernel.grid.next", lambda x: x + 10 ** 9))
+    edit("partial_queue_out_of_range.h5", replace("kernel.queue.index", lambda x: x - 10 ** 9))
+    edit("partial_subscribers_missing.h5", replace("kernel.subscriptions", lambda x: x[:-4]))
+    edit("partial_nan_statistics.h5", replace("stats.sums", lambda x: x * np.nan))
+    edit("partial_pdf_out_of_order.h5", replace("stats.pdf_starts", lambda x: x[::-1].copy()))
+    edit("partial_more_frames_than_written.h5", replace("cell.frames", lambda x: x + 10 ** 6))
+    edit("partial_negative_frames.h5", replace("cell.frames", lambda x: x * 0 - 5))
+    edit("partial_another_format.h5", replace("run.format", lambda x: x + 1))
+    edit("partial_unknown_stage.h5", replace("run.stage", lambda x: x * 0 + 7))
+
+    def newer(f):
+        g = f["h5md/creator"]
+        del g.attrs["version"]
+        g.attrs["version"] = np.bytes_("9.0.0")
+    edit("partial_newer_version.h5", newer)
+    for name in made:
+        print(name)
+
+
 def f_shape(path, name):
     with h5py.File(path, "r") as f:
         return f[name].shape
@@ -76,3 +134,5 @@ def f_shape(path, name):
 
 if __name__ == "__main__":
     main(sys.argv[1], sys.argv[2])
+    if len(sys.argv) > 3:
+        partial_variants(sys.argv[3], sys.argv[2])

@@ -252,7 +252,7 @@ int run_sweep(const Sweep& sw, const SweepOptions& options, const std::string& s
     while (next < pending.size() && static_cast<int>(running.size()) < jobs) {
       const size_t i = pending[next++];
       const SweepCase& c = sw.cases[i];
-      prepare_case(status[i].dir, c);  // a stale or half-done case starts afresh
+      prepare_case(status[i].dir, c);  // a stale case starts afresh, an interrupted one resumes
       const pid_t pid = spawn_case(self, status[i].dir);
       if (pid < 0) {
         status[i].state = "failed";

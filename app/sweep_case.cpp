@@ -28,8 +28,32 @@ std::string failure_of(const fs::path& dir) {
   return line.empty() ? "failed" : line;
 }
 
+namespace {
+
+// An interrupted run's files (its checkpoints), to be continued with `run --resume`.
+bool is_partial(const fs::path& p) {
+  const std::string n = p.filename().string();
+  return n.ends_with(".partial.h5") || (n.find(".partial-") != std::string::npos && n.ends_with(".mp4"));
+}
+
+std::string read_text(const fs::path& p) {
+  std::ifstream in(p);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+}  // namespace
+
 void prepare_case(const fs::path& dir, const SweepCase& c) {
-  fs::remove_all(dir);
+  // The same case interrupted before (same resolved scene): keep its partial files, so that the
+  // run resumes from its last checkpoint; anything else starts afresh.
+  if (fs::exists(dir / "scene.toml") && read_text(dir / "scene.toml") == c.scene_toml) {
+    for (const auto& entry : fs::directory_iterator(dir))
+      if (!is_partial(entry.path())) fs::remove_all(entry.path());
+  } else {
+    fs::remove_all(dir);
+  }
   fs::create_directories(dir);
   std::ofstream scene(dir / "scene.toml");
   scene << c.scene_toml;
@@ -38,7 +62,7 @@ void prepare_case(const fs::path& dir, const SweepCase& c) {
 
 pid_t spawn_case(const std::string& self, const fs::path& dir) {
   return spawn_logged(
-      {self, "run", (dir / "scene.toml").string(), "--out", dir.string(), "--force"},
+      {self, "run", (dir / "scene.toml").string(), "--out", dir.string(), "--force", "--resume"},
       dir / "case.log");
 }
 

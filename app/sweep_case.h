@@ -23,7 +23,8 @@ bool is_done(const std::filesystem::path& dir, const std::string& hash);
 // The failure record's message, or empty if there is none.
 std::string failure_of(const std::filesystem::path& dir);
 
-// Empties the folder (a stale or half-done case starts afresh) and writes its scene.toml.
+// Empties the folder (a stale case starts afresh; the same case interrupted keeps its partial
+// files, which `run --resume` continues) and writes its scene.toml.
 void prepare_case(const std::filesystem::path& dir, const SweepCase& c);
 
 // Starts `self run scene.toml --out DIR --force`, logged; the pid, or -1.

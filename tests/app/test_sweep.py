@@ -9,9 +9,12 @@ import json
 import os
 import re
 import shutil
+import signal
 import subprocess
 import tempfile
 import unittest
+
+import h5py
 
 VIBROBOX = os.environ["VIBROBOX"]
 SOURCE = os.environ["SOURCE"]
@@ -20,6 +23,14 @@ SMALL = os.path.join(SOURCE, "tests/data/sweep/small.toml")
 
 def vibrobox(*args):
     return subprocess.run([VIBROBOX, *args], capture_output=True, text=True)
+
+
+def datasets(path):
+    out = {}
+    with h5py.File(path, "r") as f:
+        f.visititems(lambda name, obj: out.__setitem__(name, obj[()].tobytes())
+                     if isinstance(obj, h5py.Dataset) else None)
+    return out
 
 
 class Links(html.parser.HTMLParser):
@@ -109,6 +120,33 @@ class Sweep(unittest.TestCase):
         self.assertIn("2 done already, 2 to run", r.stderr)
         self.assertEqual(os.path.getmtime(st), st_before)  # the ST cases were not touched
         self.assertNotEqual(os.path.getmtime(h5), before)  # the BP ones were re-run
+
+    def test_an_interrupted_case_resumes_from_its_checkpoint(self):
+        r = vibrobox("sweep", SMALL, "--out", self.out, "--quiet")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        case = os.path.join(self.out, "cases", "ST_N200_e0.8")
+        data = os.path.join(case, "ST_N200_e0.8.h5")
+        before = datasets(data)
+        # The case as a killed run leaves it: no done marker, no data file, its partial file.
+        os.remove(os.path.join(case, "done"))
+        os.remove(data)
+        p = subprocess.Popen([VIBROBOX, "run", os.path.join(case, "scene.toml"), "--out", case, "--force"],
+                             stderr=subprocess.PIPE, text=True)
+        for line in p.stderr:
+            if line.startswith("run: "):  # past the warm-up and the first checkpoint
+                p.send_signal(signal.SIGKILL)
+                break
+        p.stderr.close()
+        self.assertEqual(p.wait(), -signal.SIGKILL)
+        self.assertTrue(os.path.exists(os.path.join(case, "ST_N200_e0.8.partial.h5")))
+        r = vibrobox("sweep", SMALL, "--out", self.out, "--quiet")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        with open(os.path.join(case, "case.log")) as f:
+            self.assertIn("resuming from checkpoint", f.read())
+        # The datasets of the uninterrupted case, bit for bit (the file's layout differs: the
+        # checkpoints took space in it).
+        self.assertEqual(datasets(data), before)
+        self.assertFalse(os.path.exists(os.path.join(case, "ST_N200_e0.8.partial.h5")))
 
     def test_a_failing_case_leaves_the_others_finished(self):
         r = vibrobox("sweep", os.path.join(SOURCE, "tests/data/sweep/one-fails.toml"), "--out", self.out)

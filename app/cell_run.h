@@ -15,8 +15,10 @@ namespace app {
 struct CellRun {
   const CellScene& spec;
   sim::Kernel kernel;
-  std::unique_ptr<OutputFile> data_file;
+  std::unique_ptr<OutputFile> data_file;  // resumable (<stem>.partial.h5) when checkpointed
+  sim::H5mdHeader header;
   std::unique_ptr<sim::H5mdWriter> writer;
+  std::unique_ptr<OutputFile> final_file;  // checkpointed: the data file written anew at the end
   std::unique_ptr<sim::StatsAccumulator> stats;
   uint64_t start_collisions = 0;  // where the run proper begins (after the warm-up)
   double start_time = 0.0;

@@ -99,7 +99,7 @@ int main_cli(int argc, char** argv) {
   stats->add_option("file", data_path, "data file (.h5)")->required();
 
   CLI::App* bench = cli.add_subcommand("bench", "print benchmark figures");
-  bench->add_option("what", bench_what, "kernel")->required()->check(CLI::IsMember({"kernel", "render", "plot", "movie", "tradeoff"}));
+  bench->add_option("what", bench_what, "kernel")->required()->check(CLI::IsMember({"kernel", "render", "plot", "movie", "tradeoff", "checkpoint"}));
 
   try {
     cli.parse(argc, argv);

@@ -67,16 +67,17 @@ void attach_outputs(CellRun& c, const Scene& scene, const std::filesystem::path&
                     const RunOptions& options, bool checkpointed, const sim::Checkpoint* resume_from) {
   if (!scene.data.trajectory && !scene.data.stats) return;
   const std::filesystem::path path = dir / (stem + ".h5");
-  c.data_file = checkpointed ? OutputFile::resumable(path, dir / (stem + ".partial.h5"), options.force,
-                                                     resume_from != nullptr)
+  c.data_file = checkpointed ? OutputFile::resumable(path, dir / (stem + ".partial.h5"),
+                                                     options.force || resume_from != nullptr, resume_from != nullptr)
                              : std::make_unique<OutputFile>(path, options.force);
   // The parameters of this cell, flattened as for a scene of one cell, and the whole scene.
   Scene single = scene;
   single.cells = {c.spec};
   single.gas = c.spec.gas, single.drive = c.spec.drive, single.run = c.spec.run;
   single.multi_cell = false;
-  sim::H5mdHeader header{std::string("0.1.0"), scene.resolved_toml(), single.flattened(),
-                         c.spec.gas.box, c.spec.gas.n, scene.data.trajectory};
+  c.header = {std::string("0.1.0"), scene.resolved_toml(), single.flattened(), c.spec.gas.box, c.spec.gas.n,
+              scene.data.trajectory};
+  const sim::H5mdHeader& header = c.header;
   const std::string file = c.data_file->temp_path().string();
   if (resume_from) {
     try {
@@ -135,7 +136,16 @@ bool run_cell(CellRun& c, const std::string& tag, bool quiet, const std::functio
   return true;
 }
 
-void finish_outputs(CellRun& c, const Scene& scene, bool quiet) {
+void finish_outputs(CellRun& c, const Scene& scene, bool quiet, bool checkpointed) {
+  if (c.writer && checkpointed) {
+    // The data file written anew from the partial one, without the checkpoints' leftovers: the
+    // same bytes as a run without checkpoints. The partial file stays until it is in place.
+    const uint64_t frames = c.writer->frames();
+    c.writer->close();
+    c.final_file = std::make_unique<OutputFile>(c.data_file->final_path(), true);
+    c.writer = std::make_unique<sim::H5mdWriter>(c.final_file->temp_path().string(), c.header, false);
+    c.writer->copy_frames(c.data_file->temp_path().string(), frames);
+  }
   if (c.stats) {
     const sim::StatsResult result = c.stats->result();
     sim::write_stats(c.writer->file(), result, {c.spec.drive.v_scale(), c.spec.run.sampling, scene.stats.frame});
@@ -144,8 +154,6 @@ void finish_outputs(CellRun& c, const Scene& scene, bool quiet) {
   }
   const sim::KernelCounters& counts = c.kernel.counters();
   if (c.writer) {
-    // The checkpoints are not needed any more.
-    if (sim::h5::exists(c.writer->file(), "/checkpoint")) sim::h5::delete_link(c.writer->file(), "/checkpoint");
     // What the run did, and how often the guards acted (not a per-frame observable).
     sim::h5::Handle g = sim::h5::create_group(c.writer->file(), "run");
     sim::h5::write_attribute(g.id(), "collisions", static_cast<int64_t>(c.kernel.collisions()));
@@ -251,34 +259,16 @@ std::string cell_stem(const Scene& scene, size_t i) {
 }
 
 // The checkpoints to resume from: those of the partial files, or none (a fresh start, said so).
-// A run killed after completing its data files and before putting all of them in place: puts
-// the rest in place. Returns false (touching nothing) unless every cell's file is either done
-// in place or complete under its partial name (no checkpoint left, the run's record written).
+// A run killed after putting every data file in place, before removing all the partial files:
+// removes the rest. Returns false (touching nothing) unless every cell's data file is in place.
 bool finish_completed(const Scene& scene, const std::filesystem::path& dir,
                       const std::vector<std::filesystem::path>& partials, bool quiet) {
-  bool any = false;
-  for (size_t i = 0; i < partials.size(); ++i) {
-    const std::filesystem::path final_path = dir / (cell_stem(scene, i) + ".h5");
-    if (!std::filesystem::exists(partials[i])) {
-      if (!std::filesystem::exists(final_path)) return false;
-      continue;
-    }
-    try {
-      sim::h5::Handle f = open_data_file(partials[i].string());
-      if (sim::h5::exists(f.id(), "/checkpoint") || !sim::h5::exists(f.id(), "/run") ||
-          sim::h5::read_string_attribute(sim::h5::open_group(f.id(), "/parameters").id(), "scene") !=
-              scene.resolved_toml())
-        return false;
-    } catch (const std::runtime_error&) {
-      return false;  // read_checkpoints says what is wrong with it
-    }
-    any = true;
-  }
-  if (!any) return false;
   for (size_t i = 0; i < partials.size(); ++i)
-    if (std::filesystem::exists(partials[i])) {
-      std::filesystem::rename(partials[i], dir / (cell_stem(scene, i) + ".h5"));
-      log(quiet, "vibrobox: --resume: the run had completed " + partials[i].string() + ": put in place");
+    if (!std::filesystem::exists(dir / (cell_stem(scene, i) + ".h5"))) return false;
+  for (const auto& p : partials)
+    if (std::filesystem::exists(p)) {
+      std::filesystem::remove(p);
+      log(quiet, "vibrobox: --resume: the run had completed; removed " + p.string());
     }
   return true;
 }
@@ -295,7 +285,8 @@ std::vector<sim::Checkpoint> checkpoints_to_resume(const Scene& scene, const std
   }
   std::vector<std::filesystem::path> files;
   for (size_t i = 0; i < scene.cells.size(); ++i) files.push_back(dir / (cell_stem(scene, i) + ".partial.h5"));
-  if (finish_completed(scene, dir, files, quiet)) {
+  if (std::any_of(files.begin(), files.end(), [](const auto& f) { return std::filesystem::exists(f); }) &&
+      finish_completed(scene, dir, files, quiet)) {
     finished = true;
     return {};
   }
@@ -333,7 +324,7 @@ int run_scene(const Scene& scene, const RunOptions& options) {
   std::vector<std::unique_ptr<CellRun>> cells;
   for (size_t i = 0; i < scene.cells.size(); ++i) {
     const CellScene& spec = scene.cells[i];
-    cells.push_back(std::make_unique<CellRun>(CellRun{spec, make_kernel(spec), nullptr, nullptr, nullptr, 0, 0.0}));
+    cells.push_back(std::make_unique<CellRun>(CellRun{spec, make_kernel(spec), nullptr, {}, nullptr, nullptr, nullptr}));
     log(quiet, "vibrobox: " + scene.name + cell_tag(scene, i) + ": N = " + std::to_string(spec.gas.n) +
                    ", e = " + std::to_string(spec.gas.e) + ", drive " + spec.drive.law +
                    ", V_e = " + std::to_string(spec.drive.v_scale()));
@@ -354,11 +345,16 @@ int run_scene(const Scene& scene, const RunOptions& options) {
     if (finished) {
       std::vector<std::filesystem::path> data_files;
       for (size_t i = 0; i < cells.size(); ++i) data_files.push_back(dir / (cell_stem(scene, i) + ".h5"));
-      make_plots(scene, data_files, dir, options);
+      RunOptions again = options;
+      again.force = true;  // the run's own figures, if it had begun them
+      make_plots(scene, data_files, dir, again);
       return 0;
     }
   }
   const bool resuming = !restored.empty();
+  // A resumed run writes its outputs over those it finds: they are its own (or the same again).
+  RunOptions outputs = options;
+  outputs.force = options.force || resuming;
   if (!resuming) {
     // Warm up every cell; the run proper, the images and the movies begin at the end.
     for (size_t i = 0; i < cells.size(); ++i) {
@@ -371,14 +367,14 @@ int run_scene(const Scene& scene, const RunOptions& options) {
   }
   // The outputs and the image captures, attached as in the run a checkpoint comes from.
   for (size_t i = 0; i < cells.size(); ++i)
-    attach_outputs(*cells[i], scene, dir, cell_stem(scene, i), options, checkpointed,
+    attach_outputs(*cells[i], scene, dir, cell_stem(scene, i), outputs, checkpointed,
                    resuming ? &restored[i] : nullptr);
   std::vector<sim::Kernel*> kernels;
   for (auto& c : cells) kernels.push_back(&c->kernel);
-  ImageJobs images(scene, kernels, progress.t0, dir, options.force);
+  ImageJobs images(scene, kernels, progress.t0, dir, outputs.force);
   std::unique_ptr<Movies> movies;
   if (progress.stage == RunProgress::kMovies && !scene.movies.empty())
-    movies = std::make_unique<Movies>(scene, kernels, progress.t0, dir, options.force, checkpointed);
+    movies = std::make_unique<Movies>(scene, kernels, progress.t0, dir, outputs.force, checkpointed);
   if (resuming) {
     for (size_t i = 0; i < cells.size(); ++i) {
       try {
@@ -438,18 +434,20 @@ int run_scene(const Scene& scene, const RunOptions& options) {
     checkpoint();
   }
   images.finish(kernels, quiet);
-  // Every data file completed, then all put in place (a run killed in between is finished by
-  // --resume: see finish_completed).
-  for (auto& c : cells) finish_outputs(*c, scene, quiet);
+  // Every data file completed, then all put in place, then the partial files removed (a run
+  // killed in between is finished by --resume: see finish_completed).
+  for (auto& c : cells) finish_outputs(*c, scene, quiet, checkpointed);
   std::vector<std::filesystem::path> data_files;
   for (auto& c : cells)
     if (c->data_file) {
-      c->data_file->commit();
+      (c->final_file ? c->final_file : c->data_file)->commit();
       data_files.push_back(c->data_file->final_path());
       log(quiet, "vibrobox: wrote " + data_files.back().string() + " (" + std::to_string(c->writer->frames()) +
                      " frames)");
     }
-  make_plots(scene, data_files, dir, options);
+  for (auto& c : cells)
+    if (c->final_file) std::filesystem::remove(c->data_file->temp_path());
+  make_plots(scene, data_files, dir, outputs);
   return 0;
 }
 

@@ -1,6 +1,7 @@
 # Benchmarks behind `vibrobox bench`; they print figures and assert nothing.
 add_library(vibrobox_bench STATIC
   bench.cpp
+  bench_checkpoint.cpp
   bench_kernel.cpp
   bench_movie.cpp
   bench_plot.cpp

@@ -8,6 +8,7 @@ int run(const std::string& what, std::ostream& out) {
   if (what == "plot") plot(out);
   if (what == "movie") movie(out);
   if (what == "tradeoff") tradeoff(out);
+  if (what == "checkpoint") checkpoint(out);
   return 0;
 }
 

@@ -23,4 +23,7 @@ void render(std::ostream& out);
 // Kernel throughput, single thread, in ball-ball collisions per second.
 void kernel(std::ostream& out);
 
+// Checkpoints: write and read times, size; the crash-safe file mode's cost per frame.
+void checkpoint(std::ostream& out);
+
 }  // namespace bench

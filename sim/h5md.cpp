@@ -132,6 +132,42 @@ void H5mdWriter::write(const Frame& frame) {
   ++frames_;
 }
 
+void H5mdWriter::copy_frames(const std::string& path, uint64_t frames) {
+  const h5::Handle from = h5::open_file(path);
+  const hid_t f = from.id();
+  const bool traj = header_.trajectory;
+  const std::string clock = traj ? "/particles/all/position" : "/observables/wall_offset";
+  const h5::RecordReader time(f, clock + "/time"), offset(f, "/observables/wall_offset/value"),
+      phase(f, "/observables/drive_phase/value"), collisions(f, "/observables/collisions/value"),
+      wall_events(f, "/observables/wall_events/value");
+  std::unique_ptr<h5::RecordReader> position, velocity;
+  std::vector<Vec3> r, v;
+  if (traj) {
+    position = std::make_unique<h5::RecordReader>(f, "/particles/all/position/value");
+    velocity = std::make_unique<h5::RecordReader>(f, "/particles/all/velocity/value");
+    if (position->record_size() != 3 * static_cast<hsize_t>(header_.n) ||
+        velocity->record_size() != position->record_size())
+      throw h5::Error("HDF5: " + path + " holds another number of balls");
+    r.resize(header_.n), v.resize(header_.n);
+  }
+  for (uint64_t i = 0; i < frames; ++i) {
+    Frame frame;
+    int64_t c = 0, w = 0;
+    time.read(i, H5T_NATIVE_DOUBLE, &frame.time);
+    offset.read(i, H5T_NATIVE_DOUBLE, &frame.wall_offset);
+    phase.read(i, H5T_NATIVE_DOUBLE, &frame.phase);
+    collisions.read(i, H5T_NATIVE_INT64, &c);
+    wall_events.read(i, H5T_NATIVE_INT64, &w);
+    frame.collisions = static_cast<uint64_t>(c), frame.wall_events = static_cast<uint64_t>(w);
+    if (traj) {
+      position->read(i, H5T_NATIVE_DOUBLE, r.data());
+      velocity->read(i, H5T_NATIVE_DOUBLE, v.data());
+      frame.positions = r, frame.velocities = v;
+    }
+    write(frame);
+  }
+}
+
 H5mdWriter::~H5mdWriter() = default;
 
 void H5mdWriter::close() {

@@ -36,6 +36,9 @@ class H5mdWriter {
   H5mdWriter(const std::string& path, const H5mdHeader& header, Resume resume);
   ~H5mdWriter();
   void write(const Frame& frame);
+  // Appends the first `frames` frames of a file this class wrote (a checkpointed run's partial
+  // file), as they were written: the frames of a file without the checkpoints' leftovers.
+  void copy_frames(const std::string& path, uint64_t frames);
   hid_t file() const { return file_.id(); }  // for other writers (statistics) to add groups
   uint64_t frames() const { return frames_; }
   void close();

@@ -247,6 +247,34 @@ std::string read_string_attribute(hid_t loc, const std::string& name) {
   return out;
 }
 
+RecordReader::RecordReader(hid_t loc, const std::string& name) : name_(name) {
+  if (!exists(loc, name)) throw Error("HDF5: missing dataset " + name);
+  set_ = Handle(check(H5Dopen2(loc, name.c_str(), H5P_DEFAULT), "open dataset " + name), H5Dclose);
+  Handle space(check(H5Dget_space(set_.id()), "get space of " + name), H5Sclose);
+  const int rank = H5Sget_simple_extent_ndims(space.id());
+  if (rank < 1) throw Error("HDF5: " + name + " has no records");
+  dims_.resize(rank);
+  H5Sget_simple_extent_dims(space.id(), dims_.data(), nullptr);
+}
+
+hsize_t RecordReader::record_size() const {
+  hsize_t n = 1;
+  for (size_t k = 1; k < dims_.size(); ++k) n *= dims_[k];
+  return n;
+}
+
+void RecordReader::read(hsize_t index, hid_t memory_type, void* out) const {
+  if (index >= size()) throw Error("HDF5: " + name_ + " has no record " + std::to_string(index));
+  Handle space(check(H5Dget_space(set_.id()), "get space of " + name_), H5Sclose);
+  std::vector<hsize_t> start(dims_.size(), 0), count = dims_;
+  start[0] = index, count[0] = 1;
+  check(H5Sselect_hyperslab(space.id(), H5S_SELECT_SET, start.data(), nullptr, count.data(), nullptr),
+        "select a record of " + name_);
+  Handle mem(check(H5Screate_simple(static_cast<int>(count.size()), count.data(), nullptr), "create record space"),
+             H5Sclose);
+  check(H5Dread(set_.id(), memory_type, mem.id(), space.id(), H5P_DEFAULT, out), "read " + name_);
+}
+
 Series::Series(hid_t loc, const std::string& name, hid_t type, std::vector<hsize_t> record_shape)
     : type_(type), record_(std::move(record_shape)) {
   std::vector<hsize_t> dims{0}, max{H5S_UNLIMITED}, chunk{1};

@@ -73,6 +73,20 @@ std::vector<double> read_record(hid_t loc, const std::string& name, long index, 
 double read_double_attribute(hid_t loc, const std::string& name);
 std::string read_string_attribute(hid_t loc, const std::string& name);
 
+// Reads a dataset one record (index along its first axis) at a time, opened once.
+class RecordReader {
+ public:
+  RecordReader(hid_t loc, const std::string& name);  // throws Error when missing
+  hsize_t size() const { return dims_.empty() ? 0 : dims_[0]; }
+  hsize_t record_size() const;  // values per record
+  void read(hsize_t index, hid_t memory_type, void* out) const;
+
+ private:
+  std::string name_;
+  Handle set_;
+  std::vector<hsize_t> dims_;
+};
+
 // A dataset that grows along its first axis, one record of the given shape at a time.
 class Series {
  public:

@@ -140,9 +140,9 @@ class Resume(unittest.TestCase):
                 self.assertEqual(sorted(da), sorted(db), name)
                 differ = [k for k in da if da[k] != db[k]]
                 self.assertEqual(differ, [], name)
-            else:
-                with open(a, "rb") as fa, open(b, "rb") as fb:
-                    self.assertEqual(fa.read(), fb.read(), name)
+            # The same bytes, data files included (written anew at the end, without checkpoints).
+            with open(a, "rb") as fa, open(b, "rb") as fb:
+                self.assertTrue(fa.read() == fb.read(), name + " differs from the uninterrupted run's")
 
     def assert_partial_files_hold_a_checkpoint(self, out):
         for cell in (1, 2):
@@ -193,15 +193,17 @@ class Resume(unittest.TestCase):
                     self.assert_same_as_reference(out)
                     continue
                 self.assertEqual(code, -signal.SIGKILL)
-                if "ck-cell1.h5" in names and "ck-cell2.h5" in names:
+                partials = [n for n in names if n.endswith(".partial.h5")]
+                if "ck-cell1.h5" in names and "ck-cell2.h5" in names and not partials:
                     self.assert_same_as_reference(out)  # killed as it exited
                     continue
                 if "ck-cell1.h5" not in names and "ck-cell2.h5" not in names:
-                    if "ck-cell1.partial.h5" in names:
+                    if partials:
                         self.assert_partial_files_hold_a_checkpoint(out)
                     else:
                         self.assertEqual([n for n in names if n.endswith(".h5") and ".part-" not in n], [], names)
-                # (One data file in place and one not: killed between the two; --resume finishes.)
+                # (Data files in place and partial files left: killed as it finished; --resume
+                # finishes.)
                 r = vibrobox("run", self.scene, "--out", out, "--resume", "--quiet")
                 self.assertEqual(r.returncode, 0, r.stderr)
                 self.assert_same_as_reference(out)
@@ -316,18 +318,25 @@ class Resume(unittest.TestCase):
         self.assert_same_as_reference(out)
 
     def test_killed_between_putting_the_data_files_in_place(self):
-        # The state such a kill leaves: cell 1's file in place, cell 2's complete under its
-        # partial name (no checkpoint left in it). --resume puts it in place and simulates nothing.
+        # The state such a kill leaves: every data file in place, a partial file not yet removed.
+        # --resume removes it and simulates nothing.
+        killed = os.path.join(self.tmp.name, "between-killed")
+        code, err = kill_at(self.scene, killed, "run (cell 2):  50%")
+        self.assertEqual(code, -signal.SIGKILL, err)
         out = os.path.join(self.tmp.name, "between")
-        os.makedirs(out)
-        for name in self.files:
-            if name != "ck-cell2.h5":
-                shutil.copy(os.path.join(self.reference, name), os.path.join(out, name))
-        shutil.copy(os.path.join(self.reference, "ck-cell2.h5"), os.path.join(out, "ck-cell2.partial.h5"))
+        shutil.copytree(self.reference, out)
+        shutil.copy(os.path.join(killed, "ck-cell2.partial.h5"), out)
         r = vibrobox("run", self.scene, "--out", out, "--resume")
         self.assertEqual(r.returncode, 0, r.stderr)
-        self.assertIn("put in place", r.stderr)
+        self.assertIn("the run had completed; removed", r.stderr)
         self.assertNotIn("run (cell", r.stderr)
+        self.assert_same_as_reference(out)
+
+    def test_checkpoints_do_not_change_the_data_files(self):
+        out = os.path.join(self.tmp.name, "no-checkpoints")
+        r = vibrobox("run", self.scene, "--out", out, "--quiet", "--set", "checkpoint.every=0",
+                     "--set", "checkpoint.minutes=0")
+        self.assertEqual(r.returncode, 0, r.stderr)
         self.assert_same_as_reference(out)
 
     def test_resume_without_a_partial_file_runs_from_the_start(self):
@@ -366,6 +375,8 @@ class MovieResume(unittest.TestCase):
             self.assertEqual(int(probe.stdout.strip()), 300)
             da, db = datasets(os.path.join(ref, "cm.h5")), datasets(os.path.join(out, "cm.h5"))
             self.assertEqual([k for k in da if da[k] != db.get(k)], [])
+            with open(os.path.join(ref, "cm.h5"), "rb") as a, open(os.path.join(out, "cm.h5"), "rb") as b:
+                self.assertTrue(a.read() == b.read())
 
 
 if __name__ == "__main__":

@@ -127,6 +127,8 @@ class Sweep(unittest.TestCase):
         case = os.path.join(self.out, "cases", "ST_N200_e0.8")
         data = os.path.join(case, "ST_N200_e0.8.h5")
         before = datasets(data)
+        with open(data, "rb") as f:
+            before_bytes = f.read()
         # The case as a killed run leaves it: no done marker, no data file, its partial file.
         os.remove(os.path.join(case, "done"))
         os.remove(data)
@@ -143,9 +145,9 @@ class Sweep(unittest.TestCase):
         self.assertEqual(r.returncode, 0, r.stderr)
         with open(os.path.join(case, "case.log")) as f:
             self.assertIn("resuming from checkpoint", f.read())
-        # The datasets of the uninterrupted case, bit for bit (the file's layout differs: the
-        # checkpoints took space in it).
-        self.assertEqual(datasets(data), before)
+        self.assertEqual(datasets(data), before)  # the datasets of the uninterrupted case
+        with open(data, "rb") as f:
+            self.assertTrue(f.read() == before_bytes)  # and its bytes
         self.assertFalse(os.path.exists(os.path.join(case, "ST_N200_e0.8.partial.h5")))
 
     def test_a_failing_case_leaves_the_others_finished(self):

@@ -6,6 +6,8 @@ add_library(vibrobox_app STATIC
   images.cpp
   movies.cpp
   checkpoints.cpp
+  resume.cpp
+  resources.cpp
   output.cpp
   param_reader.cpp
   picture.cpp

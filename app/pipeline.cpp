@@ -18,6 +18,8 @@
 #include "app/movies.h"
 #include "app/output.h"
 #include "app/progress.h"
+#include "app/resources.h"
+#include "app/resume.h"
 #include "sim/h5md.h"
 #include "sim/stats_io.h"
 
@@ -197,36 +199,6 @@ void make_plots(const Scene& scene, const std::vector<std::filesystem::path>& da
   }
 }
 
-std::string gib(double bytes) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3g GiB", bytes / (1024.0 * 1024 * 1024));
-  return buf;
-}
-
-// Refuses, before any work, a run whose data would not fit: the trajectory on the disk, the
-// statistics' per-snapshot sums in memory. Throws with the estimate and what to change.
-void check_resources(const Scene& scene, const std::filesystem::path& dir) {
-  double disk = 0, memory = 0;
-  for (const CellScene& c : scene.cells) {
-    const RunSettings& r = c.run;
-    double frames = r.sampling == "time" ? (r.time ? *r.time / *r.snapshot_dt : 0.0)
-                                         : static_cast<double>(r.collisions) / r.snapshot_every;
-    if (r.sampling == "time" && !r.time) frames = static_cast<double>(r.collisions) / std::max(1, c.gas.n / 10);
-    if (scene.data.trajectory) disk += frames * (48.0 * c.gas.n + 64.0);
-    // Per snapshot: 9 sums per bin, and about a fifth of the balls in some pdf bin, 3 components.
-    if (scene.data.stats) memory += frames * (72.0 * scene.stats.bins + 12.0 * 0.2 * c.gas.n);
-  }
-  const auto space = std::filesystem::space(dir);
-  if (disk > 0.9 * static_cast<double>(space.available))
-    throw std::runtime_error("the trajectory would need about " + gib(disk) + " and " + dir.string() + " has " +
-                             gib(static_cast<double>(space.available)) +
-                             " free: set data.trajectory = false, or snapshot less often (run.snapshot_every)");
-  const double ram = static_cast<double>(sysconf(_SC_PHYS_PAGES)) * sysconf(_SC_PAGE_SIZE);
-  if (memory > 0.8 * ram)
-    throw std::runtime_error("the statistics would hold about " + gib(memory) + " in memory and the machine has " +
-                             gib(ram) + ": snapshot less often (run.snapshot_every) or keep fewer pdf positions");
-}
-
 }  // namespace
 
 sim::StatsConfig stats_config(const Scene& scene) {
@@ -252,61 +224,6 @@ uint64_t total_collisions(const std::vector<std::unique_ptr<CellRun>>& cells) {
   uint64_t n = 0;
   for (const auto& c : cells) n += c->kernel.collisions();
   return n;
-}
-
-std::string cell_stem(const Scene& scene, size_t i) {
-  return scene.name + (scene.cells.size() > 1 ? "-cell" + std::to_string(i + 1) : "");
-}
-
-// The checkpoints to resume from: those of the partial files, or none (a fresh start, said so).
-// A run killed after putting every data file in place, before removing all the partial files:
-// removes the rest. Returns false (touching nothing) unless every cell's data file is in place.
-bool finish_completed(const Scene& scene, const std::filesystem::path& dir,
-                      const std::vector<std::filesystem::path>& partials, bool quiet) {
-  for (size_t i = 0; i < partials.size(); ++i)
-    if (!std::filesystem::exists(dir / (cell_stem(scene, i) + ".h5"))) return false;
-  for (const auto& p : partials)
-    if (std::filesystem::exists(p)) {
-      std::filesystem::remove(p);
-      log(quiet, "vibrobox: --resume: the run had completed; removed " + p.string());
-    }
-  return true;
-}
-
-std::vector<sim::Checkpoint> checkpoints_to_resume(const Scene& scene, const std::filesystem::path& dir,
-                                                   bool checkpointed, RunProgress& progress, bool quiet,
-                                                   bool& finished) {
-  if (!checkpointed) {
-    log(quiet, scene.data.trajectory || scene.data.stats
-                   ? "vibrobox: --resume: the scene makes no checkpoints ([checkpoint] every = minutes = 0): "
-                     "running from the start"
-                   : "vibrobox: --resume: the scene keeps no data file, so no checkpoint: running from the start");
-    return {};
-  }
-  std::vector<std::filesystem::path> files;
-  for (size_t i = 0; i < scene.cells.size(); ++i) files.push_back(dir / (cell_stem(scene, i) + ".partial.h5"));
-  if (std::any_of(files.begin(), files.end(), [](const auto& f) { return std::filesystem::exists(f); }) &&
-      finish_completed(scene, dir, files, quiet)) {
-    finished = true;
-    return {};
-  }
-  if (!std::filesystem::exists(files[0])) {
-    log(quiet, "vibrobox: --resume: no " + files[0].string() + ": running from the start");
-    return {};
-  }
-  std::vector<sim::Checkpoint> out = read_checkpoints(files, progress);
-  // Read only, so that a refusal leaves the files as they are.
-  const std::string text = scene.resolved_toml();
-  for (const auto& f : files)
-    if (sim::h5::read_string_attribute(sim::h5::open_group(sim::h5::open_file(f.string()).id(), "/parameters").id(),
-                                       "scene") != text)
-      throw std::runtime_error("cannot resume from " + f.string() +
-                               ": it was written for another scene (resume with the scene file and --set "
-                               "options it was begun with, or start again with --force)");
-  log(quiet, "vibrobox: resuming from checkpoint " + std::to_string(progress.serial) + " of " + files[0].string() +
-                 (progress.stage == RunProgress::kMovies ? " (making the movies)"
-                                                         : " (running cell " + std::to_string(progress.cell + 1) + ")"));
-  return out;
 }
 
 }  // namespace
@@ -341,7 +258,7 @@ int run_scene(const Scene& scene, const RunOptions& options) {
   std::vector<sim::Checkpoint> restored;
   if (options.resume) {
     bool finished = false;
-    restored = checkpoints_to_resume(scene, dir, checkpointed, progress, quiet, finished);
+    restored = plan_resume(scene, dir, checkpointed, progress, quiet, finished);
     if (finished) {
       std::vector<std::filesystem::path> data_files;
       for (size_t i = 0; i < cells.size(); ++i) data_files.push_back(dir / (cell_stem(scene, i) + ".h5"));

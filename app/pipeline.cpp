@@ -27,15 +27,31 @@ namespace app {
 namespace {
 
 std::atomic<bool> interrupted{false};
+std::atomic<int> stop_signal{0};
 
-extern "C" void on_sigint(int) { interrupted = true; }
+extern "C" void on_stop_signal(int sig) {
+  stop_signal = sig;
+  interrupted = true;
+}
 
-// Restores the previous SIGINT handler when the run ends.
-struct SigintGuard {
-  void (*previous)(int);
-  SigintGuard() : previous(std::signal(SIGINT, on_sigint)) { interrupted = false; }
-  ~SigintGuard() { std::signal(SIGINT, previous); }
+// Ctrl-C (SIGINT) and SIGTERM (what Slurm sends at a job's time limit, before SIGKILL) stop the
+// run between two chunks of work, with a checkpoint; the previous handlers come back at the end.
+struct StopSignalGuard {
+  void (*previous_int)(int);
+  void (*previous_term)(int);
+  StopSignalGuard()
+      : previous_int(std::signal(SIGINT, on_stop_signal)), previous_term(std::signal(SIGTERM, on_stop_signal)) {
+    interrupted = false;
+    stop_signal = 0;
+  }
+  ~StopSignalGuard() {
+    std::signal(SIGINT, previous_int);
+    std::signal(SIGTERM, previous_term);
+  }
 };
+
+// The exit code of a run stopped by a signal: 128 + its number (130 for Ctrl-C, 143 for SIGTERM).
+int stopped_code() { return 128 + (stop_signal ? stop_signal.load() : SIGINT); }
 
 void log(bool quiet, const std::string& line) {
   if (!quiet) std::fprintf(stderr, "%s\n", line.c_str());
@@ -233,7 +249,7 @@ int run_scene(const Scene& scene, const RunOptions& options) {
       options.out_dir.empty() ? std::filesystem::path("out") / scene.name : options.out_dir;
   std::filesystem::create_directories(dir);
   check_resources(scene, dir);
-  SigintGuard guard;
+  StopSignalGuard guard;
   const bool quiet = options.quiet;
   const bool keeps_data = scene.data.trajectory || scene.data.stats;
   const bool checkpointed = keeps_data && scene.checkpoint.enabled();
@@ -280,7 +296,7 @@ int run_scene(const Scene& scene, const RunOptions& options) {
       cells[i]->start_time = cells[i]->kernel.time();
       progress.t0 = std::max(progress.t0, cells[i]->kernel.time());
     }
-    if (interrupted) return 130;
+    if (interrupted) return stopped_code();
   }
   // The outputs and the image captures, attached as in the run a checkpoint comes from.
   for (size_t i = 0; i < cells.size(); ++i)
@@ -328,7 +344,7 @@ int run_scene(const Scene& scene, const RunOptions& options) {
     } else {
       log(quiet, "\nvibrobox: interrupted " + what + "; no data file kept");
     }
-    return 130;
+    return stopped_code();
   };
   if (!resuming) checkpoint();
 

@@ -23,7 +23,8 @@ sim::StatsConfig stats_config(const Scene& scene);
 // The kernel of one cell of a scene, in its initial state.
 sim::Kernel make_kernel(const CellScene& cell);
 
-// Runs the scene; returns the process exit code (0, or 130 when interrupted by SIGINT).
+// Runs the scene; returns the process exit code (0, or 128 + the signal when stopped by SIGINT
+// or SIGTERM: 130, 143).
 int run_scene(const Scene& scene, const RunOptions& options);
 
 }  // namespace app

@@ -1,8 +1,13 @@
 #include "app/slurm_task.h"
 
+#include <signal.h>
+
+#include <atomic>
+#include <csignal>
 #include <cstdio>
 #include <stdexcept>
 
+#include "app/process.h"
 #include "app/slurm.h"
 #include "app/study_report.h"
 #include "app/sweep.h"
@@ -12,6 +17,33 @@ namespace app {
 
 namespace fs = std::filesystem;
 
+namespace {
+
+// SIGTERM (Slurm at a task's time limit): passed on to the case being run, which checkpoints and
+// stops; the task then records it and runs no further case.
+std::atomic<pid_t> running_case{-1};
+std::atomic<bool> terminated{false};
+
+extern "C" void on_sigterm(int) {
+  terminated = true;
+  const pid_t pid = running_case;
+  if (pid > 0) kill(pid, SIGTERM);
+}
+
+std::string run_case_forwarding_sigterm(const std::string& self, const fs::path& dir, const SweepCase& c) {
+  prepare_case(dir, c);
+  const pid_t pid = spawn_case(self, dir);
+  running_case = pid;
+  if (terminated && pid > 0) kill(pid, SIGTERM);  // arrived while it was being started
+  std::string message = pid < 0 ? "cannot start " + self : wait_child(pid);
+  running_case = -1;
+  if (terminated && !message.empty()) message += " (stopped by SIGTERM; its checkpoint is kept, submit again to resume)";
+  record_end(dir, c, message);
+  return message;
+}
+
+}  // namespace
+
 int run_slurm_task(const Sweep& sw, const fs::path& out, const fs::path& cases_file, int task,
                    int per_task, const std::string& self, bool quiet) {
   const std::vector<std::string> names = read_case_list(cases_file);
@@ -20,8 +52,9 @@ int run_slurm_task(const Sweep& sw, const fs::path& out, const fs::path& cases_f
   if (task < 0 || first >= names.size())
     throw std::runtime_error("task " + std::to_string(task) + " is past the " +
                              std::to_string(names.size()) + " cases of " + cases_file.string());
+  std::signal(SIGTERM, on_sigterm);
   bool failed = false;
-  for (size_t k = first; k < std::min(names.size(), first + per_task); ++k) {
+  for (size_t k = first; k < std::min(names.size(), first + per_task) && !terminated; ++k) {
     // The case as the sweep file says now (its folder and scene written again).
     const SweepCase* c = nullptr;
     for (const auto& sc : sw.cases)
@@ -32,7 +65,7 @@ int run_slurm_task(const Sweep& sw, const fs::path& out, const fs::path& cases_f
       failed = true;
       continue;
     }
-    const std::string message = run_case(self, case_dir(out, *c), *c);
+    const std::string message = run_case_forwarding_sigterm(self, case_dir(out, *c), *c);
     failed |= !message.empty();
     if (!quiet)
       std::fprintf(
@@ -41,6 +74,7 @@ int run_slurm_task(const Sweep& sw, const fs::path& out, const fs::path& cases_f
               ? ""
               : (": " + message + ", see " + (case_dir(out, *c) / "case.log").string()).c_str());
   }
+  if (terminated) return 128 + SIGTERM;
   return failed ? 1 : 0;
 }
 

@@ -75,14 +75,6 @@ void record_end(const fs::path& dir, const SweepCase& c, const std::string& mess
     std::ofstream(dir / "failed") << message << "\n";
 }
 
-std::string run_case(const std::string& self, const fs::path& dir, const SweepCase& c) {
-  prepare_case(dir, c);
-  const pid_t pid = spawn_case(self, dir);
-  const std::string message = pid < 0 ? "cannot start " + self : wait_child(pid);
-  record_end(dir, c, message);
-  return message;
-}
-
 std::vector<CaseStatus> case_states(const Sweep& sw, const fs::path& out) {
   std::vector<CaseStatus> st(sw.cases.size());
   for (size_t i = 0; i < sw.cases.size(); ++i) {

@@ -27,14 +27,11 @@ std::string failure_of(const std::filesystem::path& dir);
 // files, which `run --resume` continues) and writes its scene.toml.
 void prepare_case(const std::filesystem::path& dir, const SweepCase& c);
 
-// Starts `self run scene.toml --out DIR --force`, logged; the pid, or -1.
+// Starts `self run scene.toml --out DIR --force --resume`, logged; the pid, or -1.
 pid_t spawn_case(const std::string& self, const std::filesystem::path& dir);
 
 // Records the end of a case: the done marker if message is empty, else the failure record.
 void record_end(const std::filesystem::path& dir, const SweepCase& c, const std::string& message);
-
-// Prepares, runs and records one case; returns the failure message (empty on success).
-std::string run_case(const std::string& self, const std::filesystem::path& dir, const SweepCase& c);
 
 // Every case's state from its folder: "done", "failed" (with its message) or "pending".
 std::vector<CaseStatus> case_states(const Sweep& sweep, const std::filesystem::path& out);

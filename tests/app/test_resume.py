@@ -1,6 +1,6 @@
 """Checkpoints and `vibrobox run --resume`: a run killed (SIGKILL) at several points leaves a data
 file that opens and holds a checkpoint, or none; resumed, it gives datasets, images and movies
-bit-identical to the uninterrupted run. Ctrl-C checkpoints and stops; a changed scene, a broken
+bit-identical to the uninterrupted run. Ctrl-C or SIGTERM checkpoints and stops; a changed scene, a broken
 partial file or an existing one on a fresh start is refused with a message.
 
 Run by CTest with Debian's /usr/bin/python3; VIBROBOX names the binary.
@@ -227,16 +227,19 @@ class Resume(unittest.TestCase):
         self.assertEqual(r.returncode, 0, r.stderr)
         self.assert_same_as_reference(out)
 
-    def test_ctrl_c_checkpoints_and_the_run_resumes(self):
-        out = os.path.join(self.tmp.name, "sigint")
-        code, err = kill_at(self.scene, out, "run (cell 1):  40%", signal.SIGINT)
-        self.assertEqual(code, 130, err)
-        self.assertIn("--resume", err)
-        self.assert_partial_files_hold_a_checkpoint(out)
-        r = vibrobox("run", self.scene, "--out", out, "--resume")
-        self.assertEqual(r.returncode, 0, r.stderr)
-        self.assertIn("resuming from checkpoint", r.stderr)
-        self.assert_same_as_reference(out)
+    def test_ctrl_c_or_sigterm_checkpoints_and_the_run_resumes(self):
+        # SIGTERM is what Slurm sends at a job's time limit.
+        for sig, code_expected in [(signal.SIGINT, 130), (signal.SIGTERM, 143)]:
+            with self.subTest(signal=sig):
+                out = os.path.join(self.tmp.name, "stopped-%d" % sig)
+                code, err = kill_at(self.scene, out, "run (cell 1):  40%", sig)
+                self.assertEqual(code, code_expected, err)
+                self.assertIn("--resume", err)
+                self.assert_partial_files_hold_a_checkpoint(out)
+                r = vibrobox("run", self.scene, "--out", out, "--resume")
+                self.assertEqual(r.returncode, 0, r.stderr)
+                self.assertIn("resuming from checkpoint", r.stderr)
+                self.assert_same_as_reference(out)
 
     def test_refusals_leave_the_partial_files_as_they_are(self):
         out = os.path.join(self.tmp.name, "refusals")

@@ -2,7 +2,8 @@
 real one-node Slurm (tests/slurm/cluster.py: munged, slurmctld, slurmd in a temporary folder,
 stopped whatever the outcome) running a small sweep through sbatch: every data file bit-identical
 to the local backend's, manifest and index complete, the cache (a second submission submits
-nothing), and a failing case shown by --status and alone resubmitted.
+nothing), a failing case shown by --status and alone resubmitted, and a task stopped by SIGTERM
+(as at a time limit) whose case the next submission resumes from its checkpoint.
 
 Run by CTest with Debian's /usr/bin/python3; VIBROBOX names the binary, SOURCE the source tree.
 """
@@ -20,6 +21,7 @@ VIBROBOX = os.environ["VIBROBOX"]
 SOURCE = os.environ["SOURCE"]
 SMALL = os.path.join(SOURCE, "tests/data/sweep/small.toml")
 ONE_FAILS = os.path.join(SOURCE, "tests/data/sweep/slurm-one-fails.toml")
+LONG = os.path.join(SOURCE, "tests/data/sweep/slurm-long.toml")
 CASES = ["BP_N100_e0.8", "BP_N200_e0.8", "ST_N100_e0.8", "ST_N200_e0.8"]
 sys.path.insert(0, os.path.join(SOURCE, "tests/slurm"))
 from cluster import SlurmCluster  # noqa: E402
@@ -201,6 +203,38 @@ class RealSlurm(unittest.TestCase):
         self.wait_for_queue()
         r = self.run_env("sweep", ONE_FAILS, "--out", out, "--status")
         self.assertIn("4 cases: 3 done, 0 running, 0 queued, 1 failed, 0 pending", r.stdout)
+
+    def test_a_task_stopped_by_sigterm_resumes_its_case(self):
+        local = os.path.join(self.tmp.name, "long-local")
+        r = vibrobox("sweep", LONG, "--out", local, "--quiet")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        out = os.path.join(self.tmp.name, "long")
+        stdout = self.submit(LONG, out)
+        array = re.search(r"submitted job array (\d+)", stdout).group(1)
+        # Once the case has checkpointed (its partial file is there), SIGTERM to the whole task.
+        partial = os.path.join(out, "cases", "long", "long.partial.h5")
+        end = time.time() + 120
+        while not os.path.exists(partial) and time.time() < end:
+            time.sleep(0.1)
+        self.assertTrue(os.path.exists(partial), "the case never checkpointed")
+        time.sleep(0.5)
+        r = subprocess.run(["scancel", "--signal=TERM", "--full", array], capture_output=True, text=True,
+                           env=self.cluster.env)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.wait_for_queue()
+        with open(os.path.join(out, "cases", "long", "case.log")) as f:
+            self.assertIn("interrupted during the run; checkpoint", f.read())
+        self.assertTrue(os.path.exists(partial))
+        r = self.run_env("sweep", LONG, "--out", out, "--status")
+        self.assertRegex(r.stdout, r"long\s+failed \(exit code 143 \(stopped by SIGTERM")
+        # Submitted again, the case resumes from its checkpoint: the local backend's bytes.
+        self.assertRegex(self.submit(LONG, out), r"1 cases in 1 tasks")
+        self.wait_for_queue()
+        with open(os.path.join(out, "cases", "long", "case.log")) as f:
+            self.assertIn("resuming from checkpoint", f.read())
+        self.assertTrue(filecmp.cmp(os.path.join(local, "cases", "long", "long.h5"),
+                                    os.path.join(out, "cases", "long", "long.h5"), shallow=False))
+        self.assertFalse(os.path.exists(partial))
 
     def partition(self, state):
         r = subprocess.run(["scontrol", "update", "PartitionName=test", "State=" + state], capture_output=True,

@@ -18,10 +18,15 @@ std::string group_name(int64_t serial) { return "s" + std::to_string(serial); }
 
 // The serials of the checkpoints under /checkpoint, ascending.
 extern "C" herr_t collect_name(hid_t, const char* name, const H5L_info_t*, void* data) {
-  auto* names = static_cast<std::vector<std::string>*>(data);
-  names->emplace_back(name);
-  return 0;
+  try {
+    static_cast<std::vector<std::string>*>(data)->emplace_back(name);
+    return 0;
+  } catch (...) {
+    return -1;  // no exception through the C library
+  }
 }
+
+constexpr const char* kNext = "next";  // a checkpoint being written, renamed s<serial> when whole
 
 std::vector<int64_t> serials(hid_t file) {
   std::vector<int64_t> out;
@@ -31,6 +36,7 @@ std::vector<int64_t> serials(hid_t file) {
   h5::check(H5Literate(g.id(), H5_INDEX_NAME, H5_ITER_INC, nullptr, collect_name, &names),
             "list the checkpoints");
   for (const std::string& n : names) {
+    if (n == kNext) continue;
     if (n.size() < 2 || n[0] != 's' || n.find_first_not_of("0123456789", 1) != std::string::npos || n.size() > 18)
       throw h5::Error("HDF5: /checkpoint/" + n + " is not a checkpoint of vibrobox");
     out.push_back(std::stoll(n.substr(1)));
@@ -56,10 +62,16 @@ void write_one(const CellRun& c, const RunProgress& p, size_t index, const Check
   const hid_t f = c.writer->file();
   if (!h5::exists(f, "/checkpoint")) h5::create_group(f, "checkpoint");
   h5::Handle g = h5::open_group(f, "/checkpoint");
-  // Later ones are from a run resumed from an earlier one; keep this one and the one before.
+  // Written whole under a temporary name first: a failure (a full disk) leaves the previous
+  // checkpoints as they were. Later ones are from a run resumed from an earlier one.
+  if (h5::exists(g.id(), kNext)) h5::delete_link(g.id(), kNext);
   for (int64_t s : serials(f))
-    if (s >= p.serial || s < p.serial - 1) h5::delete_link(g.id(), group_name(s));
-  cp.write(g.id(), group_name(p.serial));
+    if (s >= p.serial) h5::delete_link(g.id(), group_name(s));
+  cp.write(g.id(), kNext);
+  h5::move_link(g.id(), kNext, group_name(p.serial));
+  // Keep this one and the one before.
+  for (int64_t s : serials(f))
+    if (s < p.serial - 1) h5::delete_link(g.id(), group_name(s));
   h5::flush(f);
 }
 
@@ -85,29 +97,12 @@ void write_checkpoints(const std::vector<std::unique_ptr<CellRun>>& cells, const
     if (cells[i]->writer) write_one(*cells[i], progress, i, extra);
 }
 
-std::vector<sim::Checkpoint> read_checkpoints(const std::vector<std::filesystem::path>& files,
-                                              RunProgress& progress) {
-  // The serials every file holds.
-  std::vector<int64_t> common;
-  for (size_t i = 0; i < files.size(); ++i) {
-    try {
-      h5::Handle f = open_data_file(files[i].string());  // H5MD, not from a newer vibrobox
-      const std::vector<int64_t> s = serials(f.id());
-      if (s.empty()) throw std::runtime_error("it holds no checkpoint");
-      if (i == 0) common = s;
-      std::vector<int64_t> both;
-      std::set_intersection(common.begin(), common.end(), s.begin(), s.end(), std::back_inserter(both));
-      common = both;
-    } catch (const std::exception& e) {
-      std::string what = e.what();
-      if (what.rfind(files[i].string() + ": ", 0) == 0) what = what.substr(files[i].string().size() + 2);
-      throw std::runtime_error("cannot resume from " + files[i].string() + ": " + what);
-    }
-  }
-  if (common.empty())
-    throw std::runtime_error("cannot resume: the partial files " + files.front().string() +
-                             " ... hold no checkpoint in common");
-  progress.serial = common.back();
+namespace {
+
+// Checkpoint `serial` of every file, checked; fills progress.
+std::vector<sim::Checkpoint> read_serial(const std::vector<std::filesystem::path>& files, int64_t serial,
+                                         RunProgress& progress) {
+  progress.serial = serial;
   std::vector<sim::Checkpoint> out;
   for (const auto& path : files) {
     try {
@@ -133,6 +128,55 @@ std::vector<sim::Checkpoint> read_checkpoints(const std::vector<std::filesystem:
     }
   }
   return out;
+}
+
+}  // namespace
+
+std::vector<sim::Checkpoint> read_checkpoints(const std::vector<std::filesystem::path>& files,
+                                              RunProgress& progress) {
+  // The serials every file holds.
+  std::vector<int64_t> common;
+  for (size_t i = 0; i < files.size(); ++i) {
+    try {
+      h5::Handle f = open_data_file(files[i].string());  // H5MD, not from a newer vibrobox
+      const std::vector<int64_t> s = serials(f.id());
+      if (s.empty()) throw std::runtime_error("it holds no checkpoint");
+      if (i == 0) common = s;
+      std::vector<int64_t> both;
+      std::set_intersection(common.begin(), common.end(), s.begin(), s.end(), std::back_inserter(both));
+      common = both;
+    } catch (const std::exception& e) {
+      std::string what = e.what();
+      if (what.rfind(files[i].string() + ": ", 0) == 0) what = what.substr(files[i].string().size() + 2);
+      throw std::runtime_error("cannot resume from " + files[i].string() + ": " + what);
+    }
+  }
+  if (common.empty())
+    throw std::runtime_error("cannot resume: the partial files " + files.front().string() +
+                             " ... hold no checkpoint in common");
+  // The newest common one; if it cannot be read (a run killed as it flushed it), the one before.
+  std::string newest_error;
+  for (size_t k = common.size(); k-- > 0;) {
+    try {
+      return read_serial(files, common[k], progress);
+    } catch (const std::exception& e) {
+      if (newest_error.empty()) newest_error = e.what();
+    }
+  }
+  throw std::runtime_error(newest_error);
+}
+
+bool newest_checkpoint_finished(const std::filesystem::path& file) {
+  try {
+    h5::Handle f = h5::open_file(file.string());
+    const std::vector<int64_t> s = serials(f.id());
+    if (s.empty()) return false;
+    h5::Handle g = h5::open_group(f.id(), "/checkpoint");
+    const sim::Checkpoint c = sim::Checkpoint::read(g.id(), group_name(s.back()));
+    return c.integer("run.stage") == RunProgress::kRun && c.integer("cell.finished") == 1;
+  } catch (const std::exception&) {
+    return false;
+  }
 }
 
 void restore_cell(CellRun& cell, const sim::Checkpoint& c) {

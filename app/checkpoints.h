@@ -53,6 +53,10 @@ void write_checkpoints(const std::vector<std::unique_ptr<CellRun>>& cells, const
 std::vector<sim::Checkpoint> read_checkpoints(const std::vector<std::filesystem::path>& files,
                                               RunProgress& progress);
 
+// Whether the newest checkpoint of a partial file says its cell's run proper was done (false
+// when it cannot be read).
+bool newest_checkpoint_finished(const std::filesystem::path& file);
+
 // A cell's state into and out of its checkpoint; restore expects the cell's outputs attached
 // as in the run that wrote it (the same subscribers in the same order).
 void restore_cell(CellRun& cell, const sim::Checkpoint& c);

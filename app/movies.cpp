@@ -158,8 +158,6 @@ void Movies::finish(bool quiet) {
       m->encoder->finish();
     }
     m->file->commit();
-    if (segmented_)
-      for (int64_t k = 0; k < m->closed; ++k) std::filesystem::remove(m->segment(dir_, k));
     if (!quiet)
       std::fprintf(stderr, "vibrobox: wrote %s (%lld frames)\n", m->file->final_path().string().c_str(),
                    static_cast<long long>(m->frames));
@@ -212,6 +210,23 @@ bool Movies::make(const std::atomic<bool>& interrupted, bool quiet, const std::f
   return false;
 }
 
+void Movies::start_afresh() {
+  std::error_code ec;
+  for (const auto& m : movies_) {
+    const std::string prefix = m->spec->name + ".partial-";
+    for (const auto& entry : std::filesystem::directory_iterator(dir_, ec)) {
+      const std::string n = entry.path().filename().string();
+      if (n.rfind(prefix, 0) == 0 && n.ends_with(".mp4")) std::filesystem::remove(entry.path(), ec);
+    }
+  }
+}
+
+void Movies::remove_segments() {
+  if (!segmented_) return;
+  for (const auto& m : movies_)
+    for (int64_t k = 0; k < m->closed; ++k) std::filesystem::remove(m->segment(dir_, k));
+}
+
 void Movies::save(sim::Checkpoint& c) const {
   std::vector<int64_t> closed, frames;
   for (const auto& m : movies_) {
@@ -232,6 +247,8 @@ void Movies::restore(const sim::Checkpoint& c) {
   const auto& frames = c.ints("movies.frames", movies_.size());
   for (size_t i = 0; i < movies_.size(); ++i) {
     Movie& m = *movies_[i];
+    if (closed[i] < 0 || frames[i] < 0 || frames[i] > done)
+      throw std::runtime_error("checkpoint: movies.segments or movies.frames is out of range");
     m.closed = closed[i], m.frames = frames[i];
     for (int64_t k = 0; k < m.closed; ++k)
       if (!std::filesystem::exists(m.segment(dir_, k)))

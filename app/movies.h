@@ -39,6 +39,10 @@ class Movies {
   // The frames done and each movie's closed segments, into and out of a checkpoint.
   void save(sim::Checkpoint& c) const;
   void restore(const sim::Checkpoint& c);
+  // A fresh start removes the segments of an earlier run; once the movies are in place and the
+  // run's next checkpoint is written, their segments go.
+  void start_afresh();
+  void remove_segments();
 
  private:
   struct Movie;

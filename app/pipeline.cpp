@@ -53,6 +53,8 @@ struct StopSignalGuard {
 // The exit code of a run stopped by a signal: 128 + its number (130 for Ctrl-C, 143 for SIGTERM).
 int stopped_code() { return 128 + (stop_signal ? stop_signal.load() : SIGINT); }
 
+constexpr uint64_t kMaxChunk = 1 << 20;  // collisions run between two looks at the stop signal
+
 void log(bool quiet, const std::string& line) {
   if (!quiet) std::fprintf(stderr, "%s\n", line.c_str());
 }
@@ -71,7 +73,7 @@ void warm_up(CellRun& c, const std::string& tag, bool quiet) {
   const uint64_t target = c.spec.run.warmup;
   if (target == 0) return;
   Progress p("warm-up" + tag, static_cast<double>(target), quiet);
-  const uint64_t chunk = std::max<uint64_t>(1, target / 100);
+  const uint64_t chunk = std::clamp<uint64_t>(target / 100, 1, kMaxChunk);
   while (c.kernel.collisions() < target && !interrupted) {
     c.kernel.run({std::min(chunk, target - c.kernel.collisions())});
     p.update(static_cast<double>(c.kernel.collisions()));
@@ -79,14 +81,13 @@ void warm_up(CellRun& c, const std::string& tag, bool quiet) {
   p.finish();
 }
 
-// The data file (resumable when checkpointed; on resume, the partial file cut back to the
-// checkpoint's frames) and the statistics, as frame subscribers in a fixed order.
+// The data file (resumable when checkpointed) and the statistics, as frame subscribers in a
+// fixed order. The file is opened by open_writer, before the first frame.
 void attach_outputs(CellRun& c, const Scene& scene, const std::filesystem::path& dir, const std::string& stem,
-                    const RunOptions& options, bool checkpointed, const sim::Checkpoint* resume_from) {
+                    const RunOptions& options, bool checkpointed, bool resume) {
   if (!scene.data.trajectory && !scene.data.stats) return;
   const std::filesystem::path path = dir / (stem + ".h5");
-  c.data_file = checkpointed ? OutputFile::resumable(path, dir / (stem + ".partial.h5"),
-                                                     options.force || resume_from != nullptr, resume_from != nullptr)
+  c.data_file = checkpointed ? OutputFile::resumable(path, dir / (stem + ".partial.h5"), options.force, resume)
                              : std::make_unique<OutputFile>(path, options.force);
   // The parameters of this cell, flattened as for a scene of one cell, and the whole scene.
   Scene single = scene;
@@ -95,19 +96,7 @@ void attach_outputs(CellRun& c, const Scene& scene, const std::filesystem::path&
   single.multi_cell = false;
   c.header = {std::string("0.1.0"), scene.resolved_toml(), single.flattened(), c.spec.gas.box, c.spec.gas.n,
               scene.data.trajectory};
-  const sim::H5mdHeader& header = c.header;
-  const std::string file = c.data_file->temp_path().string();
-  if (resume_from) {
-    try {
-      const auto frames = static_cast<uint64_t>(resume_from->integer("cell.frames"));
-      c.writer = std::make_unique<sim::H5mdWriter>(file, header, sim::H5mdWriter::Resume{frames});
-    } catch (const std::exception& e) {
-      throw std::runtime_error("cannot resume from " + file + ": " + e.what());
-    }
-  } else {
-    c.writer = std::make_unique<sim::H5mdWriter>(file, header, checkpointed);
-  }
-  c.kernel.subscribe(snapshot_rule(c.spec.run), [w = c.writer.get()](const sim::Frame& f) { w->write(f); });
+  c.kernel.subscribe(snapshot_rule(c.spec.run), [&c](const sim::Frame& f) { c.writer->write(f); });
   if (!scene.data.stats) return;
   sim::StatsConfig config = stats_config(scene);
   config.height = c.spec.gas.box.z();
@@ -129,15 +118,18 @@ bool run_cell(CellRun& c, const std::string& tag, bool quiet, const std::functio
   const double t0 = c.start_time;
   const bool on_time = run.collisions == 0;
   Progress p("run" + tag, on_time ? *run.time : static_cast<double>(run.collisions), quiet);
-  const uint64_t chunk = std::max<uint64_t>(1, run.collisions / 200);
+  // Chunks: 1/200 of the run, at most kMaxChunk collisions (a stop signal waits for the end of
+  // one: about a second); checkpoints fall between them, so resumed runs cut the same chunks.
+  const uint64_t chunk = std::clamp<uint64_t>(run.collisions / 200, 1, kMaxChunk);
   const double dt_chunk = run.time ? *run.time / 200 : sim::kInf;
+  bool converged = false;
   while (!interrupted) {
     const uint64_t done_c = k.collisions() - c0;
     const double done_t = k.time() - t0;
     if (!on_time && done_c >= run.collisions) break;
     if (run.time && done_t >= *run.time) break;
     sim::StopRule stop;
-    if (!on_time) stop.collisions = std::min(chunk, run.collisions - done_c);
+    stop.collisions = on_time ? kMaxChunk : std::min(chunk, run.collisions - done_c);
     if (run.time) stop.time = std::min(dt_chunk, *run.time - done_t);
     k.run(stop);
     p.update(on_time ? k.time() - t0 : static_cast<double>(k.collisions() - c0));
@@ -145,13 +137,31 @@ bool run_cell(CellRun& c, const std::string& tag, bool quiet, const std::functio
         c.stats->convergence() < *run.until_converged) {
       log(quiet, "vibrobox: converged" + tag + " (" + std::to_string(c.stats->convergence()) +
                      " < " + std::to_string(*run.until_converged) + ")");
+      converged = true;  // done, even if a stop signal came during this chunk
       break;
     }
     after_chunk();
   }
-  if (interrupted) return false;
+  if (interrupted && !converged) return false;
   p.finish();
   return true;
+}
+
+// Opens the data file: a new one, or (resume) the partial file cut back to the checkpoint's
+// frames; only after the checkpoint was restored, so that a refused one leaves the file as it is.
+void open_writer(CellRun& c, bool checkpointed, const sim::Checkpoint* resume_from) {
+  if (!c.data_file) return;
+  const std::string file = c.data_file->temp_path().string();
+  if (!resume_from) {
+    c.writer = std::make_unique<sim::H5mdWriter>(file, c.header, checkpointed);
+    return;
+  }
+  try {
+    const auto frames = static_cast<uint64_t>(resume_from->integer("cell.frames"));
+    c.writer = std::make_unique<sim::H5mdWriter>(file, c.header, sim::H5mdWriter::Resume{frames});
+  } catch (const std::exception& e) {
+    throw std::runtime_error("cannot resume from " + file + ": " + e.what());
+  }
 }
 
 void finish_outputs(CellRun& c, const Scene& scene, bool quiet, bool checkpointed) {
@@ -300,8 +310,7 @@ int run_scene(const Scene& scene, const RunOptions& options) {
   }
   // The outputs and the image captures, attached as in the run a checkpoint comes from.
   for (size_t i = 0; i < cells.size(); ++i)
-    attach_outputs(*cells[i], scene, dir, cell_stem(scene, i), outputs, checkpointed,
-                   resuming ? &restored[i] : nullptr);
+    attach_outputs(*cells[i], scene, dir, cell_stem(scene, i), outputs, checkpointed, resuming);
   std::vector<sim::Kernel*> kernels;
   for (auto& c : cells) kernels.push_back(&c->kernel);
   ImageJobs images(scene, kernels, progress.t0, dir, outputs.force);
@@ -313,12 +322,15 @@ int run_scene(const Scene& scene, const RunOptions& options) {
       try {
         restore_cell(*cells[i], restored[i]);
         images.restore(restored[i], i);
-        if (movies) movies->restore(restored[i]);
+        if (movies && i == 0) movies->restore(restored[i]);
       } catch (const std::exception& e) {
         throw std::runtime_error("cannot resume from " + cells[i]->data_file->temp_path().string() + ": " + e.what());
       }
     }
+  } else if (movies) {
+    movies->start_afresh();
   }
+  for (size_t i = 0; i < cells.size(); ++i) open_writer(*cells[i], checkpointed, resuming ? &restored[i] : nullptr);
 
   // Checkpoints: now (so that the partial files exist), at the scene's interval, when interrupted.
   CheckpointClock clock(scene.checkpoint, total_collisions(cells));
@@ -351,9 +363,10 @@ int run_scene(const Scene& scene, const RunOptions& options) {
   if (movies) {
     if (!movies->make(interrupted, quiet, [&] { return clock.due(total_collisions(cells)); }, checkpoint))
       return stopped("while making the movies");
-    movies.reset();
     progress.stage = RunProgress::kRun;
     checkpoint();
+    movies->remove_segments();  // only now: until this checkpoint, a resume needs them
+    movies.reset();
   } else {
     progress.stage = RunProgress::kRun;
     if (scene.movies.empty()) log(quiet, "vibrobox: no [[movie]]: no frames rendered or encoded");

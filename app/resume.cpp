@@ -18,12 +18,27 @@ void log(bool quiet, const std::string& line) {
   if (!quiet) std::fprintf(stderr, "%s\n", line.c_str());
 }
 
+// The scene a data file was written for ("" when it cannot be read).
+std::string scene_of(const std::filesystem::path& path) {
+  try {
+    const sim::h5::Handle f = sim::h5::open_file(path.string());
+    return sim::h5::read_string_attribute(sim::h5::open_group(f.id(), "/parameters").id(), "scene");
+  } catch (const std::exception&) {
+    return "";
+  }
+}
+
 // A run killed after putting every data file in place, before removing all the partial files:
-// removes the rest. Returns false (touching nothing) unless every cell's data file is in place.
+// removes the rest. Returns false (touching nothing) unless every cell's data file is in place,
+// written for this scene, and every partial file left says its cell's run was done.
 bool finish_completed(const Scene& scene, const std::filesystem::path& dir,
                       const std::vector<std::filesystem::path>& partials, bool quiet) {
-  for (size_t i = 0; i < partials.size(); ++i)
-    if (!std::filesystem::exists(dir / (cell_stem(scene, i) + ".h5"))) return false;
+  const std::string text = scene.resolved_toml();
+  for (size_t i = 0; i < partials.size(); ++i) {
+    const std::filesystem::path final_path = dir / (cell_stem(scene, i) + ".h5");
+    if (!std::filesystem::exists(final_path) || scene_of(final_path) != text) return false;
+    if (std::filesystem::exists(partials[i]) && !newest_checkpoint_finished(partials[i])) return false;
+  }
   for (const auto& p : partials)
     if (std::filesystem::exists(p)) {
       std::filesystem::remove(p);
@@ -51,19 +66,27 @@ std::vector<sim::Checkpoint> plan_resume(const Scene& scene, const std::filesyst
     finished = true;
     return {};
   }
-  if (!std::filesystem::exists(files[0])) {
+  const auto present = std::count_if(files.begin(), files.end(), [](const auto& f) { return std::filesystem::exists(f); });
+  if (present == 0) {
     log(quiet, "vibrobox: --resume: no " + files[0].string() + ": running from the start");
     return {};
   }
+  for (const auto& f : files)
+    if (!std::filesystem::exists(f))
+      throw std::runtime_error("cannot resume: " + f.string() + " is missing while the other cells' partial files are "
+                               "there (a run killed as it made its first checkpoint?): start again with --force");
   std::vector<sim::Checkpoint> out = read_checkpoints(files, progress);
   // Read only, so that a refusal leaves the files as they are.
   const std::string text = scene.resolved_toml();
-  for (const auto& f : files)
-    if (sim::h5::read_string_attribute(sim::h5::open_group(sim::h5::open_file(f.string()).id(), "/parameters").id(),
-                                       "scene") != text)
+  for (const auto& f : files) {
+    const std::string written_for = scene_of(f);
+    if (written_for.empty())
+      throw std::runtime_error("cannot resume from " + f.string() + ": it has no /parameters scene");
+    if (written_for != text)
       throw std::runtime_error("cannot resume from " + f.string() +
                                ": it was written for another scene (resume with the scene file and --set "
                                "options it was begun with, or start again with --force)");
+  }
   log(quiet, "vibrobox: resuming from checkpoint " + std::to_string(progress.serial) + " of " + files[0].string() +
                  (progress.stage == RunProgress::kMovies ? " (making the movies)"
                                                          : " (running cell " + std::to_string(progress.cell + 1) + ")"));

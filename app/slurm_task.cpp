@@ -32,6 +32,7 @@ extern "C" void on_sigterm(int) {
 
 std::string run_case_forwarding_sigterm(const std::string& self, const fs::path& dir, const SweepCase& c) {
   prepare_case(dir, c);
+  if (terminated) return "not started (SIGTERM)";  // nothing recorded: the case stays pending
   const pid_t pid = spawn_case(self, dir);
   running_case = pid;
   if (terminated && pid > 0) kill(pid, SIGTERM);  // arrived while it was being started

@@ -24,9 +24,14 @@ struct Input {
   AVFormatContext* ctx = nullptr;
   explicit Input(const std::string& path) {
     check(avformat_open_input(&ctx, path.c_str(), nullptr, nullptr), "open " + path);
-    check(avformat_find_stream_info(ctx, nullptr), "read " + path);
-    if (ctx->nb_streams != 1 || ctx->streams[0]->codecpar->codec_id != AV_CODEC_ID_H264)
-      throw RenderError("video: " + path + " is not a movie of vibrobox (one H.264 stream)");
+    try {
+      check(avformat_find_stream_info(ctx, nullptr), "read " + path);
+      if (ctx->nb_streams != 1 || ctx->streams[0]->codecpar->codec_id != AV_CODEC_ID_H264)
+        throw RenderError("video: " + path + " is not a movie of vibrobox (one H.264 stream)");
+    } catch (...) {
+      avformat_close_input(&ctx);  // the destructor does not run for a constructor that throws
+      throw;
+    }
   }
   ~Input() { avformat_close_input(&ctx); }
   AVStream* stream() const { return ctx->streams[0]; }

@@ -143,8 +143,8 @@ class Kernel {
   void wall_event(int i, const Candidate& c);
   void cross(int i);
   void emit(Subscription& s);
-  void update_schedule();
-  void validate_restored();  // throws std::runtime_error for a state the kernel cannot be in  // the next frame due by time, and by collisions, over all subscribers
+  void update_schedule();    // the next frame due by time, and by collisions, over all subscribers
+  void validate_restored();  // throws std::runtime_error for a state the kernel cannot be in
   void rebase();
 
   GasParams gas_;

@@ -1,6 +1,7 @@
 """Checkpoints and `vibrobox run --resume`: a run killed (SIGKILL) at several points leaves a data
-file that opens and holds a checkpoint, or none; resumed, it gives datasets, images and movies
-bit-identical to the uninterrupted run. Ctrl-C or SIGTERM checkpoints and stops; a changed scene, a broken
+file that opens and holds a checkpoint, or none; resumed, it gives data files and images
+bit-identical to the uninterrupted run, and a movie with the same frames (the same bytes when the
+checkpoints fall at the same frames). Ctrl-C or SIGTERM checkpoints and stops; a changed scene, a broken
 partial file or an existing one on a fresh start is refused with a message.
 
 Run by CTest with Debian's /usr/bin/python3; VIBROBOX names the binary.
@@ -63,6 +64,25 @@ fps = 10
 size = [160, 120]
 camera = "side"
 preset = "ultrafast"
+"""
+
+
+# A run on simulated time, sampled uniformly in time, stopping once converged if it gets there.
+TIME_SCENE = """
+name = "ct"
+[gas]
+N = 300
+seed = 4
+[drive]
+law = "sine"
+[run]
+time = 3000.0
+sampling = "time"
+snapshot_dt = 2.0
+warmup = 3000
+until_converged = 0.001
+[checkpoint]
+every = 20000
 """
 
 
@@ -280,12 +300,13 @@ class Resume(unittest.TestCase):
         def last(f):
             return "checkpoint/" + sorted(f["checkpoint"], key=lambda n: int(n[1:]))[-1]
 
-        def replace(key, fn):
+        def replace(key, fn, newest_only=False):
             def change(f):
-                g = f[last(f)]
-                value = fn(g[key][()])
-                del g[key]
-                g[key] = value
+                for name in [last(f)] if newest_only else ["checkpoint/" + n for n in f["checkpoint"]]:
+                    g = f[name]
+                    value = fn(g[key][()])
+                    del g[key]
+                    g[key] = value
             return change
 
         def truncate(fraction):
@@ -297,7 +318,7 @@ class Resume(unittest.TestCase):
             "truncated": lambda: truncate(0.5),
             "truncated header": lambda: truncate(0.001),
             "no checkpoint": lambda: edit(lambda f: f.__delitem__("checkpoint")),
-            "a key missing": lambda: edit(lambda f: f[last(f)].__delitem__("kernel.v")),
+            "a key missing": lambda: edit(lambda f: [f["checkpoint/" + n].__delitem__("kernel.v") for n in f["checkpoint"]]),
             "NaN velocities": lambda: edit(replace("kernel.v", lambda v: v * float("nan"))),
             "a short array": lambda: edit(replace("kernel.r", lambda r: r[:-3])),
             "links out of range": lambda: edit(replace("kernel.grid.head", lambda h: h + 10 ** 9)),
@@ -314,17 +335,31 @@ class Resume(unittest.TestCase):
                 self.assertIn("cannot resume from", r.stderr, name)
                 self.assertIn("ck-cell", r.stderr, name)
                 self.assertEqual(len(r.stderr.strip().splitlines()), 1, r.stderr)
-        # Put back as it was, it resumes.
-        shutil.copy(good, os.path.join(out, "ck-cell2.partial.h5"))
-        r = vibrobox("run", self.scene, "--out", out, "--resume", "--quiet")
+        # The newest checkpoint unreadable (of another format), the one before is taken.
+        keep1 = os.path.join(self.tmp.name, "good1.partial.h5")
+        shutil.copy(os.path.join(out, "ck-cell1.partial.h5"), keep1)
+        edit(replace("run.format", lambda n: n + 1, newest_only=True))
+        r = vibrobox("run", self.scene, "--out", out, "--resume")
         self.assertEqual(r.returncode, 0, r.stderr)
+        with h5py.File(good, "r") as f:
+            newest = max(int(n[1:]) for n in f["checkpoint"])
+        self.assertIn("resuming from checkpoint %d " % (newest - 1), r.stderr)
+        self.assert_same_as_reference(out)
+        # Put back as it was, it resumes from the newest.
+        for n in os.listdir(out):
+            os.remove(os.path.join(out, n))
+        shutil.copy(keep1, os.path.join(out, "ck-cell1.partial.h5"))
+        shutil.copy(good, os.path.join(out, "ck-cell2.partial.h5"))
+        r = vibrobox("run", self.scene, "--out", out, "--resume")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertIn("resuming from checkpoint %d " % newest, r.stderr)
         self.assert_same_as_reference(out)
 
     def test_killed_between_putting_the_data_files_in_place(self):
-        # The state such a kill leaves: every data file in place, a partial file not yet removed.
-        # --resume removes it and simulates nothing.
+        # The state such a kill leaves: every data file in place, a partial file not yet removed
+        # (its last checkpoint made after the run). --resume removes it and simulates nothing.
         killed = os.path.join(self.tmp.name, "between-killed")
-        code, err = kill_at(self.scene, killed, "run (cell 2):  50%")
+        code, err = kill_at(self.scene, killed, "vibrobox: statistics from")
         self.assertEqual(code, -signal.SIGKILL, err)
         out = os.path.join(self.tmp.name, "between")
         shutil.copytree(self.reference, out)
@@ -348,6 +383,25 @@ class Resume(unittest.TestCase):
         self.assertEqual(r.returncode, 0, r.stderr)
         self.assertIn("running from the start", r.stderr)
         self.assert_same_as_reference(out)
+
+
+class TimeResume(unittest.TestCase):
+    def test_a_run_on_time_resumes_bit_identically(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            scene = os.path.join(tmp, "ct.toml")
+            with open(scene, "w") as f:
+                f.write(TIME_SCENE)
+            ref = os.path.join(tmp, "ref")
+            r = vibrobox("run", scene, "--out", ref, "--quiet")
+            self.assertEqual(r.returncode, 0, r.stderr)
+            for point in ["run:  30%", "run:  70%"]:
+                out = os.path.join(tmp, point[-3:-1])
+                code, err = kill_at(scene, out, point)
+                self.assertEqual(code, -signal.SIGKILL, err)
+                r = vibrobox("run", scene, "--out", out, "--resume", "--quiet")
+                self.assertEqual(r.returncode, 0, r.stderr)
+                with open(os.path.join(ref, "ct.h5"), "rb") as a, open(os.path.join(out, "ct.h5"), "rb") as b:
+                    self.assertTrue(a.read() == b.read(), point)
 
 
 class MovieResume(unittest.TestCase):

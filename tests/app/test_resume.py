@@ -19,6 +19,16 @@ import h5py
 
 VIBROBOX = os.environ["VIBROBOX"]
 
+# In the sanitizer build, LeakSanitizer's stop-the-world tracer now and then crashes as a process
+# exits ("Tracer caught signal 11 ... LeakSanitizer has encountered a fatal error", a known fault
+# of the tool: github.com/google/sanitizers/issues/1353), which this test's some 60 processes hit
+# in CI. So they run without the leak check (AddressSanitizer and UBSan stay on); the resume
+# paths are leak-checked by test_hostile.py (refusals and a full resume), test_sweep.py (a
+# resumed case) and the checkpoint tests of the gtest binary.
+ENV = dict(os.environ)
+if "ASAN_OPTIONS" in ENV:
+    ENV["ASAN_OPTIONS"] += ":detect_leaks=0"
+
 # Two cells (their files must agree on the checkpoint), trajectory, statistics with phases,
 # images taken during the run; a checkpoint every 12000 collisions over both cells.
 SCENE = """
@@ -87,7 +97,7 @@ every = 20000
 
 
 def vibrobox(*args):
-    return subprocess.run([VIBROBOX, *args], capture_output=True, text=True)
+    return subprocess.run([VIBROBOX, *args], capture_output=True, text=True, env=ENV)
 
 
 def write(path, data):
@@ -119,7 +129,7 @@ def contents(folder):
 
 def kill_at(scene, out, marker, sig=signal.SIGKILL):
     """Runs the scene and sends sig once stderr shows marker; returns (returncode, stderr)."""
-    p = subprocess.Popen([VIBROBOX, "run", scene, "--out", out], stderr=subprocess.PIPE, text=True)
+    p = subprocess.Popen([VIBROBOX, "run", scene, "--out", out], stderr=subprocess.PIPE, text=True, env=ENV)
     seen = []
     for line in p.stderr:
         seen.append(line)
@@ -204,7 +214,7 @@ class Resume(unittest.TestCase):
         for trial in range(8):
             with self.subTest(trial=trial):
                 out = os.path.join(self.tmp.name, "random-%d" % trial)
-                p = subprocess.Popen([VIBROBOX, "run", self.scene, "--out", out, "--quiet"])
+                p = subprocess.Popen([VIBROBOX, "run", self.scene, "--out", out, "--quiet"], env=ENV)
                 time.sleep(draw.uniform(0.0, 1.1 * self.seconds))
                 p.send_signal(signal.SIGKILL)
                 code = p.wait(timeout=120)
@@ -235,7 +245,7 @@ class Resume(unittest.TestCase):
         # Killed again while resumed, before and after its first new checkpoint.
         for marker in ["resuming from checkpoint", "run (cell 2):  20%"]:
             p = subprocess.Popen([VIBROBOX, "run", self.scene, "--out", out, "--resume"],
-                                 stderr=subprocess.PIPE, text=True)
+                                 stderr=subprocess.PIPE, text=True, env=ENV)
             for line in p.stderr:
                 if marker in line:
                     p.send_signal(signal.SIGKILL)

@@ -65,12 +65,13 @@ void write_one(const CellRun& c, const RunProgress& p, size_t index, const Check
   // Written whole under a temporary name first: a failure (a full disk) leaves the previous
   // checkpoints as they were. Later ones are from a run resumed from an earlier one.
   if (h5::exists(g.id(), kNext)) h5::delete_link(g.id(), kNext);
-  for (int64_t s : serials(f))
+  const std::vector<int64_t> before = serials(f);
+  for (int64_t s : before)
     if (s >= p.serial) h5::delete_link(g.id(), group_name(s));
   cp.write(g.id(), kNext);
   h5::move_link(g.id(), kNext, group_name(p.serial));
   // Keep this one and the one before.
-  for (int64_t s : serials(f))
+  for (int64_t s : before)
     if (s < p.serial - 1) h5::delete_link(g.id(), group_name(s));
   h5::flush(f);
 }

@@ -128,22 +128,18 @@ Movies::Movies(const Scene& scene, const std::vector<sim::Kernel*>& kernels, dou
 
 Movies::~Movies() = default;
 
-void Movies::open_segments() {
-  for (auto& m : movies_)
-    if (!m->encoder) {
-      const std::filesystem::path path = segmented_ ? m->segment(dir_, m->closed) : m->file->temp_path();
-      m->encoder = std::make_unique<EncoderThread>(path.string(), m->settings());
-    }
+void Movies::open_segment(Movie& m) {
+  if (m.encoder) return;
+  const std::filesystem::path path = segmented_ ? m.segment(dir_, m.closed) : m.file->temp_path();
+  m.encoder = std::make_unique<EncoderThread>(path.string(), m.settings());
 }
 
 void Movies::close_segments() {
   for (auto& m : movies_)
-    if (m->encoder) {
+    if (m->encoder) {  // opened for a frame, so never empty
       m->encoder->finish();
-      const bool any = m->encoder->frames() > 0;
       m->encoder.reset();
-      if (any) ++m->closed;
-      else std::filesystem::remove(m->segment(dir_, m->closed));
+      ++m->closed;
     }
 }
 
@@ -184,7 +180,7 @@ bool Movies::make(const std::atomic<bool>& interrupted, bool quiet, const std::f
       frames.push_back(k->frame());
     }
     const render::Picture p = picture_of(scene_, movies_[i]->spec->look, kernels_, frames, "");
-    open_segments();
+    open_segment(*movies_[i]);
     movies_[i]->encoder->push(renderer.render(p));
     ++movies_[i]->frames;
     progress.update(static_cast<double>(done_ + 1));
@@ -199,8 +195,8 @@ bool Movies::make(const std::atomic<bool>& interrupted, bool quiet, const std::f
     return false;
   }
   // Not resumable: each movie is finished with the frames it has, a valid MP4.
-  open_segments();
   for (auto& m : movies_) {
+    open_segment(*m);  // a movie not begun yet: a valid MP4 of no frames
     m->encoder->finish();
     m->file->commit();
     if (!quiet)

@@ -46,7 +46,7 @@ class Movies {
 
  private:
   struct Movie;
-  void open_segments();
+  void open_segment(Movie& m);
   void close_segments();
   void finish(bool quiet);
 

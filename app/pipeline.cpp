@@ -55,10 +55,6 @@ int stopped_code() { return 128 + (stop_signal ? stop_signal.load() : SIGINT); }
 
 constexpr uint64_t kMaxChunk = 1 << 20;  // collisions run between two looks at the stop signal
 
-void log(bool quiet, const std::string& line) {
-  if (!quiet) std::fprintf(stderr, "%s\n", line.c_str());
-}
-
 sim::SamplingRule snapshot_rule(const RunSettings& run) {
   return run.sampling == "time" ? sim::SamplingRule::time(*run.snapshot_dt)
                                 : sim::SamplingRule::collisions(run.snapshot_every);
@@ -94,7 +90,7 @@ void attach_outputs(CellRun& c, const Scene& scene, const std::filesystem::path&
   single.cells = {c.spec};
   single.gas = c.spec.gas, single.drive = c.spec.drive, single.run = c.spec.run;
   single.multi_cell = false;
-  c.header = {std::string("0.1.0"), scene.resolved_toml(), single.flattened(), c.spec.gas.box, c.spec.gas.n,
+  c.header = {std::string(kVersion), scene.resolved_toml(), single.flattened(), c.spec.gas.box, c.spec.gas.n,
               scene.data.trajectory};
   c.kernel.subscribe(snapshot_rule(c.spec.run), [&c](const sim::Frame& f) { c.writer->write(f); });
   if (!scene.data.stats) return;

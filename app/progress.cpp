@@ -7,6 +7,10 @@
 #include <cstdio>
 
 namespace app {
+
+void log(bool quiet, const std::string& line) {
+  if (!quiet) std::fprintf(stderr, "%s\n", line.c_str());
+}
 namespace {
 
 std::string format_seconds(double s) {

@@ -7,6 +7,9 @@
 
 namespace app {
 
+// One line of the run's log on stderr, unless quiet.
+void log(bool quiet, const std::string& line);
+
 class Progress {
  public:
   Progress(std::string label, double total, bool quiet);

@@ -1,9 +1,9 @@
 #include "app/resume.h"
 
 #include <algorithm>
-#include <cstdio>
 #include <stdexcept>
 
+#include "app/progress.h"
 #include "sim/hdf5.h"
 
 namespace app {
@@ -13,10 +13,6 @@ std::string cell_stem(const Scene& scene, size_t i) {
 }
 
 namespace {
-
-void log(bool quiet, const std::string& line) {
-  if (!quiet) std::fprintf(stderr, "%s\n", line.c_str());
-}
 
 // The scene a data file was written for ("" when it cannot be read).
 std::string scene_of(const std::filesystem::path& path) {

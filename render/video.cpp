@@ -7,20 +7,9 @@ extern "C" {
 #include <libswscale/swscale.h>
 }
 
-#include "render/gl_functions.h"
+#include "render/av_check.h"
 
 namespace render {
-namespace {
-
-// Every libav error becomes a RenderError with its text.
-void check(int err, const std::string& what) {
-  if (err >= 0) return;
-  char buf[AV_ERROR_MAX_STRING_SIZE] = {};
-  av_strerror(err, buf, sizeof buf);
-  throw RenderError("video: " + what + ": " + buf);
-}
-
-}  // namespace
 
 struct VideoEncoder::State {
   VideoSettings settings;
@@ -34,15 +23,15 @@ struct VideoEncoder::State {
   bool header = false, finished = false;
 
   void drain(bool flush) {
-    if (flush) check(avcodec_send_frame(codec, nullptr), "flush the encoder");
+    if (flush) av_check(avcodec_send_frame(codec, nullptr), "flush the encoder");
     while (true) {
       const int err = avcodec_receive_packet(codec, packet);
       if (err == AVERROR(EAGAIN) || err == AVERROR_EOF) return;
-      check(err, "encode");
+      av_check(err, "encode");
       if (packet->duration == 0) packet->duration = 1;  // one frame, so the last one counts too
       av_packet_rescale_ts(packet, codec->time_base, stream->time_base);
       packet->stream_index = stream->index;
-      check(av_interleaved_write_frame(format, packet), "write a packet");
+      av_check(av_interleaved_write_frame(format, packet), "write a packet");
     }
   }
 
@@ -50,7 +39,7 @@ struct VideoEncoder::State {
     if (header && !finished) {
       finished = true;
       drain(true);
-      check(av_write_trailer(format), "write the trailer");
+      av_check(av_write_trailer(format), "write the trailer");
     }
   }
 
@@ -79,7 +68,7 @@ VideoEncoder::VideoEncoder(const std::string& path, const VideoSettings& setting
     throw RenderError("video: H.264 with yuv420p needs an even width and height, not " +
                       std::to_string(settings.width) + "x" + std::to_string(settings.height));
   av_log_set_level(AV_LOG_ERROR);
-  check(avformat_alloc_output_context2(&s.format, nullptr, "mp4", path.c_str()), "set up MP4 output");
+  av_check(avformat_alloc_output_context2(&s.format, nullptr, "mp4", path.c_str()), "set up MP4 output");
   const AVCodec* h264 = avcodec_find_encoder_by_name("libx264");
   if (!h264) throw RenderError("video: this FFmpeg has no libx264 encoder (Debian: libavcodec59 with libx264)");
   s.stream = avformat_new_stream(s.format, nullptr);
@@ -92,24 +81,24 @@ VideoEncoder::VideoEncoder(const std::string& path, const VideoSettings& setting
   s.codec->pix_fmt = AV_PIX_FMT_YUV420P;
   s.codec->gop_size = 2 * settings.fps;
   if (s.format->oformat->flags & AVFMT_GLOBALHEADER) s.codec->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
-  check(av_opt_set(s.codec->priv_data, "preset", settings.preset.c_str(), 0), "set preset " + settings.preset);
-  check(av_opt_set(s.codec->priv_data, "crf", std::to_string(settings.crf).c_str(), 0), "set crf");
-  check(avcodec_open2(s.codec, h264, nullptr), "open libx264");
-  check(avcodec_parameters_from_context(s.stream->codecpar, s.codec), "copy codec parameters");
+  av_check(av_opt_set(s.codec->priv_data, "preset", settings.preset.c_str(), 0), "set preset " + settings.preset);
+  av_check(av_opt_set(s.codec->priv_data, "crf", std::to_string(settings.crf).c_str(), 0), "set crf");
+  av_check(avcodec_open2(s.codec, h264, nullptr), "open libx264");
+  av_check(avcodec_parameters_from_context(s.stream->codecpar, s.codec), "copy codec parameters");
   s.stream->time_base = s.codec->time_base;
-  check(avio_open(&s.format->pb, path.c_str(), AVIO_FLAG_WRITE), "open " + path);
+  av_check(avio_open(&s.format->pb, path.c_str(), AVIO_FLAG_WRITE), "open " + path);
   AVDictionary* options = nullptr;
   av_dict_set(&options, "movflags", "+faststart", 0);
   const int err = avformat_write_header(s.format, &options);
   av_dict_free(&options);
-  check(err, "write the MP4 header");
+  av_check(err, "write the MP4 header");
   s.header = true;
   s.frame = av_frame_alloc();
   s.packet = av_packet_alloc();
   s.frame->format = AV_PIX_FMT_YUV420P;
   s.frame->width = settings.width;
   s.frame->height = settings.height;
-  check(av_frame_get_buffer(s.frame, 0), "allocate a frame");
+  av_check(av_frame_get_buffer(s.frame, 0), "allocate a frame");
   s.sws = sws_getContext(settings.width, settings.height, AV_PIX_FMT_RGBA, settings.width, settings.height,
                          AV_PIX_FMT_YUV420P, SWS_BILINEAR, nullptr, nullptr, nullptr);
   if (!s.sws) throw RenderError("video: cannot convert RGBA to yuv420p");
@@ -122,12 +111,12 @@ void VideoEncoder::add(const Image& img) {
   if (img.width != s.settings.width || img.height != s.settings.height)
     throw RenderError("video: frame is " + std::to_string(img.width) + "x" + std::to_string(img.height) +
                       ", the movie " + std::to_string(s.settings.width) + "x" + std::to_string(s.settings.height));
-  check(av_frame_make_writable(s.frame), "make the frame writable");
+  av_check(av_frame_make_writable(s.frame), "make the frame writable");
   const uint8_t* src[1] = {img.rgba.data()};
   const int stride[1] = {img.width * 4};
   sws_scale(s.sws, src, stride, 0, img.height, s.frame->data, s.frame->linesize);
   s.frame->pts = s.count++;
-  check(avcodec_send_frame(s.codec, s.frame), "encode a frame");
+  av_check(avcodec_send_frame(s.codec, s.frame), "encode a frame");
   s.drain(false);
 }
 

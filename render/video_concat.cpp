@@ -8,24 +8,17 @@ extern "C" {
 #include <algorithm>
 #include <memory>
 
-#include "render/gl_functions.h"
+#include "render/av_check.h"
 
 namespace render {
 namespace {
 
-void check(int err, const std::string& what) {
-  if (err >= 0) return;
-  char buf[AV_ERROR_MAX_STRING_SIZE] = {};
-  av_strerror(err, buf, sizeof buf);
-  throw RenderError("video: " + what + ": " + buf);
-}
-
 struct Input {
   AVFormatContext* ctx = nullptr;
   explicit Input(const std::string& path) {
-    check(avformat_open_input(&ctx, path.c_str(), nullptr, nullptr), "open " + path);
+    av_check(avformat_open_input(&ctx, path.c_str(), nullptr, nullptr), "open " + path);
     try {
-      check(avformat_find_stream_info(ctx, nullptr), "read " + path);
+      av_check(avformat_find_stream_info(ctx, nullptr), "read " + path);
       if (ctx->nb_streams != 1 || ctx->streams[0]->codecpar->codec_id != AV_CODEC_ID_H264)
         throw RenderError("video: " + path + " is not a movie of vibrobox (one H.264 stream)");
     } catch (...) {
@@ -66,19 +59,19 @@ void concat_mp4(const std::vector<std::string>& parts, const std::string& path) 
     const AVCodecParameters* par = in.stream()->codecpar;
     if (!out.ctx) {
       // The output takes the first part's stream as it is.
-      check(avformat_alloc_output_context2(&out.ctx, nullptr, "mp4", path.c_str()), "set up MP4 output");
+      av_check(avformat_alloc_output_context2(&out.ctx, nullptr, "mp4", path.c_str()), "set up MP4 output");
       os = avformat_new_stream(out.ctx, nullptr);
       if (!os) throw RenderError("video: out of memory");
-      check(avcodec_parameters_copy(os->codecpar, par), "copy codec parameters");
+      av_check(avcodec_parameters_copy(os->codecpar, par), "copy codec parameters");
       os->codecpar->codec_tag = 0;
       os->time_base = in.stream()->time_base;
       os->avg_frame_rate = in.stream()->avg_frame_rate;
-      check(avio_open(&out.ctx->pb, path.c_str(), AVIO_FLAG_WRITE), "open " + path);
+      av_check(avio_open(&out.ctx->pb, path.c_str(), AVIO_FLAG_WRITE), "open " + path);
       AVDictionary* options = nullptr;
       av_dict_set(&options, "movflags", "+faststart", 0);
       const int err = avformat_write_header(out.ctx, &options);
       av_dict_free(&options);
-      check(err, "write the MP4 header");
+      av_check(err, "write the MP4 header");
     } else if (par->width != os->codecpar->width || par->height != os->codecpar->height) {
       throw RenderError("video: " + part + " is not of the size of the movie's first part");
     }
@@ -86,7 +79,7 @@ void concat_mp4(const std::vector<std::string>& parts, const std::string& path) 
     while (true) {
       const int err = av_read_frame(in.ctx, pkt.p);
       if (err == AVERROR_EOF) break;
-      check(err, "read " + part);
+      av_check(err, "read " + part);
       // Into the output's time base, shifted to follow the previous parts.
       av_packet_rescale_ts(pkt.p, in.stream()->time_base, os->time_base);
       if (pkt.p->pts != AV_NOPTS_VALUE) pkt.p->pts += offset;
@@ -94,11 +87,11 @@ void concat_mp4(const std::vector<std::string>& parts, const std::string& path) 
       end = std::max(end, pkt.p->pts + pkt.p->duration);
       pkt.p->stream_index = 0;
       pkt.p->pos = -1;
-      check(av_interleaved_write_frame(out.ctx, pkt.p), "write a packet to " + path);
+      av_check(av_interleaved_write_frame(out.ctx, pkt.p), "write a packet to " + path);
     }
     offset = end;
   }
-  check(av_write_trailer(out.ctx), "write the trailer of " + path);
+  av_check(av_write_trailer(out.ctx), "write the trailer of " + path);
 }
 
 }  // namespace render

@@ -201,26 +201,13 @@ std::vector<double> read_doubles(hid_t loc, const std::string& name, std::vector
 }
 
 std::vector<double> read_record(hid_t loc, const std::string& name, long index, std::vector<hsize_t>* shape) {
-  if (!exists(loc, name)) throw Error("HDF5: missing dataset " + name);
-  Handle set(check(H5Dopen2(loc, name.c_str(), H5P_DEFAULT), "open dataset " + name), H5Dclose);
-  Handle space(check(H5Dget_space(set.id()), "get space of " + name), H5Sclose);
-  const int rank = H5Sget_simple_extent_ndims(space.id());
-  if (rank < 1) throw Error("HDF5: " + name + " has no records");
-  std::vector<hsize_t> dims(rank);
-  H5Sget_simple_extent_dims(space.id(), dims.data(), nullptr);
-  if (dims[0] == 0) throw Error("HDF5: " + name + " is empty");
-  const hsize_t row = index < 0 ? dims[0] - 1 : static_cast<hsize_t>(index);
-  if (row >= dims[0]) throw Error("HDF5: " + name + " has no record " + std::to_string(index));
-  std::vector<hsize_t> start(rank, 0), count = dims;
-  start[0] = row, count[0] = 1;
-  check(H5Sselect_hyperslab(space.id(), H5S_SELECT_SET, start.data(), nullptr, count.data(), nullptr),
-        "select a record of " + name);
-  hsize_t total = 1;
-  for (int k = 1; k < rank; ++k) total *= dims[k];
-  Handle mem(check(H5Screate_simple(rank, count.data(), nullptr), "create record space"), H5Sclose);
-  std::vector<double> out(total);
-  check(H5Dread(set.id(), H5T_NATIVE_DOUBLE, mem.id(), space.id(), H5P_DEFAULT, out.data()), "read " + name);
-  if (shape) shape->assign(dims.begin() + 1, dims.end());
+  const RecordReader reader(loc, name);
+  if (reader.size() == 0) throw Error("HDF5: " + name + " is empty");
+  const hsize_t row = index < 0 ? reader.size() - 1 : static_cast<hsize_t>(index);
+  if (row >= reader.size()) throw Error("HDF5: " + name + " has no record " + std::to_string(index));
+  std::vector<double> out(reader.record_size());
+  reader.read(row, H5T_NATIVE_DOUBLE, out.data());
+  if (shape) *shape = reader.record_shape();
   return out;
 }
 

@@ -79,6 +79,7 @@ class RecordReader {
   RecordReader(hid_t loc, const std::string& name);  // throws Error when missing
   hsize_t size() const { return dims_.empty() ? 0 : dims_[0]; }
   hsize_t record_size() const;  // values per record
+  std::vector<hsize_t> record_shape() const { return {dims_.begin() + 1, dims_.end()}; }
   void read(hsize_t index, hid_t memory_type, void* out) const;
 
  private:

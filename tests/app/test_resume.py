@@ -395,15 +395,22 @@ class Resume(unittest.TestCase):
         self.assert_same_as_reference(out)
 
 
-class TimeResume(unittest.TestCase):
+class OneScene(unittest.TestCase):
+    def run_reference(self, tmp, name, text):
+        """Writes the scene into tmp and runs it uninterrupted into tmp/ref."""
+        scene = os.path.join(tmp, name + ".toml")
+        with open(scene, "w") as f:
+            f.write(text)
+        ref = os.path.join(tmp, "ref")
+        r = vibrobox("run", scene, "--out", ref, "--quiet")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        return scene, ref
+
+
+class TimeResume(OneScene):
     def test_a_run_on_time_resumes_bit_identically(self):
         with tempfile.TemporaryDirectory() as tmp:
-            scene = os.path.join(tmp, "ct.toml")
-            with open(scene, "w") as f:
-                f.write(TIME_SCENE)
-            ref = os.path.join(tmp, "ref")
-            r = vibrobox("run", scene, "--out", ref, "--quiet")
-            self.assertEqual(r.returncode, 0, r.stderr)
+            scene, ref = self.run_reference(tmp, "ct", TIME_SCENE)
             for point in ["run:  30%", "run:  70%"]:
                 out = os.path.join(tmp, point[-3:-1])
                 code, err = kill_at(scene, out, point)
@@ -414,15 +421,10 @@ class TimeResume(unittest.TestCase):
                     self.assertTrue(a.read() == b.read(), point)
 
 
-class MovieResume(unittest.TestCase):
+class MovieResume(OneScene):
     def test_a_movie_killed_midway_resumes_at_the_next_frame(self):
         with tempfile.TemporaryDirectory() as tmp:
-            scene = os.path.join(tmp, "cm.toml")
-            with open(scene, "w") as f:
-                f.write(MOVIE_SCENE)
-            ref = os.path.join(tmp, "ref")
-            r = vibrobox("run", scene, "--out", ref, "--quiet")
-            self.assertEqual(r.returncode, 0, r.stderr)
+            scene, ref = self.run_reference(tmp, "cm", MOVIE_SCENE)
             out = os.path.join(tmp, "out")
             code, err = kill_at(scene, out, "movie:  50%")
             self.assertEqual(code, -signal.SIGKILL, err)

@@ -141,12 +141,16 @@ class RealSlurm(unittest.TestCase):
         self.assertEqual(r.returncode, 0, r.stderr)
         return r.stdout
 
-    def test_sweep_through_sbatch_is_the_local_sweep(self):
-        local = os.path.join(self.tmp.name, "local")
-        r = vibrobox("sweep", SMALL, "--out", local, "--quiet")
+    def local_then_submit(self, sweep, name):
+        """The sweep run locally (the reference), then submitted: both folders and sbatch's answer."""
+        local = os.path.join(self.tmp.name, name + "-local")
+        r = vibrobox("sweep", sweep, "--out", local, "--quiet")
         self.assertEqual(r.returncode, 0, r.stderr)
-        out = os.path.join(self.tmp.name, "slurm")
-        stdout = self.submit(SMALL, out)
+        out = os.path.join(self.tmp.name, name)
+        return local, out, self.submit(sweep, out)
+
+    def test_sweep_through_sbatch_is_the_local_sweep(self):
+        local, out, stdout = self.local_then_submit(SMALL, "slurm")
         self.assertRegex(stdout, r"submitted job array \d+: 4 cases in 2 tasks")
         self.assertRegex(stdout, r"submitted assembling job \d+")
         self.wait_for_queue()
@@ -205,11 +209,7 @@ class RealSlurm(unittest.TestCase):
         self.assertIn("4 cases: 3 done, 0 running, 0 queued, 1 failed, 0 pending", r.stdout)
 
     def test_a_task_stopped_by_sigterm_resumes_its_case(self):
-        local = os.path.join(self.tmp.name, "long-local")
-        r = vibrobox("sweep", LONG, "--out", local, "--quiet")
-        self.assertEqual(r.returncode, 0, r.stderr)
-        out = os.path.join(self.tmp.name, "long")
-        stdout = self.submit(LONG, out)
+        local, out, stdout = self.local_then_submit(LONG, "long")
         array = re.search(r"submitted job array (\d+)", stdout).group(1)
         # Once the case has checkpointed (its partial file is there), SIGTERM to the whole task.
         partial = os.path.join(out, "cases", "long", "long.partial.h5")

@@ -18,15 +18,27 @@ def copy(good, out, name):
     return path
 
 
+def newer(f):
+    """As written by a newer vibrobox."""
+    g = f["h5md/creator"]
+    del g.attrs["version"]
+    g.attrs["version"] = np.bytes_("9.0.0")
+
+
+def truncated(data, out, percents, prefix):
+    """Copies of the file's bytes cut at each percentage; their names."""
+    names = []
+    for pct in percents:
+        names.append("%struncated_%02d.h5" % (prefix, pct))
+        with open(os.path.join(out, names[-1]), "wb") as f:
+            f.write(data[: len(data) * pct // 100])
+    return names
+
+
 def main(good, out):
     os.makedirs(out, exist_ok=True)
     data = open(good, "rb").read()
-    made = []
-    for pct in [0, 1, 10, 25, 50, 75, 90, 99]:
-        name = "truncated_%02d.h5" % pct
-        with open(os.path.join(out, name), "wb") as f:
-            f.write(data[: len(data) * pct // 100])
-        made.append(name)
+    made = truncated(data, out, [0, 1, 10, 25, 50, 75, 90, 99], "")
     with open(os.path.join(out, "not_hdf5.h5"), "w") as f:
         f.write("this is not a data file\n")
     made.append("not_hdf5.h5")
@@ -63,10 +75,6 @@ def main(good, out):
         v[-1, 0, 0] = np.nan
     edit("nan_positions.h5", nan_positions)
 
-    def newer(f):
-        g = f["h5md/creator"]
-        del g.attrs["version"]
-        g.attrs["version"] = np.bytes_("9.0.0")
     edit("newer_version.h5", newer)
     for name in made:
         print(name)
@@ -76,12 +84,7 @@ def partial_variants(good, out):
     """Broken copies of a good partial file, each with one thing wrong."""
     os.makedirs(out, exist_ok=True)
     data = open(good, "rb").read()
-    made = []
-    for pct in [1, 10, 50, 90, 99]:
-        name = "partial_truncated_%02d.h5" % pct
-        with open(os.path.join(out, name), "wb") as f:
-            f.write(data[: len(data) * pct // 100])
-        made.append(name)
+    made = truncated(data, out, [1, 10, 50, 90, 99], "partial_")
 
     def last(f):
         return "checkpoint/" + max(f["checkpoint"], key=lambda n: int(n[1:]))
@@ -118,10 +121,6 @@ def partial_variants(good, out):
     edit("partial_another_format.h5", replace("run.format", lambda x: x + 1))
     edit("partial_unknown_stage.h5", replace("run.stage", lambda x: x * 0 + 7))
 
-    def newer(f):
-        g = f["h5md/creator"]
-        del g.attrs["version"]
-        g.attrs["version"] = np.bytes_("9.0.0")
     edit("partial_newer_version.h5", newer)
     for name in made:
         print(name)

@@ -11,11 +11,15 @@ import random
 import shutil
 import signal
 import subprocess
+import sys
 import tempfile
 import time
 import unittest
 
 import h5py
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "data"))
+import make_hostile  # noqa: E402
 
 VIBROBOX = os.environ["VIBROBOX"]
 
@@ -320,8 +324,8 @@ class Resume(unittest.TestCase):
             return change
 
         def truncate(fraction):
-            with open(good, "rb") as f:
-                data = f.read()
+            # Of the bytes HDF5 uses: a killed run's file goes on past them (see make_hostile.py).
+            data = make_hostile.bytes_to_end_of_hdf5(good, self.tmp.name)
             write(os.path.join(out, "ck-cell2.partial.h5"), data[: int(len(data) * fraction)])
 
         cases = {

@@ -25,6 +25,20 @@ def newer(f):
     g.attrs["version"] = np.bytes_("9.0.0")
 
 
+def bytes_to_end_of_hdf5(path, out):
+    """The file's bytes up to HDF5's end of allocation. A killed run's partial file goes on past
+    it (records written after its last flush, which a resume ignores): cut there, it is still
+    whole, so truncated copies are cut from the bytes HDF5 uses (a copy opened and closed for
+    writing, which HDF5 trims to its end of allocation)."""
+    tidy = os.path.join(out, ".tidy.h5")
+    shutil.copy(path, tidy)
+    h5py.File(tidy, "r+").close()
+    with open(tidy, "rb") as f:
+        data = f.read()
+    os.remove(tidy)
+    return data
+
+
 def truncated(data, out, percents, prefix):
     """Copies of the file's bytes cut at each percentage; their names."""
     names = []
@@ -83,8 +97,7 @@ def main(good, out):
 def partial_variants(good, out):
     """Broken copies of a good partial file, each with one thing wrong."""
     os.makedirs(out, exist_ok=True)
-    data = open(good, "rb").read()
-    made = truncated(data, out, [1, 10, 50, 90, 99], "partial_")
+    made = truncated(bytes_to_end_of_hdf5(good, out), out, [1, 10, 50, 90, 99], "partial_")
 
     def last(f):
         return "checkpoint/" + max(f["checkpoint"], key=lambda n: int(n[1:]))

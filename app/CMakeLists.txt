@@ -7,6 +7,7 @@ add_library(vibrobox_app STATIC
   movies.cpp
   checkpoints.cpp
   resume.cpp
+  run_control.cpp
   resources.cpp
   output.cpp
   param_reader.cpp

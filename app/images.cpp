@@ -1,5 +1,7 @@
 #include "app/images.h"
 
+#include "app/run_control.h"
+
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
@@ -88,15 +90,15 @@ void ImageJobs::restore(const sim::Checkpoint& c, size_t cell) {
   }
 }
 
-void ImageJobs::finish(const std::vector<sim::Kernel*>& kernels, bool quiet) {
-  if (jobs_.empty()) return;
+bool ImageJobs::finish(const std::vector<sim::Kernel*>& kernels, bool quiet, const std::atomic<bool>& interrupted) {
+  if (jobs_.empty()) return true;
   // Captures still due: run those kernels on until the moment (past the end of their run).
   for (const auto& job : jobs_)
     for (size_t i = 0; i < kernels.size(); ++i)
       if (!job->cells[i].taken) {
         // A little past the moment: the capture's own time was rounded when it was scheduled.
         const double margin = 1e-9 * kernels[i]->law().period();
-        kernels[i]->run({UINT64_MAX, std::max(0.0, job->time - kernels[i]->time()) + margin});
+        if (!run_until(*kernels[i], std::max(job->time, kernels[i]->time()) + margin, interrupted, i)) return false;
       }
   std::unique_ptr<render::GlContext> context = render::make_context();
   render::Renderer renderer(*context);
@@ -117,6 +119,7 @@ void ImageJobs::finish(const std::vector<sim::Kernel*>& kernels, bool quiet) {
     job->file->commit();
     if (!quiet) std::fprintf(stderr, "vibrobox: wrote %s\n", job->file->final_path().string().c_str());
   }
+  return true;
 }
 
 }  // namespace app

@@ -3,6 +3,7 @@
 // screen and written as PNG. No GL context exists unless a scene has images.
 #pragma once
 
+#include <atomic>
 #include <filesystem>
 #include <memory>
 #include <vector>
@@ -21,8 +22,9 @@ class ImageJobs {
   ImageJobs(const Scene& scene, const std::vector<sim::Kernel*>& kernels, double t0,
             const std::filesystem::path& dir, bool force);
   ~ImageJobs();
-  // Runs on the kernels whose captures are still due, then renders and writes every image.
-  void finish(const std::vector<sim::Kernel*>& kernels, bool quiet);
+  // Runs on the kernels whose captures are still due, then renders and writes every image;
+  // false when interrupted on the way (the captures so far are in the next checkpoint).
+  bool finish(const std::vector<sim::Kernel*>& kernels, bool quiet, const std::atomic<bool>& interrupted);
   // The captures of one cell, into and out of its checkpoint.
   void save(sim::Checkpoint& c, size_t cell) const;
   void restore(const sim::Checkpoint& c, size_t cell);

@@ -1,5 +1,7 @@
 #include "app/movies.h"
 
+#include "app/run_control.h"
+
 #include <algorithm>
 #include <cmath>
 #include <condition_variable>
@@ -167,32 +169,44 @@ bool Movies::make(const std::atomic<bool>& interrupted, bool quiet, const std::f
   render::Renderer renderer(*context);
   Progress progress("movie", static_cast<double>(schedule_.size()), quiet);
   progress.update(static_cast<double>(done_));
-  for (; done_ < schedule_.size() && !interrupted; ++done_) {
-    if (segmented_ && checkpoint_due()) {
-      close_segments();
-      write_checkpoint();
+  try {
+    for (; done_ < schedule_.size() && !interrupted; ++done_) {
+      if (segmented_ && checkpoint_due()) {
+        close_segments();
+        write_checkpoint();
+      }
+      const auto& [t, i] = schedule_[done_];
+      std::vector<sim::Frame> frames;
+      bool reached = true;
+      for (size_t c = 0; c < kernels_.size() && reached; ++c) {
+        // A hair past the frame time: the schedule was computed in absolute time.
+        reached = run_until(*kernels_[c], t, interrupted, c);
+        frames.push_back(kernels_[c]->frame());
+      }
+      if (!reached) break;  // interrupted on the way: this frame is made after a resume
+      const render::Picture p = picture_of(scene_, movies_[i]->spec->look, kernels_, frames, "");
+      open_segment(*movies_[i]);
+      movies_[i]->encoder->push(renderer.render(p));
+      ++movies_[i]->frames;
+      progress.update(static_cast<double>(done_ + 1));
     }
-    const auto& [t, i] = schedule_[done_];
-    std::vector<sim::Frame> frames;
-    for (sim::Kernel* k : kernels_) {
-      // A hair past the frame time: the schedule was computed in absolute time.
-      if (t > k->time()) k->run({UINT64_MAX, t - k->time()});
-      frames.push_back(k->frame());
-    }
-    const render::Picture p = picture_of(scene_, movies_[i]->spec->look, kernels_, frames, "");
-    open_segment(*movies_[i]);
-    movies_[i]->encoder->push(renderer.render(p));
-    ++movies_[i]->frames;
-    progress.update(static_cast<double>(done_ + 1));
+  } catch (const sim::StallError&) {
+    stop(quiet, "stopped");  // the frames so far are kept as for an interrupted run
+    throw;
   }
   if (!interrupted) {
     progress.finish();
     finish(quiet);
     return true;
   }
+  stop(quiet, "interrupted");
+  return false;
+}
+
+void Movies::stop(bool quiet, const char* why) {
   if (segmented_) {
     close_segments();
-    return false;
+    return;
   }
   // Not resumable: each movie is finished with the frames it has, a valid MP4.
   for (auto& m : movies_) {
@@ -200,10 +214,9 @@ bool Movies::make(const std::atomic<bool>& interrupted, bool quiet, const std::f
     m->encoder->finish();
     m->file->commit();
     if (!quiet)
-      std::fprintf(stderr, "\nvibrobox: wrote %s (%lld frames, interrupted)\n", m->file->final_path().string().c_str(),
-                   static_cast<long long>(m->frames));
+      std::fprintf(stderr, "\nvibrobox: wrote %s (%lld frames, %s)\n", m->file->final_path().string().c_str(),
+                   static_cast<long long>(m->frames), why);
   }
-  return false;
 }
 
 void Movies::start_afresh() {

@@ -32,7 +32,8 @@ class Movies {
   // Renders and encodes the frames still to do, advancing the kernels. Between frames, calls
   // checkpoint_due(); when it says yes, closes the segments and calls write_checkpoint(). Returns
   // false when interrupted: a segmented movie then closes its segment (the run can be resumed),
-  // a single one is finished as a valid MP4 with the frames encoded so far.
+  // a single one is finished as a valid MP4 with the frames encoded so far. A stall of a kernel
+  // (sim::StallError) does the same, then goes on up.
   bool make(const std::atomic<bool>& interrupted, bool quiet, const std::function<bool()>& checkpoint_due,
             const std::function<void()>& write_checkpoint);
 
@@ -49,6 +50,7 @@ class Movies {
   void open_segment(Movie& m);
   void close_segments();
   void finish(bool quiet);
+  void stop(bool quiet, const char* why);  // interrupted or stalled: keep what was made
 
   const Scene& scene_;
   std::vector<sim::Kernel*> kernels_;

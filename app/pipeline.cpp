@@ -20,6 +20,7 @@
 #include "app/progress.h"
 #include "app/resources.h"
 #include "app/resume.h"
+#include "app/run_control.h"
 #include "sim/h5md.h"
 #include "sim/stats_io.h"
 
@@ -35,7 +36,7 @@ extern "C" void on_stop_signal(int sig) {
 }
 
 // Ctrl-C (SIGINT) and SIGTERM (what Slurm sends at a job's time limit, before SIGKILL) stop the
-// run between two chunks of work, with a checkpoint; the previous handlers come back at the end.
+// run between two chunks of work (kChunkWork: well under a second), with a checkpoint; the previous handlers come back at the end.
 struct StopSignalGuard {
   void (*previous_int)(int);
   void (*previous_term)(int);
@@ -53,7 +54,7 @@ struct StopSignalGuard {
 // The exit code of a run stopped by a signal: 128 + its number (130 for Ctrl-C, 143 for SIGTERM).
 int stopped_code() { return 128 + (stop_signal ? stop_signal.load() : SIGINT); }
 
-constexpr uint64_t kMaxChunk = 1 << 20;  // collisions run between two looks at the stop signal
+constexpr uint64_t kMaxChunk = 1 << 20;  // collisions between two convergence checks at most
 
 sim::SamplingRule snapshot_rule(const RunSettings& run) {
   return run.sampling == "time" ? sim::SamplingRule::time(*run.snapshot_dt)
@@ -71,7 +72,7 @@ void warm_up(CellRun& c, const std::string& tag, bool quiet) {
   Progress p("warm-up" + tag, static_cast<double>(target), quiet);
   const uint64_t chunk = std::clamp<uint64_t>(target / 100, 1, kMaxChunk);
   while (c.kernel.collisions() < target && !interrupted) {
-    c.kernel.run({std::min(chunk, target - c.kernel.collisions())});
+    c.kernel.run({std::min(chunk, target - c.kernel.collisions()), sim::kInf, kChunkWork});
     p.update(static_cast<double>(c.kernel.collisions()));
   }
   p.finish();
@@ -114,8 +115,9 @@ bool run_cell(CellRun& c, const std::string& tag, bool quiet, const std::functio
   const double t0 = c.start_time;
   const bool on_time = run.collisions == 0;
   Progress p("run" + tag, on_time ? *run.time : static_cast<double>(run.collisions), quiet);
-  // Chunks: 1/200 of the run, at most kMaxChunk collisions (a stop signal waits for the end of
-  // one: about a second); checkpoints fall between them, so resumed runs cut the same chunks.
+  // Chunks: 1/200 of the run, at most kMaxChunk collisions and kChunkWork of kernel work (a stop
+  // signal waits for the end of one); checkpoints fall between them, so resumed runs cut the same
+  // chunks.
   const uint64_t chunk = std::clamp<uint64_t>(run.collisions / 200, 1, kMaxChunk);
   const double dt_chunk = run.time ? *run.time / 200 : sim::kInf;
   bool converged = false;
@@ -125,8 +127,9 @@ bool run_cell(CellRun& c, const std::string& tag, bool quiet, const std::functio
     if (!on_time && done_c >= run.collisions) break;
     if (run.time && done_t >= *run.time) break;
     sim::StopRule stop;
-    stop.collisions = on_time ? kMaxChunk : std::min(chunk, run.collisions - done_c);
+    stop.collisions = on_time ? UINT64_MAX : std::min(chunk, run.collisions - done_c);
     if (run.time) stop.time = std::min(dt_chunk, *run.time - done_t);
+    stop.work = kChunkWork;
     k.run(stop);
     p.update(on_time ? k.time() - t0 : static_cast<double>(k.collisions() - c0));
     if (run.until_converged && c.stats && c.stats->samples() >= 80 &&
@@ -297,7 +300,12 @@ int run_scene(const Scene& scene, const RunOptions& options) {
   if (!resuming) {
     // Warm up every cell; the run proper, the images and the movies begin at the end.
     for (size_t i = 0; i < cells.size(); ++i) {
-      warm_up(*cells[i], cell_tag(scene, i), quiet);
+      try {
+        warm_up(*cells[i], cell_tag(scene, i), quiet);
+      } catch (const sim::StallError& e) {
+        throw std::runtime_error("stopped during the warm-up" + cell_tag(scene, i) + ": " +
+                                 stall_message(e, scene.cells[i], true) + " (nothing was recorded yet)");
+      }
       cells[i]->start_collisions = cells[i]->kernel.collisions();
       cells[i]->start_time = cells[i]->kernel.time();
       progress.t0 = std::max(progress.t0, cells[i]->kernel.time());
@@ -354,11 +362,28 @@ int run_scene(const Scene& scene, const RunOptions& options) {
     }
     return stopped_code();
   };
+  // A stall (sim/stall.h) keeps what was computed as an interruption does, then stops the run
+  // with one message: what happened, where, and the key that changes it.
+  auto stalled = [&](const sim::StallError& e, size_t i, const std::string& what) {
+    std::string kept = "no data file kept";
+    if (checkpointed) {
+      checkpoint();
+      kept = "what was computed so far is in " + cells[i]->data_file->temp_path().string() + " (checkpoint " +
+             std::to_string(progress.serial) + ")";
+    }
+    return std::runtime_error("stopped " + what + cell_tag(scene, i) + ": " + stall_message(e, scene.cells[i], false) +
+                              " (" + kept + ")");
+  };
   if (!resuming) checkpoint();
 
   if (movies) {
-    if (!movies->make(interrupted, quiet, [&] { return clock.due(total_collisions(cells)); }, checkpoint))
-      return stopped("while making the movies");
+    bool made = false;
+    try {
+      made = movies->make(interrupted, quiet, [&] { return clock.due(total_collisions(cells)); }, checkpoint);
+    } catch (const CellStallError& e) {
+      throw stalled(e, e.cell(), "while making the movies");
+    }
+    if (!made) return stopped("while making the movies");
     progress.stage = RunProgress::kRun;
     checkpoint();
     movies->remove_segments();  // only now: until this checkpoint, a resume needs them
@@ -371,11 +396,23 @@ int run_scene(const Scene& scene, const RunOptions& options) {
   for (size_t i = static_cast<size_t>(progress.cell); i < cells.size(); ++i) {
     progress.cell = static_cast<int64_t>(i);
     if (cells[i]->finished) continue;
-    if (!run_cell(*cells[i], cell_tag(scene, i), quiet, checkpoint_if_due)) return stopped("during the run");
+    bool done = false;
+    try {
+      done = run_cell(*cells[i], cell_tag(scene, i), quiet, checkpoint_if_due);
+    } catch (const sim::StallError& e) {
+      throw stalled(e, i, "during the run");
+    }
+    if (!done) return stopped("during the run");
     cells[i]->finished = true;
     checkpoint();
   }
-  images.finish(kernels, quiet);
+  bool imaged = false;
+  try {
+    imaged = images.finish(kernels, quiet, interrupted);
+  } catch (const CellStallError& e) {
+    throw stalled(e, e.cell(), "while running on to an image's moment");
+  }
+  if (!imaged) return stopped("while running on to an image's moment");
   // Every data file completed, then all put in place, then the partial files removed (a run
   // killed in between is finished by --resume: see finish_completed).
   for (auto& c : cells) finish_outputs(*c, scene, quiet, checkpointed);

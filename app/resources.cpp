@@ -27,6 +27,8 @@ void check_resources(const Scene& scene, const std::filesystem::path& dir) {
     if (scene.data.trajectory) disk += frames * (48.0 * c.gas.n + 64.0);
     // Per snapshot: 9 sums per bin, and about a fifth of the balls in some pdf bin, 3 components.
     if (scene.data.stats) memory += frames * (72.0 * scene.stats.bins + 12.0 * 0.2 * c.gas.n);
+    // The kernel: a ball's record, candidate, cell links, queue leaf and frame copy.
+    memory += 256.0 * c.gas.n;
   }
   // A checkpointed run writes its data file anew beside the partial one when it ends.
   const bool checkpointed = scene.checkpoint.enabled();
@@ -39,8 +41,9 @@ void check_resources(const Scene& scene, const std::filesystem::path& dir) {
                              " free: set data.trajectory = false, or snapshot less often (run.snapshot_every)");
   const double ram = static_cast<double>(sysconf(_SC_PHYS_PAGES)) * sysconf(_SC_PAGE_SIZE);
   if (memory > 0.8 * ram)
-    throw std::runtime_error("the statistics would hold about " + gib(memory) + " in memory and the machine has " +
-                             gib(ram) + ": snapshot less often (run.snapshot_every) or keep fewer pdf positions");
+    throw std::runtime_error("the gas and its statistics would hold about " + gib(memory) +
+                             " in memory and the machine has " + gib(ram) +
+                             ": fewer balls (gas.N), snapshot less often (run.snapshot_every) or keep fewer pdf positions");
 }
 
 }  // namespace app

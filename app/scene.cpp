@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "app/param_reader.h"
+#include "app/text.h"
 #include "sim/initial_state.h"
 
 namespace app {
@@ -101,6 +102,12 @@ void read_gas(Section& gas, Section& drive, sim::GasParams& g, sim::DriveParams&
   g.t_init = gas.number("T_init", ve > 0 ? ve * ve : 1.0, {0.0, kInf, true});
   g.tc = gas.number("tc", 1e-6, {0.0, kInf});
   g.wall_rest_speed = gas.number("wall_rest_speed", 1e-3 * (ve > 0 ? ve : 1.0), {0.0, kInf});
+  // Without the guard a ball that loses speed on every hit of a moving wall settles on it in
+  // ever shorter bounces (a Zeno cascade that never ends): refused rather than stopped later.
+  const bool moving = d.law != "thermal" && d.law != "static";
+  if (moving && g.wall_rest_speed == 0.0 && d.e_wall < 1.0)
+    gas.fail("wall_rest_speed", "must be > 0 with gas.e_wall < 1 on a moving wall (e_wall = " + fmt("%g", d.e_wall) +
+                                    "): a ball would settle on the wall in ever shorter bounces; the default is 1e-3 V_e");
   if (d.law != "thermal" && d.law != "static" && d.amplitude == 0.0)
     drive.fail("amplitude", "must be > 0 for a moving wall (use law = \"static\" for fixed walls)");
 }
@@ -116,6 +123,8 @@ void read_run(Section& r, int64_t n, double period, const std::string& quality, 
   if (n == 1 && run.collisions > 0) r.fail("collisions", "a single ball has no ball-ball collisions: use run.time");
   if (run.collisions == 0 && !run.time) r.fail("collisions", "must be > 0 unless run.time is given");
   run.warmup = r.integer("warmup", 0, 0, INT64_MAX / 2);
+  if (n == 1 && run.warmup > 0)
+    r.fail("warmup", "counts ball-ball collisions, and a single ball has none: use run.warmup = 0");
   run.sampling = r.choice("sampling", "collisions", {"collisions", "time"});
   // Default N/10, but never longer than a short run.
   const int64_t every = std::max<int64_t>(1, n / 10);
@@ -131,6 +140,8 @@ void read_run(Section& r, int64_t n, double period, const std::string& quality, 
   if (run.sampling == "time" && run.time && *run.snapshot_dt > *run.time)
     r.fail("snapshot_dt", "longer than the run (run.time)");
   run.until_converged = r.optional_number("until_converged", {0.0, kInf, true});
+  if (n == 1 && run.until_converged)
+    r.fail("until_converged", "needs ball-ball collisions, and a single ball has none: stop on run.time");
 }
 
 // One cell from its sections (each may fall back on the scene's).

@@ -17,6 +17,7 @@ add_library(vibrobox_sim STATIC
   sine.cpp
   static_wall.cpp
   stats.cpp
+  stall.cpp
   stats_io.cpp
   thermal_wall.cpp
   wall_law.cpp

@@ -39,10 +39,17 @@ struct SamplingRule {
 
 using Subscriber = std::function<void(const Frame&)>;
 
-// When Kernel::run returns, counted from the call (whichever comes first).
+// When Kernel::run returns, counted from the call (whichever comes first). Work bounds the
+// call's cost whatever the gas does: each event counts 1, each frame sent 1 + N/4 (its copy and
+// its subscribers' work), so that a caller looking at a stop signal between calls sees it soon.
+// A finite collision goal with no time limit arms the watchdog for runs that stop colliding.
 struct StopRule {
   uint64_t collisions = UINT64_MAX;
   double time = kInf;
+  uint64_t work = UINT64_MAX;
 };
+
+// Why Kernel::run returned.
+enum class RunEnd { Collisions, Time, Work };
 
 }  // namespace sim

@@ -39,8 +39,11 @@ std::vector<Vec3> lattice_positions(const Vec3& box, double z0, int n, Rng& rng)
 
 // Random sequential addition with a hash grid of unit cells for the overlap test.
 bool rsa_positions(const Vec3& box, double z0, int n, Rng& rng, std::vector<Vec3>& out) {
+  // Unit cells, or in a huge box cells large enough that there are at most max(8 n, 2^22).
+  const double volume = box.x() * box.y() * box.z(), cap = std::max(8.0 * n, 4194304.0);
+  const double size = volume > cap ? std::max(1.0, std::cbrt(volume / cap)) + kSpacing : 1.0;
   std::array<int, 3> dims{};
-  for (int a = 0; a < 3; ++a) dims[a] = std::max(1, static_cast<int>(std::floor(box[a])));
+  for (int a = 0; a < 3; ++a) dims[a] = std::max(1, static_cast<int>(std::floor(box[a] / size)));
   auto cell_index = [&](const Vec3& r, int a) {
     const double f = (a == 2 ? r[a] - z0 : r[a]) / box[a];
     return std::min(dims[a] - 1, std::max(0, static_cast<int>(f * dims[a])));
@@ -73,7 +76,7 @@ bool rsa_positions(const Vec3& box, double z0, int n, Rng& rng, std::vector<Vec3
 
 int max_balls(const Vec3& box) {
   const auto m = lattice_counts(box);
-  return m[0] * m[1] * m[2];
+  return static_cast<int>(std::min<double>(kMaxBalls, static_cast<double>(m[0]) * m[1] * m[2]));
 }
 
 std::vector<Vec3> random_positions(const Vec3& box, double z0, int n, Rng& rng) {

@@ -8,7 +8,9 @@
 
 namespace sim {
 
-// Largest N the initial placement fits in a box: a simple cubic lattice of spacing 1.001.
+// Largest N the initial placement fits in a box: a simple cubic lattice of spacing 1.001, and
+// never more than kMaxBalls.
+inline constexpr int kMaxBalls = 1 << 24;
 int max_balls(const Vec3& box);
 
 // n ball centres in [0.5, L - 0.5] along x, y and [z0 + 0.5, z0 + Lz - 0.5] along z, no two

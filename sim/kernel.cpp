@@ -14,14 +14,31 @@ namespace {
 constexpr double kMinCell = 1.0 + 1e-6;  // cells a little over one diameter: fewest pair tests
 constexpr int kRebasePeriods = 64;
 
-CellGrid make_grid(const Vec3& box, double reach) {
-  return CellGrid(Vec3(0.0, 0.0, -reach), Vec3(box.x(), box.y(), box.z() + 2.0 * reach), kMinCell);
+// At most this many cells, and 8 per ball: a huge cell of few balls gets larger cells (any size
+// over one diameter is exact) instead of a grid that does not fit in memory.
+constexpr double kMaxCells = 1 << 23;
+
+// The number of cells of side `size` along the extent (without the ghost layers).
+double cell_count(const Vec3& extent, double size) {
+  double n = 1.0;
+  for (int a = 0; a < 3; ++a) n *= std::max(1.0, std::floor(extent[a] / size));
+  return n;
+}
+
+CellGrid make_grid(const Vec3& box, double reach, int balls) {
+  const Vec3 extent(box.x(), box.y(), box.z() + 2.0 * reach);
+  const double cap = std::max(kMaxCells, 8.0 * balls);
+  double size = kMinCell;
+  // Grow the cells from the size that would give `cap` cubes until the count fits.
+  if (cell_count(extent, size) > cap) size = std::max(size, std::cbrt(extent.prod() / cap));
+  while (cell_count(extent, size) > cap) size *= 1.01;
+  return CellGrid(Vec3(0.0, 0.0, -reach), extent, size);
 }
 
 }  // namespace
 
 Kernel::Kernel(const GasParams& gas, std::unique_ptr<WallLaw> law)
-    : gas_(gas), law_(std::move(law)), rng_(gas.seed), grid_(make_grid(gas.box, law_->reach())) {
+    : gas_(gas), law_(std::move(law)), rng_(gas.seed), grid_(make_grid(gas.box, law_->reach(), gas.n)) {
   if (gas.n < 1) throw std::invalid_argument("the gas needs at least one ball");
   if (!(gas.e > 0.0 && gas.e <= 1.0)) throw std::invalid_argument("restitution e must be in (0, 1]");
   // Local time starts within the first period; epoch_ holds the whole periods.
@@ -29,6 +46,11 @@ Kernel::Kernel(const GasParams& gas, std::unique_ptr<WallLaw> law)
   epoch_ = std::floor(gas.t_start / period) * period;
   now_ = gas.t_start - epoch_;
   rebase_after_ = kRebasePeriods * period;
+  // The watchdog's spacing: 1e-12 of the time a ball at the scene's speed scale takes to cross
+  // one diameter. Real gases, even the densest, space their events far wider on average; a Zeno
+  // cascade goes below any spacing.
+  const double v_ref = std::max({std::sqrt(gas.t_init), 4.0 * law_->reach() / period, 1e-300});
+  stall_dt_ = 1e-12 / v_ref;
   // Which z layers of cells a moving wall can reach.
   const int nz = grid_.real_cells(2) + 2;
   near_lo_.assign(nz, 0);
@@ -137,11 +159,21 @@ double Kernel::Subscription::next_time() const {
   return origin + static_cast<double>(k) * step;
 }
 
-void Kernel::run(const StopRule& stop) {
+RunEnd Kernel::run(const StopRule& stop) {
   const uint64_t end = stop.collisions > UINT64_MAX - collisions_ ? UINT64_MAX
                                                                   : collisions_ + stop.collisions;
   stop_time_ = now_ + stop.time;
-  while (collisions_ < end) {
+  // A collision count as the only goal: the watchdog stops a gas that no longer collides.
+  const bool needs_collisions = stop.collisions != UINT64_MAX && stop.time == kInf;
+  const uint64_t frame_work = 1 + balls_.size() / 4;
+  uint64_t work = 0;
+  RunEnd why = RunEnd::Collisions;
+  while (true) {
+    if (collisions_ >= end) break;
+    if (work >= stop.work) {
+      why = RunEnd::Work;
+      break;
+    }
     // The earliest time-sampled frame due, if any, comes before the next event.
     const int i = queue_.top();
     const double t_event = queue_.key(i);
@@ -151,22 +183,64 @@ void Kernel::run(const StopRule& stop) {
       emit(due);
       ++due.k;
       update_schedule();
+      work += frame_work;
       continue;
+    }
+    if (t_event == kInf && stop_time_ == kInf) {
+      if (needs_collisions) stalled(Stall::Kind::NoCollisions, -1);  // nothing will ever move again
+      why = RunEnd::Time;  // nothing will happen, ever: the end of time is reached at once
+      break;
     }
     if (stop_time_ <= t_event) {
       now_ = std::max(now_, stop_time_);
+      why = RunEnd::Time;
       break;
     }
-    if (t_event == kInf) throw std::logic_error("no event left to process");
     // Invariant: events never go back in time beyond rounding.
     if (t_event < now_ - 1e-9 * (1.0 + std::abs(now_)))
       throw std::logic_error("event scheduled in the past (t = " + std::to_string(t_event) +
                              ", now = " + std::to_string(now_) + ")");
+    watch(i, t_event, needs_collisions);
     now_ = std::max(now_, t_event);
     dispatch(i);
+    ++events_;
+    ++work;
     if (now_ > rebase_after_) rebase();
   }
   stop_time_ = kInf;
+  return why;
+}
+
+void Kernel::watch(int i, double t_event, bool needs_collisions) {
+  // A Zeno cascade: kZenoEvents events in a row, each within stall_dt_ of the one before.
+  if (t_event - now_ < stall_dt_) {
+    if (streak_ == 0) streak_start_ = now_, streak_collisions_ = streak_walls_ = 0;
+    if (++streak_ >= kZenoEvents) stalled(Stall::Kind::Zeno, i);
+  } else {
+    streak_ = 0;
+  }
+  // A collision count that cannot be reached: kNoCollisionEvents events without a collision.
+  if (++since_collision_ >= kNoCollisionEvents && needs_collisions) stalled(Stall::Kind::NoCollisions, i);
+}
+
+void Kernel::stalled(Stall::Kind kind, int i) {
+  Stall s;
+  s.kind = kind;
+  s.time = time();
+  s.total_collisions = collisions_;
+  if (kind == Stall::Kind::Zeno) {
+    s.events = streak_, s.span = now_ - streak_start_;
+    s.collisions = streak_collisions_, s.wall_hits = streak_walls_;
+  } else {
+    s.events = since_collision_;
+  }
+  if (i >= 0) {
+    s.ball = i;
+    const Candidate& c = cand_[i];
+    if (c.t < cross_t_[i] && c.kind == Kind::Pair) s.partner = c.partner;
+    if (c.t < cross_t_[i] && c.kind == Kind::ZWall) s.wall = c.partner;
+  }
+  throw StallError(s);
 }
 
 void Kernel::dispatch(int i) {
@@ -215,6 +289,8 @@ void Kernel::pair_collision(int i, int j) {
     ++counters_.tc_elastic;
   }
   last_collision_[i] = last_collision_[j] = now_;
+  since_collision_ = 0;
+  streak_collisions_ += streak_ > 0;
   const Vec3 dv = (0.5 * (1.0 + e) * (a.v - b.v).dot(n)) * n;
   CollisionRecord record;
   if (observer_) record = {i, j, a.v, b.v, a.v - dv, b.v + dv, n};
@@ -239,6 +315,7 @@ void Kernel::wall_event(int i, const Candidate& c) {
   } else {
     const Side side = static_cast<Side>(c.partner);
     law_->apply(b.v, now_, side, rng_);
+    streak_walls_ += streak_ > 0;
     // The resting-contact guard (moving walls only): leave at least at wall_rest_speed.
     if (law_->reach() > 0.0) {
       const double w = law_->speed(now_);
@@ -309,6 +386,7 @@ void Kernel::rebase() {
     last_collision_[i] -= shift;
   }
   queue_.shift(shift);
+  streak_start_ -= shift;
   for (auto& s : subs_) s.origin -= shift;
   update_schedule();
   now_ -= shift;

@@ -14,6 +14,7 @@
 #include "sim/event_queue.h"
 #include "sim/frame.h"
 #include "sim/rng.h"
+#include "sim/stall.h"
 #include "sim/wall_law.h"
 
 namespace sim {
@@ -72,12 +73,14 @@ class Kernel {
   void observe_walls(std::function<void(int, Side, double, const Vec3&)> observer) {
     wall_observer_ = std::move(observer);
   }
-  // Run until the rule stops it, counted from this call.
-  void run(const StopRule& stop);
+  // Run until the rule stops it, counted from this call. Throws StallError (sim/stall.h), with
+  // the state left at the event where it was seen, when the run can no longer make progress.
+  RunEnd run(const StopRule& stop);
 
   double time() const;  // absolute
   uint64_t collisions() const { return collisions_; }
   uint64_t wall_events() const { return wall_events_; }
+  uint64_t events() const { return events_; }  // every event processed (collisions, walls, crossings, stale)
   const KernelCounters& counters() const { return counters_; }
   int size() const { return static_cast<int>(balls_.size()); }
   const WallLaw& law() const { return *law_; }
@@ -146,6 +149,8 @@ class Kernel {
   void update_schedule();    // the next frame due by time, and by collisions, over all subscribers
   void validate_restored();  // throws std::runtime_error for a state the kernel cannot be in
   void rebase();
+  void watch(int i, double t_event, bool needs_collisions);  // the stall watchdog, before event i
+  [[noreturn]] void stalled(Stall::Kind kind, int i);
 
   GasParams gas_;
   std::unique_ptr<WallLaw> law_;
@@ -170,8 +175,14 @@ class Kernel {
   double epoch_ = 0.0;         // absolute time of local time 0
   double rebase_after_ = 0.0;  // local time past which times are shifted
   double stop_time_ = kInf;    // local, during run()
-  uint64_t collisions_ = 0, wall_events_ = 0;
+  uint64_t collisions_ = 0, wall_events_ = 0, events_ = 0;
   KernelCounters counters_;
+  // The watchdog (sim/stall.h): events closer in time than stall_dt_ in a row, from local time
+  // streak_start_, and what they were; events since the last ball-ball collision.
+  double stall_dt_ = 0.0;
+  uint64_t streak_ = 0, streak_collisions_ = 0, streak_walls_ = 0;
+  double streak_start_ = 0.0;
+  uint64_t since_collision_ = 0;
 };
 
 }  // namespace sim

@@ -21,6 +21,11 @@ void Kernel::save(Checkpoint& c, const std::string& p) const {
           static_cast<int64_t>(counters_.crossings), static_cast<int64_t>(counters_.stale),
           static_cast<int64_t>(counters_.full_scans), static_cast<int64_t>(counters_.layer_scans),
           static_cast<int64_t>(counters_.tc_elastic), static_cast<int64_t>(counters_.wall_guard)});
+  // The watchdog's counts and the streak's start: a resumed run stalls where this one would.
+  c.put(p + "watch", std::vector<int64_t>{static_cast<int64_t>(events_), static_cast<int64_t>(since_collision_),
+                                          static_cast<int64_t>(streak_), static_cast<int64_t>(streak_collisions_),
+                                          static_cast<int64_t>(streak_walls_)});
+  c.put(p + "watch_time", std::vector<double>{streak_start_});
   std::vector<int64_t> rng;
   for (uint64_t w : rng_.save()) rng.push_back(std::bit_cast<int64_t>(w));
   c.put(p + "rng", rng);
@@ -96,6 +101,13 @@ void Kernel::restore(const Checkpoint& c, const std::string& p) {
   counters_ = {static_cast<uint64_t>(counts[2]), static_cast<uint64_t>(counts[3]),
                static_cast<uint64_t>(counts[4]), static_cast<uint64_t>(counts[5]),
                static_cast<uint64_t>(counts[6]), static_cast<uint64_t>(counts[7])};
+  const auto& watch = c.ints(p + "watch", 5);
+  for (int64_t w : watch)
+    if (w < 0) throw std::runtime_error("checkpoint: a watchdog count is negative");
+  events_ = watch[0], since_collision_ = watch[1], streak_ = watch[2];
+  streak_collisions_ = watch[3], streak_walls_ = watch[4];
+  streak_start_ = c.reals(p + "watch_time", 1)[0];
+  if (!std::isfinite(streak_start_)) throw std::runtime_error("checkpoint: the watchdog's time is not finite");
   std::array<uint64_t, 6> rng;
   const auto& saved = c.ints(p + "rng", 6);
   for (int k = 0; k < 6; ++k) rng[k] = std::bit_cast<uint64_t>(saved[k]);

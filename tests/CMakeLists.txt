@@ -11,6 +11,7 @@ add_executable(vibrobox_tests
   sim/test_stats.cpp
   sim/test_stats_physics.cpp
   sim/test_thermal_gas.cpp
+  sim/test_watchdog.cpp
   sim/test_wall_laws.cpp
 )
 target_link_libraries(vibrobox_tests PRIVATE vibrobox_app GTest::gtest_main)

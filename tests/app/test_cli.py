@@ -184,7 +184,7 @@ color = "speed"
             r = vibrobox("run", scene, "--out", tmp, "--set", "gas.N=20000", "--set", "run.collisions=1000000000000",
                          "--set", "run.snapshot_every=1", "--set", "data.trajectory=false")
             self.assertEqual(r.returncode, 1)
-            self.assertIn("the statistics would hold about", r.stderr)
+            self.assertIn("its statistics would hold about", r.stderr)
             self.assertEqual(os.listdir(tmp), [])  # nothing started
 
     def test_single_ball_runs_on_time(self):

@@ -142,31 +142,38 @@ namespace {
 // e = 0.1, dense: without a guard the gas collapses (collisions pile up with time standing still);
 // the TC model keeps time going, and no overlap appears. Bounded by CTest's TIMEOUT.
 TEST(Kernel, TcModelStopsInelasticCollapse) {
-  auto run = [](double tc, double* elapsed, uint64_t* elastic, double* min_distance) {
+  auto make = [](double tc) {
     sim::GasParams gas;
     gas.n = 4500;
     gas.e = 0.1;
     gas.seed = 7;
     gas.tc = tc;
     sim::DriveParams drive;
-    sim::Kernel k(gas, sim::make_wall_law(drive, gas.box.z()));
-    k.run({1500000});
-    const double t0 = k.time();
-    k.run({200000});
-    *elapsed = k.time() - t0;
-    *elastic = k.counters().tc_elastic;
-    *min_distance = k.min_pair_distance();
-    EXPECT_TRUE(k.all_inside(1e-9));
+    return sim::Kernel(gas, sim::make_wall_law(drive, gas.box.z()));
   };
-  double elapsed = 0, min_distance = 0;
-  uint64_t elastic = 0;
-  run(0.0, &elapsed, &elastic, &min_distance);
-  EXPECT_LT(elapsed, 1e-3);  // collapsed: 200 000 collisions in no time
-  EXPECT_EQ(elastic, 0u);
-  run(1e-6, &elapsed, &elastic, &min_distance);
-  EXPECT_GT(elapsed, 0.01);  // the guard lets the clock run
-  EXPECT_GT(elastic, 0u);
-  EXPECT_GE(min_distance, 1.0 - 1e-9);
+  // Without the TC model the gas collapses: collisions pile up at one instant, and the
+  // watchdog stops the run there (sim/stall.h), naming a colliding pair.
+  sim::Kernel collapsing = make(0.0);
+  try {
+    collapsing.run({1700000});
+    ADD_FAILURE() << "no collapse without the TC model";
+  } catch (const sim::StallError& e) {
+    EXPECT_EQ(e.stall().kind, sim::Stall::Kind::Zeno);
+    EXPECT_GT(e.stall().collisions, e.stall().events / 2);
+    EXPECT_GE(e.stall().partner, 0);
+    EXPECT_LT(e.stall().span, 1e-9);
+  }
+  EXPECT_EQ(collapsing.counters().tc_elastic, 0u);
+  EXPECT_TRUE(collapsing.all_inside(1e-9));
+  // With it the clock runs.
+  sim::Kernel k = make(1e-6);
+  k.run({1500000});
+  const double t0 = k.time();
+  k.run({200000});
+  EXPECT_GT(k.time() - t0, 0.01);
+  EXPECT_GT(k.counters().tc_elastic, 0u);
+  EXPECT_GE(k.min_pair_distance(), 1.0 - 1e-9);
+  EXPECT_TRUE(k.all_inside(1e-9));
 }
 
 }  // namespace

@@ -1,0 +1,31 @@
+#include "sim/stall.h"
+
+#include <cstdio>
+
+namespace sim {
+namespace {
+
+std::string format(const char* f, double x) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, f, x);
+  return buf;
+}
+
+}  // namespace
+
+std::string describe(const Stall& s) {
+  const std::string at = "t = " + format("%.10g", s.time);
+  if (s.kind == Stall::Kind::NoCollisions)
+    return "no ball-ball collision in the last " + std::to_string(s.events) + " events (" + at + ", " +
+           std::to_string(s.total_collisions) + " collisions so far): the balls no longer meet";
+  std::string where = "ball " + std::to_string(s.ball);
+  if (s.wall >= 0) where += s.wall == 0 ? " at the lower wall" : " at the upper wall";
+  if (s.partner >= 0) where += " with ball " + std::to_string(s.partner);
+  const std::string what = s.collisions >= s.wall_hits ? "inelastic collapse: ball-ball collisions ever closer in time"
+                                                       : "a ball bouncing ever lower on a wall";
+  return "Zeno cascade (" + what + "): " + std::to_string(s.events) + " events within " +
+         format("%.3g", s.span) + " of simulated time (" + std::to_string(s.collisions) + " ball-ball, " +
+         std::to_string(s.wall_hits) + " wall), " + where + ", " + at;
+}
+
+}  // namespace sim

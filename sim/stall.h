@@ -1,0 +1,46 @@
+// The kernel's watchdog: a run that can no longer make progress is stopped with a Stall, which
+// says what happened and where, instead of spinning forever. Two ways to stall:
+// - a Zeno cascade: events pile up in a vanishing span of simulated time (a ball bouncing ever
+//   lower on a wall, or a cluster collapsing inelastically), so the clock stops advancing;
+// - no collisions: a run whose goal is a number of ball-ball collisions makes none for a long
+//   stretch of events (a single ball, a gas whose balls no longer meet, a gas at rest).
+#pragma once
+
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+
+namespace sim {
+
+// Consecutive events each closer than the stall spacing to the one before: a Zeno cascade.
+inline constexpr uint64_t kZenoEvents = uint64_t{1} << 20;
+// Events without a ball-ball collision, while a collision count is the goal.
+inline constexpr uint64_t kNoCollisionEvents = uint64_t{1} << 24;
+
+struct Stall {
+  enum class Kind { Zeno, NoCollisions };
+  Kind kind = Kind::Zeno;
+  int ball = -1;             // the ball of the event where the stall was seen
+  int partner = -1;          // its partner ball at that event, or -1
+  int wall = -1;             // the z wall (0 lower, 1 upper) at that event, or -1
+  double time = 0.0;         // absolute simulated time
+  double span = 0.0;         // simulated time the stalled events spanned
+  uint64_t events = 0;       // events in the stall
+  uint64_t collisions = 0;   // of which ball-ball collisions
+  uint64_t wall_hits = 0;    // of which z-wall events
+  uint64_t total_collisions = 0;  // ball-ball collisions of the whole run so far
+};
+
+// What happened, in the words of the physics (the scene keys that change it are the caller's).
+std::string describe(const Stall& s);
+
+class StallError : public std::runtime_error {
+ public:
+  explicit StallError(const Stall& s) : std::runtime_error(describe(s)), stall_(s) {}
+  const Stall& stall() const { return stall_; }
+
+ private:
+  Stall stall_;
+};
+
+}  // namespace sim

@@ -21,7 +21,7 @@ include(GoogleTest)
 gtest_discover_tests(vibrobox_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
 # Tests written in Python run on Debian's interpreter, which has h5py and MDAnalysis.
-foreach(name cli h5md hostile outputs resume sweep)
+foreach(name cli extremes h5md hostile outputs resume sweep)
   add_test(NAME python.${name}
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/app/test_${name}.py -v)
   set_tests_properties(python.${name} PROPERTIES TIMEOUT 300

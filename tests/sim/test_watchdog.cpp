@@ -119,10 +119,17 @@ TEST(Watchdog, WorkBoundedCallsCountEventsAndChangeNoBit) {
   uint64_t frames_whole = 0, frames_cut = 0;
   whole.subscribe(sim::SamplingRule::time(0.37), [&](const sim::Frame&) { ++frames_whole; });
   cut.subscribe(sim::SamplingRule::time(0.37), [&](const sim::Frame&) { ++frames_cut; });
-  const uint64_t e0 = cut.events();
-  EXPECT_EQ(cut.run({UINT64_MAX, sim::kInf, 1000}), sim::RunEnd::Work);
-  EXPECT_LE(cut.events() - e0, 1000u);
-  EXPECT_GE(cut.events() - e0, 1000u - 1000u / (1 + 400 / 4) * (1 + 400 / 4));
+  // Frames every 1e-5 of time: a call of 10000 work units is mostly frames, each 1 + 400/4.
+  {
+    sim::Kernel busy = make(d, 400, 0.8);
+    uint64_t frames = 0;
+    busy.subscribe(sim::SamplingRule::time(1e-5), [&](const sim::Frame&) { ++frames; });
+    EXPECT_EQ(busy.run({UINT64_MAX, sim::kInf, 10000}), sim::RunEnd::Work);
+    const uint64_t work = busy.events() + frames * (1 + 400 / 4);
+    EXPECT_GT(frames, 10u);
+    EXPECT_GE(work, 10000u);
+    EXPECT_LT(work, 10000u + 1 + 400 / 4);
+  }
   whole.run({50000});
   while (cut.collisions() < 50000) cut.run({50000 - cut.collisions(), sim::kInf, 777});
   EXPECT_EQ(frames_whole, frames_cut);

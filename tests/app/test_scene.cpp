@@ -27,6 +27,16 @@ TEST(Scene, DefaultsAreThePapersCase) {
   EXPECT_EQ(s.gas.box, sim::Vec3(20, 20, 60));
 }
 
+// The guards' defaults scale with the drive: wall_rest_speed is 1e-3 V_e, tc 1e-6.
+TEST(Scene, GuardDefaultsScaleWithTheDrive) {
+  const app::Scene a = app::parse_scene("", "a.toml");
+  EXPECT_DOUBLE_EQ(a.gas.wall_rest_speed, 1e-3);
+  EXPECT_DOUBLE_EQ(a.gas.tc, 1e-6);
+  const app::Scene b = app::parse_scene("[drive]\nperiod = 2.0\namplitude = 3.0\n", "b.toml");
+  EXPECT_DOUBLE_EQ(b.drive.v_scale(), 6.0);
+  EXPECT_DOUBLE_EQ(b.gas.wall_rest_speed, 6e-3);
+}
+
 TEST(Scene, OverridesTakeTomlValuesOrBareWords) {
   const app::Scene s = app::parse_scene("[gas]\nN = 100\n", "x.toml",
                                         {"gas.N=500", "drive.law=biparabolic", "gas.e=0.9",

@@ -70,6 +70,26 @@ TEST(Renderer, BallsAtTheirProjectedCentresBackgroundElsewhere) {
   }
 }
 
+// A ball is as wide on screen as its diameter projects: the row through its centre is the
+// ball's colour over 2 r pixels (r the projected radius), background around.
+TEST(Renderer, BallDiameterInPixelsIsItsProjectedDiameter) {
+  render::Renderer renderer(context());
+  HandScene s{{Vector3d(10, 10, 30)}, {}};
+  render::Picture p = s.picture(400, 600);
+  const render::Image img = renderer.render(p);
+  const render::Camera cam = render::Renderer::cell_camera(p, 0);
+  const Eigen::Vector2d c = render::project(cam, s.r[0], 400, 600);
+  // The front view looks along x: y runs across the screen.
+  const double radius = (render::project(cam, s.r[0] + Vector3d(0, 0.5, 0), 400, 600) - c).norm();
+  ASSERT_GT(radius, 4.0);
+  const int row = static_cast<int>(c.y());
+  int width = 0;
+  // Within three radii of the centre (the cell's edges are farther).
+  for (int x = static_cast<int>(c.x() - 3 * radius); x <= static_cast<int>(c.x() + 3 * radius); ++x)
+    width += !near_color(img.pixel(x, row), {1, 1, 1}, 40);
+  EXPECT_NEAR(width, 2 * radius, 2.0);
+}
+
 TEST(Renderer, NearerBallHidesFartherOne) {
   render::Renderer renderer(context());
   // Both on the same line of sight along x (the front view looks along -x): the one at large x

@@ -191,6 +191,56 @@ TEST(WallLaws, ThermalReemissionFollowsTheFluxLaw) {
   EXPECT_LT(v.z(), 0.0);
 }
 
+// The upper wall at its own temperature T1: the same flux law, pointing down.
+TEST(WallLaws, UpperThermalWallEmitsAtT1) {
+  sim::DriveParams d;
+  d.law = "thermal";
+  d.t_lower = 1.0;
+  d.t_upper = 4.0;
+  auto w = sim::make_wall_law(d, 60.0);
+  sim::Rng rng(9);
+  const int n = 100000;
+  double vz2 = 0, vx2 = 0, vy2 = 0;
+  for (int i = 0; i < n; ++i) {
+    sim::Vec3 v(0, 0, 1);
+    w->apply(v, 0.0, Side::Upper, rng);
+    ASSERT_LT(v.z(), 0.0);
+    vz2 += v.z() * v.z() / n, vx2 += v.x() * v.x() / n, vy2 += v.y() * v.y() / n;
+  }
+  // vz^2 is exponential of mean 2 T1 (sd 2 T1); vx^2 is T1 chi^2_1 (sd sqrt(2) T1): 5 errors.
+  EXPECT_NEAR(vz2, 8.0, 5 * 8.0 / std::sqrt(n));
+  EXPECT_NEAR(vx2, 4.0, 5 * 4.0 * std::sqrt(2.0 / n));
+  EXPECT_NEAR(vy2, 4.0, 5 * 4.0 * std::sqrt(2.0 / n));
+}
+
+// Every wall that moves or not: in the wall's frame the normal speed reverses, scaled by e_w,
+// v' = (1 + e_w) w - e_w v, and the tangential components stay (PHYSICS.md, Collisions).
+TEST(WallLaws, EveryLawAppliesTheWallFrameRule) {
+  sim::Rng rng(11);
+  for (const char* name : {"static", "sawtooth", "biparabolic", "sine"}) {
+    for (double alpha : {0.5, 0.3}) {
+      sim::DriveParams d;
+      d.law = name;
+      d.asymmetry = alpha;
+      d.e_wall = 0.7;
+      auto w = sim::make_wall_law(d, 60.0);
+      for (int k = 0; k < 200; ++k) {
+        const double t = 8.0 * rng.uniform(), wall = w->speed(t);
+        for (Side side : {Side::Lower, Side::Upper}) {
+          // Approaching the wall in its frame.
+          const double rel = 0.01 + 3.0 * rng.uniform();
+          const double vz = side == Side::Lower ? wall - rel : wall + rel;
+          sim::Vec3 v(0.3, -0.2, vz);
+          w->apply(v, t, side, rng);
+          EXPECT_NEAR(v.z(), (1.0 + 0.7) * wall - 0.7 * vz, 1e-12 * (1 + std::abs(vz))) << name << " t = " << t;
+          EXPECT_EQ(v.x(), 0.3);
+          EXPECT_EQ(v.y(), -0.2);
+        }
+      }
+    }
+  }
+}
+
 }  // namespace
 
 namespace {

@@ -115,7 +115,15 @@ bool ImageJobs::finish(const std::vector<sim::Kernel*>& kernels, bool quiet, con
       cells.push_back({c.r, c.v, c.time, c.phase, c.offset, c.direction});
     }
     const render::Picture p = picture_of(scene_, spec, kernels, cells, job->moment);
-    render::write_png(job->file->temp_path().string(), renderer.render(p), text);
+    // The moment drawn, per cell: absolute time, drive phase, lab z of the lower wall.
+    render::TextChunks chunks = text;
+    std::string times, phases, offsets;
+    for (const CellState& c : cells) {
+      const std::string sep = times.empty() ? "" : ",";
+      times += sep + fmt("%.17g", c.time), phases += sep + fmt("%.17g", c.phase), offsets += sep + fmt("%.17g", c.offset);
+    }
+    chunks.insert(chunks.end(), {{"time", times}, {"phase", phases}, {"wall_offset", offsets}});
+    render::write_png(job->file->temp_path().string(), renderer.render(p), chunks);
     job->file->commit();
     if (!quiet) std::fprintf(stderr, "vibrobox: wrote %s\n", job->file->final_path().string().c_str());
   }

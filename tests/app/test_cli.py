@@ -168,6 +168,18 @@ color = "speed"
             self.assertEqual(a.size, (320, 240))
             b = Image.open(os.path.join(tmp, "pic-apogee.png"))
             self.assertNotEqual(a.tobytes(), b.tobytes())
+            # The moments drawn (text chunks): perigee at phase 0 with the wall at s = -b, apogee
+            # at the saw-tooth's 1/2 with s = +b, the given time at t = 500.
+            period = 4.0
+            for png, phase, offset in ((a, 0.0, -1.0), (b, 0.5, 1.0)):
+                t = float(png.text["time"])
+                self.assertAlmostEqual(float(png.text["phase"]) % 1.0, phase, delta=1e-9)
+                self.assertAlmostEqual(float(png.text["wall_offset"]), offset, delta=1e-9)
+                self.assertAlmostEqual((t / period) % 1.0, phase, delta=1e-9)
+            self.assertLess(float(a.text["time"]), float(b.text["time"]))
+            self.assertLess(float(b.text["time"]) - float(a.text["time"]), period)
+            late = Image.open(os.path.join(tmp, "late-t500.png"))
+            self.assertAlmostEqual(float(late.text["time"]), 500.0, delta=1e-9)
             # No image: no GL context, and the log says so.
             r = vibrobox("run", os.path.join(SOURCE, "tests/data/minimal.toml"), "--out", tmp,
                          "--set", "run.collisions=1000", "--set", "run.warmup=0")

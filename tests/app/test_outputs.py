@@ -166,6 +166,58 @@ class Movies(unittest.TestCase):
             self.assertGreater(len(coloured), 50)
             self.assertEqual(sorted(os.listdir(tmp)), ["clip.mp4", "clip.toml", "f.png"])
 
+    def test_frames_move_and_each_is_the_still_of_its_moment(self):
+        # Frame k is the gas at t0 + k dt (dt = time_per_second / fps): consecutive frames
+        # differ, and a still rendered at t_k (an [[image]] with the same look) matches frame k
+        # within the codec's loss, and matches it better than its neighbours.
+        scene = """
+name = "moving"
+[gas]
+N = 600
+[run]
+collisions = 600
+[data]
+trajectory = false
+stats = false
+[[movie]]
+name = "clip"
+duration = 1.0
+fps = 10
+time_per_second = 2.0
+size = [320, 240]
+camera = "side"
+overlay = false
+labels = false
+legend = false
+crf = 10
+preset = "ultrafast"
+[[image]]
+name = "still"
+times = [0.6]
+size = [320, 240]
+camera = "side"
+overlay = false
+labels = false
+legend = false
+"""
+        import numpy as np
+        with tempfile.TemporaryDirectory() as tmp:
+            path = os.path.join(tmp, "moving.toml")
+            with open(path, "w") as f:
+                f.write(scene)
+            r = vibrobox("run", path, "--out", tmp, "--quiet")
+            self.assertEqual(r.returncode, 0, r.stderr)
+            subprocess.run(["ffmpeg", "-v", "error", "-i", os.path.join(tmp, "clip.mp4"),
+                            os.path.join(tmp, "f%02d.png")], check=True)
+            frames = [np.asarray(Image.open(os.path.join(tmp, "f%02d.png" % (k + 1))).convert("RGB"), dtype=float)
+                      for k in range(10)]
+            for a, b in zip(frames, frames[1:]):
+                self.assertGreater(np.abs(a - b).mean(), 0.5)  # the gas moves between frames
+            still = np.asarray(Image.open(os.path.join(tmp, "still-t0.6.png")).convert("RGB"), dtype=float)
+            diff = [np.abs(f - still).mean() for f in frames]
+            self.assertEqual(int(np.argmin(diff)), 3)  # t = 0.6 is frame 3 (0, 0.2, 0.4, 0.6, ...)
+            self.assertLess(diff[3], 0.5 * min(diff[2], diff[4]))
+
     def test_odd_size_is_refused(self):
         with tempfile.TemporaryDirectory() as tmp:
             path = os.path.join(tmp, "clip.toml")

@@ -1,5 +1,6 @@
 #include "app/scene.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -63,16 +64,21 @@ void apply_override(toml::table& root, const std::string& assignment) {
   while (std::getline(parts, part, '.')) path.push_back(part);
   if (path.empty() || key.back() == '.') throw SceneError(where + ": empty key component in " + key);
   const toml::node& value = *parsed.get("v");
-  assign(root, path, 0, value, where);
-  // In a scene of several cells, gas.N sets every cell, also those that set it themselves.
+  // In a scene of several cells, gas.N sets every cell: those that set it themselves, and the
+  // scene's [gas] for those that fall back on it (not when none does: it would be unused).
   toml::array* cells = root.get("cell") ? root.get("cell")->as_array() : nullptr;
   const bool per_cell = path.size() >= 2 && (path[0] == "gas" || path[0] == "drive" || path[0] == "run");
+  auto sets_it = [&](toml::node& c) {
+    const toml::table* t = c.as_table();
+    const toml::node* sub = t ? t->get(path[0]) : nullptr;
+    return sub && sub->is_table() && sub->as_table()->get(path[1]);
+  };
+  const bool every_cell_sets_it = cells && per_cell && !cells->empty() &&
+                                  std::all_of(cells->begin(), cells->end(), sets_it);
+  if (!every_cell_sets_it) assign(root, path, 0, value, where);
   if (cells && per_cell)
     for (auto& c : *cells)
-      if (toml::table* t = c.as_table()) {
-        toml::node* sub = t->get(path[0]);
-        if (sub && sub->is_table() && sub->as_table()->get(path[1])) assign(*t, path, 0, value, where);
-      }
+      if (sets_it(c)) assign(*c.as_table(), path, 0, value, where);
 }
 
 std::string default_name(const std::string& file) {

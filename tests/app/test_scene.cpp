@@ -37,6 +37,27 @@ TEST(Scene, GuardDefaultsScaleWithTheDrive) {
   EXPECT_DOUBLE_EQ(b.gas.wall_rest_speed, 6e-3);
 }
 
+// --set in a scene of several cells: a scene-wide key sets every cell, whether the cells set it
+// themselves or fall back on the scene's table; cell.K.key sets one (the README's claim).
+TEST(Scene, SetInAMultiCellSceneSetsEveryCellOrOne) {
+  const std::string fig1 = std::string(VIBROBOX_SOURCE_DIR) + "/scenes/fig1.toml";
+  const app::Scene all = app::load_scene(fig1, {"gas.N=500", "gas.e=0.5"});
+  ASSERT_EQ(all.cells.size(), 3u);
+  for (const auto& c : all.cells) {
+    EXPECT_EQ(c.gas.n, 500);
+    EXPECT_DOUBLE_EQ(c.gas.e, 0.5);
+  }
+  const app::Scene one = app::load_scene(fig1, {"cell.2.gas.N=700"});
+  EXPECT_EQ(one.cells[0].gas.n, 1200);
+  EXPECT_EQ(one.cells[1].gas.n, 700);
+  EXPECT_EQ(one.cells[2].gas.n, 400);
+  // One cell sets N, the other falls back on [gas].
+  const std::string mixed = "[gas]\nN = 100\n[run]\ncollisions = 100\n[[cell]]\ngas.N = 200\n[[cell]]\nlabel = \"b\"\n";
+  const app::Scene m = app::parse_scene(mixed, "m.toml", {"gas.N=300"});
+  EXPECT_EQ(m.cells[0].gas.n, 300);
+  EXPECT_EQ(m.cells[1].gas.n, 300);
+}
+
 TEST(Scene, OverridesTakeTomlValuesOrBareWords) {
   const app::Scene s = app::parse_scene("[gas]\nN = 100\n", "x.toml",
                                         {"gas.N=500", "drive.law=biparabolic", "gas.e=0.9",

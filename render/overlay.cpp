@@ -88,11 +88,39 @@ void labels(cairo_t* cr, const Picture& p) {
   }
 }
 
-void legend(cairo_t* cr, const Picture& p) {
+// The size of the bottom band's parts: a tenth of the picture's height, or of its width in a
+// portrait picture (a legend as tall as a tenth of a tall thin picture would not fit across).
+double bottom_scale(const Picture& p) { return 0.10 * std::min(p.height, p.width); }
+
+// The legend's bar: where it starts and how wide it is; the title sits left of it.
+struct LegendBox {
+  double x0, w;
+};
+
+// The title's width and the room the bar's first tick label takes left of the bar.
+double legend_left_margin(cairo_t* cr, const Picture& p) {
+  const double band = bottom_scale(p);
+  set_font(cr, band * 0.22, false);
+  cairo_text_extents_t e;
+  cairo_text_extents(cr, p.style.legend_title.c_str(), &e);
+  return e.width + band * 0.25;
+}
+
+// Centred when alone; else at the right edge, narrowed so that its title clears `left` (the end
+// of the text and the phase inset), down to half its width.
+LegendBox legend_box(cairo_t* cr, const Picture& p, double left) {
+  const double band = bottom_scale(p);
+  double w = std::min(p.width * 0.4, band * 7.0);
+  if (p.text.empty()) return {(p.width - w) / 2, w};
+  const double right = p.width - band * 0.5, room = right - left - legend_left_margin(cr, p);
+  w = std::max(0.5 * w, std::min(w, room));
+  return {right - w, w};
+}
+
+void legend(cairo_t* cr, const Picture& p, const LegendBox& box) {
   const Style& s = p.style;
-  const double band = p.height * 0.10;
-  const double w = std::min(p.width * 0.4, band * 7.0), h = band * 0.22;
-  const double x0 = p.text.empty() ? (p.width - w) / 2 : p.width - w - band * 0.5;
+  const double band = bottom_scale(p);
+  const double w = box.w, h = band * 0.22, x0 = box.x0;
   const double y0 = p.height - band * 0.72;
   cairo_pattern_t* grad = cairo_pattern_create_linear(x0, 0, x0 + w, 0);
   for (int k = 0; k <= 16; ++k) {
@@ -125,28 +153,50 @@ void legend(cairo_t* cr, const Picture& p) {
   cairo_show_text(cr, s.legend_title.c_str());
 }
 
-// Lines of text in the bottom-left corner, clear of the cells (their band is kept free when a
-// legend or text is drawn).
-double text_lines(cairo_t* cr, const Picture& p) {
-  const double size = std::max(9.0, p.height * 0.022);
+// The width the lines of text take at a font size.
+double text_width(cairo_t* cr, const Picture& p, double size) {
   set_font(cr, size, false);
-  cairo_set_source_rgb(cr, 0.15, 0.15, 0.15);
-  double y = p.height - size * (0.5 + 1.3 * (p.text.size() - 1));
   double right = 0;
   for (const auto& line : p.text) {
-    cairo_move_to(cr, size * 0.6, y);
-    cairo_show_text(cr, line.c_str());
     cairo_text_extents_t e;
     cairo_text_extents(cr, line.c_str(), &e);
     right = std::max(right, size * 0.6 + e.x_advance);
+  }
+  return right;
+}
+
+// The text's font size: 2.2% of the height (9 px at least), smaller where the lines would
+// reach past half the width beside a legend (6 px at least).
+double text_size(cairo_t* cr, const Picture& p) {
+  const double size = std::max(9.0, p.height * 0.022);
+  const bool legend = p.style.legend && p.style.color_by != "uniform";
+  const double right = text_width(cr, p, size);
+  if (!legend || right <= 0.5 * p.width) return size;
+  return std::max(6.0, size * 0.5 * p.width / right);
+}
+
+// Where the lines of text of the bottom-left corner end.
+double text_right(cairo_t* cr, const Picture& p) {
+  return p.text.empty() ? 0.0 : text_width(cr, p, text_size(cr, p));
+}
+
+// Lines of text in the bottom-left corner, clear of the cells (their band is kept free when a
+// legend or text is drawn).
+void text_lines(cairo_t* cr, const Picture& p) {
+  const double size = text_size(cr, p);
+  set_font(cr, size, false);
+  cairo_set_source_rgb(cr, 0.15, 0.15, 0.15);
+  double y = p.height - size * (0.5 + 1.3 * (p.text.size() - 1));
+  for (const auto& line : p.text) {
+    cairo_move_to(cr, size * 0.6, y);
+    cairo_show_text(cr, line.c_str());
     y += size * 1.3;
   }
-  return right;  // where the text ends
 }
 
 // A small plot of the drive over one period with a dot at the present phase, right of the text.
 void phase_indicator(cairo_t* cr, const Picture& p, double x0) {
-  const double band = p.height * 0.10, w = band * 1.6, h = band * 0.6;
+  const double band = bottom_scale(p), w = band * 1.6, h = band * 0.6;
   const double y0 = p.height - band * 0.8;
   cairo_set_source_rgb(cr, 0.6, 0.6, 0.6);
   cairo_set_line_width(cr, 1.0);
@@ -168,14 +218,47 @@ void phase_indicator(cairo_t* cr, const Picture& p, double x0) {
   cairo_fill(cr);
 }
 
+// Text at the left, then the phase inset, then the legend, none over another: the legend
+// narrows to clear the inset, and the inset is left out where even that leaves no room (the
+// phase is in the text too).
+BottomLayout layout(cairo_t* cr, const Picture& p) {
+  const double band = bottom_scale(p), gap = band * 0.3;
+  BottomLayout out;
+  out.text_right = text_right(cr, p);
+  out.inset = p.phase >= 0 && p.drive_curve.size() >= 2;
+  out.inset_x0 = out.text_right + gap;
+  out.inset_x1 = out.inset_x0 + band * 1.6;
+  out.legend = p.style.legend && p.style.color_by != "uniform";
+  if (!out.legend) return out;
+  // The first tick label reaches about a quarter band left of the bar.
+  const double tick = band * 0.25, margin = legend_left_margin(cr, p);
+  LegendBox box = legend_box(cr, p, (out.inset ? out.inset_x1 : out.text_right) + gap + tick);
+  if (out.inset && box.x0 - margin - tick < out.inset_x1 + gap) {
+    out.inset = false;
+    box = legend_box(cr, p, out.text_right + gap + tick);
+  }
+  out.legend_x0 = box.x0, out.legend_x1 = box.x0 + box.w;
+  out.legend_left = box.x0 - margin - tick;
+  return out;
+}
+
 void bottom_band(cairo_t* cr, const Picture& p) {
-  if (p.style.legend && p.style.color_by != "uniform") legend(cr, p);
-  double right = 0;
-  if (!p.text.empty()) right = text_lines(cr, p);
-  if (p.phase >= 0 && p.drive_curve.size() >= 2) phase_indicator(cr, p, right + p.height * 0.03);
+  const BottomLayout l = layout(cr, p);
+  if (l.legend) legend(cr, p, {l.legend_x0, l.legend_x1 - l.legend_x0});
+  if (!p.text.empty()) text_lines(cr, p);
+  if (l.inset) phase_indicator(cr, p, l.inset_x0);
 }
 
 }  // namespace
+
+BottomLayout bottom_layout(const Picture& p) {
+  cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, 1, 1);
+  cairo_t* cr = cairo_create(surface);
+  const BottomLayout l = layout(cr, p);
+  cairo_destroy(cr);
+  cairo_surface_destroy(surface);
+  return l;
+}
 
 void draw_overlays(Image& img, const Picture& p) {
   if (p.cells.empty()) return;

@@ -9,4 +9,16 @@ namespace render {
 
 void draw_overlays(Image& image, const Picture& picture);
 
+// Where the bottom band puts its parts, left to right (pixels): the text lines end at
+// text_right; the drive-phase inset spans [inset_x0, inset_x1] when drawn; the legend, title and
+// first tick label included, spans [legend_left, legend_x1] (its bar from legend_x0).
+struct BottomLayout {
+  double text_right = 0;
+  bool inset = false;
+  double inset_x0 = 0, inset_x1 = 0;
+  bool legend = false;
+  double legend_left = 0, legend_x0 = 0, legend_x1 = 0;
+};
+BottomLayout bottom_layout(const Picture& picture);
+
 }  // namespace render

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <iterator>
 
+#include "render/overlay.h"
 #include "render/renderer.h"
 
 namespace {
@@ -162,6 +163,34 @@ TEST(Renderer, RefusesImpossibleSizes) {
   HandScene s{{Vector3d(10, 10, 30)}, {}};
   render::Picture p = s.picture(100000, 100);
   EXPECT_THROW(renderer.render(p), render::RenderError);
+}
+
+}  // namespace
+
+namespace {
+
+// The bottom band at any size: the text, the drive-phase inset and the legend (its title and
+// first tick label included) side by side, none over another, all inside the picture. At
+// 900x1000 the inset used to be drawn over the legend's title and its -2 tick.
+TEST(Overlay, BottomBandPartsNeverOverlap) {
+  for (const auto& [w, h] : std::vector<std::pair<int, int>>{
+           {900, 1000}, {320, 240}, {1280, 720}, {1920, 1080}, {1500, 1200}, {600, 1200}, {300, 900}}) {
+    render::Picture p;
+    p.width = w, p.height = h;
+    p.text = {"t = 2.00   phase 0.50 (apogee)", "e = 0.8   sawtooth   V_e = 1"};
+    p.phase = 0.5;
+    p.drive_curve = {-1, 0, 1, 0, -1};
+    p.style.legend_title = "V_z";
+    const render::BottomLayout l = render::bottom_layout(p);
+    ASSERT_TRUE(l.legend);
+    EXPECT_LE(l.legend_x1, w) << w << "x" << h;
+    if (l.inset) {
+      EXPECT_GE(l.inset_x0, l.text_right) << w << "x" << h;
+      EXPECT_LE(l.inset_x1, l.legend_left) << w << "x" << h;
+    }
+    if (w >= 900) EXPECT_TRUE(l.inset) << w << "x" << h;  // room enough for all three
+    EXPECT_GE(l.legend_left, l.text_right) << w << "x" << h;
+  }
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 add_executable(vibrobox_tests
   render/test_plot.cpp
   render/test_renderer.cpp
+  app/test_figures.cpp
   app/test_scene.cpp
   sim/test_checkpoint.cpp
   sim/test_event_queue.cpp

@@ -140,3 +140,32 @@ TEST(Plot, LogAxisSkipsZerosAndNaNsAndEmptyPanelsSayNoData) {
 }
 
 }  // namespace
+
+namespace {
+
+// The plot area maps its tick range onto its rectangle: linearly, or by decades on a log axis
+// (y down on screen), independently of how the curves use it.
+TEST(Plot, AxesMapTheirRangeLinearlyOrByDecades) {
+  render::Figure f;
+  render::Panel p;
+  render::Series s;
+  s.x = {-3, 1, 5}, s.y = {1e-3, 1e-1, 10};
+  p.series = {s};
+  p.y.log = true;
+  f.panels = {p};
+  const render::PlotArea a = render::plot_area(f, 0);
+  ASSERT_TRUE(a.ylog);
+  ASSERT_FALSE(a.xlog);
+  EXPECT_NEAR(a.map_x(a.xt.lo), a.x0, 1e-9);
+  EXPECT_NEAR(a.map_x(a.xt.hi), a.x1, 1e-9);
+  EXPECT_NEAR(a.map_x(0.5 * (a.xt.lo + a.xt.hi)), 0.5 * (a.x0 + a.x1), 1e-9);
+  EXPECT_NEAR(a.map_y(a.yt.lo), a.y1, 1e-9);  // the bottom
+  EXPECT_NEAR(a.map_y(a.yt.hi), a.y0, 1e-9);
+  EXPECT_NEAR(a.map_y(std::sqrt(a.yt.lo * a.yt.hi)), 0.5 * (a.y0 + a.y1), 1e-9);  // decades evenly
+  EXPECT_LE(a.yt.lo, 1e-3);
+  EXPECT_GE(a.yt.hi, 10.0);
+  EXPECT_LT(a.x0, a.x1);
+  EXPECT_LT(a.y0, a.y1);
+}
+
+}  // namespace

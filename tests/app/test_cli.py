@@ -40,16 +40,43 @@ class Cli(unittest.TestCase):
 
     def test_shipped_scenes_run(self):
         # Every shipped scene is fast enough to run here (the long ones are short drafts of the
-        # paper's protocol or few cells); each writes its outputs and leaves no temporary.
-        for path in sorted(glob.glob(os.path.join(SOURCE, "scenes/*.toml"))):
-            if "paper-study" in path:
+        # paper's protocol or few cells); each writes exactly the outputs it lists, no temporary,
+        # and its data file's counts are those of its run: warm-up plus run collisions, one
+        # snapshot every snapshot_every of them.
+        import h5py
+        data = ["{}.h5"]
+        expected = {
+            "biparabolic": data, "biparabolic-nsym": data, "sawtooth": data, "sawtooth-nsym": data,
+            "sine": data, "static": data, "thermal": data, "study-base": data,
+            "default": ["default-apogee.png", "default-perigee.png", "default.h5", "default.mp4", "fig4a.png",
+                        "fig4b.png", "fig4c.png"],
+            "fig1": ["fig1-apogee.png", "fig1-perigee.png"],
+            "fig4": ["fig3b.png", "fig3c.png", "fig4.h5", "fig4a.pdf", "fig4a.png", "fig4b.png", "fig4c.png"],
+            "fig5": ["fig5-cell1.h5", "fig5-cell2.h5", "fig5.png", "fig6.png"],
+            "movie": ["movie.h5", "movie.mp4"],
+        }
+        shipped = sorted(glob.glob(os.path.join(SOURCE, "scenes/*.toml")))
+        self.assertEqual(sorted(os.path.basename(p)[:-5] for p in shipped), sorted(list(expected) + ["paper-study"]))
+        for path in shipped:
+            name = os.path.basename(path)[:-5]
+            if name == "paper-study":
                 continue  # a sweep file (the 144-case study is a benchmark, bench/RESULTS.md)
             with tempfile.TemporaryDirectory() as tmp:
                 r = vibrobox("run", path, "--out", tmp, "--quiet")
                 self.assertEqual(r.returncode, 0, path + r.stderr)
-                names = os.listdir(tmp)
-                self.assertTrue(names, path)
-                self.assertFalse([n for n in names if ".part" in n], path)
+                self.assertEqual(sorted(os.listdir(tmp)), sorted(f.format(name) for f in expected[name]), path)
+                for h5 in glob.glob(os.path.join(tmp, "*.h5")):
+                    with h5py.File(h5, "r") as f:
+                        a, run = f["parameters"].attrs, f["run"].attrs
+                        warmup, collisions = int(a["run.warmup"]), int(a["run.collisions"])
+                        self.assertEqual(run["collisions"], warmup + collisions, h5)
+                        self.assertGreater(run["wall_events"], 0, h5)
+                        self.assertGreater(run["time"], 0, h5)
+                        if a["run.sampling"] in (b"collisions", "collisions"):
+                            samples = collisions // int(a["run.snapshot_every"])
+                            self.assertEqual(f["stats"].attrs["samples"], samples, h5)
+                            self.assertEqual(f["observables/collisions/value"].shape, (samples,), h5)
+                            self.assertEqual(f["observables/collisions/value"][-1], warmup + collisions, h5)
 
     def test_sweep_files_are_checked_as_sweeps(self):
         study = os.path.join(SOURCE, "scenes/paper-study.toml")

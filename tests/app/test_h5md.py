@@ -126,6 +126,49 @@ class H5mdLayout(unittest.TestCase):
             self.assertEqual(sorted(f["observables"].keys()),
                              ["collisions", "drive_phase", "wall_events", "wall_offset"])
 
+    def test_stats_recomputed_from_the_trajectory(self):
+        # /stats is what the stored snapshots say: every profile of the whole run and the pdf
+        # counts, recomputed here from positions, velocities and wall offsets alone.
+        with h5py.File(self.path, "r") as f:
+            r = f["particles/all/position/value"][()]
+            v = f["particles/all/velocity/value"][()]
+            s = f["observables/wall_offset/value"][()]
+            st = f["stats"]
+            lz = f["particles/all/box/edges/value"][0][2]
+            bins = st["z"].shape[0]
+            self.assertEqual(st.attrs["samples"], r.shape[0])
+            self.assertEqual(st.attrs["frame"], b"lab")
+            width = (lz - 1.0) / bins
+            k = np.clip(np.floor((r[:, :, 2] - s[:, None] - 0.5) / width).astype(int), 0, bins - 1)
+            vz, m = v[:, :, 2], r.shape[0]
+            plus, minus = vz > 0, vz < 0
+
+            def per_bin(weights):
+                return np.bincount(k.ravel(), weights=weights.ravel(), minlength=bins)
+
+            n, n_plus, n_minus = per_bin(np.ones_like(vz)), per_bin(plus * 1.0), per_bin(minus * 1.0)
+            p_plus, p_minus = per_bin(plus * vz * vz), per_bin(minus * vz * vz)
+            expect = {"n": n / m, "N_plus": n_plus / m, "N_minus": n_minus / m,
+                      "F_plus": per_bin(plus * vz) / m, "F_minus": per_bin(minus * vz) / m,
+                      "P_plus": p_plus / m, "P_minus": p_minus / m, "flux": per_bin(vz) / m,
+                      "Tx": per_bin(v[:, :, 0] ** 2) / n, "Tz": (p_plus + p_minus) / n}
+            with np.errstate(invalid="ignore", divide="ignore"):
+                expect["T_plus"], expect["T_minus"] = p_plus / n_plus, p_minus / n_minus
+            for name, value in expect.items():
+                stored = st[name][4]
+                both = np.isfinite(value)
+                self.assertTrue((np.isfinite(stored) == both).all(), name)
+                np.testing.assert_allclose(stored[both], value[both], rtol=1e-12, atol=1e-12, err_msg=name)
+            # The pdf counts of vz at each position: the snapshots' vz in that bin, histogrammed.
+            pdf = st["pdf_vz"]
+            centres, vs = pdf["z"][()], pdf["v"][()]
+            dv = vs[1] - vs[0]
+            edges = np.append(vs - dv / 2, vs[-1] + dv / 2)
+            for p, z in enumerate(centres):
+                kz = int(np.clip(np.floor((z - 0.5) / width), 0, bins - 1))
+                counts, _ = np.histogram(vz[k == kz], bins=edges)
+                np.testing.assert_array_equal(pdf["count"][4][p], counts, err_msg="z = %g" % z)
+
     def test_mdanalysis_reads_it(self):
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")

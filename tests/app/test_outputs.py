@@ -246,10 +246,12 @@ legend = false
             self.assertEqual(p.returncode, 130, err)
             names = os.listdir(tmp)
             self.assertFalse([n for n in names if ".part" in n], names)
-            if "clip.mp4" in names:
-                probed = ffprobe(os.path.join(tmp, "clip.mp4"))
-                self.assertIsNotNone(probed, "the interrupted movie does not open")
-                self.assertGreater(int(probed[0]["nb_read_frames"]), 0)
+            # Interrupted once frames were being encoded: the movie is there, valid, with frames.
+            self.assertIn("clip.mp4", names)
+            probed = ffprobe(os.path.join(tmp, "clip.mp4"))
+            self.assertIsNotNone(probed, "the interrupted movie does not open")
+            self.assertGreater(int(probed[0]["nb_read_frames"]), 0)
+            self.assertLess(int(probed[0]["nb_read_frames"]), 6000)  # not the whole 600 s
 
 
 if __name__ == "__main__":

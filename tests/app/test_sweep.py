@@ -75,7 +75,13 @@ class Sweep(unittest.TestCase):
         self.assertEqual(len(manifest["cases"]), 4)
         for c in manifest["cases"]:
             self.assertEqual(c["state"], "done")
-            self.assertIn("gas.N=100", c["overrides"] + ["gas.N=100"])
+            # Its own overrides: the N and drive its name says, the fixed ones of [set].
+            law, n, e = re.fullmatch(r"(ST|BP)_N(\d+)_e([\d.]+)", c["name"]).groups()
+            self.assertIn("gas.N=" + n, c["overrides"])
+            self.assertIn("gas.e=" + e, c["overrides"])
+            self.assertIn('drive.law="%s"' % ("sawtooth" if law == "ST" else "biparabolic"), c["overrides"])
+            for fixed in ("run.collisions=3000", "run.warmup=1000", "data.trajectory=false"):
+                self.assertIn(fixed, c["overrides"])
             self.assertIsNotNone(c["convergence"])
             self.assertGreater(len(c["files"]), 10)
             for f in c["files"]:

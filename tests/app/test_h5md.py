@@ -3,6 +3,7 @@
 Run by CTest with Debian's /usr/bin/python3; VIBROBOX names the binary.
 """
 import os
+import re
 import subprocess
 import tempfile
 import unittest
@@ -168,6 +169,28 @@ class H5mdLayout(unittest.TestCase):
                 kz = int(np.clip(np.floor((z - 0.5) / width), 0, bins - 1))
                 counts, _ = np.histogram(vz[k == kz], bins=edges)
                 np.testing.assert_array_equal(pdf["count"][4][p], counts, err_msg="z = %g" % z)
+
+    def test_stats_command_prints_the_files_numbers(self):
+        # `vibrobox stats`: N+, N-, T+, T- next to each wall and at the centre, per window and
+        # for the whole run, as /stats holds them (to the 3 decimals printed).
+        out = subprocess.run([VIBROBOX, "stats", self.path], capture_output=True, text=True, check=True).stdout
+        rows = re.findall(r"(lower wall|centre|upper wall)\s+z =\s*([\d.]+)\s+N\+\s+(\S+)\s+N-\s+(\S+)"
+                          r"\s+T\+\s+(\S+)\s+T-\s+(\S+)", out)
+        self.assertEqual(len(rows), 15, out)  # 3 places x (4 windows + whole run)
+        with h5py.File(self.path, "r") as f:
+            st = f["stats"]
+            bins = st["z"].shape[0]
+            column = {"lower wall": 0, "centre": bins // 2, "upper wall": bins - 1}
+            self.assertIn("%d snapshots" % st.attrs["samples"], out)
+            for i, (place, z, *values) in enumerate(rows):
+                row, c = i // 3, column[place]
+                self.assertAlmostEqual(float(z), st["z"][c], delta=0.05)
+                for name, text in zip(("N_plus", "N_minus", "T_plus", "T_minus"), values):
+                    stored = st[name][row][c]
+                    if np.isnan(stored):
+                        self.assertEqual(text, "-")
+                    else:
+                        self.assertAlmostEqual(float(text), stored, delta=5e-4, msg=(place, row, name))
 
     def test_mdanalysis_reads_it(self):
         with warnings.catch_warnings():

@@ -58,6 +58,29 @@ TEST(Scene, SetInAMultiCellSceneSetsEveryCellOrOne) {
   EXPECT_EQ(m.cells[1].gas.n, 300);
 }
 
+// run.quality: the presets of the run length and of movies (scenes/README.md).
+TEST(Scene, QualityPresetsSetRunLengthAndMovieLook) {
+  const std::string movie = "[gas]\nN = 500\n[[movie]]\nduration = 1.0\n";
+  const app::Scene plain = app::parse_scene(movie, "p.toml");
+  const app::Scene draft = app::parse_scene("[run]\nquality = \"draft\"\n" + movie, "d.toml");
+  const app::Scene paper = app::parse_scene("[run]\nquality = \"paper\"\n" + movie, "q.toml");
+  EXPECT_EQ(plain.run.collisions, 50000u);  // 100 N, the paper's protocol
+  EXPECT_EQ(draft.run.collisions, 10000u);  // 20 N
+  EXPECT_EQ(paper.run.collisions, 50000u);
+  for (const app::Scene* s : {&plain, &draft}) {
+    const app::MovieSpec& m = s->movies.at(0);
+    EXPECT_EQ(m.look.width, 1280);
+    EXPECT_EQ(m.look.height, 720);
+    EXPECT_EQ(m.crf, 23);
+    EXPECT_EQ(m.preset, "veryfast");
+  }
+  const app::MovieSpec& m = paper.movies.at(0);
+  EXPECT_EQ(m.look.width, 1920);
+  EXPECT_EQ(m.look.height, 1080);
+  EXPECT_EQ(m.crf, 18);
+  EXPECT_EQ(m.preset, "slow");
+}
+
 TEST(Scene, OverridesTakeTomlValuesOrBareWords) {
   const app::Scene s = app::parse_scene("[gas]\nN = 100\n", "x.toml",
                                         {"gas.N=500", "drive.law=biparabolic", "gas.e=0.9",

@@ -194,3 +194,55 @@ TEST(Overlay, BottomBandPartsNeverOverlap) {
 }
 
 }  // namespace
+
+namespace {
+
+// Colour by vz (diverging) and by speed (sequential): the centre of an unlit ball has the map's
+// colour of its velocity over the colour range; an explicit camera looking at a ball puts it at
+// the image centre, a perspective one draws a nearer ball larger.
+TEST(Renderer, ColourModesAndExplicitCameras) {
+  render::Renderer renderer(context());
+  HandScene s{{Vector3d(10, 4, 10), Vector3d(10, 10, 30), Vector3d(10, 16, 50)},
+              {Vector3d(0, 0, 2), Vector3d(0, 0, -1), Vector3d(0, 0.6, 0.8)}};
+  render::Picture p = s.picture(320, 480);
+  p.style.legend = false;
+  p.style.color_range = 2.0;
+  const render::Camera cam = render::Renderer::cell_camera(p, 0);
+  auto centre_of = [&](const render::Image& img, int i) {
+    const Eigen::Vector2d q = render::project(cam, s.r[i], 320, 480);
+    return img.pixel(int(q.x()), int(q.y()));
+  };
+  p.style.color_by = "vz";
+  const render::Image vz = renderer.render(p);
+  EXPECT_TRUE(near_color(centre_of(vz, 0), render::diverging(1.0), 6));
+  EXPECT_TRUE(near_color(centre_of(vz, 1), render::diverging(-0.5), 6));
+  EXPECT_TRUE(near_color(centre_of(vz, 2), render::diverging(0.4), 6));
+  p.style.color_by = "speed";
+  const render::Image speed = renderer.render(p);
+  EXPECT_TRUE(near_color(centre_of(speed, 0), render::sequential(1.0), 6));
+  EXPECT_TRUE(near_color(centre_of(speed, 1), render::sequential(0.5), 6));
+  EXPECT_TRUE(near_color(centre_of(speed, 2), render::sequential(0.5), 6));
+  // An explicit camera from -x at the middle ball: it is at the centre of the picture.
+  p.style.color_by = "uniform";
+  p.camera.preset = "explicit";
+  p.camera.eye = Vector3d(-60, 10, 30);
+  p.camera.target = Vector3d(10, 10, 30);
+  p.camera.up = Vector3d(0, 0, 1);
+  p.camera.perspective = true;
+  p.camera.fov_deg = 30;
+  const render::Image look = renderer.render(p);
+  EXPECT_TRUE(near_color(look.pixel(160, 240), p.style.uniform));
+  // Perspective: the same ball from half as far is about twice as wide.
+  auto width_at_centre = [&](const render::Image& img) {
+    int w = 0;
+    for (int x = 0; x < 320; ++x) w += near_color(img.pixel(x, 240), p.style.uniform, 40);
+    return w;
+  };
+  const int far = width_at_centre(look);
+  p.camera.eye = Vector3d(-25, 10, 30);
+  const int near = width_at_centre(renderer.render(p));
+  EXPECT_GT(far, 3);
+  EXPECT_NEAR(double(near) / far, 2.0, 0.25);
+}
+
+}  // namespace

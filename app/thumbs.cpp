@@ -1,5 +1,7 @@
 #include "app/thumbs.h"
 
+#include "app/text.h"
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -25,7 +27,8 @@ ImageSpec thumb_look(const ThumbOptions& o) {
 }
 
 // A scene: warm up every cell, run to the next asked phase, draw.
-render::Image scene_thumb(const std::string& path, render::Renderer& renderer, const ThumbOptions& o) {
+render::Image scene_thumb(const std::string& path, render::Renderer& renderer, const ThumbOptions& o,
+                          render::TextChunks& text) {
   const Scene scene = load_scene(path);
   std::vector<sim::Kernel> kernels;
   std::vector<sim::Kernel*> ptrs;
@@ -46,6 +49,9 @@ render::Image scene_thumb(const std::string& path, render::Renderer& renderer, c
     ptrs.push_back(&k);
   }
   for (auto& k : kernels) frames.push_back(k.frame());
+  // The moment shown, as the images of a run say it (cell 1's).
+  text.push_back({"time", fmt("%.17g", frames[0].time)});
+  text.push_back({"phase", fmt("%.17g", frames[0].phase)});
   ImageSpec look = thumb_look(o);
   if (scene.cells.size() > 1) look.camera.preset = "front";  // cells side by side, z up
   return renderer.render(picture_of(scene, look, ptrs, frames, o.phase));
@@ -101,8 +107,10 @@ int make_thumbnails(const std::vector<std::string>& inputs, const ThumbOptions& 
     try {
       const auto target = o.out_dir / (in.stem().string() + ".png");
       OutputFile file(target, o.force);
-      const render::Image img = in.extension() == ".toml" ? scene_thumb(input, renderer, o) : data_thumb(input, renderer, o);
-      render::write_png(file.temp_path().string(), img, {{"Software", "vibrobox 0.1.0"}, {"source", input}}, 1);
+      render::TextChunks text = {{"Software", "vibrobox 0.1.0"}, {"source", input}};
+      const render::Image img =
+          in.extension() == ".toml" ? scene_thumb(input, renderer, o, text) : data_thumb(input, renderer, o);
+      render::write_png(file.temp_path().string(), img, text, 1);
       file.commit();
     } catch (const std::exception& e) {
       ++failed;

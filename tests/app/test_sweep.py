@@ -127,6 +127,22 @@ class Sweep(unittest.TestCase):
         self.assertEqual(os.path.getmtime(st), st_before)  # the ST cases were not touched
         self.assertNotEqual(os.path.getmtime(h5), before)  # the BP ones were re-run
 
+    def test_jobs_change_no_bit(self):
+        # One process at a time or two at once: every case's data file holds the same data.
+        serial = os.path.join(self.tmp.name, "serial")
+        parallel = os.path.join(self.tmp.name, "parallel")
+        for out, jobs in ((serial, "1"), (parallel, "2")):
+            r = vibrobox("sweep", SMALL, "--out", out, "--jobs", jobs, "--quiet")
+            self.assertEqual(r.returncode, 0, r.stderr)
+        cases = sorted(os.listdir(os.path.join(serial, "cases")))
+        self.assertEqual(len(cases), 4)
+        for c in cases:
+            a = datasets(os.path.join(serial, "cases", c, c + ".h5"))
+            b = datasets(os.path.join(parallel, "cases", c, c + ".h5"))
+            self.assertEqual(a.keys(), b.keys(), c)
+            for name in a:
+                self.assertEqual(a[name], b[name], (c, name))
+
     def test_an_interrupted_case_resumes_from_its_checkpoint(self):
         r = vibrobox("sweep", SMALL, "--out", self.out, "--quiet")
         self.assertEqual(r.returncode, 0, r.stderr)
@@ -208,6 +224,19 @@ class Thumbs(unittest.TestCase):
                 self.assertEqual(im.size, (160, 90))
             r = vibrobox("thumbs", os.path.join(tmp, "default.h5"), "--out", out, "--size", "big")
             self.assertNotEqual(r.returncode, 0)
+
+    def test_scene_thumbnails_at_the_asked_phase(self):
+        # --phase: the scene is simulated on to the next perigee or apogee after its warm-up.
+        from PIL import Image
+        scene = os.path.join(SOURCE, "tests/data/minimal.toml")
+        with tempfile.TemporaryDirectory() as tmp:
+            for phase, expected in (("perigee", 0.0), ("apogee", 0.5)):
+                out = os.path.join(tmp, phase)
+                r = vibrobox("thumbs", scene, "--out", out, "--size", "160x90", "--phase", phase, "--quiet")
+                self.assertEqual(r.returncode, 0, r.stderr)
+                with Image.open(os.path.join(out, "minimal.png")) as im:
+                    self.assertAlmostEqual(float(im.text["phase"]) % 1.0, expected, delta=1e-9)
+                    self.assertAlmostEqual((float(im.text["time"]) / 4.0) % 1.0, expected, delta=1e-9)
 
 
 if __name__ == "__main__":

@@ -8,6 +8,7 @@
 #include "sim/block_average.h"
 #include "sim/drive.h"
 #include "sim/kernel.h"
+#include "tests/test_seed.h"
 
 namespace {
 
@@ -16,7 +17,7 @@ TEST(ThermalGas, MaxwellianAtTheWallTemperatureAndUniformDensity) {
   sim::GasParams gas;
   gas.n = 200;
   gas.e = 1.0;
-  gas.seed = 4;
+  gas.seed = test::seed(4);
   gas.t_init = 0.5;  // start away from T: the walls must bring the gas there
   sim::DriveParams drive;
   drive.law = "thermal";

@@ -8,6 +8,7 @@
 #include "sim/drive.h"
 #include "sim/piecewise_law.h"
 #include "sim/rng.h"
+#include "tests/test_seed.h"
 
 namespace {
 
@@ -171,7 +172,7 @@ TEST(WallLaws, ThermalReemissionFollowsTheFluxLaw) {
   d.t_lower = 1.5;
   d.t_upper = 3.0;
   auto w = sim::make_wall_law(d, 60.0);
-  sim::Rng rng(8);
+  sim::Rng rng(test::seed(8));
   const int n = 200000;
   double vz2 = 0, vx2 = 0, vz1 = 0;
   for (int i = 0; i < n; ++i) {
@@ -198,7 +199,7 @@ TEST(WallLaws, UpperThermalWallEmitsAtT1) {
   d.t_lower = 1.0;
   d.t_upper = 4.0;
   auto w = sim::make_wall_law(d, 60.0);
-  sim::Rng rng(9);
+  sim::Rng rng(test::seed(9));
   const int n = 100000;
   double vz2 = 0, vx2 = 0, vy2 = 0;
   for (int i = 0; i < n; ++i) {

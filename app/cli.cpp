@@ -123,6 +123,8 @@ int main_cli(int argc, char** argv) {
         return 0;
       }
       const Scene scene = load_scene(scene_path, overrides);
+      for (const std::string& w : scene.warnings)
+        std::fprintf(stderr, "vibrobox: warning: %s\n", w.c_str());
       std::printf("%s: ok (%s, N = %d, e = %g, drive %s, V_e = %g)\n", scene_path.c_str(),
                   scene.name.c_str(), scene.gas.n, scene.gas.e, scene.drive.law.c_str(),
                   scene.drive.v_scale());

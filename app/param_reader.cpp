@@ -100,15 +100,19 @@ const toml::node* Section::lookup(const std::string& key) {
   return n || !fallback_ ? n : fallback_->lookup(key);
 }
 
-void Section::fail(const std::string& key, const std::string& message) const {
+std::string Section::located(const std::string& key, const std::string& message) const {
   if (!(table_ && table_->contains(key)) && fallback_ && fallback_->has(key))
-    fallback_->fail(key, message);  // the value came from the fallback: point there
+    return fallback_->located(key, message);  // the value came from the fallback: point there
   const toml::node* n = table_ ? table_->get(key) : nullptr;
   const std::string text = qualified(key) + (n ? " = " + show(*n) : "") + ": " + message;
   if (origins_ && origins_->count(qualified(key)))
-    throw SceneError(origins_->at(qualified(key)) + ": " + text);
-  if (n) throw SceneError(describe(n->source(), file_) + ": " + text);
-  throw SceneError(file_ + ": " + text);
+    return origins_->at(qualified(key)) + ": " + text;
+  if (n) return describe(n->source(), file_) + ": " + text;
+  return file_ + ": " + text;
+}
+
+void Section::fail(const std::string& key, const std::string& message) const {
+  throw SceneError(located(key, message));
 }
 
 std::optional<double> Section::optional_number(const std::string& key, const Range& range) {

@@ -68,6 +68,8 @@ class Section {
   void report_unused() const;
   // An error about a key of this section, located at its value.
   [[noreturn]] void fail(const std::string& key, const std::string& message) const;
+  // The same text without throwing (for a warning): "place: key = value: message".
+  std::string located(const std::string& key, const std::string& message) const;
 
   const std::string& path() const { return path_; }
   // For keys read by hand (arrays of numbers): the table, and marking the key as known.

@@ -268,6 +268,7 @@ int run_scene(const Scene& scene, const RunOptions& options) {
                    ", e = " + std::to_string(spec.gas.e) + ", drive " + spec.drive.law +
                    ", V_e = " + std::to_string(spec.drive.v_scale()));
   }
+  for (const std::string& w : scene.warnings) log(quiet, "vibrobox: warning: " + w);
   if (!keeps_data)
     log(quiet, "vibrobox: data.trajectory and data.stats are false: no data file");
   else if (!scene.data.trajectory)

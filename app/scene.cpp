@@ -1,5 +1,6 @@
 #include "app/scene.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -7,7 +8,9 @@
 #include <sstream>
 
 #include "app/param_reader.h"
+#include "app/text.h"
 #include "sim/initial_state.h"
+#include "sim/snapshot_times.h"
 
 namespace app {
 namespace {
@@ -105,7 +108,32 @@ void read_gas(Section& gas, Section& drive, sim::GasParams& g, sim::DriveParams&
     drive.fail("amplitude", "must be > 0 for a moving wall (use law = \"static\" for fixed walls)");
 }
 
-void read_run(Section& r, int64_t n, double period, const std::string& quality, RunSettings& run) {
+// A user's snapshot_dt that is a simple fraction p/q of a moving wall's period: the snapshots see
+// only q phases of the drive. Allowed (a stroboscopic study may want it), but said.
+void warn_if_locked(Section& r, const sim::DriveParams& drive, const RunSettings& run,
+                    std::vector<std::string>& warnings) {
+  if (run.sampling != "time" || !r.has("snapshot_dt") || drive.law == "static" ||
+      drive.law == "thermal")
+    return;
+  const auto f = sim::locked_fraction(*run.snapshot_dt, drive.period);
+  if (!f) return;
+  const std::string fraction = std::to_string(f->p) + "/" + std::to_string(f->q);
+  const std::string phases = f->q == 1 ? "only one phase of the drive (stroboscopic)"
+                                       : "only " + std::to_string(f->q) + " phases of the drive";
+  const std::string warning = r.located(
+      "snapshot_dt", fraction + " of the drive period T = " + fmt("%g", drive.period) +
+                         ": the snapshots see " + phases +
+                         ", which biases time averages next to the walls (the cell-frame "
+                         "flux does not vanish); leave it out for the default T/(9 + φ′) = " +
+                         fmt("%.10g", sim::default_snapshot_dt(drive.period)) +
+                         ", or use a spacing that is no simple fraction of T");
+  if (std::find(warnings.begin(), warnings.end(), warning) == warnings.end())
+    warnings.push_back(warning);
+}
+
+void read_run(Section& r, int64_t n, const sim::DriveParams& drive, const std::string& quality,
+              RunSettings& run, std::vector<std::string>& warnings) {
+  const double period = drive.period;
   run.time = r.optional_number("time", {0.0, kInf, true});
   // N = 1 has no ball-ball collisions: such a run stops on time (default 1000 periods). The
   // paper's length is 100 N collisions; a draft is 20 N.
@@ -122,7 +150,10 @@ void read_run(Section& r, int64_t n, double period, const std::string& quality, 
   run.snapshot_every = r.integer("snapshot_every", run.collisions > 0 ? std::min<int64_t>(every, run.collisions) : every,
                                  1, INT64_MAX / 2);
   run.snapshot_dt = r.optional_number("snapshot_dt", {0.0, kInf, true});
-  if (run.sampling == "time" && !run.snapshot_dt) run.snapshot_dt = period / 10.0;
+  // Default: T/(9 + φ′), which no fraction of T approximates well (sim/snapshot_times.h).
+  if (run.sampling == "time" && !run.snapshot_dt)
+    run.snapshot_dt = sim::default_snapshot_dt(period);
+  warn_if_locked(r, drive, run, warnings);
   if (run.sampling == "collisions" && n == 1)
     r.fail("sampling", "a single ball has no collisions to count: use sampling = \"time\"");
   if (run.sampling == "collisions" && run.collisions > 0 && run.snapshot_every > run.collisions)
@@ -134,13 +165,14 @@ void read_run(Section& r, int64_t n, double period, const std::string& quality, 
 }
 
 // One cell from its sections (each may fall back on the scene's).
-CellScene read_cell(Section& where, Section& gas, Section& drive, Section& run, const sim::Vec3& box,
-                    const std::string& quality, std::string& mode) {
+CellScene read_cell(Section& where, Section& gas, Section& drive, Section& run,
+                    const sim::Vec3& box, const std::string& quality, std::string& mode,
+                    std::vector<std::string>& warnings) {
   CellScene c;
   c.gas.box = box;
   read_drive(drive, box.z(), c.drive, mode);  // first: T_init defaults to V_e^2
   read_gas(gas, drive, c.gas, c.drive);
-  read_run(run, c.gas.n, c.drive.period, quality, c.run);
+  read_run(run, c.gas.n, c.drive, quality, c.run, warnings);
   c.label = where.string("label", "N = " + std::to_string(c.gas.n));
   return c;
 }
@@ -164,13 +196,13 @@ void read_cells(Section& top, const toml::table& root, Scene& s) {
       cg.set_fallback(&gas);
       cd.set_fallback(&drive);
       cr.set_fallback(&run);
-      s.cells.push_back(read_cell(*c, cg, cd, cr, read_size(*c), s.quality, s.mode));
+      s.cells.push_back(read_cell(*c, cg, cd, cr, read_size(*c), s.quality, s.mode, s.warnings));
     }
     if (s.cells.empty()) top.fail("cell", "a scene needs at least one cell");
     if (s.cells.size() > 16) top.fail("cell", "at most 16 cells side by side");
   } else {
     Section& c = top.table("cell");
-    s.cells.push_back(read_cell(c, gas, drive, run, read_size(c), s.quality, s.mode));
+    s.cells.push_back(read_cell(c, gas, drive, run, read_size(c), s.quality, s.mode, s.warnings));
   }
   s.gas = s.cells[0].gas;
   s.drive = s.cells[0].drive;

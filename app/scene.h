@@ -109,6 +109,9 @@ struct Scene {
   StatsSettings stats;
   DataSettings data;
   CheckpointSettings checkpoint;
+  // What the scene allows but should know (e.g. snapshots locked to the drive), one located
+  // message each: `check` and `run` print them; they never stop a run.
+  std::vector<std::string> warnings;
 
   // The resolved scene as TOML text, and flattened ("gas.N" -> 1200), for the data file.
   std::string resolved_toml() const;

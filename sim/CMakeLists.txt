@@ -15,6 +15,7 @@ add_library(vibrobox_sim STATIC
   rng.cpp
   sawtooth.cpp
   sine.cpp
+  snapshot_times.cpp
   static_wall.cpp
   stats.cpp
   stats_io.cpp

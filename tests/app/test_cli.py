@@ -187,6 +187,26 @@ color = "speed"
             self.assertIn("the statistics would hold about", r.stderr)
             self.assertEqual(os.listdir(tmp), [])  # nothing started
 
+    def test_snapshots_locked_to_the_drive_are_warned_about(self):
+        scene = os.path.join(SOURCE, "tests/data/minimal.toml")
+        locked = ["--set", "run.sampling=time", "--set", "run.snapshot_dt=0.4"]
+        r = vibrobox("check", scene, *locked)
+        self.assertEqual(r.returncode, 0, r.stderr)  # a warning, not an error
+        self.assertIn("ok", r.stdout)
+        self.assertIn("vibrobox: warning: --set run.snapshot_dt=0.4: run.snapshot_dt = 0.4", r.stderr)
+        self.assertIn("1/10 of the drive period T = 4", r.stderr)
+        self.assertIn("only 10 phases", r.stderr)
+        with tempfile.TemporaryDirectory() as tmp:
+            r = vibrobox("run", scene, *locked, "--set", "run.collisions=2000", "--set", "run.warmup=0",
+                         "--set", "data.trajectory=false", "--out", tmp)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            self.assertIn("vibrobox: warning:", r.stderr)
+            self.assertIn("only 10 phases", r.stderr)
+        # The default spacing: no warning.
+        r = vibrobox("check", scene, "--set", "run.sampling=time")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertEqual(r.stderr, "")
+
     def test_single_ball_runs_on_time(self):
         scene = os.path.join(SOURCE, "tests/data/minimal.toml")
         with tempfile.TemporaryDirectory() as tmp:

@@ -2,6 +2,7 @@
 // bad scenes (tests/data/bad/, one mistake each, its expected message on the first line).
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <regex>
@@ -36,7 +37,54 @@ TEST(Scene, OverridesTakeTomlValuesOrBareWords) {
   EXPECT_DOUBLE_EQ(s.gas.e, 0.9);
   EXPECT_EQ(s.run.collisions, 1000u);
   ASSERT_TRUE(s.run.snapshot_dt.has_value());
-  EXPECT_DOUBLE_EQ(*s.run.snapshot_dt, 0.4);  // T / 10
+  EXPECT_DOUBLE_EQ(*s.run.snapshot_dt,
+                   4.0 / (9.0 + 0.6180339887498949));  // T / (9 + golden conjugate)
+  EXPECT_TRUE(s.warnings.empty());
+}
+
+// The default time between snapshots is no simple fraction of the drive period, for every law
+// (static and thermal walls take drive.period); a user's that is gets a located warning, not an
+// error, on a moving wall only.
+TEST(Scene, SnapshotsInTimeDoNotLockToTheDrive) {
+  for (const char* law : {"sawtooth", "biparabolic", "sine", "static", "thermal"}) {
+    const app::Scene s = app::parse_scene(
+        "", "x.toml", {std::string("drive.law=") + law, "drive.period=2.5", "run.sampling=time"});
+    const double x = *s.run.snapshot_dt / 2.5;
+    for (int q = 1; q <= 1000; ++q)
+      ASSERT_GT(std::abs(q * x - std::round(q * x)), 4e-4) << law << " q = " << q;
+    EXPECT_TRUE(s.warnings.empty()) << law;
+    // The resolved scene holds it, and reads back without a warning.
+    EXPECT_TRUE(app::parse_scene(s.resolved_toml(), "x.toml").warnings.empty()) << law;
+  }
+  const app::Scene locked =
+      app::parse_scene("[run]\nsampling = \"time\"\nsnapshot_dt = 0.4\n", "x.toml");
+  ASSERT_EQ(locked.warnings.size(), 1u);
+  const std::string& w = locked.warnings[0];
+  EXPECT_EQ(w.find("x.toml:3:15: run.snapshot_dt = 0.4"), 0u) << w;
+  EXPECT_NE(w.find(": 1/10 of the drive period T = 4: "), std::string::npos) << w;
+  EXPECT_NE(w.find("only 10 phases"), std::string::npos) << w;
+  EXPECT_NE(w.find("0.4158854091"), std::string::npos) << w;  // what to use instead
+  EXPECT_EQ(
+      app::parse_scene("", "x.toml", {"run.sampling=time", "run.snapshot_dt=1.3"})
+          .warnings.at(0)
+          .find("--set run.snapshot_dt=1.3: run.snapshot_dt = 1.3: 13/40 of the drive period"),
+      0u);
+  EXPECT_NE(app::parse_scene("", "x.toml", {"run.sampling=time", "run.snapshot_dt=8"})
+                .warnings.at(0)
+                .find("only one phase of the drive (stroboscopic)"),
+            std::string::npos);
+  // Not said: fixed walls, snapshots on collisions, a spacing no fraction approximates.
+  EXPECT_TRUE(app::parse_scene("", "x.toml",
+                               {"drive.law=thermal", "run.sampling=time", "run.snapshot_dt=0.4"})
+                  .warnings.empty());
+  EXPECT_TRUE(app::parse_scene("", "x.toml", {"run.snapshot_dt=0.4"}).warnings.empty());
+  EXPECT_TRUE(app::parse_scene("", "x.toml", {"run.sampling=time", "run.snapshot_dt=0.1047197551"})
+                  .warnings.empty());
+  // Several cells sharing [run]: said once.
+  const app::Scene two = app::parse_scene(
+      "[run]\nsampling = \"time\"\nsnapshot_dt = 0.5\n[[cell]]\n[[cell]]\n[cell.gas]\nN = 300\n",
+      "x.toml");
+  EXPECT_EQ(two.warnings.size(), 1u);
 }
 
 TEST(Scene, BadOverridesAreRefused) {

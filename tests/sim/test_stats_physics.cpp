@@ -10,6 +10,7 @@
 
 #include "sim/drive.h"
 #include "sim/kernel.h"
+#include "sim/snapshot_times.h"
 #include "sim/stats.h"
 
 namespace {
@@ -113,6 +114,49 @@ TEST(StatsPhysics, SymmetricDriveIsMirrorSymmetric) {
       for (double x : w) var += (x - mean) * (x - mean) / 3;
       EXPECT_LT(std::abs(mean), 6 * std::sqrt(var / 4)) << "position " << vx.z[p] << " power " << power;
     }
+  }
+}
+
+// Mass conservation under the default time sampling: the cell-frame flux vanishes in every bin for
+// each moving wall, symmetric or not. Snapshots every T/10 instead see 10 phases of the drive and
+// the flux next to the walls comes out 10 to 75 errors from 0 (chi^2 per bin 10 to 2000).
+TEST(StatsPhysics, CellFrameFluxVanishesUnderTheDefaultTimeSampling) {
+  struct Case {
+    const char* law;
+    double asymmetry;
+  };
+  for (const Case& c : {Case{"sawtooth", 0.5}, Case{"sawtooth", 0.25}, Case{"biparabolic", 0.5},
+                        Case{"biparabolic", 0.25}}) {
+    sim::GasParams gas;
+    gas.n = 1200;
+    gas.e = 0.8;
+    gas.seed = 2;
+    sim::DriveParams drive;
+    drive.law = c.law;
+    drive.asymmetry = c.asymmetry;
+    sim::Kernel k(gas, sim::make_wall_law(drive, 60.0));
+    k.run({240000});  // warm-up: the heap formed
+    sim::StatsConfig config;
+    config.cell_frame = true;
+    sim::StatsAccumulator acc(config);
+    k.subscribe(sim::SamplingRule::time(sim::default_snapshot_dt(drive.period)),
+                [&](const sim::Frame& f) { acc.add(f); });
+    k.run({960000});
+    const sim::StatsResult r = acc.result();
+    const sim::Table& flux = r.profiles.at("flux");
+    // Each bin within 4 errors, and the 59 together as a chi^2 within 4 of its standard deviations.
+    // (The flux's block errors are safe, not small: the bin flux is the time derivative of a
+    // bounded sum, so block means anticorrelate; against 16 seeds of ST Sym they are 1.2-1.8 times
+    // the spread of the seeds at the walls and about 4 times in the heap.)
+    double z2 = 0;
+    for (int b = 0; b < flux.cols; ++b) {
+      ASSERT_GT(flux.err(kWhole, b), 0.0) << c.law << " " << c.asymmetry << " bin " << b;
+      const double z = flux.at(kWhole, b) / flux.err(kWhole, b);
+      EXPECT_LT(std::abs(z), 4.0) << c.law << " " << c.asymmetry << " bin " << b;
+      z2 += z * z;
+    }
+    EXPECT_LT(z2 / flux.cols, 1.0 + 4.0 * std::sqrt(2.0 / flux.cols))
+        << c.law << " " << c.asymmetry;
   }
 }
 

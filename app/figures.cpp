@@ -62,6 +62,13 @@ render::Panel pdf_panel(const RunData& r, int component, const std::vector<doubl
     render::Series s;
     s.color = kColours[i % 8];
     s.label = "z = " + names[i];
+    // Balls beyond the speed range are in the density's normalisation but not drawn: say so.
+    const double outside = p.overflow_fraction(p.rows - 1, k);
+    if (outside > 0) {
+      const double vmax = p.v.back() + (p.v[1] - p.v[0]) / 2;
+      s.label +=
+          " (" + fmt("%.2g", 100 * outside) + "% beyond ±" + fmt("%.3g", vmax / ve) + " V_e)";
+    }
     for (int b = 0; b < p.bins; ++b) {
       s.x.push_back(p.v[b] / ve);
       s.y.push_back(p.at(p.rows - 1, k, b) * ve);
@@ -232,6 +239,9 @@ std::vector<render::Figure> make_animation(const std::string& name, const RunDat
       const size_t per = static_cast<size_t>(one.positions) * one.bins;
       one.value.assign(r.stats.phase_pdf_vz.value.begin() + j * per, r.stats.phase_pdf_vz.value.begin() + (j + 1) * per);
       one.count.assign(r.stats.phase_pdf_vz.count.begin() + j * per, r.stats.phase_pdf_vz.count.begin() + (j + 1) * per);
+      const size_t out = static_cast<size_t>(one.positions) * 2;  // overflow of this phase bin
+      one.overflow.assign(r.stats.phase_pdf_vz.overflow.begin() + j * out,
+                          r.stats.phase_pdf_vz.overflow.begin() + (j + 1) * out);
       one.rows = 1;
       at.stats.pdf[0] = one;
       render::Panel p = pdf_panel(at, 0, kFig4, kFig4Names, true);

@@ -97,6 +97,9 @@ bool Section::has(const std::string& key) const {
 const toml::node* Section::lookup(const std::string& key) {
   known_.insert(key);
   const toml::node* n = table_ ? table_->get(key) : nullptr;
+  // A key set here is a key of the fallback too (a --set gas.N reaches every cell and the
+  // scene's [gas], which then no cell reads when each sets its own).
+  for (Section* f = fallback_; n && f; f = f->fallback_) f->known_.insert(key);
   return n || !fallback_ ? n : fallback_->lookup(key);
 }
 

@@ -75,6 +75,8 @@ class Section {
   // For keys read by hand (arrays of numbers): the table, and marking the key as known.
   const toml::table& raw() const { static const toml::table empty; return table_ ? *table_ : empty; }
   void mark(const std::string& key) { known_.insert(key); }
+  // A key's node here or in the fallback (nullptr: absent), marked as known: for keys read by hand.
+  const toml::node* get(const std::string& key) { return lookup(key); }
   const std::string& file() const { return file_; }
 
  private:

@@ -20,6 +20,7 @@
 #include "app/progress.h"
 #include "app/resources.h"
 #include "app/resume.h"
+#include "app/summary.h"
 #include "sim/h5md.h"
 #include "sim/stats_io.h"
 
@@ -94,9 +95,7 @@ void attach_outputs(CellRun& c, const Scene& scene, const std::filesystem::path&
               scene.data.trajectory};
   c.kernel.subscribe(snapshot_rule(c.spec.run), [&c](const sim::Frame& f) { c.writer->write(f); });
   if (!scene.data.stats) return;
-  sim::StatsConfig config = stats_config(scene);
-  config.height = c.spec.gas.box.z();
-  c.stats = std::make_unique<sim::StatsAccumulator>(config);
+  c.stats = std::make_unique<sim::StatsAccumulator>(stats_config(c.spec));
   sim::StatsAccumulator* acc = c.stats.get();
   c.kernel.subscribe(snapshot_rule(c.spec.run), [acc](const sim::Frame& f) { acc->add(f); });
   const int k = scene.stats.phase_bins;
@@ -175,6 +174,8 @@ void finish_outputs(CellRun& c, const Scene& scene, bool quiet, bool checkpointe
     sim::write_stats(c.writer->file(), result, {c.spec.drive.v_scale(), c.spec.run.sampling, scene.stats.frame});
     log(quiet, "vibrobox: statistics from " + std::to_string(result.samples) +
                    " snapshots, convergence " + std::to_string(result.convergence));
+    if (const std::string overflow = pdf_overflow_line(result); !overflow.empty())
+      log(quiet, "vibrobox: " + overflow);
   }
   const sim::KernelCounters& counts = c.kernel.counters();
   if (c.writer) {
@@ -223,16 +224,17 @@ void make_plots(const Scene& scene, const std::vector<std::filesystem::path>& da
 
 }  // namespace
 
-sim::StatsConfig stats_config(const Scene& scene) {
+sim::StatsConfig stats_config(const CellScene& cell) {
+  const StatsSettings& st = cell.stats;
   sim::StatsConfig c;
-  c.height = scene.gas.box.z();
-  c.bins = scene.stats.bins;
-  c.pdf_z = scene.stats.pdf_z;
-  c.pdf_bins = scene.stats.pdf_bins;
-  c.pdf_vmax = scene.stats.pdf_vmax;
-  c.cell_frame = scene.stats.frame == "cell";
-  c.blocks = scene.stats.blocks;
-  c.phase_bins = scene.stats.phase_bins;
+  c.height = cell.gas.box.z();
+  c.bins = st.bins;
+  c.pdf_z = st.pdf_z;
+  c.pdf_bins = st.pdf_bins;
+  c.pdf_vmax = st.pdf_vmax;
+  c.cell_frame = st.frame == "cell";
+  c.blocks = st.blocks;
+  c.phase_bins = st.phase_bins;
   return c;
 }
 

@@ -17,8 +17,8 @@ struct RunOptions {
   bool resume = false;  // continue from the partial data files' last checkpoint
 };
 
-// The statistics a scene asks for.
-sim::StatsConfig stats_config(const Scene& scene);
+// The statistics a scene asks for, for one of its cells (its own height and binning).
+sim::StatsConfig stats_config(const CellScene& cell);
 
 // The kernel of one cell of a scene, in its initial state.
 sim::Kernel make_kernel(const CellScene& cell);

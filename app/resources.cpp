@@ -26,7 +26,7 @@ void check_resources(const Scene& scene, const std::filesystem::path& dir) {
     if (r.sampling == "time" && !r.time) frames = static_cast<double>(r.collisions) / std::max(1, c.gas.n / 10);
     if (scene.data.trajectory) disk += frames * (48.0 * c.gas.n + 64.0);
     // Per snapshot: 9 sums per bin, and about a fifth of the balls in some pdf bin, 3 components.
-    if (scene.data.stats) memory += frames * (72.0 * scene.stats.bins + 12.0 * 0.2 * c.gas.n);
+    if (scene.data.stats) memory += frames * (72.0 * c.stats.bins + 12.0 * 0.2 * c.gas.n);
   }
   // A checkpointed run writes its data file anew beside the partial one when it ends.
   const bool checkpointed = scene.checkpoint.enabled();

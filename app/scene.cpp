@@ -10,6 +10,7 @@
 #include "app/param_reader.h"
 #include "app/text.h"
 #include "sim/initial_state.h"
+#include "sim/pdf_range.h"
 #include "sim/snapshot_times.h"
 
 namespace app {
@@ -66,9 +67,11 @@ void apply_override(toml::table& root, const std::string& assignment) {
   if (path.empty() || key.back() == '.') throw SceneError(where + ": empty key component in " + key);
   const toml::node& value = *parsed.get("v");
   assign(root, path, 0, value, where);
-  // In a scene of several cells, gas.N sets every cell, also those that set it themselves.
+  // In a scene of several cells, gas.N (stats.bins) sets every cell, also those that set it
+  // themselves.
   toml::array* cells = root.get("cell") ? root.get("cell")->as_array() : nullptr;
-  const bool per_cell = path.size() >= 2 && (path[0] == "gas" || path[0] == "drive" || path[0] == "run");
+  const bool per_cell = path.size() >= 2 && (path[0] == "gas" || path[0] == "drive" ||
+                                             path[0] == "run" || path[0] == "stats");
   if (cells && per_cell)
     for (auto& c : *cells)
       if (toml::table* t = c.as_table()) {
@@ -182,10 +185,58 @@ sim::Vec3 read_size(Section& s) {
   return sim::Vec3(size[0], size[1], size[2]);
 }
 
+// The paper's pdf positions: Fig. 3 (L/10, 3L/10, L/2, 7L/10, 9L/10) and Fig. 4a (L/30, L/10,
+// L/6, 7L/30, 3L/10, 11L/30, 13L/30, L/2), merged and sorted.
+std::vector<double> paper_pdf_positions(double lz) {
+  return {lz / 30,      lz / 10,      lz / 6, 7 * lz / 30, 3 * lz / 10,
+          11 * lz / 30, 13 * lz / 30, lz / 2, 7 * lz / 10, 9 * lz / 10};
+}
+
+// The scene's own [stats] keys, shared by every cell.
+void read_shared_stats(Section& st, StatsSettings& out) {
+  out.phase_bins = static_cast<int>(st.integer("phase_bins", 0, 0, 1000));
+  out.blocks = static_cast<int>(st.integer("blocks", 10, 2, 1000));
+  out.frame = st.choice("frame", "lab", {"lab", "cell"});
+}
+
+// One cell's binning: bins and pdf positions from its own height, the speed range from its drive
+// (sim/pdf_range.h), unless st (the scene's [stats], or a [[cell]]'s stats table falling back on
+// it) gives them. `cell` names the cell in errors ("" for a scene of one).
+void read_cell_stats(Section& st, const CellScene& c, const std::string& cell, StatsSettings& out) {
+  const double lz = c.gas.box.z();
+  const int default_bins = std::max(2, static_cast<int>(std::lround(lz - 1.0)));
+  out.bins = static_cast<int>(st.integer("bins", default_bins, 2, 10000));
+  out.pdf_z = paper_pdf_positions(lz);
+  if (const toml::node* n = st.get("pdf_z")) {
+    out.pdf_z.clear();
+    const auto* a = n->as_array();
+    if (!a) st.fail("pdf_z", "expected an array of cell-frame positions");
+    for (const auto& e : *a) {
+      if (!e.is_number()) st.fail("pdf_z", "expected an array of numbers");
+      const double z = e.value<double>().value();
+      if (!(z >= 0.5 && z <= lz - 0.5))
+        st.fail("pdf_z", "position " + std::to_string(z) + " is outside " +
+                             (cell.empty() ? "the cell" : cell) + ": each must be in [0.5, " +
+                             std::to_string(lz - 0.5) + "]" +
+                             (cell.empty() ? "" : " (its height is " + fmt("%g", lz) + ")"));
+      out.pdf_z.push_back(z);
+    }
+    if (out.pdf_z.size() > 4095) st.fail("pdf_z", "at most 4095 positions");
+  }
+  // The speed range: what the drive gives a ball, in bins of 0.1 V_e.
+  out.pdf_vmax =
+      st.number("pdf_vmax", sim::default_pdf_vmax(c.drive, c.gas.t_init), {0.0, kInf, true});
+  out.pdf_bins = static_cast<int>(
+      st.integer("pdf_bins", sim::default_pdf_bins(out.pdf_vmax, c.drive.v_scale()), 2, 65535));
+}
+
 void read_cells(Section& top, const toml::table& root, Scene& s) {
   Section& gas = top.table("gas");
   Section& drive = top.table("drive");
   Section& run = top.table("run");
+  Section& stats = top.table("stats");
+  StatsSettings shared;
+  read_shared_stats(stats, shared);
   const toml::node* cell = root.get("cell");
   if (cell && cell->is_array()) {
     s.multi_cell = true;
@@ -193,20 +244,28 @@ void read_cells(Section& top, const toml::table& root, Scene& s) {
       Section& cg = c->table("gas");
       Section& cd = c->table("drive");
       Section& cr = c->table("run");
+      Section& cs = c->table("stats");
       cg.set_fallback(&gas);
       cd.set_fallback(&drive);
       cr.set_fallback(&run);
+      cs.set_fallback(&stats);
       s.cells.push_back(read_cell(*c, cg, cd, cr, read_size(*c), s.quality, s.mode, s.warnings));
+      s.cells.back().stats = shared;
+      read_cell_stats(cs, s.cells.back(), "cell " + std::to_string(s.cells.size()),
+                      s.cells.back().stats);
     }
     if (s.cells.empty()) top.fail("cell", "a scene needs at least one cell");
     if (s.cells.size() > 16) top.fail("cell", "at most 16 cells side by side");
   } else {
     Section& c = top.table("cell");
     s.cells.push_back(read_cell(c, gas, drive, run, read_size(c), s.quality, s.mode, s.warnings));
+    s.cells.back().stats = shared;
+    read_cell_stats(stats, s.cells.back(), "", s.cells.back().stats);
   }
   s.gas = s.cells[0].gas;
   s.drive = s.cells[0].drive;
   s.run = s.cells[0].run;
+  s.stats = s.cells[0].stats;
 }
 
 void read_look(Section& im, const Scene& s, ImageSpec& out, int width, int height);
@@ -310,41 +369,6 @@ void read_plot(Section& p, PlotSpec& out, size_t cells) {
   if ((out.figure == "fig5" || out.figure == "fig6") && cells != 2)
     p.fail("figure", "compares two runs: the scene needs two [[cell]]s");
 }
-// The paper's pdf positions: Fig. 3 (L/10, 3L/10, L/2, 7L/10, 9L/10) and Fig. 4a (L/30, L/10,
-// L/6, 7L/30, 3L/10, 11L/30, 13L/30, L/2), merged and sorted.
-std::vector<double> paper_pdf_positions(double lz) {
-  return {lz / 30, lz / 10, lz / 6, 7 * lz / 30, 3 * lz / 10, 11 * lz / 30, 13 * lz / 30,
-          lz / 2, 7 * lz / 10, 9 * lz / 10};
-}
-
-void read_stats(Section& st, Scene& s) {
-  StatsSettings& out = s.stats;
-  const double lz = s.gas.box.z();
-  const int default_bins = std::max(2, static_cast<int>(std::lround(lz - 1.0)));
-  out.bins = static_cast<int>(st.integer("bins", default_bins, 2, 10000));
-  out.pdf_z = paper_pdf_positions(lz);
-  if (st.has("pdf_z")) {
-    out.pdf_z.clear();
-    const auto* a = st.raw()["pdf_z"].as_array();
-    if (!a) st.fail("pdf_z", "expected an array of cell-frame positions");
-    for (const auto& e : *a) {
-      if (!e.is_number()) st.fail("pdf_z", "expected an array of numbers");
-      const double z = e.value<double>().value();
-      if (!(z >= 0.5 && z <= lz - 0.5))
-        st.fail("pdf_z", "position " + std::to_string(z) + " is outside the cell: each must be in [0.5, " +
-                             std::to_string(lz - 0.5) + "]");
-      out.pdf_z.push_back(z);
-    }
-    if (out.pdf_z.size() > 4095) st.fail("pdf_z", "at most 4095 positions");
-  }
-  st.mark("pdf_z");
-  out.pdf_bins = static_cast<int>(st.integer("pdf_bins", 100, 2, 65535));
-  out.pdf_vmax = st.number("pdf_vmax", 5.0 * s.drive.v_scale(), {0.0, kInf, true});
-  out.phase_bins = static_cast<int>(st.integer("phase_bins", 0, 0, 1000));
-  out.blocks = static_cast<int>(st.integer("blocks", 10, 2, 1000));
-  out.frame = st.choice("frame", "lab", {"lab", "cell"});
-}
-
 Scene read_scene(const toml::table& root, const std::string& file,
                  const std::vector<std::string>& overrides) {
   Scene s;
@@ -358,8 +382,7 @@ Scene read_scene(const toml::table& root, const std::string& file,
     top.fail("name", "use letters, digits, '.', '_' and '-' only (it names the output files)");
   // Quality first: it changes the defaults of the run length and of movies.
   s.quality = top.table("run").choice("quality", "", {"", "draft", "paper"});
-  read_cells(top, root, s);
-  read_stats(top.table("stats"), s);
+  read_cells(top, root, s);  // and each cell's statistics
   const auto images = top.tables("image");
   for (size_t i = 0; i < images.size(); ++i) {
     s.images.emplace_back();
@@ -469,6 +492,14 @@ toml::table image_table(const ImageSpec& im) {
 
 toml::array size_array(const sim::Vec3& b) { return toml::array{b.x(), b.y(), b.z()}; }
 
+// A cell's binning, as a [[cell]]'s stats table or in the [stats] of a scene of one cell.
+toml::table binning_table(const StatsSettings& st) {
+  return toml::table{{"bins", st.bins},
+                     {"pdf_z", numbers(st.pdf_z)},
+                     {"pdf_bins", st.pdf_bins},
+                     {"pdf_vmax", st.pdf_vmax}};
+}
+
 }  // namespace
 
 std::string Scene::resolved_toml() const {
@@ -483,17 +514,20 @@ std::string Scene::resolved_toml() const {
   } else {
     toml::array a;
     for (const CellScene& c : cells)
-      a.push_back(toml::table{{"size", size_array(c.gas.box)}, {"label", c.label}, {"gas", gas_table(c)},
-                              {"drive", drive_table(c, mode)}, {"run", run_table(c.run, quality)}});
+      a.push_back(toml::table{{"size", size_array(c.gas.box)},
+                              {"label", c.label},
+                              {"gas", gas_table(c)},
+                              {"drive", drive_table(c, mode)},
+                              {"run", run_table(c.run, quality)},
+                              {"stats", binning_table(c.stats)}});
     t.insert("cell", a);
   }
-  t.insert("stats", toml::table{{"bins", stats.bins},
-                                {"pdf_z", numbers(stats.pdf_z)},
-                                {"pdf_bins", stats.pdf_bins},
-                                {"pdf_vmax", stats.pdf_vmax},
-                                {"phase_bins", stats.phase_bins},
-                                {"blocks", stats.blocks},
-                                {"frame", stats.frame}});
+  // The binning is each cell's: in [stats] for a scene of one cell, in each [[cell]] otherwise.
+  toml::table st = multi_cell ? toml::table{} : binning_table(cells[0].stats);
+  st.insert("phase_bins", stats.phase_bins);
+  st.insert("blocks", stats.blocks);
+  st.insert("frame", stats.frame);
+  t.insert("stats", st);
   t.insert("data", toml::table{{"trajectory", data.trajectory}, {"stats", data.stats}});
   if (!images.empty()) {
     toml::array a;

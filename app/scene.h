@@ -25,6 +25,8 @@ struct RunSettings {
   std::optional<double> until_converged;  // stop once the convergence number is below this
 };
 
+// [stats]: bins, pdf_z, pdf_bins and pdf_vmax are each cell's (by default from its height and its
+// drive; a [[cell]] may set its own in its stats table); phase_bins, blocks, frame the scene's.
 struct StatsSettings {
   int bins = 59;
   std::vector<double> pdf_z;  // cell-frame positions of the local pdfs
@@ -55,6 +57,7 @@ struct CellScene {
   sim::GasParams gas;
   sim::DriveParams drive;
   RunSettings run;
+  StatsSettings stats;  // this cell's binning, with the scene's other [stats] keys
 };
 
 // An image the scene asks for ([[image]]): one PNG per phase or time.
@@ -106,7 +109,7 @@ struct Scene {
   std::vector<PlotSpec> plots;
   std::string quality = "draft";  // run.quality: presets for movies and run length
   bool multi_cell = false;       // written as [[cell]]
-  StatsSettings stats;
+  StatsSettings stats;           // the first cell's
   DataSettings data;
   CheckpointSettings checkpoint;
   // What the scene allows but should know (e.g. snapshots locked to the drive), one located

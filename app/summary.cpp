@@ -19,6 +19,28 @@ std::string fmt(double x) {
 
 }  // namespace
 
+std::string pdf_overflow_line(const sim::StatsResult& r) {
+  const char* names[3] = {"vz", "vx", "vy"};
+  double worst = 0;
+  int comp = 0, at = 0;
+  for (int c = 0; c < 3; ++c) {
+    const sim::PdfTable& p = r.pdf[c];
+    for (int k = 0; k < p.positions && p.rows > 0; ++k)
+      if (p.overflow_fraction(p.rows - 1, k) > worst)
+        worst = p.overflow_fraction(p.rows - 1, k), comp = c, at = k;
+  }
+  if (worst == 0) return "";
+  const sim::PdfTable& p = r.pdf[comp];
+  const double vmax = p.v.back() + (p.v[1] - p.v[0]) / 2;
+  char line[256];
+  std::snprintf(
+      line, sizeof line,
+      "pdfs: %.3g%% of the balls at z = %g have |%s| beyond %g (counted in /stats/pdf_%s/overflow; "
+      "stats.pdf_vmax widens the range)",
+      100 * worst, p.z[at], names[comp], vmax, names[comp]);
+  return line;
+}
+
 void print_stats_summary(const std::string& path, std::ostream& out) {
   sim::h5::Handle file = open_data_file(path);
   sim::StatsMeta meta;
@@ -65,6 +87,7 @@ void print_stats_summary(const std::string& path, std::ostream& out) {
   std::snprintf(line, sizeof line, "convergence: %.3g (last two windows, RMS of z-scores; %s)\n",
                 r.convergence, steady ? "steady" : "not steady");
   out << line;
+  if (const std::string overflow = pdf_overflow_line(r); !overflow.empty()) out << overflow << "\n";
 }
 
 }  // namespace app

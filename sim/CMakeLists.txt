@@ -11,6 +11,7 @@ add_library(vibrobox_sim STATIC
   kernel.cpp
   kernel_checkpoint.cpp
   kernel_predict.cpp
+  pdf_range.cpp
   piecewise_law.cpp
   rng.cpp
   sawtooth.cpp

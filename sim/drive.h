@@ -22,6 +22,10 @@ struct DriveParams {
   double v_scale() const { return 4.0 * amplitude / period; }
 };
 
+// The fastest the z walls move, max |ds/dt|: the saw-tooth's faster leg 2b / (T min(α, 1 − α)),
+// the bi-parabola's peak 8b/T, the sine's 2πb/T; 0 for fixed walls.
+double max_wall_speed(const DriveParams& drive);
+
 // Throws std::invalid_argument for an unknown law.
 std::unique_ptr<WallLaw> make_wall_law(const DriveParams& drive, double box_height);
 

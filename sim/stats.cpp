@@ -17,17 +17,28 @@ uint32_t pack(int component, int position, int bin) {
          static_cast<uint32_t>(bin);
 }
 
-// value = count / (total at that row and position x speed bin width): each pdf integrates to 1.
+// value = count / (all balls at that row and position, overflow included, x speed bin width): the
+// density, integrating to 1 less the fraction outside the range.
 void normalise(PdfTable& p, double dv) {
   p.value.assign(p.count.size(), 0.0);
-  for (size_t off = 0; off + p.bins <= p.count.size(); off += p.bins) {
-    double total = 0;
+  for (size_t k = 0, off = 0; off + p.bins <= p.count.size(); ++k, off += p.bins) {
+    double total = p.overflow[2 * k] + p.overflow[2 * k + 1];
     for (int b = 0; b < p.bins; ++b) total += p.count[off + b];
     for (int b = 0; b < p.bins; ++b) p.value[off + b] = total > 0 ? p.count[off + b] / (total * dv) : 0.0;
   }
 }
 
+constexpr uint32_t kOverflow = 3;  // added to the component of a packed entry outside the range
+
 }  // namespace
+
+double PdfTable::overflow_fraction(int r, int p) const {
+  if (overflow.size() < static_cast<size_t>(rows) * positions * 2) return 0.0;  // none kept
+  double in = 0;
+  for (int b = 0; b < bins; ++b) in += counts(r, p, b);
+  const double out = outside(r, p, 0) + outside(r, p, 1);
+  return in + out > 0 ? out / (in + out) : 0.0;
+}
 
 double profile_value(const std::string& name, const double* s, int stride, double m) {
   auto at = [&](int k) { return s[k * stride]; };
@@ -58,6 +69,7 @@ StatsAccumulator::StatsAccumulator(StatsConfig config) : config_(std::move(confi
   if (config_.phase_bins > 0) {
     phase_sums_.assign(config_.phase_bins, Sums(kSums * config_.bins, 0.0));
     phase_pdf_.assign(static_cast<size_t>(config_.phase_bins) * pdf_bin_.size() * config_.pdf_bins, 0.0);
+    phase_overflow_.assign(static_cast<size_t>(config_.phase_bins) * pdf_bin_.size() * 2, 0.0);
     phase_samples_.assign(config_.phase_bins, 0);
   }
 }
@@ -69,7 +81,8 @@ int StatsAccumulator::bin_of(double z_cell) const {
 }
 
 void StatsAccumulator::accumulate(const Frame& f, Sums& sums, std::vector<uint32_t>* entries,
-                                  std::vector<double>* counts) const {
+                                  std::vector<double>* counts,
+                                  std::vector<double>* overflow) const {
   const int bins = config_.bins, npos = static_cast<int>(pdf_bin_.size()), nb = config_.pdf_bins;
   const double vmax = config_.pdf_vmax, scale = nb / (2.0 * vmax);
   for (size_t i = 0; i < f.positions.size(); ++i) {
@@ -89,8 +102,15 @@ void StatsAccumulator::accumulate(const Frame& f, Sums& sums, std::vector<uint32
       if (pdf_bin_[p] != k) continue;
       const double comp[3] = {vz, v.x(), v.y()};
       for (int c = 0; c < (counts ? 1 : 3); ++c) {
-        const int b = static_cast<int>(std::floor((comp[c] + vmax) * scale));
-        if (b < 0 || b >= nb) continue;
+        const double x = std::floor((comp[c] + vmax) * scale);
+        if (x < 0.0 || x >= nb) {
+          // Outside [-vmax, vmax): counted apart, below (0) or above (1).
+          const int side = x < 0.0 ? 0 : 1;
+          if (entries) entries->push_back(pack(c + kOverflow, p, side));
+          if (overflow) (*overflow)[static_cast<size_t>(p) * 2 + side] += 1.0;
+          continue;
+        }
+        const int b = static_cast<int>(x);
         if (entries) entries->push_back(pack(c, p, b));
         if (counts) (*counts)[static_cast<size_t>(p) * nb + b] += 1.0;
       }
@@ -102,15 +122,19 @@ void StatsAccumulator::add(const Frame& f) {
   times_.push_back(f.time);
   snapshot_sums_.emplace_back(kSums * config_.bins, 0.0);
   snapshot_pdf_.emplace_back();
-  accumulate(f, snapshot_sums_.back(), pdf_bin_.empty() ? nullptr : &snapshot_pdf_.back(), nullptr);
+  accumulate(f, snapshot_sums_.back(), pdf_bin_.empty() ? nullptr : &snapshot_pdf_.back(), nullptr,
+             nullptr);
 }
 
 void StatsAccumulator::add_phase(const Frame& f) {
   const int k = std::clamp(static_cast<int>(f.phase * config_.phase_bins), 0, config_.phase_bins - 1);
-  std::vector<double> counts(pdf_bin_.size() * config_.pdf_bins, 0.0);
-  accumulate(f, phase_sums_[k], nullptr, &counts);
+  std::vector<double> counts(pdf_bin_.size() * config_.pdf_bins, 0.0),
+      overflow(pdf_bin_.size() * 2, 0.0);
+  accumulate(f, phase_sums_[k], nullptr, &counts, &overflow);
   const size_t off = static_cast<size_t>(k) * counts.size();
   for (size_t i = 0; i < counts.size(); ++i) phase_pdf_[off + i] += counts[i];
+  for (size_t i = 0; i < overflow.size(); ++i)
+    phase_overflow_[k * overflow.size() + i] += overflow[i];
   ++phase_samples_[k];
 }
 
@@ -185,13 +209,17 @@ void StatsAccumulator::fill_pdfs(StatsResult& out, const std::vector<int>& first
     for (int k : pdf_bin_) p.z.push_back(out.z[k]);
     for (int b = 0; b < nb; ++b) p.v.push_back(-config_.pdf_vmax + (b + 0.5) * dv);
     p.count.assign(static_cast<size_t>(rows) * npos * nb, 0.0);
+    p.overflow.assign(static_cast<size_t>(rows) * npos * 2, 0.0);
   }
   for (int r = 0; r < rows; ++r) {
     const auto [a, b] = row_span(first, r);
     for (int s = a; s < b; ++s)
       for (uint32_t e : snapshot_pdf_[s]) {
         const int c = e >> 28, pos = (e >> 16) & 0xfff, bin = e & 0xffff;
-        out.pdf[c].count[(static_cast<size_t>(r) * npos + pos) * nb + bin] += 1.0;
+        if (c >= static_cast<int>(kOverflow))
+          out.pdf[c - kOverflow].overflow[(static_cast<size_t>(r) * npos + pos) * 2 + bin] += 1.0;
+        else
+          out.pdf[c].count[(static_cast<size_t>(r) * npos + pos) * nb + bin] += 1.0;
       }
   }
   for (auto& p : out.pdf) normalise(p, dv);
@@ -232,6 +260,7 @@ void StatsAccumulator::fill_phase(StatsResult& out) const {
   p.rows = kp, p.positions = static_cast<int>(pdf_bin_.size()), p.bins = config_.pdf_bins;
   p.z = out.pdf[0].z, p.v = out.pdf[0].v;
   p.count = phase_pdf_;
+  p.overflow = phase_overflow_;
   normalise(p, 2.0 * config_.pdf_vmax / config_.pdf_bins);
 }
 
@@ -281,6 +310,7 @@ void StatsAccumulator::save(Checkpoint& c, const std::string& p) const {
   for (const Sums& s : phase_sums_) phase.insert(phase.end(), s.begin(), s.end());
   c.put(p + "phase_sums", phase);
   c.put(p + "phase_pdf", phase_pdf_);
+  c.put(p + "phase_pdf_overflow", phase_overflow_);
   c.put(p + "phase_samples", std::vector<int64_t>(phase_samples_.begin(), phase_samples_.end()));
 }
 
@@ -300,8 +330,9 @@ void StatsAccumulator::restore(const Checkpoint& c, const std::string& p) {
       throw std::runtime_error("checkpoint: pdf entries out of order");
     for (int64_t e = starts[k]; e < end; ++e) {
       const uint32_t x = static_cast<uint32_t>(entries[e]);
-      if (entries[e] < 0 || (x >> 28) > 2 || ((x >> 16) & 0xfff) >= pdf_bin_.size() ||
-          static_cast<int>(x & 0xffff) >= config_.pdf_bins)
+      const bool outside = (x >> 28) >= kOverflow;  // an overflow: bin 0 (below) or 1 (above)
+      if (entries[e] < 0 || (x >> 28) > kOverflow + 2 || ((x >> 16) & 0xfff) >= pdf_bin_.size() ||
+          static_cast<int>(x & 0xffff) >= (outside ? 2 : config_.pdf_bins))
         throw std::runtime_error("checkpoint: a pdf entry is out of range");
       snapshot_pdf_[k].push_back(x);
     }
@@ -310,6 +341,7 @@ void StatsAccumulator::restore(const Checkpoint& c, const std::string& p) {
   for (size_t k = 0; k < phase_sums_.size(); ++k)
     phase_sums_[k].assign(phase.begin() + k * width, phase.begin() + (k + 1) * width);
   phase_pdf_ = c.reals(p + "phase_pdf", phase_pdf_.size());
+  phase_overflow_ = c.reals(p + "phase_pdf_overflow", phase_overflow_.size());
   const auto& samples = c.ints(p + "phase_samples", phase_samples_.size());
   phase_samples_.assign(samples.begin(), samples.end());
   // Sums and counts from a file: finite, the counts not negative, the times increasing.
@@ -317,6 +349,7 @@ void StatsAccumulator::restore(const Checkpoint& c, const std::string& p) {
     return std::all_of(x.begin(), x.end(), [](double v) { return std::isfinite(v); });
   };
   if (!finite(times_) || !finite(sums) || !finite(phase) || !finite(phase_pdf_) ||
+      !finite(phase_overflow_) ||
       std::any_of(samples.begin(), samples.end(), [](int64_t n) { return n < 0; }) ||
       !std::is_sorted(times_.begin(), times_.end()))
     throw std::runtime_error("checkpoint: the statistics hold values that cannot be (not finite, negative, out of order)");

@@ -43,13 +43,19 @@ struct Table {
   double err(int r, int c) const { return error[r * cols + c]; }
 };
 
-// pdfs of one velocity component: value and raw count [rows][positions][speed bins].
+// pdfs of one velocity component: value and raw count [rows][positions][speed bins], and the
+// balls outside the speed range, overflow [rows][positions][2] (0: below -vmax, 1: at or above
+// vmax). value = count / (all the balls at that row and position, overflow included, x dv): the
+// true density, whose sum times dv is 1 minus the overflow fraction.
 struct PdfTable {
   int rows = 0, positions = 0, bins = 0;
   std::vector<double> z, v;  // bin centres of the positions and of the speeds
-  std::vector<double> value, count;
+  std::vector<double> value, count, overflow;
   double at(int r, int p, int b) const { return value[(r * positions + p) * bins + b]; }
   double counts(int r, int p, int b) const { return count[(r * positions + p) * bins + b]; }
+  double outside(int r, int p, int side) const { return overflow[(r * positions + p) * 2 + side]; }
+  // The fraction of the balls at row r and position p outside the range (0 when none at all).
+  double overflow_fraction(int r, int p) const;
 };
 
 struct StatsResult {
@@ -87,7 +93,7 @@ class StatsAccumulator {
 
   int bin_of(double z_cell) const;
   void accumulate(const Frame& f, Sums& sums, std::vector<uint32_t>* pdf_entries,
-                  std::vector<double>* pdf_counts) const;
+                  std::vector<double>* pdf_counts, std::vector<double>* pdf_overflow) const;
   std::vector<int> window_starts() const;
   std::pair<int, int> row_span(const std::vector<int>& first, int row) const;
   void fill_profiles(StatsResult& out, int row, int first, int last) const;
@@ -98,9 +104,11 @@ class StatsAccumulator {
   std::vector<int> pdf_bin_;  // raw bin of each pdf position
   std::vector<double> times_;
   std::vector<Sums> snapshot_sums_;
-  std::vector<std::vector<uint32_t>> snapshot_pdf_;  // packed (component, position, speed bin)
+  // Packed (component, position, speed bin); component + 3 and bin 0 or 1 for an overflow.
+  std::vector<std::vector<uint32_t>> snapshot_pdf_;
   std::vector<Sums> phase_sums_;
   std::vector<double> phase_pdf_;  // [phase][position][bin] counts of vz
+  std::vector<double> phase_overflow_;  // [phase][position][2] vz outside the range
   std::vector<uint64_t> phase_samples_;
 };
 

@@ -19,6 +19,7 @@ void write_pdf(hid_t loc, const std::string& name, const PdfTable& p) {
                                    static_cast<hsize_t>(p.bins)};
   h5::write_dataset(g.id(), "value", shape, p.value.data());
   h5::write_dataset(g.id(), "count", shape, p.count.data());
+  h5::write_dataset(g.id(), "overflow", {shape[0], shape[1], 2}, p.overflow.data());
 }
 
 Table read_table(hid_t loc, const std::string& name) {
@@ -49,6 +50,18 @@ PdfTable read_pdf(hid_t loc, const std::string& name) {
       throw h5::Error("HDF5: /stats/" + name + "/v is not a finite increasing axis");
   for (double c : p.count)
     if (!(c >= 0.0) || !std::isfinite(c)) throw h5::Error("HDF5: /stats/" + name + "/count holds a negative or non-finite count");
+  // The balls outside the speed range [rows][positions][2]; none in files from before it was kept.
+  if (h5::exists(loc, name + "/overflow")) {
+    std::vector<hsize_t> oshape;
+    p.overflow = h5::read_doubles(loc, name + "/overflow", &oshape);
+    if (oshape != std::vector<hsize_t>{shape[0], shape[1], 2})
+      throw h5::Error("HDF5: /stats/" + name + "/overflow is not [rows][positions][2]");
+    for (double c : p.overflow)
+      if (!(c >= 0.0) || !std::isfinite(c))
+        throw h5::Error("HDF5: /stats/" + name + "/overflow holds a negative or non-finite count");
+  } else {
+    p.overflow.assign(shape[0] * shape[1] * 2, 0.0);
+  }
   p.rows = static_cast<int>(shape[0]);
   p.positions = static_cast<int>(shape[1]);
   p.bins = static_cast<int>(shape[2]);

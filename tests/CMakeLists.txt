@@ -2,11 +2,13 @@
 add_executable(vibrobox_tests
   render/test_plot.cpp
   render/test_renderer.cpp
+  app/test_figures.cpp
   app/test_scene.cpp
   sim/test_checkpoint.cpp
   sim/test_event_queue.cpp
   sim/test_extremes.cpp
   sim/test_kernel.cpp
+  sim/test_pdf_range.cpp
   sim/test_roots.cpp
   sim/test_snapshot_times.cpp
   sim/test_stats.cpp

@@ -26,6 +26,25 @@ snapshot_every = 100
 """
 
 
+TWO_CELLS = """
+name = "two"
+[gas]
+N = 200
+seed = 4
+[run]
+collisions = 2000
+snapshot_every = 100
+[data]
+trajectory = false
+[[cell]]
+size = [20, 20, 60]
+[[cell]]
+size = [20, 20, 30]
+[cell.drive]
+law = "biparabolic"
+"""
+
+
 def run(workdir, *args):
     scene = os.path.join(workdir, "tiny.toml")
     with open(scene, "w") as f:
@@ -112,9 +131,18 @@ class H5mdLayout(unittest.TestCase):
                 g = s[pdf]
                 self.assertEqual(g["value"].shape, (5, len(g["z"]), len(g["v"])))
                 self.assertEqual(g["count"].shape, g["value"].shape)
+                self.assertEqual(g["overflow"].shape, (5, len(g["z"]), 2))  # below, above the range
+                # The bi-parabola's default range: +-9 V_e in bins of 0.1 V_e.
+                self.assertAlmostEqual(g["v"][-1], 9.0 - 0.05)
+                self.assertEqual(len(g["v"]), 180)
                 dv = g["v"][1] - g["v"][0]
+                # The density of all the balls at each position: it integrates to 1 less the
+                # fraction beyond the range.
+                count = g["count"][4].sum(axis=1)
+                out = g["overflow"][4].sum(axis=1)
                 sums = g["value"][4].sum(axis=1) * dv
-                np.testing.assert_allclose(sums[g["count"][4].sum(axis=1) > 0], 1.0, rtol=1e-12)
+                seen = count + out > 0
+                np.testing.assert_allclose(sums[seen], (count / (count + out))[seen], rtol=1e-12)
             self.assertEqual(s.attrs["sampling"], b"collisions")
             self.assertEqual(s.attrs["frame"], b"lab")
             self.assertEqual(s.attrs["samples"], 30)
@@ -125,6 +153,30 @@ class H5mdLayout(unittest.TestCase):
             # Nothing but per-frame elements under /observables.
             self.assertEqual(sorted(f["observables"].keys()),
                              ["collisions", "drive_phase", "wall_events", "wall_offset"])
+
+    def test_each_cell_bins_its_own_height(self):
+        # Two cells, 60 and 30 high: each data file's /stats has the bins and pdf positions of
+        # its own cell (before, the second got 59 bins of 0.49 and positions clamped at 29.25).
+        with tempfile.TemporaryDirectory() as tmp:
+            scene = os.path.join(tmp, "two.toml")
+            with open(scene, "w") as f:
+                f.write(TWO_CELLS)
+            subprocess.run([VIBROBOX, "run", scene, "--out", tmp, "--quiet"], check=True)
+            with h5py.File(os.path.join(tmp, "two-cell1.h5"), "r") as a, \
+                    h5py.File(os.path.join(tmp, "two-cell2.h5"), "r") as b:
+                for f, lz in [(a, 60.0), (b, 30.0)]:
+                    z = f["stats/z"][:]
+                    self.assertEqual(len(z), lz - 1)
+                    np.testing.assert_allclose(np.diff(z), 1.0)
+                    self.assertAlmostEqual(z[0], 1.0)
+                    self.assertAlmostEqual(z[-1], lz - 1)
+                    self.assertEqual(f["stats/n"].shape, (5, lz - 1))
+                    # The paper's positions as fractions of this cell's height (bin centres).
+                    np.testing.assert_allclose(f["stats/pdf_vz/z"][[0, -1]], [round(lz / 30), round(0.9 * lz)])
+                    self.assertAlmostEqual(f["parameters"].attrs["stats.bins"], lz - 1)
+                # Each cell's speed range from its own drive: saw-tooth +-7, bi-parabola +-9 V_e.
+                self.assertAlmostEqual(a["stats/pdf_vz/v"][-1], 7.0 - 0.05)
+                self.assertAlmostEqual(b["stats/pdf_vz/v"][-1], 9.0 - 0.05)
 
     def test_mdanalysis_reads_it(self):
         with warnings.catch_warnings():

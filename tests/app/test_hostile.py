@@ -91,13 +91,34 @@ class Hostile(unittest.TestCase):
             everywhere = ["not_hdf5.h5", "truncated_00.h5", "truncated_50.h5", "not_h5md.h5", "newer_version.h5"]
             refused = [(c, n) for c in commands for n in everywhere]
             refused += [(c, n) for c in commands[:3] for n in ["nan_axis.h5", "missing_stats.h5", "negative_counts.h5",
-                                                               "wrong_shape_z.h5", "wrong_type_profile.h5"]]
+                                                               "wrong_shape_z.h5", "wrong_type_profile.h5",
+                                                               "negative_overflow.h5", "wrong_shape_overflow.h5",
+                                                               "infinite_speed_axis.h5"]]
             refused += [(commands[3], n) for n in ["nan_positions.h5", "missing_positions.h5", "wrong_shape_positions.h5"]]
             for cmd, name in refused:
                 r = subprocess.run([VIBROBOX, cmd[0], os.path.join(corpus, name)] + cmd[1:],
                                    capture_output=True, text=True, timeout=60)
                 self.assertIn(r.returncode, (1, 2), (cmd[0], name, r.stderr))
                 self.assertIn(name, r.stderr, (cmd[0], name))
+
+    def test_files_from_before_the_overflow_was_kept_still_read(self):
+        # Data files without /stats/pdf_*/overflow (vibrobox before it counted the balls beyond
+        # the speed range): read as no overflow, drawn and summarised.
+        import h5py
+        with tempfile.TemporaryDirectory() as tmp:
+            r = subprocess.run([VIBROBOX, "run", os.path.join(SOURCE, "tests/data/minimal.toml"), "--out", tmp,
+                                "--quiet", "--set", "run.collisions=3000", "--set", "run.warmup=0",
+                                "--set", "stats.phase_bins=4", "--set", "data.trajectory=false"],
+                               capture_output=True, text=True)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            path = os.path.join(tmp, "default.h5")
+            with h5py.File(path, "r+") as f:
+                for g in ["stats/pdf_vz", "stats/pdf_vx", "stats/pdf_vy", "stats/phase/pdf_vz"]:
+                    del f[g + "/overflow"]
+            for cmd in [["stats"], ["plot", "--figure", "fig4a", "--out", tmp, "--force"],
+                        ["plot", "--figure", "phase_pdf_vz", "--format", "mp4", "--out", tmp, "--force"]]:
+                r = subprocess.run([VIBROBOX, cmd[0], path] + cmd[1:], capture_output=True, text=True, timeout=60)
+                self.assertEqual(r.returncode, 0, (cmd, r.stderr))
 
 
 if __name__ == "__main__":

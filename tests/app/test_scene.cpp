@@ -8,6 +8,7 @@
 #include <regex>
 
 #include "app/param_reader.h"
+#include "app/pipeline.h"
 #include "app/scene.h"
 #include "app/sweep.h"
 
@@ -106,6 +107,85 @@ TEST(Scene, ResolvedSceneReadsBackToTheSameScene) {
   for (const auto& [key, value] : a.flattened())
     if (key == "gas.N") found = std::get<int64_t>(value) == 1200;
   EXPECT_TRUE(found);
+}
+
+// Cells of different heights each bin their own: bins = Lz - 1, the paper's pdf positions as
+// fractions of that cell's height, the speed range from that cell's drive; explicit keys apply to
+// every cell (validated against each), a [[cell]]'s own stats table wins; the resolved scene
+// reads back to the same binning.
+TEST(Scene, EachCellBinsItsOwnHeight) {
+  const std::string text =
+      "[[cell]]\nsize = [20, 20, 60]\n[[cell]]\nsize = [20, 20, 30]\n[cell.drive]\nlaw = "
+      "\"biparabolic\"\n";
+  const app::Scene s = app::parse_scene(text, "x.toml");
+  ASSERT_EQ(s.cells.size(), 2u);
+  const app::StatsSettings &a = s.cells[0].stats, &b = s.cells[1].stats;
+  EXPECT_EQ(a.bins, 59);
+  EXPECT_EQ(b.bins, 29);
+  ASSERT_EQ(b.pdf_z.size(), 10u);
+  EXPECT_DOUBLE_EQ(b.pdf_z.front(), 1.0);  // L/30
+  EXPECT_DOUBLE_EQ(b.pdf_z.back(), 27.0);  // 9L/10
+  EXPECT_DOUBLE_EQ(a.pdf_z.back(), 54.0);
+  EXPECT_DOUBLE_EQ(a.pdf_vmax, 7.0);  // saw-tooth: 2 V_e + 5 V_e
+  EXPECT_DOUBLE_EQ(b.pdf_vmax, 9.0);  // bi-parabola: 2 x 2 V_e + 5 V_e
+  EXPECT_EQ(a.pdf_bins, 140);
+  EXPECT_EQ(b.pdf_bins, 180);
+  const sim::StatsConfig c = app::stats_config(s.cells[1]);
+  EXPECT_DOUBLE_EQ(c.height, 30.0);
+  EXPECT_EQ(c.bins, 29);
+  EXPECT_EQ(c.pdf_z, b.pdf_z);
+  EXPECT_DOUBLE_EQ(c.pdf_vmax, 9.0);
+  // The resolved scene: the binning in each [[cell]], and the same again when read back.
+  const app::Scene again = app::parse_scene(s.resolved_toml(), "x.toml");
+  EXPECT_EQ(again.resolved_toml(), s.resolved_toml());
+  for (size_t i = 0; i < 2; ++i) {
+    EXPECT_EQ(again.cells[i].stats.bins, s.cells[i].stats.bins);
+    EXPECT_EQ(again.cells[i].stats.pdf_z, s.cells[i].stats.pdf_z);
+    EXPECT_EQ(again.cells[i].stats.pdf_bins, s.cells[i].stats.pdf_bins);
+    EXPECT_DOUBLE_EQ(again.cells[i].stats.pdf_vmax, s.cells[i].stats.pdf_vmax);
+  }
+  // ...and an override of the whole scene still reaches every cell of the resolved one.
+  const app::Scene set = app::parse_scene(s.resolved_toml(), "x.toml", {"stats.bins=20"});
+  EXPECT_EQ(set.cells[0].stats.bins, 20);
+  EXPECT_EQ(set.cells[1].stats.bins, 20);
+  const app::Scene n500 = app::parse_scene(s.resolved_toml(), "x.toml", {"gas.N=500"});
+  EXPECT_EQ(n500.cells[0].gas.n, 500);
+  EXPECT_EQ(n500.cells[1].gas.n, 500);
+  // Explicit keys apply to every cell; a cell's own wins.
+  const app::Scene explicit_bins =
+      app::parse_scene(text + "[stats]\nbins = 12\npdf_z = [3.0, 20.0]\n", "x.toml");
+  EXPECT_EQ(explicit_bins.cells[1].stats.bins, 12);
+  EXPECT_EQ(explicit_bins.cells[1].stats.pdf_z, (std::vector<double>{3.0, 20.0}));
+  const app::Scene own = app::parse_scene(text + "[cell.stats]\nbins = 7\n", "x.toml");
+  EXPECT_EQ(own.cells[0].stats.bins, 59);
+  EXPECT_EQ(own.cells[1].stats.bins, 7);
+  // An explicit position outside a cell: refused, naming the cell, at the key.
+  try {
+    app::parse_scene(text + "[stats]\npdf_z = [3.0, 45.0]\n", "x.toml");
+    FAIL() << "a pdf position outside cell 2 was accepted";
+  } catch (const app::SceneError& e) {
+    const std::string what = e.what();
+    EXPECT_EQ(what.find("x.toml:8:9: stats.pdf_z"), 0u) << what;
+    EXPECT_NE(what.find("position 45.000000 is outside cell 2: each must be in [0.5, 29.500000] "
+                        "(its height is 30)"),
+              std::string::npos)
+        << what;
+  }
+  // Not a key of a cell's stats table: the scene's own keys.
+  EXPECT_THROW(app::parse_scene(text + "[cell.stats]\nframe = \"cell\"\n", "x.toml"),
+               app::SceneError);
+}
+
+// The resolved scene of one cell keeps its [stats] table, all its keys in it.
+TEST(Scene, ResolvedSceneOfOneCellHoldsItsBinningInStats) {
+  const app::Scene s = app::parse_scene("[cell]\nsize = [20, 20, 30]\n", "x.toml");
+  const std::string t = s.resolved_toml();
+  const toml::table parsed = toml::parse(t);
+  EXPECT_EQ(parsed["stats"]["bins"].value<int64_t>(), 29);
+  EXPECT_EQ(parsed["stats"]["pdf_bins"].value<int64_t>(), 140);
+  EXPECT_EQ(parsed["stats"]["pdf_vmax"].value<double>(), 7.0);
+  EXPECT_EQ(parsed["stats"]["pdf_z"].as_array()->size(), 10u);
+  EXPECT_FALSE(parsed["cell"]["stats"]);
 }
 
 TEST(Scene, ShippedScenesAreValid) {

@@ -81,8 +81,11 @@ def main(good, out):
     edit("wrong_type_profile.h5", replace("stats/T_plus", np.array([b"a", b"b"])))
     edit("wrong_shape_positions.h5", replace("particles/all/position/value", np.zeros((2, 5))))
     edit("nan_axis.h5", replace("stats/z", np.full(59, np.nan)))
-    edit("infinite_speed_axis.h5", replace("stats/pdf_vz/v", np.full(100, np.inf)))
+    edit("infinite_speed_axis.h5", replace("stats/pdf_vz/v", np.full(f_shape(good, "stats/pdf_vz/v"), np.inf)))
     edit("negative_counts.h5", replace("stats/pdf_vz/count", -np.ones(f_shape(good, "stats/pdf_vz/count"))))
+    edit("negative_overflow.h5", replace("stats/pdf_vz/overflow", -np.ones(f_shape(good, "stats/pdf_vz/overflow"))))
+    rows, positions, _ = f_shape(good, "stats/pdf_vz/overflow")
+    edit("wrong_shape_overflow.h5", replace("stats/pdf_vx/overflow", np.zeros((rows, positions, 3))))
 
     def nan_positions(f):
         v = f["particles/all/position/value"]

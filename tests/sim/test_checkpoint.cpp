@@ -70,8 +70,10 @@ std::vector<uint64_t> bits_of(const sim::StatsResult& r) {
   std::vector<uint64_t> out{r.samples};
   for (const auto& [name, t] : r.profiles)
     for (double x : t.value) out.push_back(std::bit_cast<uint64_t>(x));
-  for (const auto& p : r.pdf)
+  for (const auto& p : {r.pdf[0], r.pdf[1], r.pdf[2], r.phase_pdf_vz}) {
     for (double x : p.count) out.push_back(std::bit_cast<uint64_t>(x));
+    for (double x : p.overflow) out.push_back(std::bit_cast<uint64_t>(x));
+  }
   for (const auto& [name, t] : r.phase_profiles)
     for (double x : t.value) out.push_back(std::bit_cast<uint64_t>(x));
   return out;

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "sim/block_average.h"
+#include "sim/checkpoint.h"
 #include "sim/stats.h"
 
 namespace {
@@ -117,13 +118,71 @@ TEST(Stats, PdfsAreNormalisedAndCountsKept) {
   // Normalised over the range with bin width 1: 2/6 and 4/6.
   EXPECT_DOUBLE_EQ(vz.at(whole, 0, 0), 2.0 / 6.0);
   EXPECT_DOUBLE_EQ(vz.at(whole, 0, 2), 4.0 / 6.0);
-  // Out of range (vz = 9) is not counted; that position has no other ball.
+  // Out of range (vz = 9): in no speed bin but in the overflow above; that position has no other
+  // ball.
   double sum = 0;
   for (int b = 0; b < 4; ++b) sum += vz.counts(whole, 1, b);
   EXPECT_EQ(sum, 0.0);
+  EXPECT_DOUBLE_EQ(vz.outside(whole, 1, 1), 2.0);
+  EXPECT_DOUBLE_EQ(vz.outside(whole, 1, 0), 0.0);
+  EXPECT_DOUBLE_EQ(vz.outside(whole, 0, 1), 0.0);
   // vx pdf at z = 1: 0.5 in [0, 1), -0.5 in [-1, 0), 0 in [0, 1).
   EXPECT_DOUBLE_EQ(r.pdf[1].counts(whole, 0, 2), 4.0);
   EXPECT_DOUBLE_EQ(r.pdf[1].counts(whole, 0, 1), 2.0);
+}
+
+// Balls beyond the speed range are counted per row and position, below and above, and the pdf
+// is the density of all the balls there: Σ value dv = 1 - the fraction outside.
+TEST(Stats, BallsOutsideTheSpeedRangeAreCountedAsOverflow) {
+  sim::StatsConfig c = small_config();  // V_e = 1 in mind: vmax = 2, 4 bins of width 1
+  c.phase_bins = 2;
+  sim::StatsAccumulator acc(c);
+  // At z = 1: one ball at 10 V_e, one at -10 (vx = 0.5), two in range; at z = 5: one at 2 exactly
+  // (the range is [-2, 2): above).
+  Snapshot s{
+      {Vec3(1, 1, 1.0), Vec3(1, 1, 1.1), Vec3(1, 1, 1.2), Vec3(1, 1, 1.3), Vec3(1, 1, 5.0)},
+      {Vec3(0, 0, 10.0), Vec3(0.5, 0, -10.0), Vec3(0, 0, 0.5), Vec3(0, 0, -1.5), Vec3(0, 0, 2.0)}};
+  for (int t = 0; t < 4; ++t) {
+    sim::Frame f = s.frame(t);
+    f.phase = 0.25;
+    acc.add(f);
+    acc.add_phase(f);
+  }
+  const sim::StatsResult r = acc.result();
+  const int whole = 2;
+  const sim::PdfTable& vz = r.pdf[0];
+  ASSERT_EQ(vz.overflow.size(), 3u * 2 * 2);  // [rows][positions][below, above]
+  EXPECT_DOUBLE_EQ(vz.outside(whole, 0, 0), 4.0);
+  EXPECT_DOUBLE_EQ(vz.outside(whole, 0, 1), 4.0);
+  EXPECT_DOUBLE_EQ(vz.outside(0, 0, 1), 2.0);  // window 1: two snapshots
+  EXPECT_DOUBLE_EQ(vz.outside(whole, 1, 1), 4.0);
+  EXPECT_DOUBLE_EQ(vz.overflow_fraction(whole, 0), 0.5);
+  EXPECT_DOUBLE_EQ(vz.overflow_fraction(whole, 1), 1.0);
+  // value = count / (all 16 balls seen at z = 1 x dv = 1): 4/16 at -1.5, 4/16 at 0.5.
+  EXPECT_DOUBLE_EQ(vz.at(whole, 0, 0), 4.0 / 16.0);
+  EXPECT_DOUBLE_EQ(vz.at(whole, 0, 2), 4.0 / 16.0);
+  double integral = 0;
+  for (int b = 0; b < vz.bins; ++b) integral += vz.at(whole, 0, b) * 1.0;
+  EXPECT_DOUBLE_EQ(integral, 1.0 - vz.overflow_fraction(whole, 0));
+  // vx of the same balls: all in range, nothing outside.
+  EXPECT_DOUBLE_EQ(r.pdf[1].outside(whole, 0, 0) + r.pdf[1].outside(whole, 0, 1), 0.0);
+  // Phase-resolved the same: 4 frames in phase bin 0.
+  const sim::PdfTable& ph = r.phase_pdf_vz;
+  EXPECT_DOUBLE_EQ(ph.outside(0, 0, 0), 4.0);
+  EXPECT_DOUBLE_EQ(ph.outside(0, 0, 1), 4.0);
+  EXPECT_DOUBLE_EQ(ph.at(0, 0, 2), 4.0 / 16.0);
+  EXPECT_DOUBLE_EQ(ph.outside(1, 0, 0), 0.0);
+  // Through a checkpoint: the same counts, and a forged overflow entry is refused.
+  sim::Checkpoint saved;
+  acc.save(saved, "s.");
+  sim::StatsAccumulator back(c);
+  back.restore(saved, "s.");
+  EXPECT_EQ(back.result().pdf[0].overflow, vz.overflow);
+  EXPECT_EQ(back.result().phase_pdf_vz.overflow, ph.overflow);
+  std::vector<int64_t> entries = saved.ints("s.pdf_entries");
+  entries[0] = (int64_t{3} << 28) | 2;  // an overflow "bin" 2: neither below nor above
+  saved.put("s.pdf_entries", entries);
+  EXPECT_THROW(sim::StatsAccumulator(c).restore(saved, "s."), std::runtime_error);
 }
 
 TEST(Stats, CellFrameSubtractsTheWallSpeedAndBinsInTheCellFrame) {

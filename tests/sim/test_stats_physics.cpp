@@ -10,6 +10,7 @@
 
 #include "sim/drive.h"
 #include "sim/kernel.h"
+#include "sim/pdf_range.h"
 #include "sim/snapshot_times.h"
 #include "sim/stats.h"
 
@@ -157,6 +158,42 @@ TEST(StatsPhysics, CellFrameFluxVanishesUnderTheDefaultTimeSampling) {
     }
     EXPECT_LT(z2 / flux.cols, 1.0 + 4.0 * std::sqrt(2.0 / flux.cols))
         << c.law << " " << c.asymmetry;
+  }
+}
+
+// Next to a bi-parabolic wall (peak speed 2 V_e) balls leave at up to 4 V_e plus their own speed:
+// the default range holds them all (the old ±5 V_e dropped 0.5% of them at z = 2).
+TEST(StatsPhysics, DefaultSpeedRangeHoldsTheBallsOffABiparabolicWall) {
+  for (double asymmetry : {0.5, 0.25}) {
+    sim::GasParams gas;
+    gas.n = 1200;
+    gas.e = 0.8;
+    gas.seed = 3;
+    sim::DriveParams drive;
+    drive.law = "biparabolic";
+    drive.asymmetry = asymmetry;
+    sim::Kernel k(gas, sim::make_wall_law(drive, 60.0));
+    k.run({120000});
+    sim::StatsConfig wide, old;
+    wide.pdf_z = old.pdf_z = {2.0, 58.0};
+    wide.pdf_vmax = sim::default_pdf_vmax(drive, gas.t_init);
+    wide.pdf_bins = sim::default_pdf_bins(wide.pdf_vmax, drive.v_scale());
+    old.pdf_vmax = 5.0;
+    sim::StatsAccumulator a(wide), b(old);
+    k.subscribe(sim::SamplingRule::collisions(120), [&](const sim::Frame& f) {
+      a.add(f);
+      b.add(f);
+    });
+    k.run({480000});
+    const sim::StatsResult ra = a.result(), rb = b.result();
+    for (int p = 0; p < 2; ++p) {
+      const sim::PdfTable& vz = ra.pdf[0];
+      double seen = 0;
+      for (int bin = 0; bin < vz.bins; ++bin) seen += vz.counts(kWhole, p, bin);
+      ASSERT_GT(seen, 2e4) << asymmetry;
+      EXPECT_LT(vz.overflow_fraction(kWhole, p), 1e-5) << asymmetry << " z = " << vz.z[p];
+      EXPECT_GT(rb.pdf[0].overflow_fraction(kWhole, p), 1e-3) << asymmetry << " z = " << vz.z[p];
+    }
   }
 }
 

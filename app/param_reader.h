@@ -68,11 +68,15 @@ class Section {
   void report_unused() const;
   // An error about a key of this section, located at its value.
   [[noreturn]] void fail(const std::string& key, const std::string& message) const;
+  // The same text without throwing (for a warning): "place: key = value: message".
+  std::string located(const std::string& key, const std::string& message) const;
 
   const std::string& path() const { return path_; }
   // For keys read by hand (arrays of numbers): the table, and marking the key as known.
   const toml::table& raw() const { static const toml::table empty; return table_ ? *table_ : empty; }
   void mark(const std::string& key) { known_.insert(key); }
+  // A key's node here or in the fallback (nullptr: absent), marked as known: for keys read by hand.
+  const toml::node* get(const std::string& key) { return lookup(key); }
   const std::string& file() const { return file_; }
 
  private:

@@ -8,7 +8,9 @@ add_executable(vibrobox_tests
   sim/test_event_queue.cpp
   sim/test_extremes.cpp
   sim/test_kernel.cpp
+  sim/test_pdf_range.cpp
   sim/test_roots.cpp
+  sim/test_snapshot_times.cpp
   sim/test_stats.cpp
   sim/test_stats_physics.cpp
   sim/test_thermal_gas.cpp

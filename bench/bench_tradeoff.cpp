@@ -16,6 +16,7 @@
 #include "sim/drive.h"
 #include "sim/kernel.h"
 #include "sim/rng.h"
+#include "sim/snapshot_times.h"
 #include "sim/stats.h"
 
 namespace bench {
@@ -39,7 +40,7 @@ struct Run {
 };
 
 // N balls, e = 0.8, the given drive; warm-up 100 N, then per_ball N collisions, statistics by
-// snapshots every N/10 collisions (and, when asked, every T/10 too).
+// snapshots every N/10 collisions (and, when asked, in time too: the default T/(9 + φ′)).
 Run simulate(const sim::DriveParams& drive, int n, double per_ball, bool both_samplings) {
   sim::GasParams gas;
   gas.n = n;
@@ -52,7 +53,8 @@ Run simulate(const sim::DriveParams& drive, int n, double per_ball, bool both_sa
   sim::StatsAccumulator by_collisions(c), by_time(c);
   k.subscribe(sim::SamplingRule::collisions(std::max(1, n / 10)), [&](const sim::Frame& f) { by_collisions.add(f); });
   if (both_samplings)
-    k.subscribe(sim::SamplingRule::time(drive.period / 10), [&](const sim::Frame& f) { by_time.add(f); });
+    k.subscribe(sim::SamplingRule::time(sim::default_snapshot_dt(drive.period)),
+                [&](const sim::Frame& f) { by_time.add(f); });
   const uint64_t count = static_cast<uint64_t>(per_ball * n);
   const auto t0 = Clock::now();
   k.run({count});
@@ -184,6 +186,27 @@ void sampling_bias(std::ostream& out) {
   const auto& b = r.time_stats.pairs.at("n");
   line(out, "snapshots_vs_time_n_wall_bias", a.at(a.rows - 1, 0) / b.at(b.rows - 1, 0) - 1.0, "relative");
   line(out, "snapshots_vs_time_n_centre_bias", a.at(a.rows - 1, 28) / b.at(b.rows - 1, 28) - 1.0, "relative");
+  // Time sampling locked to the drive (T/10, the old default) against the default T/(9 + φ′):
+  // the cell-frame flux, which mass conservation sets to 0 in every bin.
+  sim::GasParams gas;
+  gas.n = 1200, gas.e = 0.8, gas.seed = 1;
+  const sim::DriveParams drive;
+  sim::Kernel k(gas, sim::make_wall_law(drive, gas.box.z()));
+  k.run({120000});
+  sim::StatsConfig c;
+  c.cell_frame = true;
+  sim::StatsAccumulator locked(c), free(c);
+  k.subscribe(sim::SamplingRule::time(drive.period / 10), [&](const sim::Frame& f) { locked.add(f); });
+  k.subscribe(sim::SamplingRule::time(sim::default_snapshot_dt(drive.period)), [&](const sim::Frame& f) { free.add(f); });
+  k.run({1200000});
+  for (const auto& [name, acc] : {std::pair{"T_over_10", &locked}, std::pair{"default", &free}}) {
+    const sim::Table& flux = acc->result().profiles.at("flux");
+    double chi2 = 0;
+    for (int b = 0; b < flux.cols; ++b) chi2 += std::pow(flux.at(flux.rows - 1, b) / flux.err(flux.rows - 1, b), 2);
+    line(out, std::string("time_sampling_") + name + "_wall_flux_z",
+         flux.at(flux.rows - 1, 0) / flux.err(flux.rows - 1, 0), "sigma");
+    line(out, std::string("time_sampling_") + name + "_flux_chi2_per_bin", chi2 / flux.cols, "");
+  }
 }
 
 void render_and_encode(std::ostream& out) {

@@ -8,6 +8,7 @@ add_executable(vibrobox_tests
   sim/test_extremes.cpp
   sim/test_kernel.cpp
   sim/test_roots.cpp
+  sim/test_roots_property.cpp
   sim/test_stats.cpp
   sim/test_stats_physics.cpp
   sim/test_thermal_gas.cpp

@@ -91,6 +91,31 @@ TEST(Roots, FirstContactCases) {
   EXPECT_EQ(sim::first_contact(-1e-12, 1.0, 0.5, 10.0), kInf);
 }
 
+// Overlapping by rounding, leaving slowly, the wall accelerating towards the ball: the gap's
+// maximum stays below 0, so the ball is in contact from the vertex u = -b / 2a on, where the gap
+// starts closing (b^2 - 4ac < 0 there: a plain square root gave NaN, read as never).
+TEST(Roots, ConcaveOverlapThatNeverOpensClosesAtTheVertex) {
+  EXPECT_EQ(sim::first_contact(-1e-15, 0.0, -1.0, 1.0), 0.0);
+  EXPECT_DOUBLE_EQ(sim::first_contact(-1e-15, 1e-9, -1.0, 1.0), 5e-10);
+  EXPECT_DOUBLE_EQ(sim::first_contact(-1e-15, 1e-9, -4.0, 1.0), 1.25e-10);
+  EXPECT_EQ(sim::first_contact(-1e-15, 1e-9, -1.0, 4e-10), kInf);  // the vertex beyond the window
+  // Continuous with the double root: b^2 = 4ac exactly, at the vertex too.
+  EXPECT_DOUBLE_EQ(sim::first_contact(-0.25, 1.0, -1.0, 1.0), 0.5);
+  // With the gap opening (b^2 > 4ac) the contact is where it closes again, after the vertex.
+  EXPECT_DOUBLE_EQ(sim::first_contact(-1e-15, 1e-6, -1.0, 1.0),
+                   0.5e-6 + std::sqrt(0.25e-12 - 1e-15));
+}
+
+// a * c below the normal range: the discriminant keeps full precision (1e-300 * 1e-15 underflows).
+TEST(Roots, TinyCurvatureKeepsFullPrecision) {
+  // g = 1e-15 - 1e-300 u^2 closes at sqrt(1e285).
+  const double concave = std::sqrt(1e285);
+  EXPECT_NEAR(sim::first_contact(1e-15, 0.0, -1e-300, kInf), concave, 2e-15 * concave);
+  // g = 1e-12 - 3e-156 u + 1e-300 u^2 (b^2 and 4ac subnormal) closes at 2c / (3 + sqrt 5) 1e-156.
+  const double convex = 2e-12 / (3e-156 + std::sqrt(5.0) * 1e-156);
+  EXPECT_NEAR(sim::first_contact(1e-12, -3e-156, 1e-300, kInf), convex, 2e-15 * convex);
+}
+
 // The quadratic gap root against a scan, over random coefficients.
 TEST(Roots, FirstContactMatchesScan) {
   sim::Rng rng(7);

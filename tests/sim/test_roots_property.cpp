@@ -1,0 +1,347 @@
+// The root finders against an independent reference over a seeded corpus of random and adversarial
+// coefficients: rounding-level overlaps, grazes and double roots, a = 0 and a = +-1e-300, scales
+// from 1e-8 to 1e8, b = +-0, windows ending at or next to the root.
+//
+// Reference. No closed form: on each stretch where the gap is monotone, the first double at which
+// the gap, evaluated in long double (64-bit mantissa) at that double, is <= 0 is found by bisection
+// over the doubles' bit patterns. It is exact to one ulp of the time, independent of roots.h.
+//
+// Tolerance (backward error). The functions are exact for gaps within a few ulps of the given one:
+// with eps the double epsilon, every gap g~ with |g~(u) - g(u)| <= k eps E(u), E the sum of the
+// terms' magnitudes, lies between g- and g+, the gaps with each coefficient moved by k eps of its
+// magnitude downwards and upwards; moving a coefficient by a fraction of its magnitude keeps its
+// sign, so g- and g+ have the same kind of contact as g (overlapping or not, closing or not). The
+// first contact of any such gap lies between those of g- and g+ (it is monotone in the gap), so a
+// reported time u must satisfy T(g-) (1 - kt eps) <= u <= T(g+) (1 + kt eps), kt covering the last
+// roundings of the time itself and the reference's ulp; "never" is right only if g+ (the gap that
+// closes last) makes no contact in [0, u_max (1 - kt eps)]. Contact now (u = 0) is right exactly
+// when the reference, under the same documented rule (an overlapping gap that is closing), says 0.
+#include <gtest/gtest.h>
+
+#include <bit>
+#include <cfloat>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <limits>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "sim/roots.h"
+
+namespace {
+
+using sim::kInf;
+using sim::Vec3;
+using ld = long double;
+
+constexpr double kEps = DBL_EPSILON;
+// first_contact: its discriminant carries at most 4 eps of error as a perturbation of b^2 and
+// 4ac (the roundings of sqrt|a|, sqrt|c|, their product, the difference and the two square roots),
+// doubled for margin.
+constexpr ld kCoeffTol = 8 * kEps;
+// pair_collision_time: b = dr.dv and c = |dr|^2 - 1 carry 2 eps of |dr||dv| and of 1 + |dr|^2; the
+// discriminant |dv|^2 - |dr x dv|^2 carries 7 eps of |dv|^2 (1 + |dr|^2), which at the root moves
+// the gap by at most that over |dv|^2: 11 eps of (1 + |dr|^2) in all, rounded up.
+constexpr ld kPairTol = 16 * kEps;
+// The time: the final sum and quotient (1 eps) and the reference's ulp (1 eps), doubled.
+constexpr ld kTimeTol = 4 * kEps;
+
+// A gap c + b u + a u^2 with long double coefficients.
+struct Gap {
+  ld c, b, a;
+  ld operator()(ld u) const { return c + b * u + a * u * u; }
+  // The gap with every coefficient moved by tol of its magnitude, down (sign -1) or up (+1).
+  Gap moved(ld tol, int sign) const {
+    return {c + sign * tol * std::fabs(c), b + sign * tol * std::fabs(b),
+            a + sign * tol * std::fabs(a)};
+  }
+};
+
+// The smallest double u in [lo, hi] with g(u) <= 0, g falling on [lo, hi] (0 <= lo <= hi).
+double first_nonpositive_double(const Gap& g, double lo, double hi) {
+  if (g(lo) <= 0) return lo;
+  if (g(hi) > 0) return hi;  // the gap touches 0 between doubles: the nearest one
+  uint64_t l = std::bit_cast<uint64_t>(lo), h = std::bit_cast<uint64_t>(hi);
+  while (h - l > 1) {
+    const uint64_t m = l + (h - l) / 2;
+    (g(std::bit_cast<double>(m)) <= 0 ? h : l) = m;
+  }
+  return std::bit_cast<double>(h);
+}
+
+// The first u >= from at which g <= 0, g falling on [from, inf) towards -inf; inf beyond DBL_MAX.
+ld first_zero_falling(const Gap& g, ld from) {
+  if (g(from) <= 0) return from;
+  // Every root of a u^2 + b u + c lies within 2 max(|b/a|, sqrt|c/a|); of b u + c at -c/b.
+  ld hi = g.a != 0 ? 2 * std::max(std::fabs(g.b / g.a), std::sqrt(std::fabs(g.c / g.a)))
+                   : 2 * std::fabs(g.c / g.b);
+  hi = std::max(hi, 2 * from);
+  while (g(hi) > 0 && hi <= DBL_MAX) hi *= 2;
+  if (hi > DBL_MAX) {
+    if (g(DBL_MAX) > 0) return kInf;  // later than any double
+    hi = DBL_MAX;
+  }
+  double lo = static_cast<double>(from);  // the first double at or after from
+  if (lo < from) lo = std::nextafter(lo, kInf);
+  return first_nonpositive_double(g, lo, static_cast<double>(hi));
+}
+
+// The first u >= 0 at which g(u) <= 0, or inf.
+ld first_nonpositive(const Gap& g) {
+  if (g.c <= 0) return 0;
+  if (g.a == 0) return g.b < 0 ? first_zero_falling(g, 0) : kInf;
+  const ld vertex = -g.b / (2 * g.a);
+  if (g.a < 0) return first_zero_falling(g, std::max<ld>(vertex, 0));
+  // Convex: falling on [0, vertex], closing only if it reaches 0 there.
+  if (vertex <= 0 || g(vertex) > 0) return kInf;
+  return first_nonpositive_double(g, 0.0, std::min(static_cast<double>(vertex), DBL_MAX));
+}
+
+// first_contact's documented contact for the exact gap g: its first zero from a positive gap; for
+// an overlap (c <= 0), now if closing (b < 0, or b = 0 with a < 0), never if the gap only opens,
+// and for a concave gap that first opens, the first time from which the gap stays <= 0 (after its
+// maximum: where it comes back to 0, or the maximum itself if it stays below 0).
+ld reference_contact(const Gap& g) {
+  if (g.c > 0) return first_nonpositive(g);
+  if (g.b < 0 || (g.b == 0 && g.a < 0)) return 0;
+  if (g.a >= 0) return kInf;
+  return first_zero_falling(g, -g.b / (2 * g.a));
+}
+
+// A time for a failure message, to all its digits.
+std::string str(ld x) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.17Lg", x);
+  return buf;
+}
+
+// One case of the corpus and the family it came from.
+struct Contact {
+  double c, b, a, u_max;
+  int family;
+};
+
+const char* const kContactFamilies[] = {"ordinary",     "rounding overlap", "concave overlap",
+                                        "convex graze", "concave graze",    "a zero or tiny",
+                                        "scales",       "b signed zero",    "u_max at root"};
+
+// The verdict on a reported first_contact u: empty when it is right.
+std::string judge_contact(const Contact& k, double u) {
+  const Gap g{k.c, k.b, k.a};
+  const ld early = reference_contact(g.moved(kCoeffTol, -1));
+  const ld late = reference_contact(g.moved(kCoeffTol, +1));
+  if (std::isnan(u)) return "NaN";
+  if (u == kInf) {
+    if (late == kInf || late * (1 + kTimeTol) > k.u_max) return "";
+    return "never, but the reference closes by " + str(late);
+  }
+  if (u < 0 || u > k.u_max) return "outside [0, u_max]";
+  if (u > late * (1 + kTimeTol)) return "late: reference " + str(late);
+  if (u < early * (1 - kTimeTol)) return "early: reference " + str(early);
+  return "";
+}
+
+// Signs, magnitudes 10^[lo, hi), and coin flips, from one seeded engine.
+struct Draw {
+  std::mt19937_64 gen;
+  double uniform(double lo, double hi) {
+    return std::uniform_real_distribution<double>(lo, hi)(gen);
+  }
+  double magnitude(double lo, double hi) { return std::pow(10.0, uniform(lo, hi)); }
+  double sign() { return coin() ? 1.0 : -1.0; }
+  bool coin() { return gen() & 1; }
+  double unit_or_zero() {  // +-0 now and then, else a signed magnitude
+    const uint64_t r = gen() % 8;
+    return r == 0 ? 0.0 : r == 1 ? -0.0 : sign() * magnitude(-8, 8);
+  }
+  Vec3 direction() {
+    std::normal_distribution<double> n;
+    Vec3 v(n(gen), n(gen), n(gen));
+    return v / v.norm();
+  }
+};
+
+std::vector<Contact> contact_corpus(int per_family) {
+  Draw d{std::mt19937_64(20240614)};
+  std::vector<Contact> out;
+  auto window = [&] { return d.coin() ? kInf : d.uniform(0.0, 5.0); };
+  for (int i = 0; i < per_family; ++i) {
+    // Ordinary coefficients, overlapping or not.
+    out.push_back({d.uniform(-1, 2), d.uniform(-2, 2), d.uniform(-1, 1), window(), 0});
+    // Overlaps and gaps at rounding level, closing or leaving, at any curvature.
+    const double a1 = d.coin() ? 0.0 : d.sign() * d.magnitude(-3, 3);
+    const double b1 = d.gen() % 4 == 0 ? d.sign() * 0.0 : d.sign() * d.magnitude(-12, 1);
+    out.push_back({d.sign() * d.magnitude(-15, -12), b1, a1, window(), 1});
+    // The concave overlap that leaves slowly: the gap's maximum is (mostly) still below 0.
+    out.push_back({-d.magnitude(-15, -12), d.magnitude(-12, -6), -d.magnitude(-2, 2), window(), 2});
+    // A convex gap grazing 0 at u = r: a double root, nudged either way.
+    const double a4 = d.magnitude(-3, 3), r4 = d.magnitude(-3, 3);
+    const double nudge4 = d.gen() % 3 == 0 ? 0.0 : d.sign() * d.magnitude(-16, -6);
+    out.push_back({a4 * r4 * r4 * (1 + nudge4), -2 * a4 * r4, a4, window(), 3});
+    // A concave gap from an overlap whose maximum is near 0: c = b^2 / 4a, nudged.
+    const double a5 = -d.magnitude(-3, 3), b5 = d.magnitude(-9, 1);
+    const double nudge5 = d.gen() % 3 == 0 ? 0.0 : d.sign() * d.magnitude(-16, -6);
+    out.push_back({b5 * b5 / (4 * a5) * (1 + nudge5), b5, a5, window(), 4});
+    // The quadratic term zero or at 1e-300 against ordinary and rounding-level terms.
+    const double a6 = d.gen() % 3 == 0 ? 0.0 : d.sign() * 1e-300;
+    const double c6 = d.coin() ? d.sign() * d.magnitude(-15, -12) : d.sign() * d.magnitude(-8, 8);
+    out.push_back({c6, d.unit_or_zero(), a6, kInf, 5});
+    // Every coefficient anywhere in 1e-8..1e8, either sign.
+    out.push_back({d.sign() * d.magnitude(-8, 8), d.sign() * d.magnitude(-8, 8),
+                   d.sign() * d.magnitude(-8, 8), d.coin() ? kInf : d.magnitude(-8, 8), 6});
+    // b = +0 or -0 exactly.
+    out.push_back({d.sign() * d.magnitude(d.coin() ? -15 : -8, d.coin() ? -12 : 8),
+                   d.coin() ? 0.0 : -0.0, d.gen() % 3 == 0 ? 0.0 : d.sign() * d.magnitude(-8, 8),
+                   window(), 7});
+  }
+  // Windows ending at the reference root, or one or a few ulps either side of it.
+  const size_t n = out.size();
+  for (size_t i = 0; i < n && out.size() < n + per_family; ++i) {
+    Contact k = out[i];
+    const ld root = reference_contact(Gap{k.c, k.b, k.a});
+    if (!(root > 0 && root < DBL_MAX)) continue;
+    const double r = static_cast<double>(root);
+    const int shift = static_cast<int>(d.gen() % 7) - 3;
+    k.u_max = r;
+    for (int s = 0; s < std::abs(shift); ++s)
+      k.u_max = std::nextafter(k.u_max, shift > 0 ? kInf : 0.0);
+    k.family = 8;
+    out.push_back(k);
+  }
+  return out;
+}
+
+// The corpus: every case answered, every answer judged; counts of each kind of answer so that the
+// corpus visibly reaches every branch.
+TEST(RootsProperty, FirstContactCorpus) {
+  static_assert(std::numeric_limits<ld>::digits >= 64, "the reference needs an 80-bit long double");
+  const std::vector<Contact> corpus = contact_corpus(25000);
+  int failures = 0, now = 0, never = 0, later = 0, vertex = 0;
+  std::vector<int> fails_by_family(9, 0);
+  for (const Contact& k : corpus) {
+    const double u = sim::first_contact(k.c, k.b, k.a, k.u_max);
+    const std::string verdict = judge_contact(k, u);
+    if (!verdict.empty()) {
+      if (++failures <= 12)
+        ADD_FAILURE() << kContactFamilies[k.family] << ": first_contact(" << std::hexfloat << k.c
+                      << ", " << k.b << ", " << k.a << ", " << k.u_max << ") = " << u
+                      << std::defaultfloat << " (" << u << "): " << verdict;
+      ++fails_by_family[k.family];
+    }
+    now += u == 0.0;
+    never += u == kInf;
+    later += u > 0.0 && u < kInf;
+    vertex += k.c <= 0 && k.b > 0 && k.a < 0 && k.b * k.b < 4 * k.a * k.c && u < kInf;
+  }
+  for (int f = 0; f < 9; ++f) EXPECT_EQ(fails_by_family[f], 0) << kContactFamilies[f];
+  std::printf("first_contact corpus: %zu cases, %d now, %d later, %d never, %d at a vertex\n",
+              corpus.size(), now, later, never, vertex);
+  EXPECT_GT(now, 10000);
+  EXPECT_GT(later, 80000);
+  EXPECT_GT(never, 20000);
+  EXPECT_GT(vertex, 10000);
+}
+
+// One pair case: relative position and velocity.
+struct Pair {
+  Vec3 dr, dv;
+  int family;
+};
+
+const char* const kPairFamilies[] = {"ordinary", "rounding overlap", "graze",
+                                     "head-on",  "scales",           "tangential"};
+
+// pair_collision_time's documented contact: |dr + dv t|^2 - 1 = c + 2 b t + a t^2 with b = dr.dv;
+// never unless approaching (b < 0); now if overlapping (c <= 0); else the first zero.
+std::string judge_pair(const Pair& p, double t) {
+  const ld dr[3] = {p.dr.x(), p.dr.y(), p.dr.z()}, dv[3] = {p.dv.x(), p.dv.y(), p.dv.z()};
+  ld b = 0, s = 0, r2 = 0, a = 0;
+  for (int i = 0; i < 3; ++i) {
+    b += dr[i] * dv[i];
+    s += std::fabs(dr[i] * dv[i]);
+    r2 += dr[i] * dr[i];
+    a += dv[i] * dv[i];
+  }
+  // The gap's terms moved by kPairTol of their scales: 1 + |dr|^2, sum |dr_i dv_i|, |dv|^2.
+  const ld tc = kPairTol * (1 + r2), tb = kPairTol * s, ta = kPairTol * a;
+  const Gap early{r2 - 1 - tc, 2 * (b - tb), a - ta}, late{r2 - 1 + tc, 2 * (b + tb), a + ta};
+  if (std::isnan(t)) return "NaN";
+  if (t == 0.0)
+    return early.c <= 0 && early.b < 0 ? "" : "now, but not overlapping and approaching";
+  if (t == kInf) {
+    if (late.b >= 0) return "";  // possibly not approaching
+    const ld closes = first_nonpositive(late);
+    return closes == kInf ? "" : "never, but the reference closes by " + str(closes);
+  }
+  if (!(t > 0)) return "negative";
+  if (!(late.c > 0 && early.b < 0)) return "a time, but overlapping or not approaching";
+  const ld lo = first_nonpositive(early), hi = first_nonpositive(late);
+  if (t > hi * (1 + kTimeTol)) return "late: reference " + str(hi);
+  if (t < lo * (1 - kTimeTol)) return "early: reference " + str(lo);
+  return "";
+}
+
+std::vector<Pair> pair_corpus(int per_family) {
+  Draw d{std::mt19937_64(7041958)};
+  std::vector<Pair> out;
+  std::normal_distribution<double> normal;
+  for (int i = 0; i < per_family; ++i) {
+    // Ordinary: a shell 1..3 around the partner, any velocity.
+    const Vec3 n = d.direction();
+    out.push_back({n * d.uniform(1, 3), Vec3(normal(d.gen), normal(d.gen), normal(d.gen)), 0});
+    // Overlapping or apart by 1e-15..1e-12 of the squared distance, approaching or leaving.
+    const double c = d.sign() * d.magnitude(-15, -12);
+    out.push_back({d.direction() * std::sqrt(1 + c), d.direction() * d.magnitude(-2, 2), 1});
+    // Grazing: flying past at impact parameter 1 +- 1e-16..1e-6 from distance 2..1e4.
+    const Vec3 u = d.direction(), w = u.cross(d.direction()).normalized();
+    const double miss = d.gen() % 4 == 0 ? 1.0 : 1.0 + d.sign() * d.magnitude(-16, -6);
+    out.push_back({w * miss - u * d.magnitude(0.3, 4), u * d.magnitude(-3, 3), 2});
+    // Head-on: exactly along the line of centres, from just touching to far.
+    const Vec3 h = d.direction();
+    out.push_back({h * (1 + d.magnitude(-15, 8)), -h * d.magnitude(-8, 8), 3});
+    // Scales: distances up to 1e8, speeds 1e-8..1e8, any direction.
+    out.push_back(
+        {d.direction() * (1 + d.magnitude(-8, 8)), d.direction() * d.magnitude(-8, 8), 4});
+    // Tangential: velocity nearly perpendicular to dr (b near 0, either sign), some components 0.
+    const Vec3 t = d.direction();
+    Vec3 v = t.cross(d.direction()).normalized() * d.magnitude(-3, 3);
+    v += t * (d.sign() * d.magnitude(-18, -8) * v.norm());
+    if (d.gen() % 4 == 0) {
+      out.push_back(
+          {Vec3(d.uniform(1, 2), 0.0, -0.0), Vec3(d.coin() ? 0.0 : -0.0, d.sign(), 0.0), 5});
+    } else {
+      out.push_back({t * (1 + d.magnitude(-15, 0)), v, 5});
+    }
+  }
+  return out;
+}
+
+TEST(RootsProperty, PairCollisionTimeCorpus) {
+  const std::vector<Pair> corpus = pair_corpus(25000);
+  int failures = 0, now = 0, never = 0, later = 0;
+  std::vector<int> fails_by_family(6, 0);
+  for (const Pair& p : corpus) {
+    const double t = sim::pair_collision_time(p.dr, p.dv);
+    const std::string verdict = judge_pair(p, t);
+    if (!verdict.empty()) {
+      if (++failures <= 12)
+        ADD_FAILURE() << kPairFamilies[p.family] << ": pair_collision_time(" << std::hexfloat
+                      << p.dr.transpose() << " / " << p.dv.transpose() << ") = " << t
+                      << std::defaultfloat << " (" << t << "): " << verdict;
+      ++fails_by_family[p.family];
+    }
+    now += t == 0.0;
+    never += t == kInf;
+    later += t > 0.0 && t < kInf;
+  }
+  for (int f = 0; f < 6; ++f) EXPECT_EQ(fails_by_family[f], 0) << kPairFamilies[f];
+  std::printf("pair corpus: %zu cases, %d now, %d later, %d never\n", corpus.size(), now, later,
+              never);
+  EXPECT_GT(now, 5000);
+  EXPECT_GT(later, 40000);
+  EXPECT_GT(never, 20000);
+}
+
+}  // namespace

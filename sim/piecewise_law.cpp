@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "sim/roots.h"
@@ -15,7 +16,8 @@ PiecewiseLaw::PiecewiseLaw(WallContact contact, double period, double e_wall,
   for (const Piece& p : pieces_) {
     // The extreme of s on a piece lies at its ends or where the wall speed vanishes.
     const double len = (p.u1 - p.u0) * period_;
-    reach_ = std::max({reach_, std::abs(p.s0), std::abs(p.s0 + p.w0 * len + 0.5 * p.a * len * len)});
+    reach_ =
+        std::max({reach_, std::abs(p.s0), std::abs(p.s0 + p.w0 * len + 0.5 * p.a * len * len)});
     if (p.a != 0.0) {
       const double dt = -p.w0 / p.a;
       if (dt > 0.0 && dt < len) reach_ = std::max(reach_, std::abs(p.s0 + 0.5 * p.w0 * dt));
@@ -48,6 +50,15 @@ double PiecewiseLaw::speed(double t) const {
   return p.w0 + p.a * (f - p.u0) * period_;
 }
 
+double PiecewiseLaw::into_piece(double t_hit, int k, double t_piece, double len) const {
+  // Step towards the middle of piece k by ulps until the phase says k: apply() then takes the
+  // speed of the piece that closed the gap, not that of its neighbour across a kink.
+  const double toward = t_hit - t_piece > 0.5 * len ? -kInf : kInf;
+  for (int step = 0; step < 64 && piece_at(phase(t_hit)) != k; ++step)
+    t_hit = std::nextafter(t_hit, toward);
+  return t_hit;
+}
+
 double PiecewiseLaw::next_hit(double z, double vz, double t, double horizon, Side side) const {
   // No root lies beyond the time the ball's line leaves the band the wall sweeps.
   const double envelope = envelope_horizon(z, vz, t, side);
@@ -59,10 +70,15 @@ double PiecewiseLaw::next_hit(double z, double vz, double t, double horizon, Sid
   int k = piece_at(f);
   double t_piece = t - (f - pieces_[k].u0) * period_;  // start time of piece k
   double ta = t;
+  // The previous window's gap and its rate at its end, and that window's piece.
+  double end_gap = kInf, end_rate = 0.0;
+  int k_prev = k;
+  double t_prev = t_piece, len_prev = 0.0;
   while (ta <= horizon) {
     const Piece& p = pieces_[k];
-    const double t_end = t_piece + (p.u1 - p.u0) * period_;
-    const double tb = std::min(t_end, horizon);
+    const double len = (p.u1 - p.u0) * period_;
+    const double t_end = t_piece + len;
+    const double tb = std::min(std::max(t_end, ta), horizon);  // rounding may put t_end before ta
     // Wall offset and speed, and the ball's height, at the start of the window.
     const double dt = ta - t_piece;
     const double s = p.s0 + p.w0 * dt + 0.5 * p.a * dt * dt;
@@ -72,12 +88,28 @@ double PiecewiseLaw::next_hit(double z, double vz, double t, double horizon, Sid
     const double c = lower ? zb - (s + contact_.lo) : (s + contact_.hi) - zb;
     const double b = lower ? vz - w : w - vz;
     const double a = lower ? -0.5 * p.a : 0.5 * p.a;
+    // Closing into a boundary where this piece opens (a saw-tooth's kink) with the gap there
+    // within the heights' resolution by either piece's reckoning: the contact is at the
+    // boundary, with the piece that closed it. (Its root may round to just past the boundary,
+    // and this piece, opening, has none.)
+    const double resolution =
+        8.0 * std::numeric_limits<double>::epsilon() *
+        (std::abs(zb) + std::abs(s) + std::abs(lower ? contact_.lo : contact_.hi));
+    if (end_rate < 0.0 && b >= 0.0 && std::min(end_gap, c) <= resolution)
+      return std::max(t, into_piece(ta, k_prev, t_prev, len_prev));
     const double u = first_contact(c, b, a, tb - ta);
-    if (u != kInf) return ta + u;
+    if (u != kInf) return std::max(t, into_piece(ta + u, k, t_piece, len));
     if (tb >= horizon) break;
+    // The gap and its rate at the end of the window, on this piece's law.
+    const double span = tb - ta;
+    end_gap = c + span * (b + span * a);
+    end_rate = b + 2.0 * a * span;
+    k_prev = k;
+    t_prev = t_piece;
+    len_prev = len;
     k = (k + 1) % n;
     t_piece = t_end;
-    ta = t_end;
+    ta = tb;
   }
   return kInf;
 }

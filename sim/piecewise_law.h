@@ -9,7 +9,8 @@
 
 namespace sim {
 
-// One piece, over phases [u0, u1): s = s0 + w0 dt + a dt^2 / 2 with dt the time since the piece began.
+// One piece, over phases [u0, u1): s = s0 + w0 dt + a dt^2 / 2 with dt the time since the piece
+// began.
 struct Piece {
   double u0, u1;
   double s0, w0, a;
@@ -32,6 +33,8 @@ class PiecewiseLaw : public WallLaw {
 
  private:
   int piece_at(double phase) const;
+  // t_hit moved by as few ulps as it takes for its phase to fall in piece k (start t_piece).
+  double into_piece(double t_hit, int k, double t_piece, double len) const;
 
   double period_;
   double e_wall_;

@@ -25,8 +25,11 @@ struct LawCase {
   const char* name;
   double alpha;
 };
-const LawCase kCases[] = {{"sawtooth", 0.5}, {"sawtooth", 0.3}, {"biparabolic", 0.5},
-                          {"biparabolic", 0.25}, {"sine", 0.5}};
+const LawCase kCases[] = {{"sawtooth", 0.5},
+                          {"sawtooth", 0.3},
+                          {"biparabolic", 0.5},
+                          {"biparabolic", 0.25},
+                          {"sine", 0.5}};
 
 TEST(WallLaws, ShapeOverAPeriod) {
   for (const auto& c : kCases) {
@@ -96,7 +99,8 @@ TEST(WallLaws, HitTimesMatchBruteForceScanAcrossPieces) {
       const double f = w->phase(t);
       if (!piecewise) return static_cast<int>(f * 4);
       int k = 0;
-      while (k + 1 < static_cast<int>(piecewise->pieces().size()) && f >= piecewise->pieces()[k].u1) ++k;
+      while (k + 1 < static_cast<int>(piecewise->pieces().size()) && f >= piecewise->pieces()[k].u1)
+        ++k;
       return k;
     };
     sim::Rng rng(99);
@@ -125,8 +129,8 @@ TEST(WallLaws, HitTimesMatchBruteForceScanAcrossPieces) {
       if (exact - t > w->period()) ++later_period;
     }
     EXPECT_GT(hits, 200) << c.name;
-    EXPECT_GT(later_piece, 50) << c.name;   // roots found across piece boundaries
-    EXPECT_GT(later_period, 0) << c.name;   // and in a later period
+    EXPECT_GT(later_piece, 50) << c.name;  // roots found across piece boundaries
+    EXPECT_GT(later_period, 0) << c.name;  // and in a later period
   }
 }
 
@@ -141,7 +145,8 @@ TEST(WallLaws, NoZeroTimeRepeatAfterAHit) {
       double z = w->offset(t0) + 0.5 + 2.0 * rng.uniform();
       double vz = -2.0 * rng.uniform() - 0.01;
       const double t = w->next_hit(z, vz, t0, kInf, Side::Lower);  // the envelope bounds it
-      ASSERT_NE(t, kInf) << c.name << " trial " << trial << " z " << z << " vz " << vz << " t0 " << t0;
+      ASSERT_NE(t, kInf) << c.name << " trial " << trial << " z " << z << " vz " << vz << " t0 "
+                         << t0;
       z += vz * (t - t0);
       v.z() = vz;
       sim::Rng unused(0);
@@ -149,6 +154,45 @@ TEST(WallLaws, NoZeroTimeRepeatAfterAHit) {
       EXPECT_GT(v.z(), w->speed(t)) << c.name;  // leaving in the wall's frame
       const double again = w->next_hit(z, v.z(), t, t + 50.0, Side::Lower);
       EXPECT_TRUE(again == kInf || again > t + 1e-9) << c.name << " " << again - t;
+    }
+  }
+}
+
+// A ball the saw-tooth's wall reaches exactly at a kink where it turns away (the lower wall at
+// apogee, the upper at perigee): the gap closes at V1 - vz (or vz + V2) up to the kink and opens
+// after it, so its root lies at the boundary, where rounding may put it just past the closing
+// piece while the next piece, opening, has none. The contact must be found at the kink, and
+// applied with the closing piece's wall speed (the other one would send the ball into the wall).
+TEST(WallLaws, SawtoothKinkTouchIsFoundWithTheClosingPiece) {
+  for (const double alpha : {0.5, 0.3}) {
+    auto w = law("sawtooth", alpha);
+    const double T = w->period();
+    const double v1 = 2.0 / (alpha * T), v2 = 2.0 / ((1.0 - alpha) * T);
+    sim::Rng rng(31);
+    for (int trial = 0; trial < 4000; ++trial) {
+      const bool lower = trial % 2 == 0;
+      const Side side = lower ? Side::Lower : Side::Upper;
+      // The kink, some periods on; the wall's contact plane there; the closing wall speed.
+      const double tk = (lower ? alpha * T : T) + T * (trial % 5);
+      const double plane = lower ? 1.0 + 0.5 : -1.0 + 59.5;
+      const double w_closing = lower ? v1 : -v2;
+      // Start within the closing piece, at a speed that closes before the kink and opens after.
+      const double t0 = tk - (lower ? alpha : 1.0 - alpha) * T * rng.uniform();
+      const double vz = -0.9 * v2 + 0.9 * (v1 + v2) * rng.uniform();
+      const double z = plane - vz * (tk - t0);
+      const double t = w->next_hit(z, vz, t0, t0 + 3 * T, side);
+      ASSERT_NEAR(t, tk, 1e-11) << alpha << " trial " << trial << " t0 " << t0 << " vz " << vz;
+      sim::Vec3 v(0.0, 0.0, vz);
+      sim::Rng unused(0);
+      w->apply(v, t, side, unused);
+      EXPECT_NEAR(v.z(), w_closing - (vz - w_closing), 1e-12) << alpha << " trial " << trial;
+      // It leaves: the next hit is strictly later.
+      const double again = w->next_hit(z + vz * (t - t0), v.z(), t, t + 3 * T, side);
+      EXPECT_TRUE(again == kInf || again > t + 1e-6) << alpha << " trial " << trial;
+      // Missing the kink by 1e-9 is no contact there.
+      const double away = lower ? 1e-9 : -1e-9;
+      const double near_miss = w->next_hit(z + away, vz, t0, t0 + 3 * T, side);
+      EXPECT_TRUE(near_miss == kInf || near_miss > tk + 1e-6) << alpha << " trial " << trial;
     }
   }
 }

@@ -70,15 +70,15 @@ double PiecewiseLaw::next_hit(double z, double vz, double t, double horizon, Sid
   int k = piece_at(f);
   double t_piece = t - (f - pieces_[k].u0) * period_;  // start time of piece k
   double ta = t;
-  // The previous window's gap and its rate at its end, and that window's piece.
-  double end_gap = kInf, end_rate = 0.0;
+  // The previous window's gap rate at its end, and that window's piece.
+  double end_rate = 0.0;
   int k_prev = k;
   double t_prev = t_piece, len_prev = 0.0;
   while (ta <= horizon) {
     const Piece& p = pieces_[k];
     const double len = (p.u1 - p.u0) * period_;
     const double t_end = t_piece + len;
-    const double tb = std::min(std::max(t_end, ta), horizon);  // rounding may put t_end before ta
+    const double tb = std::min(t_end, horizon);
     // Wall offset and speed, and the ball's height, at the start of the window.
     const double dt = ta - t_piece;
     const double s = p.s0 + p.w0 * dt + 0.5 * p.a * dt * dt;
@@ -89,27 +89,24 @@ double PiecewiseLaw::next_hit(double z, double vz, double t, double horizon, Sid
     const double b = lower ? vz - w : w - vz;
     const double a = lower ? -0.5 * p.a : 0.5 * p.a;
     // Closing into a boundary where this piece opens (a saw-tooth's kink) with the gap there
-    // within the heights' resolution by either piece's reckoning: the contact is at the
-    // boundary, with the piece that closed it. (Its root may round to just past the boundary,
-    // and this piece, opening, has none.)
+    // within the heights' resolution: the contact is at the boundary, with the piece that closed
+    // it. (Its root may round to just past the boundary, and this piece, opening, has none.)
     const double resolution =
         8.0 * std::numeric_limits<double>::epsilon() *
         (std::abs(zb) + std::abs(s) + std::abs(lower ? contact_.lo : contact_.hi));
-    if (end_rate < 0.0 && b >= 0.0 && std::min(end_gap, c) <= resolution)
+    if (end_rate < 0.0 && b >= 0.0 && c <= resolution)
       return std::max(t, into_piece(ta, k_prev, t_prev, len_prev));
     const double u = first_contact(c, b, a, tb - ta);
     if (u != kInf) return std::max(t, into_piece(ta + u, k, t_piece, len));
     if (tb >= horizon) break;
-    // The gap and its rate at the end of the window, on this piece's law.
-    const double span = tb - ta;
-    end_gap = c + span * (b + span * a);
-    end_rate = b + 2.0 * a * span;
+    // The gap's rate at the end of the window, on this piece's law.
+    end_rate = b + 2.0 * a * (tb - ta);
     k_prev = k;
     t_prev = t_piece;
     len_prev = len;
     k = (k + 1) % n;
     t_piece = t_end;
-    ta = tb;
+    ta = t_end;
   }
   return kInf;
 }

@@ -2,11 +2,13 @@
 // coefficients: rounding-level overlaps, grazes and double roots, a = 0 and a = +-1e-300, scales
 // from 1e-8 to 1e8, b = +-0, windows ending at or next to the root.
 //
-// Reference. No closed form: on each stretch where the gap is monotone, the first double at which
-// the gap, evaluated in long double (64-bit mantissa) at that double, is <= 0 is found by bisection
-// over the doubles' bit patterns. It is exact to one ulp of the time, independent of roots.h.
+// Reference for first_contact. No closed form: on each stretch where the gap is monotone, the
+// first double at which the gap, evaluated in long double (64-bit mantissa) at that double, is
+// <= 0 is found by bisection over the doubles' bit patterns. It is exact to one ulp of the time,
+// independent of roots.h. For pair_collision_time: the flight's geometry in long double (see
+// judge_pair), with a band of a few ulps of the positions.
 //
-// Tolerance (backward error). The functions are exact for gaps within a few ulps of the given one:
+// Tolerance (backward error). first_contact is exact for a gap within a few ulps of the given one:
 // with eps the double epsilon, every gap g~ with |g~(u) - g(u)| <= k eps E(u), E the sum of the
 // terms' magnitudes, lies between g- and g+, the gaps with each coefficient moved by k eps of its
 // magnitude downwards and upwards; moving a coefficient by a fraction of its magnitude keeps its
@@ -24,10 +26,10 @@
 #include <cstdint>
 #include <cstdio>
 #include <limits>
-#include <random>
 #include <string>
 #include <vector>
 
+#include "sim/rng.h"
 #include "sim/roots.h"
 
 namespace {
@@ -41,10 +43,10 @@ constexpr double kEps = DBL_EPSILON;
 // 4ac (the roundings of sqrt|a|, sqrt|c|, their product, the difference and the two square roots),
 // doubled for margin.
 constexpr ld kCoeffTol = 8 * kEps;
-// pair_collision_time: b = dr.dv and c = |dr|^2 - 1 carry 2 eps of |dr||dv| and of 1 + |dr|^2; the
-// discriminant |dv|^2 - |dr x dv|^2 carries 7 eps of |dv|^2 (1 + |dr|^2), which at the root moves
-// the gap by at most that over |dv|^2: 11 eps of (1 + |dr|^2) in all, rounded up.
-constexpr ld kPairTol = 16 * kEps;
+// pair_collision_time: dr.dv, |dr|^2 and each component of dr x dv carry at most 2 eps of the
+// magnitudes they sum (|dr| |dv|, |dr|^2, ...), as if dr moved by 2 eps |dr|; |dv|^2 and the
+// discriminant add 3 eps of their own. 4 eps in all, doubled.
+constexpr ld kPairTol = 8 * kEps;
 // The time: the final sum and quotient (1 eps) and the reference's ulp (1 eps), doubled.
 constexpr ld kTimeTol = 4 * kEps;
 
@@ -83,6 +85,7 @@ ld first_zero_falling(const Gap& g, ld from) {
     if (g(DBL_MAX) > 0) return kInf;  // later than any double
     hi = DBL_MAX;
   }
+  if (from > DBL_MAX) return kInf;
   double lo = static_cast<double>(from);  // the first double at or after from
   if (lo < from) lo = std::nextafter(lo, kInf);
   return first_nonpositive_double(g, lo, static_cast<double>(hi));
@@ -96,7 +99,7 @@ ld first_nonpositive(const Gap& g) {
   if (g.a < 0) return first_zero_falling(g, std::max<ld>(vertex, 0));
   // Convex: falling on [0, vertex], closing only if it reaches 0 there.
   if (vertex <= 0 || g(vertex) > 0) return kInf;
-  return first_nonpositive_double(g, 0.0, std::min(static_cast<double>(vertex), DBL_MAX));
+  return first_nonpositive_double(g, 0.0, vertex > DBL_MAX ? DBL_MAX : static_cast<double>(vertex));
 }
 
 // first_contact's documented contact for the exact gap g: its first zero from a positive gap; for
@@ -143,12 +146,12 @@ std::string judge_contact(const Contact& k, double u) {
   return "";
 }
 
-// Signs, magnitudes 10^[lo, hi), and coin flips, from one seeded engine.
+// Signs, magnitudes 10^[lo, hi), and coin flips, from the project's seeded generator (the same
+// numbers on every platform).
 struct Draw {
-  std::mt19937_64 gen;
-  double uniform(double lo, double hi) {
-    return std::uniform_real_distribution<double>(lo, hi)(gen);
-  }
+  sim::Rng rng;
+  uint64_t gen() { return rng.next_u64(); }
+  double uniform(double lo, double hi) { return lo + (hi - lo) * rng.uniform(); }
   double magnitude(double lo, double hi) { return std::pow(10.0, uniform(lo, hi)); }
   double sign() { return coin() ? 1.0 : -1.0; }
   bool coin() { return gen() & 1; }
@@ -156,15 +159,12 @@ struct Draw {
     const uint64_t r = gen() % 8;
     return r == 0 ? 0.0 : r == 1 ? -0.0 : sign() * magnitude(-8, 8);
   }
-  Vec3 direction() {
-    std::normal_distribution<double> n;
-    Vec3 v(n(gen), n(gen), n(gen));
-    return v / v.norm();
-  }
+  Vec3 normal3() { return Vec3(rng.normal(), rng.normal(), rng.normal()); }
+  Vec3 direction() { return normal3().normalized(); }
 };
 
 std::vector<Contact> contact_corpus(int per_family) {
-  Draw d{std::mt19937_64(20240614)};
+  Draw d{sim::Rng(20240614)};
   std::vector<Contact> out;
   auto window = [&] { return d.coin() ? kInf : d.uniform(0.0, 5.0); };
   for (int i = 0; i < per_family; ++i) {
@@ -253,44 +253,63 @@ struct Pair {
 const char* const kPairFamilies[] = {"ordinary", "rounding overlap", "graze",
                                      "head-on",  "scales",           "tangential"};
 
-// pair_collision_time's documented contact: |dr + dv t|^2 - 1 = c + 2 b t + a t^2 with b = dr.dv;
-// never unless approaching (b < 0); now if overlapping (c <= 0); else the first zero.
+// pair_collision_time's documented contact, on the geometry of the flight: with v = |dv|, the
+// distance s = -dr.dv / v still to fly to the closest approach (> 0: approaching) and the impact
+// parameter d (d^2 = |dr x dv|^2 / v^2), the pair touches at t = (s - sqrt(1 - d^2)) / v if d < 1,
+// now if it overlaps (|dr| <= 1) while approaching, never if it recedes. t grows with s and d^2 and
+// falls with v, so the times of all pairs within the band lie between two corners.
+ld flight_time(ld s, ld d2, ld v) {
+  if (d2 >= 1) return kInf;  // passes by
+  const ld w = std::sqrt(1 - std::max<ld>(d2, 0));
+  if (s <= w) return 0;                     // touching at the start (or before)
+  return (s * s + d2 - 1) / (v * (s + w));  // the smaller root, without cancellation
+}
+
+// Band: the rounding of the function's sums and products moves dr by a few ulps of |dr| (the
+// position it computes from) and dv by a few ulps of |dv|: s by kPairTol (|dr| + 1), d^2 by
+// kPairTol (2 d |dr| + d^2 + 1) (d moves by the position's error, and |dv|^2 and the
+// discriminant carry relative errors of their own), v by kPairTol v. Overlap (|dr|^2 - 1 <= 0) is
+// decided within kPairTol (|dr|^2 + 1) and approach (dr.dv < 0) within kPairTol sum |dr_i dv_i|.
 std::string judge_pair(const Pair& p, double t) {
   const ld dr[3] = {p.dr.x(), p.dr.y(), p.dr.z()}, dv[3] = {p.dv.x(), p.dv.y(), p.dv.z()};
-  ld b = 0, s = 0, r2 = 0, a = 0;
+  ld b = 0, sum = 0, r2 = 0, v2 = 0;
   for (int i = 0; i < 3; ++i) {
     b += dr[i] * dv[i];
-    s += std::fabs(dr[i] * dv[i]);
+    sum += std::fabs(dr[i] * dv[i]);
     r2 += dr[i] * dr[i];
-    a += dv[i] * dv[i];
+    v2 += dv[i] * dv[i];
   }
-  // The gap's terms moved by kPairTol of their scales: 1 + |dr|^2, sum |dr_i dv_i|, |dv|^2.
-  const ld tc = kPairTol * (1 + r2), tb = kPairTol * s, ta = kPairTol * a;
-  const Gap early{r2 - 1 - tc, 2 * (b - tb), a - ta}, late{r2 - 1 + tc, 2 * (b + tb), a + ta};
+  const ld x[3] = {dr[1] * dv[2] - dr[2] * dv[1], dr[2] * dv[0] - dr[0] * dv[2],
+                   dr[0] * dv[1] - dr[1] * dv[0]};
+  const ld r = std::sqrt(r2), v = std::sqrt(v2);
+  const ld s = v > 0 ? -b / v : 0, d2 = v > 0 ? (x[0] * x[0] + x[1] * x[1] + x[2] * x[2]) / v2 : r2;
+  const ld ts = kPairTol * (r + 1), td2 = kPairTol * (2 * std::sqrt(d2) * r + d2 + 1);
+  const bool may_overlap = r2 - 1 <= kPairTol * (r2 + 1),
+             may_be_apart = r2 - 1 > -kPairTol * (r2 + 1);
+  const bool may_approach = b - kPairTol * sum < 0, may_recede = b + kPairTol * sum >= 0;
   if (std::isnan(t)) return "NaN";
   if (t == 0.0)
-    return early.c <= 0 && early.b < 0 ? "" : "now, but not overlapping and approaching";
+    return may_overlap && may_approach ? "" : "now, but not overlapping and approaching";
   if (t == kInf) {
-    if (late.b >= 0) return "";  // possibly not approaching
-    const ld closes = first_nonpositive(late);
-    return closes == kInf ? "" : "never, but the reference closes by " + str(closes);
+    if (may_recede || (may_be_apart && d2 + td2 >= 1)) return "";
+    return "never, but the pair approaches and meets, d^2 = " + str(d2);
   }
   if (!(t > 0)) return "negative";
-  if (!(late.c > 0 && early.b < 0)) return "a time, but overlapping or not approaching";
-  const ld lo = first_nonpositive(early), hi = first_nonpositive(late);
+  if (!(may_be_apart && may_approach)) return "a time, but overlapping or not approaching";
+  const ld lo = flight_time(s - ts, d2 - td2, v * (1 + kPairTol));
+  const ld hi = flight_time(s + ts, d2 + td2, v * (1 - kPairTol));
   if (t > hi * (1 + kTimeTol)) return "late: reference " + str(hi);
   if (t < lo * (1 - kTimeTol)) return "early: reference " + str(lo);
   return "";
 }
 
 std::vector<Pair> pair_corpus(int per_family) {
-  Draw d{std::mt19937_64(7041958)};
+  Draw d{sim::Rng(7041958)};
   std::vector<Pair> out;
-  std::normal_distribution<double> normal;
   for (int i = 0; i < per_family; ++i) {
     // Ordinary: a shell 1..3 around the partner, any velocity.
     const Vec3 n = d.direction();
-    out.push_back({n * d.uniform(1, 3), Vec3(normal(d.gen), normal(d.gen), normal(d.gen)), 0});
+    out.push_back({n * d.uniform(1, 3), d.normal3(), 0});
     // Overlapping or apart by 1e-15..1e-12 of the squared distance, approaching or leaving.
     const double c = d.sign() * d.magnitude(-15, -12);
     out.push_back({d.direction() * std::sqrt(1 + c), d.direction() * d.magnitude(-2, 2), 1});
@@ -309,8 +328,9 @@ std::vector<Pair> pair_corpus(int per_family) {
     Vec3 v = t.cross(d.direction()).normalized() * d.magnitude(-3, 3);
     v += t * (d.sign() * d.magnitude(-18, -8) * v.norm());
     if (d.gen() % 4 == 0) {
+      // Exactly perpendicular (dr.dv = +-0 without rounding), overlapping or not: never.
       out.push_back(
-          {Vec3(d.uniform(1, 2), 0.0, -0.0), Vec3(d.coin() ? 0.0 : -0.0, d.sign(), 0.0), 5});
+          {Vec3(d.uniform(0.5, 2), 0.0, -0.0), Vec3(d.coin() ? 0.0 : -0.0, d.sign(), 0.0), 5});
     } else {
       out.push_back({t * (1 + d.magnitude(-15, 0)), v, 5});
     }

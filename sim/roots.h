@@ -24,9 +24,17 @@ inline double pair_collision_time(const Vec3& dr, const Vec3& dv) {
   return c / (-b + std::sqrt(disc));
 }
 
-// sqrt(b^2 - 4ac), or -1 where b^2 - 4ac < 0. No product of two coefficients is formed, so none
-// under- or overflows (a = 1e-300 against c = 1e-15 keeps full precision).
+// sqrt(b^2 - 4ac), or -1 where b^2 - 4ac < 0, kept exact to rounding where the products would
+// under- or overflow (a = 1e-300 against c = 1e-15).
 inline double discriminant_root(double c, double b, double a) {
+  const double bb = b * b, ac4 = 4.0 * a * c;
+  const double big = std::max(bb, std::abs(ac4));
+  if (big > 1e-290 && big < 1e290) {
+    // The larger product is normal, the smaller one's underflow far below its rounding.
+    const double d = bb - ac4;
+    return d < 0.0 ? -1.0 : std::sqrt(d);
+  }
+  // Out of range: the same without forming a product of two coefficients.
   const double q = 2.0 * std::sqrt(std::abs(a)) * std::sqrt(std::abs(c));  // q = sqrt|4ac|
   if ((a < 0.0) != (c < 0.0)) return std::hypot(b, q);  // -4ac > 0: b^2 + q^2, no cancellation
   const double d = std::abs(b) - q;                     // b^2 - 4ac = (|b| - q)(|b| + q)

@@ -1,6 +1,6 @@
 // The root finders against an independent reference over a seeded corpus of random and adversarial
 // coefficients: rounding-level overlaps, grazes and double roots, a = 0 and a = +-1e-300, scales
-// from 1e-8 to 1e8, b = +-0, windows ending at or next to the root.
+// from 1e-8 to 1e8 and near 1e150, b = +-0, windows ending at or next to the root.
 //
 // Reference for first_contact. No closed form: on each stretch where the gap is monotone, the
 // first double at which the gap, evaluated in long double (64-bit mantissa) at that double, is
@@ -126,9 +126,9 @@ struct Contact {
   int family;
 };
 
-const char* const kContactFamilies[] = {"ordinary",     "rounding overlap", "concave overlap",
-                                        "convex graze", "concave graze",    "a zero or tiny",
-                                        "scales",       "b signed zero",    "u_max at root"};
+const char* const kContactFamilies[] = {
+    "ordinary",       "rounding overlap", "concave overlap", "convex graze", "concave graze",
+    "a zero or tiny", "scales",           "b signed zero",   "huge",         "u_max at root"};
 
 // The verdict on a reported first_contact u: empty when it is right.
 std::string judge_contact(const Contact& k, double u) {
@@ -195,6 +195,9 @@ std::vector<Contact> contact_corpus(int per_family) {
     out.push_back({d.sign() * d.magnitude(d.coin() ? -15 : -8, d.coin() ? -12 : 8),
                    d.coin() ? 0.0 : -0.0, d.gen() % 3 == 0 ? 0.0 : d.sign() * d.magnitude(-8, 8),
                    window(), 7});
+    // Coefficients near 1e150, where b^2 and 4ac overflow or not (the roots stay in range).
+    out.push_back({d.sign() * d.magnitude(140, 160), d.sign() * d.magnitude(140, 160),
+                   d.sign() * d.magnitude(140, 160), kInf, 8});
   }
   // Windows ending at the reference root, or one or a few ulps either side of it.
   const size_t n = out.size();
@@ -207,7 +210,7 @@ std::vector<Contact> contact_corpus(int per_family) {
     k.u_max = r;
     for (int s = 0; s < std::abs(shift); ++s)
       k.u_max = std::nextafter(k.u_max, shift > 0 ? kInf : 0.0);
-    k.family = 8;
+    k.family = 9;
     out.push_back(k);
   }
   return out;
@@ -219,7 +222,7 @@ TEST(RootsProperty, FirstContactCorpus) {
   static_assert(std::numeric_limits<ld>::digits >= 64, "the reference needs an 80-bit long double");
   const std::vector<Contact> corpus = contact_corpus(25000);
   int failures = 0, now = 0, never = 0, later = 0, vertex = 0;
-  std::vector<int> fails_by_family(9, 0);
+  std::vector<int> fails_by_family(10, 0);
   for (const Contact& k : corpus) {
     const double u = sim::first_contact(k.c, k.b, k.a, k.u_max);
     const std::string verdict = judge_contact(k, u);
@@ -235,7 +238,7 @@ TEST(RootsProperty, FirstContactCorpus) {
     later += u > 0.0 && u < kInf;
     vertex += k.c <= 0 && k.b > 0 && k.a < 0 && k.b * k.b < 4 * k.a * k.c && u < kInf;
   }
-  for (int f = 0; f < 9; ++f) EXPECT_EQ(fails_by_family[f], 0) << kContactFamilies[f];
+  for (int f = 0; f < 10; ++f) EXPECT_EQ(fails_by_family[f], 0) << kContactFamilies[f];
   std::printf("first_contact corpus: %zu cases, %d now, %d later, %d never, %d at a vertex\n",
               corpus.size(), now, later, never, vertex);
   EXPECT_GT(now, 10000);

@@ -7,7 +7,8 @@ the source tree, build it incrementally, run the tests that should catch it, and
   scripts/mutants.sh --rotate K      K mutants chosen by the commit count (CI: a rotating handful)
   scripts/mutants.sh --list          the mutants, one line each
 
-A mutant is killed when one of its tests fails or hangs past --timeout; one that does not build is
+A mutant is killed when one of its tests fails or hangs past its `timeout` (seconds, in the list;
+default --timeout); one that does not build is
 reported as stillborn (fix its text). Prints `killed K of M` and the survivors; exits 1 if any
 mutant survived or was stillborn.
 """
@@ -83,7 +84,7 @@ def main():
     p.add_argument("--rotate", type=int, help="run this many mutants, chosen by the commit count")
     p.add_argument("--list", action="store_true")
     p.add_argument("--scratch", default=os.environ.get("VIBROBOX_MUTANTS_DIR", "/tmp/vibrobox-mutants"))
-    p.add_argument("--timeout", type=int, default=900)
+    p.add_argument("--timeout", type=int, default=600, help="seconds a test may take (a mutant's own timeout may lower it)")
     a = p.parse_args()
     mutants = load()
     if a.list:
@@ -123,7 +124,8 @@ def main():
                 if not build(a.scratch, log):
                     stillborn.append((m, "it does not build"))
                     continue
-                caught = [t for t in m["tests"] if not run_test(a.scratch, t, a.timeout, log)]
+                limit = min(a.timeout, m.get("timeout", a.timeout))
+                caught = [t for t in m["tests"] if not run_test(a.scratch, t, limit, log)]
             finally:
                 with open(path, "w", encoding="utf-8") as f:
                     f.write(original)

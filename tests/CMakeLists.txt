@@ -10,6 +10,7 @@ add_executable(vibrobox_tests
   sim/test_kernel.cpp
   sim/test_pdf_range.cpp
   sim/test_roots.cpp
+  sim/test_roots_property.cpp
   sim/test_snapshot_times.cpp
   sim/test_stats.cpp
   sim/test_stats_physics.cpp

@@ -6,6 +6,8 @@ the source tree, build it incrementally, run the tests that should catch it, and
   scripts/mutants.sh --only ID,ID    these
   scripts/mutants.sh --rotate K      K mutants chosen by the commit count (CI: a rotating handful)
   scripts/mutants.sh --list          the mutants, one line each
+  scripts/mutants.sh --in-place ...  mutate this tree and build/ itself, restoring each file
+                                     (CI's throwaway clone: no second full build)
 
 A mutant is killed when one of its tests fails or hangs past its `timeout` (seconds, in the list;
 default --timeout); one that does not build is
@@ -84,6 +86,7 @@ def main():
     p.add_argument("--rotate", type=int, help="run this many mutants, chosen by the commit count")
     p.add_argument("--list", action="store_true")
     p.add_argument("--scratch", default=os.environ.get("VIBROBOX_MUTANTS_DIR", "/tmp/vibrobox-mutants"))
+    p.add_argument("--in-place", action="store_true", help="mutate this tree and its build/ (a throwaway clone)")
     p.add_argument("--timeout", type=int, default=600, help="seconds a test may take (a mutant's own timeout may lower it)")
     a = p.parse_args()
     mutants = load()
@@ -102,9 +105,13 @@ def main():
                                    text=True).stdout.strip() or "0")
         start = (count * a.rotate) % len(mutants)
         mutants = [mutants[(start + k) % len(mutants)] for k in range(min(a.rotate, len(mutants)))]
-    os.makedirs(a.scratch, exist_ok=True)
-    sync(a.scratch)
-    log_path = os.path.join(a.scratch, "mutants.log")
+    if a.in_place:
+        a.scratch = ROOT
+    else:
+        os.makedirs(a.scratch, exist_ok=True)
+        sync(a.scratch)
+    log_path = os.path.join(a.scratch, "build" if a.in_place else "", "mutants.log")
+    os.makedirs(os.path.dirname(log_path), exist_ok=True)
     survivors, stillborn, killed = [], [], 0
     with open(log_path, "wb") as log:
         if not build(a.scratch, log):

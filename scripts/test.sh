@@ -1,12 +1,16 @@
 #!/usr/bin/env bash
 # Set-up command 2: install what is missing, build, run the whole suite through CTest; then the
 # same suite built with clang's AddressSanitizer and UndefinedBehaviorSanitizer (any report is
-# fatal), with the bounded fuzz run of the scene reader.
+# fatal), with the bounded fuzz run of the scene reader; between the two, two mutants of the
+# mutation run (scripts/mutants.sh), which the suite must kill.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 bash scripts/build.sh
 (cd build && ctest --output-on-failure -j "$(nproc)" --timeout 900)
+
+echo "== mutation run: two mutants of tests/mutants/mutants.toml, rotating with each commit =="
+bash scripts/mutants.sh --in-place --rotate 2
 
 echo "== sanitizer build (clang, ASan + UBSan) =="
 CC=clang CXX=clang++ cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \

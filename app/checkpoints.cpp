@@ -12,7 +12,8 @@ namespace {
 
 namespace h5 = sim::h5;
 
-constexpr int64_t kFormat = 1;  // the layout of the checkpoints this version writes
+// The layout of the checkpoints this version writes (2: the statistics keep their collisions).
+constexpr int64_t kFormat = 2;
 
 std::string group_name(int64_t serial) { return "s" + std::to_string(serial); }
 

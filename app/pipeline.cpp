@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <functional>
 #include <memory>
+#include <optional>
 
 #include <unistd.h>
 
@@ -96,6 +97,9 @@ void attach_outputs(CellRun& c, const Scene& scene, const std::filesystem::path&
   if (!scene.data.stats) return;
   sim::StatsConfig config = stats_config(scene);
   config.height = c.spec.gas.box.z();
+  // The steady verdict's threshold: the scene's run.until_converged, so that a run that stopped
+  // converged is called steady by every reader of its file.
+  if (c.spec.run.until_converged) config.convergence.threshold = *c.spec.run.until_converged;
   c.stats = std::make_unique<sim::StatsAccumulator>(config);
   sim::StatsAccumulator* acc = c.stats.get();
   c.kernel.subscribe(snapshot_rule(c.spec.run), [acc](const sim::Frame& f) { acc->add(f); });
@@ -106,7 +110,7 @@ void attach_outputs(CellRun& c, const Scene& scene, const std::filesystem::path&
 }
 
 // The run proper: stop on collisions or on time, whichever the scene names first, or once
-// converged. Returns false when interrupted.
+// steady (sim::ConvergenceWatch, checked after each chunk). Returns false when interrupted.
 bool run_cell(CellRun& c, const std::string& tag, bool quiet, const std::function<void()>& after_chunk) {
   const RunSettings& run = c.spec.run;
   sim::Kernel& k = c.kernel;
@@ -119,6 +123,8 @@ bool run_cell(CellRun& c, const std::string& tag, bool quiet, const std::functio
   const uint64_t chunk = std::clamp<uint64_t>(run.collisions / 200, 1, kMaxChunk);
   const double dt_chunk = run.time ? *run.time / 200 : sim::kInf;
   bool converged = false;
+  std::optional<sim::ConvergenceWatch> watch;
+  if (run.until_converged && c.stats) watch.emplace(*c.stats, c.stats->config().convergence);
   while (!interrupted) {
     const uint64_t done_c = k.collisions() - c0;
     const double done_t = k.time() - t0;
@@ -129,10 +135,9 @@ bool run_cell(CellRun& c, const std::string& tag, bool quiet, const std::functio
     if (run.time) stop.time = std::min(dt_chunk, *run.time - done_t);
     k.run(stop);
     p.update(on_time ? k.time() - t0 : static_cast<double>(k.collisions() - c0));
-    if (run.until_converged && c.stats && c.stats->samples() >= 80 &&
-        c.stats->convergence() < *run.until_converged) {
-      log(quiet, "vibrobox: converged" + tag + " (" + std::to_string(c.stats->convergence()) +
-                     " < " + std::to_string(*run.until_converged) + ")");
+    if (watch && watch->steady()) {
+      log(quiet, "vibrobox: converged" + tag + " (" +
+                     sim::describe(watch->last(), c.stats->config().convergence) + ")");
       converged = true;  // done, even if a stop signal came during this chunk
       break;
     }
@@ -173,8 +178,8 @@ void finish_outputs(CellRun& c, const Scene& scene, bool quiet, bool checkpointe
   if (c.stats) {
     const sim::StatsResult result = c.stats->result();
     sim::write_stats(c.writer->file(), result, {c.spec.drive.v_scale(), c.spec.run.sampling, scene.stats.frame});
-    log(quiet, "vibrobox: statistics from " + std::to_string(result.samples) +
-                   " snapshots, convergence " + std::to_string(result.convergence));
+    log(quiet, "vibrobox: statistics from " + std::to_string(result.samples) + " snapshots; " +
+                   sim::describe(result.verdict, result.criteria));
   }
   const sim::KernelCounters& counts = c.kernel.counters();
   if (c.writer) {

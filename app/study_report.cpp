@@ -48,6 +48,10 @@ std::string number(double x) {
 struct CaseResult {
   bool ok = false;
   double convergence = NAN, v_e = NAN, t_ratio = NAN, n_ratio = NAN;
+  // The data file's steady verdict (sim/convergence.h): "true", "false", or "null" when unknown
+  // (no data, or a file of an older vibrobox); what it was judged on.
+  std::string steady = "null";
+  double effective_samples = NAN, collisions_per_ball = NAN;
   std::vector<std::string> files;  // relative to the study folder
 };
 
@@ -58,6 +62,11 @@ CaseResult read_case(const SweepCase& c, const CaseStatus& st, const fs::path& o
   try {
     const RunData run = read_run_data(data.string());
     r.convergence = run.stats.convergence;
+    if (run.stats.verdict_known) {
+      r.steady = run.stats.verdict.steady ? "true" : "false";
+      r.effective_samples = run.stats.verdict.whole.effective_samples;
+      r.collisions_per_ball = run.stats.verdict.whole.collisions_per_ball;
+    }
     r.v_e = run.meta.v_e;
     // Next to the lower wall: the first pair of bins, whole run.
     const auto& tp = run.stats.pairs.at("T_plus");
@@ -129,8 +138,10 @@ void manifest(const Sweep& sw, const std::vector<CaseStatus>& st, const std::vec
         << json(st[i].state) << ", \"message\": " << json(st[i].message) << ", \"hash\": " << json(c.hash)
         << ", \"overrides\": [";
       for (size_t k = 0; k < c.overrides.size(); ++k) m << (k ? ", " : "") << json(c.overrides[k]);
-      m << "], \"convergence\": " << number(res[i].convergence) << ", \"V_e\": " << number(res[i].v_e)
-        << ", \"files\": [";
+      m << "], \"convergence\": " << number(res[i].convergence) << ", \"steady\": " << res[i].steady
+        << ", \"effective_samples\": " << number(res[i].effective_samples)
+        << ", \"collisions_per_ball\": " << number(res[i].collisions_per_ball)
+        << ", \"V_e\": " << number(res[i].v_e) << ", \"files\": [";
       for (size_t k = 0; k < res[i].files.size(); ++k) m << (k ? ", " : "") << json(res[i].files[k]);
       m << "]}" << (i + 1 < sw.cases.size() ? "," : "") << "\n";
     }
@@ -171,7 +182,9 @@ void index_html(const Sweep& sw, const std::vector<CaseStatus>& st, const std::v
             << html(c.name) << "\"></a>";
         else
           h << "<div class=\"failed\">" << html(st[i].state) << " " << html(st[i].message) << "</div>";
-        h << "<figcaption>" << html(sw.first_key.empty() ? c.name : sw.first_key + " = " + c.order_key) << "<br>";
+        h << "<figcaption>"
+          << html(sw.first_key.empty() ? c.name : sw.first_key + " = " + c.order_key)
+          << (res[i].steady == "false" ? " (not steady)" : "") << "<br>";
         for (const char* f : {"fig3b", "fig3c", "fig4a", "fig4b", "fig4c", "profiles"}) {
           const std::string rel = base + f + ".png";
           if (std::find(res[i].files.begin(), res[i].files.end(), rel) != res[i].files.end())

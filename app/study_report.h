@@ -1,7 +1,8 @@
 // What a sweep leaves besides its cases: summary figures across the cases (T+/T- and N+/N- next
 // to the lower wall against the first varied key, one curve per group), manifest.json (every
-// case, its parameters, convergence number and files) and index.html (a contact sheet of
-// thumbnails grouped by drive and e, each linking to its figures and data; works offline).
+// case, its parameters, convergence number, steady verdict and files) and index.html (a contact
+// sheet of thumbnails grouped by drive and e, each linking to its figures and data, the cases
+// that are not steady marked; works offline).
 #pragma once
 
 #include <filesystem>

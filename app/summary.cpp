@@ -61,10 +61,21 @@ void print_stats_summary(const std::string& path, std::ostream& out) {
       out << line;
     }
   }
-  const bool steady = std::isfinite(r.convergence) && r.convergence < 3.0;
-  std::snprintf(line, sizeof line, "convergence: %.3g (last two windows, RMS of z-scores; %s)\n",
-                r.convergence, steady ? "steady" : "not steady");
-  out << line;
+  // The verdict the file holds (the same one the run's log and a sweep's manifest give).
+  if (!r.verdict_known) {
+    std::snprintf(line, sizeof line,
+                  "convergence: %.3g (last two windows only: a file of an older vibrobox)\n"
+                  "steady: unknown (the file holds no verdict; run it again to get one)\n",
+                  r.convergence);
+    out << line;
+    return;
+  }
+  std::snprintf(
+      line, sizeof line,
+      "convergence: %.3g (the largest, over n, T+ and T-, of the RMS over bins of the %d windows' "
+      "scatter and trend against their errors)\n",
+      r.convergence, rows - 1);
+  out << line << sim::describe(r.verdict, r.criteria) << "\n";
 }
 
 }  // namespace app

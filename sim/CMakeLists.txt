@@ -2,6 +2,7 @@
 add_library(vibrobox_sim STATIC
   biparabolic.cpp
   cell_grid.cpp
+  convergence.cpp
   checkpoint.cpp
   drive.cpp
   event_queue.cpp

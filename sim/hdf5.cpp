@@ -211,6 +211,10 @@ std::vector<double> read_record(hid_t loc, const std::string& name, long index, 
   return out;
 }
 
+bool has_attribute(hid_t loc, const std::string& name) {
+  return H5Aexists(loc, name.c_str()) > 0;
+}
+
 double read_double_attribute(hid_t loc, const std::string& name) {
   if (H5Aexists(loc, name.c_str()) <= 0) throw Error("HDF5: missing attribute " + name);
   Handle a(check(H5Aopen(loc, name.c_str(), H5P_DEFAULT), "open attribute " + name), H5Aclose);

@@ -67,6 +67,7 @@ void hard_link(hid_t loc, const std::string& target, const std::string& link);
 
 // Reading. Each throws Error naming the path when it is missing or of the wrong kind.
 bool exists(hid_t loc, const std::string& path);
+bool has_attribute(hid_t loc, const std::string& name);
 std::vector<double> read_doubles(hid_t loc, const std::string& name, std::vector<hsize_t>* shape);
 // One record (index along the first axis; -1: the last) of a dataset; shape: of the record.
 std::vector<double> read_record(hid_t loc, const std::string& name, long index, std::vector<hsize_t>* shape);

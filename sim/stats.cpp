@@ -100,6 +100,7 @@ void StatsAccumulator::accumulate(const Frame& f, Sums& sums, std::vector<uint32
 
 void StatsAccumulator::add(const Frame& f) {
   times_.push_back(f.time);
+  collisions_.push_back(f.collisions);
   snapshot_sums_.emplace_back(kSums * config_.bins, 0.0);
   snapshot_pdf_.emplace_back();
   accumulate(f, snapshot_sums_.back(), pdf_bin_.empty() ? nullptr : &snapshot_pdf_.back(), nullptr);
@@ -114,17 +115,18 @@ void StatsAccumulator::add_phase(const Frame& f) {
   ++phase_samples_[k];
 }
 
-std::vector<int> StatsAccumulator::window_starts() const {
-  // Windows of equal time from the first snapshot's time to the last's; snapshot k belongs to
+std::vector<int> StatsAccumulator::window_starts(size_t m) const {
+  // Windows of equal time from the first snapshot's time to snapshot m's; snapshot k belongs to
   // window w when edge_w <= t_k < edge_(w+1) (the last window includes its end).
   const int w = config_.windows;
-  std::vector<int> first(w + 1, static_cast<int>(times_.size()));
-  if (times_.empty()) return first;
-  const double t0 = times_.front(), t1 = times_.back();
+  std::vector<int> first(w + 1, static_cast<int>(m));
+  if (m == 0) return first;
+  const double t0 = times_.front(), t1 = times_[m - 1];
+  const auto end = times_.begin() + static_cast<std::ptrdiff_t>(m);
   first[0] = 0;
   for (int j = 1; j < w; ++j) {
     const double edge = t0 + (t1 - t0) * j / w;
-    first[j] = static_cast<int>(std::lower_bound(times_.begin(), times_.end(), edge) - times_.begin());
+    first[j] = static_cast<int>(std::lower_bound(times_.begin(), end, edge) - times_.begin());
   }
   return first;
 }
@@ -197,24 +199,125 @@ void StatsAccumulator::fill_pdfs(StatsResult& out, const std::vector<int>& first
   for (auto& p : out.pdf) normalise(p, dv);
 }
 
-namespace {
-
-// How far the last two windows differ relative to their errors: RMS z-score of n, T+, T-.
-double convergence_of(const StatsResult& out, int windows) {
-  double z2 = 0;
-  int terms = 0;
-  for (const char* name : {"n", "T_plus", "T_minus"}) {
-    const Table& t = out.profiles.at(name);
-    for (int c = 0; c < t.cols && windows >= 2; ++c) {
-      const double d = t.at(windows - 1, c) - t.at(windows - 2, c);
-      const double e2 = t.err(windows - 1, c) * t.err(windows - 1, c) + t.err(windows - 2, c) * t.err(windows - 2, c);
-      if (std::isfinite(d) && std::isfinite(e2) && e2 > 0) z2 += d * d / e2, ++terms;
-    }
-  }
-  return terms ? std::sqrt(z2 / terms) : kNaN;
+double StatsAccumulator::collisions_per_ball(int64_t m) const {
+  if (m < 1 || static_cast<size_t>(m) > times_.size()) return 0.0;
+  // The balls: every one is in some bin of every snapshot.
+  double balls = 0.0;
+  for (int c = 0; c < config_.bins; ++c) balls += snapshot_sums_[0][kN * config_.bins + c];
+  return balls > 0.0 ? static_cast<double>(collisions_[m - 1] - collisions_[0]) / balls : 0.0;
 }
 
+// The terms of the verdict: n, T+ and T- in each bin (term t = quantity t / bins, bin t % bins).
+// Where each finds its count and, for T, its power among the sums a window's columns hold.
+namespace {
+constexpr int kTerms = 3;
+const char* const kTermNames[kTerms] = {"n", "T_plus", "T_minus"};
+constexpr int kCountOf[kTerms] = {0, 1, 2}, kPowerOf[kTerms] = {-1, 3, 4};
 }  // namespace
+
+std::vector<StatsAccumulator::TermEstimate> StatsAccumulator::term_estimates(
+    int a, int len, const ConvergenceCriteria& cr) const {
+  const int bins = config_.bins;
+  // The sums the terms use, bin by bin, each a contiguous series over the window's snapshots:
+  // column[sum][bin][k].
+  constexpr int kUsed = 5;
+  const int used[kUsed] = {kN, kNp, kNm, kPp, kPm};
+  std::vector<double> column(static_cast<size_t>(kUsed) * bins * len);
+  for (int k = 0; k < len; ++k)
+    for (int u = 0; u < kUsed; ++u) {
+      const double* in = snapshot_sums_[a + k].data() + used[u] * bins;
+      double* out = column.data() + static_cast<size_t>(u) * bins * len + k;
+      for (int c = 0; c < bins; ++c) out[static_cast<size_t>(c) * len] = in[c];
+    }
+  auto of = [&](int u, int c) { return column.data() + (static_cast<size_t>(u) * bins + c) * len; };
+  std::vector<TermEstimate> out(static_cast<size_t>(kTerms) * bins);
+  std::vector<double> series(len);
+  for (int t = 0; t < kTerms * bins; ++t) {
+    const int q = t / bins, c = t % bins;
+    const double* n = of(kCountOf[q], c);
+    // The balls counted in the bin over the window.
+    for (int k = 0; k < len; ++k) out[t].count += n[k];
+    if (out[t].count < cr.min_count) continue;
+    // n: the counts. T = sum P / sum N, a ratio: its linearised series (P_k - T N_k) / mean N
+    // has the error of T.
+    double ratio = 0.0;
+    if (q == 0) {
+      std::copy(n, n + len, series.begin());
+    } else {
+      const double* p = of(kPowerOf[q], c);
+      double power = 0.0;
+      for (int k = 0; k < len; ++k) power += p[k];
+      ratio = power / out[t].count;
+      const double per_snapshot = out[t].count / len;
+      for (int k = 0; k < len; ++k) series[k] = (p[k] - ratio * n[k]) / per_snapshot;
+    }
+    const BlockedEstimate e = blocked_estimate(series, cr.min_blocks);
+    out[t].mean = q == 0 ? e.mean : ratio;
+    out[t].error = e.error;
+    out[t].effective = e.resolved ? e.effective : 0.0;  // unresolved: none known to be independent
+  }
+  return out;
+}
+
+ConvergenceCheck StatsAccumulator::check(int64_t m, const ConvergenceCriteria& cr) const {
+  ConvergenceCheck out;
+  m = std::clamp<int64_t>(m, 0, static_cast<int64_t>(times_.size()));
+  out.samples = m;
+  if (m < 2) return out;
+  out.collisions_per_ball = collisions_per_ball(m);
+  const int bins = config_.bins, w = config_.windows, terms = kTerms * bins;
+  const std::vector<int> first = window_starts(static_cast<size_t>(m));
+  // Each window's estimates; a term counts where every window saw enough balls.
+  std::vector<std::vector<TermEstimate>> windows;
+  for (int win = 0; win < w; ++win) {
+    const int len = first[win + 1] - first[win];
+    if (len < 2) return out;  // a window too short to judge: no number
+    windows.push_back(term_estimates(first[win], len, cr));
+  }
+  // Per quantity, the scatter and the trend of each counted term's window means; per window,
+  // the effective samples of the counted terms' series.
+  std::vector<double> scatter[kTerms], trend[kTerms];
+  std::vector<std::vector<double>> per_window(w);
+  std::vector<double> x(w), e(w);
+  for (int t = 0; t < terms; ++t) {
+    bool counted = true;
+    for (int win = 0; win < w; ++win) counted = counted && windows[win][t].count >= cr.min_count;
+    if (!counted) continue;
+    for (int win = 0; win < w; ++win) {
+      x[win] = windows[win][t].mean, e[win] = windows[win][t].error;
+      per_window[win].push_back(windows[win][t].effective);
+    }
+    scatter[t / bins].push_back(window_chi2(x, e));
+    trend[t / bins].push_back(window_trend(x, e));
+    if (std::isfinite(scatter[t / bins].back())) ++out.terms;
+  }
+  // The number: the largest of the quantities' RMS scatter and trend.
+  for (int q = 0; q < kTerms; ++q)
+    for (const bool is_trend : {false, true}) {
+      const double r = is_trend ? rms_per_dof(trend[q], 1) : rms_per_dof(scatter[q], w - 1);
+      if (std::isfinite(r) && !(r <= out.number)) {
+        out.number = r;
+        out.worst = std::string(is_trend ? "trend of " : "scatter of ") + kTermNames[q];
+      }
+    }
+  out.effective_samples = effective_samples(per_window, cr.effective_quantile);
+  return out;
+}
+
+SteadyVerdict StatsAccumulator::verdict(const ConvergenceCriteria& cr) const {
+  // Every check, longest first, until one fails.
+  SteadyVerdict v;
+  const std::vector<int64_t> lengths = check_lengths(static_cast<int64_t>(times_.size()), cr);
+  for (size_t j = 0; j < lengths.size(); ++j) {
+    const ConvergenceCheck c = check(lengths[j], cr);
+    if (j == 0) v.whole = c;
+    if (!c.passes(cr)) break;
+    ++v.held;
+  }
+  if (lengths.empty()) v.whole = check(static_cast<int64_t>(times_.size()), cr);
+  v.steady = v.held >= cr.checks;
+  return v;
+}
 
 void StatsAccumulator::fill_phase(StatsResult& out) const {
   // One accumulation per phase bin: values without errors.
@@ -242,7 +345,7 @@ StatsResult StatsAccumulator::result() const {
   for (int k = 0; k < bins; ++k) out.z.push_back(0.5 + (k + 0.5) * width);
   for (int k = 0; k + 1 < bins; ++k) out.z_pair.push_back(0.5 + (k + 1) * width);
   out.samples = times_.size();
-  const std::vector<int> first = window_starts();
+  const std::vector<int> first = window_starts(times_.size());
   if (!times_.empty())
     for (int j = 0; j <= w; ++j) out.window_edges.push_back(times_.front() + (times_.back() - times_.front()) * j / w);
   for (const auto& name : profile_names()) {
@@ -255,12 +358,12 @@ StatsResult StatsAccumulator::result() const {
     if (b > a) fill_profiles(out, r, a, b);
   }
   fill_pdfs(out, first);
-  out.convergence = convergence_of(out, w);
+  out.criteria = config_.convergence;
+  out.verdict = verdict(out.criteria);
+  out.convergence = out.verdict.whole.number;
   fill_phase(out);
   return out;
 }
-
-double StatsAccumulator::convergence() const { return result().convergence; }
 
 void StatsAccumulator::save(Checkpoint& c, const std::string& p) const {
   const size_t width = static_cast<size_t>(kSums) * config_.bins;
@@ -274,6 +377,7 @@ void StatsAccumulator::save(Checkpoint& c, const std::string& p) const {
     entries.insert(entries.end(), e.begin(), e.end());
   }
   c.put(p + "times", times_);
+  c.put(p + "collisions", std::vector<int64_t>(collisions_.begin(), collisions_.end()));
   c.put(p + "sums", sums);
   c.put(p + "pdf_entries", entries);
   c.put(p + "pdf_starts", starts);
@@ -288,6 +392,12 @@ void StatsAccumulator::restore(const Checkpoint& c, const std::string& p) {
   const size_t width = static_cast<size_t>(kSums) * config_.bins;
   times_ = c.reals(p + "times");
   const size_t m = times_.size();
+  const auto& collisions = c.ints(p + "collisions", m);
+  if (std::any_of(collisions.begin(), collisions.end(), [](int64_t n) { return n < 0; }) ||
+      !std::is_sorted(collisions.begin(), collisions.end()))
+    throw std::runtime_error(
+        "checkpoint: the statistics' collision counts are negative or decreasing");
+  collisions_.assign(collisions.begin(), collisions.end());
   const auto& sums = c.reals(p + "sums", m * width);
   const auto& entries = c.ints(p + "pdf_entries");
   const auto& starts = c.ints(p + "pdf_starts", m);

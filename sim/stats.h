@@ -1,16 +1,19 @@
 // The paper's statistics (PHYSICS.md, "Observables"): per-bin profiles along the cell-frame z and
 // local velocity pdfs, for 4 windows of equal time and the whole run, with block errors; and the
 // same resolved by drive phase. A frame subscriber: it keeps compact per-snapshot sums, so windows
-// are exact in time and the convergence number can be asked for at any moment of the run.
+// are exact in time and the steady verdict (sim/convergence.h) can be asked for at any moment of
+// the run, and for any first part of it.
 #pragma once
 
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <map>
 #include <string>
 #include <vector>
 
 #include "sim/checkpoint.h"
+#include "sim/convergence.h"
 #include "sim/frame.h"
 
 namespace sim {
@@ -25,6 +28,7 @@ struct StatsConfig {
   int windows = 4;
   int blocks = 10;             // blocks per window for the errors
   int phase_bins = 0;          // 0: no phase-resolved statistics
+  ConvergenceCriteria convergence;  // what the steady verdict asks for
 };
 
 // The profile names, as in the data file.
@@ -58,7 +62,10 @@ struct StatsResult {
   std::map<std::string, Table> profiles, pairs;  // rows: the windows, then the whole run
   std::array<PdfTable, 3> pdf;                   // vz, vx, vy
   uint64_t samples = 0;
-  double convergence = 0.0;  // RMS z-score of the last two windows (n, T_plus, T_minus)
+  double convergence = 0.0;      // the convergence number of the whole run (sim/convergence.h)
+  SteadyVerdict verdict;         // steady or not, and what it was judged on
+  ConvergenceCriteria criteria;  // what the verdict asked for
+  bool verdict_known = true;     // false: read from a file of an older vibrobox, which had none
   // Phase-resolved: rows are phase bins over the whole run.
   std::vector<double> phase;
   std::map<std::string, Table> phase_profiles;
@@ -72,8 +79,13 @@ class StatsAccumulator {
   void add(const Frame& frame);        // a snapshot for the windowed statistics
   void add_phase(const Frame& frame);  // a snapshot for the phase-resolved statistics
   StatsResult result() const;
-  double convergence() const;  // the same number as result().convergence, cheaper
   uint64_t samples() const { return times_.size(); }
+  // The first `samples` snapshots judged (windows of equal time over them), and the verdict of
+  // the whole run: result().verdict, without the rest of the result.
+  ConvergenceCheck check(int64_t samples, const ConvergenceCriteria& criteria) const;
+  SteadyVerdict verdict(const ConvergenceCriteria& criteria) const;
+  // Ball-ball collisions per ball from the first snapshot to snapshot `samples`.
+  double collisions_per_ball(int64_t samples) const;
   const StatsConfig& config() const { return config_; }
 
   // Every snapshot's sums as they are, and back (into an accumulator of the same config).
@@ -88,7 +100,14 @@ class StatsAccumulator {
   int bin_of(double z_cell) const;
   void accumulate(const Frame& f, Sums& sums, std::vector<uint32_t>* pdf_entries,
                   std::vector<double>* pdf_counts) const;
-  std::vector<int> window_starts() const;
+  std::vector<int> window_starts(size_t samples) const;  // of the first `samples` snapshots
+  // One window's estimate of a term of the steady verdict (n, T+ or T- in a bin), from the
+  // series of its snapshots [first, first + len); NaN and no effective samples below min_count.
+  struct TermEstimate {
+    double count = 0.0;  // balls counted there over the window
+    double mean = std::numeric_limits<double>::quiet_NaN(), error = mean, effective = 0.0;
+  };
+  std::vector<TermEstimate> term_estimates(int first, int len, const ConvergenceCriteria& criteria) const;
   std::pair<int, int> row_span(const std::vector<int>& first, int row) const;
   void fill_profiles(StatsResult& out, int row, int first, int last) const;
   void fill_pdfs(StatsResult& out, const std::vector<int>& first) const;
@@ -97,6 +116,7 @@ class StatsAccumulator {
   StatsConfig config_;
   std::vector<int> pdf_bin_;  // raw bin of each pdf position
   std::vector<double> times_;
+  std::vector<uint64_t> collisions_;  // ball-ball collisions so far, at each snapshot
   std::vector<Sums> snapshot_sums_;
   std::vector<std::vector<uint32_t>> snapshot_pdf_;  // packed (component, position, speed bin)
   std::vector<Sums> phase_sums_;

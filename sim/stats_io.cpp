@@ -65,6 +65,18 @@ void write_stats(hid_t file, const StatsResult& r, const StatsMeta& meta) {
   h5::write_attribute(s, "frame", meta.frame);
   h5::write_attribute(s, "samples", static_cast<int64_t>(r.samples));
   h5::write_attribute(s, "convergence", r.convergence);
+  // The steady verdict (sim/convergence.h) and what it asked for: every reader says what it says.
+  const SteadyVerdict& v = r.verdict;
+  const ConvergenceCriteria& c = r.criteria;
+  h5::write_attribute(s, "steady", static_cast<int64_t>(v.steady ? 1 : 0));
+  h5::write_attribute(s, "convergence_from", v.whole.worst);
+  h5::write_attribute(s, "effective_samples", v.whole.effective_samples);
+  h5::write_attribute(s, "collisions_per_ball", v.whole.collisions_per_ball);
+  h5::write_attribute(s, "steady_checks_held", static_cast<int64_t>(v.held));
+  h5::write_attribute(s, "steady_threshold", c.threshold);
+  h5::write_attribute(s, "steady_min_effective_samples", c.min_effective_samples);
+  h5::write_attribute(s, "steady_min_collisions_per_ball", c.min_collisions_per_ball);
+  h5::write_attribute(s, "steady_checks", static_cast<int64_t>(c.checks));
   h5::write_dataset(s, "z", {r.z.size()}, r.z.data());
   h5::write_dataset(s, "z_pair", {r.z_pair.size()}, r.z_pair.data());
   h5::write_dataset(s, "window_edges", {r.window_edges.size()}, r.window_edges.data());
@@ -93,6 +105,27 @@ StatsResult read_stats(hid_t file, StatsMeta* meta) {
   }
   r.samples = static_cast<uint64_t>(h5::read_double_attribute(s, "samples"));
   r.convergence = h5::read_double_attribute(s, "convergence");
+  // The verdict; a file of an older vibrobox has none (its convergence number compared the last
+  // two windows only): unknown, not recomputed (its snapshots' series are not in the file).
+  r.verdict_known = h5::has_attribute(s, "steady");
+  if (r.verdict_known) {
+    SteadyVerdict& v = r.verdict;
+    ConvergenceCriteria& c = r.criteria;
+    const double steady = h5::read_double_attribute(s, "steady");
+    if (steady != 0.0 && steady != 1.0)
+      throw h5::Error("HDF5: /stats attribute steady is neither 0 nor 1");
+    v.steady = steady == 1.0;
+    v.whole.number = r.convergence;
+    v.whole.worst = h5::read_string_attribute(s, "convergence_from");
+    v.whole.samples = static_cast<int64_t>(r.samples);
+    v.whole.effective_samples = h5::read_double_attribute(s, "effective_samples");
+    v.whole.collisions_per_ball = h5::read_double_attribute(s, "collisions_per_ball");
+    v.held = static_cast<int>(h5::read_double_attribute(s, "steady_checks_held"));
+    c.threshold = h5::read_double_attribute(s, "steady_threshold");
+    c.min_effective_samples = h5::read_double_attribute(s, "steady_min_effective_samples");
+    c.min_collisions_per_ball = h5::read_double_attribute(s, "steady_min_collisions_per_ball");
+    c.checks = static_cast<int>(h5::read_double_attribute(s, "steady_checks"));
+  }
   r.z = h5::read_doubles(s, "z", nullptr);
   r.z_pair = h5::read_doubles(s, "z_pair", nullptr);
   r.window_edges = h5::read_doubles(s, "window_edges", nullptr);

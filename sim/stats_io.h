@@ -17,7 +17,8 @@ struct StatsMeta {
 
 void write_stats(hid_t file, const StatsResult& result, const StatsMeta& meta);
 
-// Reads /stats back (profiles, pairs, pdfs, convergence); throws h5::Error with the missing path.
+// Reads /stats back (profiles, pairs, pdfs, convergence and the steady verdict, unknown in files
+// of older versions); throws h5::Error with the missing path.
 StatsResult read_stats(hid_t file, StatsMeta* meta);
 
 }  // namespace sim

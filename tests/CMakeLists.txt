@@ -4,6 +4,8 @@ add_executable(vibrobox_tests
   render/test_renderer.cpp
   app/test_scene.cpp
   sim/test_checkpoint.cpp
+  sim/test_convergence.cpp
+  sim/test_convergence_physics.cpp
   sim/test_event_queue.cpp
   sim/test_extremes.cpp
   sim/test_kernel.cpp

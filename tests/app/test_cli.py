@@ -132,6 +132,62 @@ class Cli(unittest.TestCase):
             self.assertEqual(r.returncode, 1)
             self.assertIn("not an HDF5 file", r.stderr)
 
+    def test_steady_verdict(self):
+        """The issue's case is not called converged; an elastic gas is, and every reader agrees."""
+        import h5py
+        with tempfile.TemporaryDirectory() as tmp:
+            # BP Nsym, N = 3000, e = 0.7 after 100 N collisions of warm-up, capped at 10 per ball:
+            # it was called converged there (1.49 < 1.5) while its windows disagreed.
+            nsym = os.path.join(SOURCE, "scenes/biparabolic-nsym.toml")
+            r = vibrobox("run", nsym, "--set", "gas.N=3000", "--set", "gas.e=0.7", "--set",
+                         "run.warmup=300000", "--set", "run.until_converged=1.5", "--set",
+                         "run.collisions=30000", "--set", "data.trajectory=false", "--out", tmp)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            self.assertNotIn("converged", r.stderr)
+            self.assertIn("not steady", r.stderr)
+            path = os.path.join(tmp, "biparabolic-nsym.h5")
+            with h5py.File(path) as f:
+                a = f["stats"].attrs
+                self.assertEqual(a["steady"], 0)
+                self.assertAlmostEqual(a["collisions_per_ball"], 9.9)  # first to last snapshot
+                self.assertEqual(a["steady_threshold"], 1.5)  # the scene's until_converged
+            r = vibrobox("stats", path)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            self.assertIn("not steady: convergence", r.stdout)
+            self.assertIn("9.9 collisions per ball (< 50)", r.stdout)
+            # An elastic gas between static walls, at equilibrium from the start: it stops once
+            # steady, long before its cap of 1000 collisions per ball.
+            static = os.path.join(SOURCE, "scenes/static.toml")
+            r = vibrobox("run", static, "--set", "gas.N=300", "--set", "run.until_converged=1.5",
+                         "--set", "run.collisions=300000", "--set", "data.trajectory=false",
+                         "--out", tmp)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            self.assertIn("vibrobox: converged (steady: convergence", r.stderr)
+            path = os.path.join(tmp, "static.h5")
+            with h5py.File(path, "r+") as f:
+                a = f["stats"].attrs
+                self.assertEqual(a["steady"], 1)
+                self.assertEqual(a["steady_checks_held"], 3)
+                self.assertLess(a["convergence"], 1.5)
+                self.assertGreaterEqual(a["effective_samples"], 100)
+                self.assertGreaterEqual(a["collisions_per_ball"], 50)
+                self.assertLess(f["run"].attrs["collisions"], 300000 / 2)
+            r = vibrobox("stats", path)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            self.assertIn("\nsteady: convergence 1.", r.stdout)
+            self.assertRegex(r.stdout, r"\((scatter|trend) of (n|T_plus|T_minus)\) < 1.5")
+            self.assertIn("held at 3 of 3 checks", r.stdout)
+            # A file of an older vibrobox, without the verdict: unknown, not guessed.
+            with h5py.File(path, "r+") as f:
+                for name in list(f["stats"].attrs):
+                    if name.startswith("steady") or name in ("effective_samples", "collisions_per_ball",
+                                                              "convergence_from"):
+                        del f["stats"].attrs[name]
+            r = vibrobox("stats", path)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            self.assertIn("steady: unknown", r.stdout)
+            self.assertIn("older vibrobox", r.stdout)
+
     def test_images_at_perigee_and_apogee(self):
         scene = '''
 name = "pic"

@@ -120,6 +120,12 @@ class H5mdLayout(unittest.TestCase):
             self.assertEqual(s.attrs["samples"], 30)
             self.assertAlmostEqual(s.attrs["V_e"], 1.0)
             self.assertIn("convergence", s.attrs)
+            # The steady verdict and what it asked for (a run of 30 snapshots: not steady).
+            self.assertEqual(s.attrs["steady"], 0)
+            for name in ["effective_samples", "collisions_per_ball", "steady_checks_held",
+                         "steady_threshold", "steady_min_effective_samples",
+                         "steady_min_collisions_per_ball", "steady_checks", "convergence_from"]:
+                self.assertIn(name, s.attrs)
             # The whole-run density adds up to N.
             self.assertAlmostEqual(s["n"][4].sum(), 300.0, places=9)
             # Nothing but per-frame elements under /observables.

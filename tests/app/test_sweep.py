@@ -77,13 +77,21 @@ class Sweep(unittest.TestCase):
             self.assertEqual(c["state"], "done")
             self.assertIn("gas.N=100", c["overrides"] + ["gas.N=100"])
             self.assertIsNotNone(c["convergence"])
+            # The data file's verdict (cases this short are not steady), and what it saw.
+            with h5py.File(os.path.join(self.out, "cases", c["name"], c["name"] + ".h5")) as f:
+                self.assertIs(c["steady"], bool(f["stats"].attrs["steady"]))
+            self.assertIs(c["steady"], False)
+            self.assertGreater(c["collisions_per_ball"], 0)
+            self.assertIsNotNone(c["effective_samples"])
             self.assertGreater(len(c["files"]), 10)
             for f in c["files"]:
                 self.assertTrue(os.path.exists(os.path.join(self.out, f)), f)
         # Every link and image of the contact sheet resolves, offline.
         p = Links()
         with open(os.path.join(self.out, "index.html")) as f:
-            p.feed(f.read())
+            sheet = f.read()
+        p.feed(sheet)
+        self.assertEqual(sheet.count("(not steady)"), 4)  # as the manifest says
         self.assertEqual(len([s for s in p.images if "thumb" in s]), 4)
         for ref in p.links + p.images:
             self.assertTrue(os.path.exists(os.path.join(self.out, ref)), ref)

@@ -67,7 +67,9 @@ struct GasRun {
 };
 
 std::vector<uint64_t> bits_of(const sim::StatsResult& r) {
-  std::vector<uint64_t> out{r.samples};
+  std::vector<uint64_t> out{r.samples, std::bit_cast<uint64_t>(r.convergence),
+                            std::bit_cast<uint64_t>(r.verdict.whole.collisions_per_ball),
+                            std::bit_cast<uint64_t>(r.verdict.whole.effective_samples)};
   for (const auto& [name, t] : r.profiles)
     for (double x : t.value) out.push_back(std::bit_cast<uint64_t>(x));
   for (const auto& p : r.pdf)

@@ -98,7 +98,9 @@ TEST(Extremes, TinyAmplitudeAndLateClockKeepPrecision) {
 }
 
 // e = 1 with a driven wall and a cold start: the energy grows with no steady state, and the
-// convergence number says so.
+// steady verdict says so: its convergence number, over the 4 windows, is far above any threshold
+// (it was above 3 with the number of the last two windows only, and a drift shows more over all
+// four), and the run is not called steady.
 TEST(Extremes, ElasticDrivenGasHasNoSteadyState) {
   sim::DriveParams d;
   sim::GasParams gas;
@@ -114,7 +116,8 @@ TEST(Extremes, ElasticDrivenGasHasNoSteadyState) {
   k.run({200000});
   EXPECT_GT(k.kinetic_energy(), 10 * e0);
   const sim::StatsResult r = acc.result();
-  EXPECT_GT(r.convergence, 3.0);  // vibrobox stats calls it "not steady"
+  EXPECT_GT(r.convergence, 3.0);
+  EXPECT_FALSE(r.verdict.steady) << sim::describe(r.verdict, r.criteria);
   // The Tz of the centre bin rises from window to window.
   const auto& tz = r.profiles.at("Tz");
   EXPECT_GT(tz.at(3, 29), tz.at(0, 29));

@@ -1,0 +1,128 @@
+// Is the gas steady? The test behind `run.until_converged`, the `steady` attribute of /stats and
+// what `vibrobox stats` and a sweep's manifest.json say (scenes/README.md, "Statistics").
+//
+// A verdict that cannot pass on too little data: the window means of n, T+ and T- must agree
+// over all the windows (a chi^2 about their weighted mean, with errors that account for the
+// correlation of successive snapshots), each window must hold enough effectively independent
+// samples, the data must span enough collisions per ball, and all of it must hold at several
+// successive lengths of the run. The maths here are pure functions, each tested on hand-made
+// inputs; StatsAccumulator::check (sim/stats.h) feeds them a run's snapshots.
+#pragma once
+
+#include <cstdint>
+#include <limits>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace sim {
+
+class StatsAccumulator;
+
+// Mean and standard error of a correlated series by blocking (Flyvbjerg & Petersen, J. Chem.
+// Phys. 91, 461 (1989)): the series is halved again and again into means of consecutive pairs.
+// The error is that of the longest blocks that still number min_blocks, so it holds any
+// correlation shorter than about 1/min_blocks of the series; it is resolved when the block means
+// look uncorrelated from blocks at least 4 times shorter on, by the test of automated blocking
+// (M. Jonsson, Phys. Rev. E 98, 043304 (2018): the lag-1 autocorrelations of every level from
+// there up, n rho^2 summed as a chi^2, under its upper 1% point).
+struct BlockedEstimate {
+  double mean = std::numeric_limits<double>::quiet_NaN();
+  double error = std::numeric_limits<double>::quiet_NaN();  // of the mean, correlations included
+  double effective = 0.0;  // effectively independent samples: variance of one / error^2 (<= length)
+  int64_t block = 0;       // samples per block at the level the error comes from
+  int64_t blocks = 0;      // block means it comes from (min_blocks to 2 min_blocks - 1)
+  bool resolved = false;   // block means uncorrelated from a quarter of that length on
+};
+BlockedEstimate blocked_estimate(std::span<const double> series, int min_blocks);
+
+// Upper 1% point of chi^2 with k degrees of freedom (Wilson-Hilferty: within 1% for k >= 1).
+double chi2_upper_1pc(int k);
+
+// chi^2 of window means about their error-weighted mean, with windows - 1 degrees of freedom:
+// sum_w (x_w - xbar)^2 / s_w^2, xbar = sum_w (x_w / s_w^2) / sum_w (1 / s_w^2). NaN unless there
+// are at least two windows, every mean is finite and every error finite and positive.
+double window_chi2(std::span<const double> means, std::span<const double> errors);
+
+// The trend of window means: the error-weighted least-squares slope of x_w against w over its
+// error, squared (a chi^2 of one degree of freedom; a drift that goes one way over the windows
+// shows here more than in window_chi2, which spreads it over windows - 1 degrees). NaN as there.
+double window_trend(std::span<const double> means, std::span<const double> errors);
+
+// RMS of many terms' chi^2, each with dof degrees of freedom: sqrt(mean chi^2 / dof); about 1
+// when the windows agree within their errors, more when they do not. Non-finite terms are left
+// out; NaN if none is left.
+double rms_per_dof(std::span<const double> chi2, int dof);
+
+// The p-quantile by nearest rank: the smallest value with at least a fraction p of the values at
+// or below it (NaN of nothing). The effective samples of a run: over its windows, the smallest
+// p-quantile of their series' effective samples (0 where a window has none).
+double quantile(std::vector<double> x, double p);
+double effective_samples(const std::vector<std::vector<double>>& per_window, double p);
+
+// What a verdict asks for. The defaults are the project's (scenes/README.md, "Statistics").
+struct ConvergenceCriteria {
+  double threshold = 1.5;               // the convergence number must be below this
+  double min_effective_samples = 100;   // in every window
+  double min_collisions_per_ball = 50;  // ball-ball collisions per ball, first to last snapshot
+  int checks = 3;                       // the verdict holds at this many lengths of the run:
+  double check_spacing = 0.1;           // all the snapshots, 10% fewer, 20% fewer
+  double effective_quantile = 0.1;      // ... in 90% of the series (n, T+, T- of each bin)
+  int min_blocks = 16;                  // an error comes from at least this many block means
+  double min_count = 30;  // a bin's term counts when every window saw this many balls there
+};
+
+// One length of the run, judged.
+struct ConvergenceCheck {
+  int64_t samples = 0;  // snapshots, from the first
+  // The convergence number: the largest, over n, T+ and T-, of rms_per_dof over the bins of
+  // their windows' scatter (window_chi2) and of their trend (window_trend).
+  double number = std::numeric_limits<double>::quiet_NaN();
+  std::string worst;  // which of them it is, e.g. "trend of T_plus"
+  // Effectively independent samples per window (effective_samples(): the quantile over the
+  // series, the smallest window).
+  double effective_samples = 0.0;
+  double collisions_per_ball = 0.0;  // first to last snapshot
+  int terms = 0;                     // (bin, quantity) terms in the number
+  bool passes(const ConvergenceCriteria& c) const;
+};
+
+// The lengths a verdict is checked at, longest first: samples, then criteria.check_spacing of
+// them fewer each time, criteria.checks in all (fewer when the run is too short to cut).
+std::vector<int64_t> check_lengths(int64_t samples, const ConvergenceCriteria& criteria);
+
+// The verdict of a run: its check over all the snapshots, and steady when every check passes.
+struct SteadyVerdict {
+  ConvergenceCheck whole;
+  int held = 0;  // successive checks that passed, from the whole run back
+  bool steady = false;
+};
+
+// One line saying what the verdict found against what it asks for, e.g. "steady: convergence
+// 1.12 < 1.5, 240 effective samples per window (>= 100), 312.0 collisions per ball (>= 50), held
+// at 3 of 3 checks" (the conditions of the whole run; the checks, of its shorter lengths too).
+std::string describe(const SteadyVerdict& verdict, const ConvergenceCriteria& criteria);
+
+// Watches a run's statistics for run.until_converged: steady() after each chunk of the run says
+// whether to stop. The verdict costs a pass over every snapshot, so it is judged only once the
+// snapshots have grown by `growth` since the last time it was (the run stops at most that much
+// later than it could have), and not at all while the shortest check has too few collisions per
+// ball or snapshots. Construct it when the run, or the resumed part of it, begins: it takes the
+// snapshots so far as those of the chunk before, so a resumed run stops where the uninterrupted
+// one did (checkpoints fall between chunks).
+class ConvergenceWatch {
+ public:
+  ConvergenceWatch(const StatsAccumulator& stats, ConvergenceCriteria criteria,
+                   double growth = 0.1);
+  bool steady();
+  const SteadyVerdict& last() const { return last_; }
+
+ private:
+  const StatsAccumulator& stats_;
+  ConvergenceCriteria criteria_;
+  double growth_;
+  int64_t previous_;  // snapshots at the chunk before
+  SteadyVerdict last_;
+};
+
+}  // namespace sim

@@ -1,0 +1,343 @@
+// The steady verdict's maths on hand-made inputs with known answers (sim/convergence.h), and on
+// hand-made snapshots through the statistics accumulator: a steady series and a drifting one.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include "sim/convergence.h"
+#include "sim/stats.h"
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+TEST(Convergence, WindowChi2AboutTheWeightedMean) {
+  // Equal errors: about the plain mean 2.5, (1.5^2 + 0.5^2) x 2 = 5.
+  EXPECT_DOUBLE_EQ(
+      sim::window_chi2(std::vector<double>{1, 2, 3, 4}, std::vector<double>{1, 1, 1, 1}), 5.0);
+  // Two windows: (x1 - x2)^2 / (s1^2 + s2^2) whatever the weights, 9 / 5.
+  EXPECT_NEAR(sim::window_chi2(std::vector<double>{0, 3}, std::vector<double>{1, 2}), 1.8, 1e-15);
+  // Weighted, not plain: errors 1, 1, 3 about (0 + 0 + 9/9) / (2 + 1/9) = 9/19.
+  const double m = 9.0 / 19.0;
+  EXPECT_NEAR(sim::window_chi2(std::vector<double>{0, 0, 9}, std::vector<double>{1, 1, 3}),
+              2 * m * m + (9 - m) * (9 - m) / 9, 1e-14);
+  // Undefined: a zero or NaN error, a NaN mean, a single window.
+  EXPECT_TRUE(std::isnan(sim::window_chi2(std::vector<double>{1, 2}, std::vector<double>{1, 0})));
+  EXPECT_TRUE(
+      std::isnan(sim::window_chi2(std::vector<double>{1, kNaN}, std::vector<double>{1, 1})));
+  EXPECT_TRUE(std::isnan(sim::window_chi2(std::vector<double>{1}, std::vector<double>{1})));
+}
+
+TEST(Convergence, WindowTrendIsTheSlopeOverItsError) {
+  // Slope 1 over t = 0..3, S = sum (t - 1.5)^2 = 5: z^2 = 1 x 5; a constant added changes nothing.
+  EXPECT_NEAR(sim::window_trend(std::vector<double>{0, 1, 2, 3}, std::vector<double>{1, 1, 1, 1}),
+              5.0, 1e-14);
+  EXPECT_NEAR(sim::window_trend(std::vector<double>{7, 8, 9, 10}, std::vector<double>{1, 1, 1, 1}),
+              5.0, 1e-14);
+  // A rise and fall has no trend, though its windows disagree.
+  EXPECT_NEAR(sim::window_trend(std::vector<double>{0, 3, 3, 0}, std::vector<double>{1, 1, 1, 1}),
+              0.0, 1e-14);
+  EXPECT_GT(sim::window_chi2(std::vector<double>{0, 3, 3, 0}, std::vector<double>{1, 1, 1, 1}),
+            8.9);
+  // Two windows: the trend is the chi^2, 4 / 5.
+  EXPECT_NEAR(sim::window_trend(std::vector<double>{0, 2}, std::vector<double>{1, 2}), 0.8, 1e-14);
+  // The same drift spread over 3 degrees in the chi^2, in 1 in the trend: 5 / 3 against 5.
+  EXPECT_TRUE(std::isnan(sim::window_trend(std::vector<double>{0, 1}, std::vector<double>{0, 1})));
+}
+
+TEST(Convergence, RmsPerDegreeOfFreedomLeavesUndefinedTermsOut) {
+  EXPECT_DOUBLE_EQ(sim::rms_per_dof(std::vector<double>{3, 3, kNaN}, 3), 1.0);
+  EXPECT_DOUBLE_EQ(sim::rms_per_dof(std::vector<double>{12}, 3), 2.0);
+  EXPECT_DOUBLE_EQ(sim::rms_per_dof(std::vector<double>{1, 7}, 1), 2.0);
+  EXPECT_TRUE(std::isnan(sim::rms_per_dof(std::vector<double>{kNaN}, 3)));
+  EXPECT_TRUE(std::isnan(sim::rms_per_dof({}, 3)));
+}
+
+TEST(Convergence, QuantileByNearestRankAndEffectiveSamplesOfTheWorstWindow) {
+  const std::vector<double> x = {5, 1, 4, 2, 3, 10, 9, 8, 7, 6};
+  EXPECT_EQ(sim::quantile(x, 0.1), 1.0);   // rank 1
+  EXPECT_EQ(sim::quantile(x, 0.11), 2.0);  // rank 2
+  EXPECT_EQ(sim::quantile(x, 0.5), 5.0);
+  EXPECT_EQ(sim::quantile(x, 1.0), 10.0);
+  EXPECT_EQ(sim::quantile(x, 0.0), 1.0);  // at least rank 1
+  EXPECT_TRUE(std::isnan(sim::quantile({}, 0.5)));
+  // Per window the quantile, then the smallest window; a window without series has none.
+  EXPECT_EQ(sim::effective_samples({{100, 200, 300}, {50, 60}}, 0.5), 50.0);
+  EXPECT_EQ(sim::effective_samples({{100, 200, 300}, {500, 600}}, 0.5), 200.0);
+  EXPECT_EQ(sim::effective_samples({{100}, {}}, 0.5), 0.0);
+  EXPECT_EQ(sim::effective_samples({}, 0.5), 0.0);
+}
+
+TEST(Convergence, Chi2UpperOnePercentPoint) {
+  // Tables of chi^2 (Abramowitz & Stegun 26.8): the 99% points for 1, 2, 5, 10, 30 degrees.
+  const std::pair<int, double> table[] = {
+      {1, 6.634897}, {2, 9.210340}, {5, 15.086272}, {10, 23.209251}, {30, 50.892181}};
+  for (const auto& [k, q] : table) EXPECT_NEAR(sim::chi2_upper_1pc(k) / q, 1.0, 0.01) << k;
+}
+
+TEST(Convergence, BlockedEstimateOfAShortSeriesByHand) {
+  // 1..8 with blocks of at least 2: levels [1..8], [1.5 3.5 5.5 7.5], [2.5 6.5]. The error is the
+  // last level's: variance 4 over 2 - 1, so 2; one sample's variance 6 (42 / 7): 1.5 effective.
+  const std::vector<double> x = {1, 2, 3, 4, 5, 6, 7, 8};
+  const sim::BlockedEstimate e = sim::blocked_estimate(x, 2);
+  EXPECT_DOUBLE_EQ(e.mean, 4.5);
+  EXPECT_DOUBLE_EQ(e.error, 2.0);
+  EXPECT_EQ(e.block, 4);
+  EXPECT_EQ(e.blocks, 2);
+  EXPECT_DOUBLE_EQ(e.effective, 1.5);
+  // n rho^2 of the levels: 3.125, 0.25, 0.5; 3.875 in all, under the 1% point of 3 degrees.
+  EXPECT_TRUE(e.resolved);
+  // Fewer samples than blocks asked: an error, but not resolved.
+  const sim::BlockedEstimate s = sim::blocked_estimate(x, 16);
+  EXPECT_FALSE(s.resolved);
+  EXPECT_EQ(s.blocks, 8);
+  EXPECT_NEAR(s.error, std::sqrt(6.0 / 8.0), 1e-15);
+  // A constant series: no error, every sample counts.
+  const sim::BlockedEstimate c = sim::blocked_estimate(std::vector<double>(64, 3.0), 16);
+  EXPECT_EQ(c.error, 0.0);
+  EXPECT_EQ(c.effective, 64.0);
+  EXPECT_TRUE(std::isnan(sim::blocked_estimate({}, 16).mean));
+}
+
+// AR(1) series x_k = rho x_(k-1) + noise of unit stationary variance.
+std::vector<double> ar1(size_t n, double rho, uint64_t seed) {
+  std::mt19937_64 g(seed);
+  std::normal_distribution<double> normal;
+  std::vector<double> x(n);
+  double v = normal(g);
+  const double kick = std::sqrt(1 - rho * rho);
+  for (auto& s : x) s = v = rho * v + kick * normal(g);
+  return x;
+}
+
+TEST(Convergence, BlockedEstimateAccountsForCorrelation) {
+  // AR(1): the error of the mean of n samples is sqrt((1 + rho) / (1 - rho) / n), n (1 - rho) /
+  // (1 + rho) effective samples. From 64 to 127 blocks the error is known to about
+  // 1 / sqrt(2 x 63) = 9% (one sigma): tolerance 3 sigma.
+  const size_t n = 1 << 16;
+  for (const double rho : {0.0, 0.5, 0.9}) {
+    const sim::BlockedEstimate e = sim::blocked_estimate(ar1(n, rho, 7), 64);
+    const double expected = std::sqrt((1 + rho) / (1 - rho) / n);
+    EXPECT_NEAR(e.error / expected, 1.0, 0.27) << rho;
+    EXPECT_NEAR(e.effective / (n * (1 - rho) / (1 + rho)), 1.0, 0.6) << rho;
+    EXPECT_TRUE(e.resolved) << rho;
+    EXPECT_GE(e.blocks, 64);
+    EXPECT_LT(e.blocks, 128);
+  }
+  // Naive error of the mean (one sample's spread over sqrt(n)) is 4.4 times too small at 0.9.
+  // A correlation time (1000 samples) longer than the blocks (4096 / 16 = 256): not resolved.
+  const sim::BlockedEstimate slow = sim::blocked_estimate(ar1(4096, 0.999, 3), 16);
+  EXPECT_FALSE(slow.resolved);
+  // A drift under the noise: the block means follow it, so they are correlated at every level.
+  std::vector<double> drift = ar1(4096, 0.0, 5);
+  for (size_t k = 0; k < drift.size(); ++k) drift[k] += 2.0 * k / drift.size();
+  EXPECT_FALSE(sim::blocked_estimate(drift, 16).resolved);
+  EXPECT_TRUE(sim::blocked_estimate(ar1(4096, 0.0, 5), 16).resolved);
+}
+
+TEST(Convergence, CheckLengthsAndWhatPasses) {
+  sim::ConvergenceCriteria c;  // 3 checks, 10% apart
+  EXPECT_EQ(sim::check_lengths(1000, c), (std::vector<int64_t>{1000, 900, 800}));
+  EXPECT_EQ(sim::check_lengths(10, c), (std::vector<int64_t>{10, 9, 8}));
+  EXPECT_EQ(sim::check_lengths(2, c),
+            (std::vector<int64_t>{2}));  // 1.8 rounds to 2: no shorter one
+  EXPECT_TRUE(sim::check_lengths(1, c).empty());
+  sim::ConvergenceCheck k;
+  k.number = 1.0, k.effective_samples = c.min_effective_samples,
+  k.collisions_per_ball = c.min_collisions_per_ball;
+  EXPECT_TRUE(k.passes(c));  // the minima are enough
+  k.number = c.threshold;
+  EXPECT_FALSE(k.passes(c));  // the number must be below the threshold
+  k.number = kNaN;
+  EXPECT_FALSE(k.passes(c));
+  k.number = 1.0, k.effective_samples = c.min_effective_samples - 1;
+  EXPECT_FALSE(k.passes(c));
+  k.effective_samples = c.min_effective_samples,
+  k.collisions_per_ball = c.min_collisions_per_ball - 0.1;
+  EXPECT_FALSE(k.passes(c));
+}
+
+// Snapshots of a gas in a 10-bin cell with uniform positions and Gaussian velocities whose
+// vz variance grows by `heating` over the first `until` of `planned` snapshots (0: steady),
+// `collisions` ball-ball collisions apart; fed a few at a time.
+class Gas {
+ public:
+  Gas(int planned, double heating, uint64_t seed, uint64_t collisions = 30, double until = 1.0)
+      : planned_(planned),
+        heating_(heating),
+        until_(until),
+        collisions_(collisions),
+        g_(seed),
+        acc_(config()) {}
+  static sim::StatsConfig config() {
+    sim::StatsConfig c;
+    c.height = 11.0;
+    c.bins = 10;
+    c.pdf_z = {};
+    return c;
+  }
+  void feed(int snapshots) {
+    std::uniform_real_distribution<double> z(0.5, 10.5);
+    std::normal_distribution<double> normal;
+    std::vector<sim::Vec3> r(300), v(300);
+    for (int j = 0; j < snapshots; ++j, ++done_) {
+      const double sd = std::sqrt((1.0 + heating_ * std::min(1.0, done_ / (until_ * planned_))) *
+                                  (1.0 + swing * std::sin(2 * M_PI * done_ / period)));
+      for (size_t i = 0; i < r.size(); ++i) {
+        r[i] = sim::Vec3(1, 1, z(g_));
+        v[i] = sim::Vec3(normal(g_), normal(g_), sd * normal(g_));
+      }
+      sim::Frame f;
+      f.time = 0.5 * done_;
+      f.collisions = collisions_ * done_;
+      f.positions = r;
+      f.velocities = v;
+      acc_.add(f);
+    }
+  }
+  const sim::StatsAccumulator& stats() const { return acc_; }
+  double swing = 0.0, period = 1.0;  // a modulation of the vz variance, of this period (snapshots)
+
+ private:
+  int planned_, done_ = 0;
+  double heating_, until_;
+  uint64_t collisions_;
+  std::mt19937_64 g_;
+  sim::StatsAccumulator acc_;
+};
+
+Gas gas(int snapshots, double heating, uint64_t seed, uint64_t collisions = 30) {
+  Gas g(snapshots, heating, seed, collisions);
+  g.feed(snapshots);
+  return g;
+}
+
+TEST(Convergence, IndependentSnapshotsOfASteadyGasAreSteady) {
+  const sim::ConvergenceCriteria c;
+  const Gas g = gas(4000, 0.0, 11);
+  const sim::StatsAccumulator& acc = g.stats();
+  const sim::ConvergenceCheck k = acc.check(4000, c);
+  // 30 terms of about 1 each, with errors from 16 to 31 blocks: about 1.05; the largest of six.
+  EXPECT_LT(k.number, 1.3);
+  EXPECT_GT(k.number, 0.8);
+  EXPECT_EQ(k.terms, 30);
+  // Independent snapshots: every one counts (1000 per window), within the errors' scatter.
+  EXPECT_GT(k.effective_samples, 500.0);
+  EXPECT_LE(k.effective_samples, 1000.0);
+  EXPECT_DOUBLE_EQ(k.collisions_per_ball, 30.0 * 3999 / 300);
+  const sim::SteadyVerdict v = acc.verdict(c);
+  EXPECT_TRUE(v.steady) << sim::describe(v, c);
+  EXPECT_EQ(v.held, 3);
+  EXPECT_EQ(acc.result().verdict.steady, true);
+  EXPECT_EQ(acc.result().convergence, v.whole.number);
+}
+
+TEST(Convergence, AGasHeatedByTenPercentIsNotSteady) {
+  // T of every bin rises by 10% over the run: 2.5% a window against errors of about 1%.
+  const sim::ConvergenceCriteria c;
+  const Gas g = gas(4000, 0.1, 11);
+  const sim::StatsAccumulator& acc = g.stats();
+  const sim::ConvergenceCheck k = acc.check(4000, c);
+  EXPECT_GT(k.number, 2.0);
+  EXPECT_NE(k.worst.find("trend of T_"), std::string::npos) << k.worst;
+  EXPECT_FALSE(acc.verdict(c).steady);
+}
+
+TEST(Convergence, ADriftOfTheFirstWindowsShowsThoughTheLastTwoAgree) {
+  // Heated by 10% over the first half, steady after: windows 3 and 4 alike, 1 and 2 cooler.
+  const sim::ConvergenceCriteria c;
+  Gas g(4000, 0.1, 11, 30, 0.5);
+  g.feed(4000);
+  const sim::ConvergenceCheck k = g.stats().check(4000, c);
+  EXPECT_GT(k.number, 2.0) << k.worst;
+  EXPECT_FALSE(g.stats().verdict(c).steady);
+  // The last two windows alone (the number before) would not see it: their T agree.
+  const sim::Table& t = g.stats().result().profiles.at("T_plus");
+  double z2 = 0;
+  for (int b = 0; b < t.cols; ++b)
+    z2 += std::pow(t.at(3, b) - t.at(2, b), 2) /
+          (std::pow(t.err(3, b), 2) + std::pow(t.err(2, b), 2));
+  EXPECT_LT(std::sqrt(z2 / t.cols), 1.5);
+}
+
+TEST(Convergence, ASlowModulationIsNotCountedAsIndependentSamples) {
+  // T swings by 30% with a period of 250 snapshots, 4 periods a window: the window means agree,
+  // but within a window the snapshots are correlated over lengths the blocks cannot resolve.
+  const sim::ConvergenceCriteria c;
+  Gas g(4000, 0.0, 11);
+  g.swing = 0.3, g.period = 250;
+  g.feed(4000);
+  const sim::ConvergenceCheck k = g.stats().check(4000, c);
+  EXPECT_LT(k.number, c.threshold);
+  EXPECT_LT(k.effective_samples, c.min_effective_samples);
+  EXPECT_FALSE(g.stats().verdict(c).steady);
+}
+
+TEST(Convergence, TooFewSnapshotsOrCollisionsPerBallAreNotSteady) {
+  const sim::ConvergenceCriteria c;
+  // 200 independent snapshots: 50 a window, fewer than the 100 effective samples asked.
+  const sim::SteadyVerdict few = gas(200, 0.0, 11).stats().verdict(c);
+  EXPECT_FALSE(few.steady);
+  EXPECT_LT(few.whole.effective_samples, c.min_effective_samples);
+  // Enough snapshots, but 2 collisions per ball between snapshots... 4000 x 1 / 300 = 13 per ball.
+  const sim::SteadyVerdict quick = gas(4000, 0.0, 11, 1).stats().verdict(c);
+  EXPECT_FALSE(quick.steady);
+  EXPECT_NEAR(quick.whole.collisions_per_ball, 3999.0 / 300, 1e-12);
+  EXPECT_EQ(quick.held, 0);
+}
+
+TEST(Convergence, TheVerdictMustHoldAtEveryCheck) {
+  // The number fluctuates with the length; a threshold that the whole run passes and the 90%
+  // check does not: not steady. Above all three: steady.
+  sim::ConvergenceCriteria c;
+  const Gas g = gas(4000, 0.0, 12);
+  const sim::StatsAccumulator& acc = g.stats();
+  const double whole = acc.check(4000, c).number, shorter = acc.check(3600, c).number;
+  ASSERT_LT(whole, shorter);  // so with this seed
+  c.threshold = shorter;
+  const sim::SteadyVerdict v = acc.verdict(c);
+  EXPECT_FALSE(v.steady);
+  EXPECT_EQ(v.held, 1);
+  EXPECT_EQ(v.whole.number, whole);
+  c.threshold = std::max({whole, shorter, acc.check(3200, c).number}) + 1e-9;
+  EXPECT_TRUE(acc.verdict(c).steady);
+  EXPECT_EQ(acc.verdict(c).held, 3);
+}
+
+TEST(Convergence, WatchJudgesWhenTheSnapshotsGrewAndAgreesWithTheVerdict) {
+  const sim::ConvergenceCriteria c;
+  Gas g(4000, 0.0, 11);
+  g.feed(100);
+  sim::ConvergenceWatch watch(g.stats(), c, 0.1);
+  // Fed one snapshot at a time: judged only where the count passes a power of 1.1, and not
+  // before the shortest check has 100 snapshots per window (at 500 snapshots).
+  std::vector<int64_t> judged;
+  int64_t stop = 0;
+  for (int m = 101; m <= 4000 && !stop; ++m) {
+    g.feed(1);
+    const bool steady = watch.steady();
+    if (watch.last().whole.samples == m) {
+      judged.push_back(m);
+      EXPECT_EQ(steady, g.stats().verdict(c).steady) << m;
+    }
+    if (steady) stop = m;
+  }
+  ASSERT_GE(judged.size(), 2u);
+  EXPECT_GE(judged.front(), 500);
+  for (size_t j = 1; j < judged.size(); ++j) {
+    EXPECT_GE(judged[j], 1.1 * judged[j - 1] - 1) << judged[j];
+    EXPECT_LE(judged[j], 1.1 * judged[j - 1] + 2) << judged[j];
+  }
+  // It stops at the first point judged steady: a steady gas of 300 balls, 0.1 collisions per
+  // ball a snapshot, needs 500 snapshots for the collisions per ball (50) of the shortest check.
+  ASSERT_GT(stop, 0);
+  EXPECT_EQ(stop, judged.back());
+  // A watch made now takes the snapshots so far as the chunk before: nothing judged yet.
+  sim::ConvergenceWatch late(g.stats(), c, 0.1);
+  EXPECT_FALSE(late.steady());
+  EXPECT_EQ(late.last().whole.samples, 0);
+}
+
+}  // namespace

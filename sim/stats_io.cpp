@@ -116,7 +116,8 @@ StatsResult read_stats(hid_t file, StatsMeta* meta) {
       throw h5::Error("HDF5: /stats attribute steady is neither 0 nor 1");
     v.steady = steady == 1.0;
     v.whole.number = r.convergence;
-    v.whole.worst = h5::read_string_attribute(s, "convergence_from");
+    if (h5::has_attribute(s, "convergence_from"))
+      v.whole.worst = h5::read_string_attribute(s, "convergence_from");
     v.whole.samples = static_cast<int64_t>(r.samples);
     v.whole.effective_samples = h5::read_double_attribute(s, "effective_samples");
     v.whole.collisions_per_ball = h5::read_double_attribute(s, "collisions_per_ball");

@@ -99,6 +99,24 @@ until_converged = 0.001
 every = 20000
 """
 
+# An elastic gas at equilibrium that stops once steady (at about 100 collisions per ball, a fifth
+# of its cap), checkpointed often: killed before that, resumed, it stops where it did.
+CONVERGED_SCENE = """
+name = "cv"
+[gas]
+N = 300
+e = 1.0
+[drive]
+law = "static"
+[run]
+collisions = 150000
+until_converged = 1.5
+[data]
+trajectory = false
+[checkpoint]
+every = 3000
+"""
+
 
 def vibrobox(*args):
     return subprocess.run([VIBROBOX, *args], capture_output=True, text=True, env=ENV)
@@ -423,6 +441,25 @@ class TimeResume(OneScene):
                 self.assertEqual(r.returncode, 0, r.stderr)
                 with open(os.path.join(ref, "ct.h5"), "rb") as a, open(os.path.join(out, "ct.h5"), "rb") as b:
                     self.assertTrue(a.read() == b.read(), point)
+
+
+class ConvergedResume(OneScene):
+    def test_a_run_stopped_once_steady_resumes_to_the_same_stop(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            scene, ref = self.run_reference(tmp, "cv", CONVERGED_SCENE)
+            with h5py.File(os.path.join(ref, "cv.h5"), "r") as f:
+                self.assertEqual(f["stats"].attrs["steady"], 1)
+                stopped = f["run"].attrs["collisions"]
+                self.assertLess(stopped, 150000 / 2)
+            out = os.path.join(tmp, "killed")
+            code, err = kill_at(scene, out, "run:  10%")
+            self.assertEqual(code, -signal.SIGKILL, err)
+            self.assertNotIn("converged", err)
+            r = vibrobox("run", scene, "--out", out, "--resume")
+            self.assertEqual(r.returncode, 0, r.stderr)
+            self.assertIn("vibrobox: converged", r.stderr)
+            with open(os.path.join(ref, "cv.h5"), "rb") as a, open(os.path.join(out, "cv.h5"), "rb") as b:
+                self.assertTrue(a.read() == b.read())
 
 
 class MovieResume(OneScene):

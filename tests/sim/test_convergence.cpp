@@ -331,13 +331,34 @@ TEST(Convergence, WatchJudgesWhenTheSnapshotsGrewAndAgreesWithTheVerdict) {
     EXPECT_LE(judged[j], 1.1 * judged[j - 1] + 2) << judged[j];
   }
   // It stops at the first point judged steady: a steady gas of 300 balls, 0.1 collisions per
-  // ball a snapshot, needs 500 snapshots for the collisions per ball (50) of the shortest check.
+  // ball a snapshot, needs 625 snapshots for the collisions per ball (50) of the shortest check.
   ASSERT_GT(stop, 0);
   EXPECT_EQ(stop, judged.back());
+  EXPECT_GE(stop, 625);
   // A watch made now takes the snapshots so far as the chunk before: nothing judged yet.
   sim::ConvergenceWatch late(g.stats(), c, 0.1);
   EXPECT_FALSE(late.steady());
   EXPECT_EQ(late.last().whole.samples, 0);
+  // So a run resumed from a checkpoint before the stop stops where the uninterrupted one did,
+  // also where the verdict already held between two points of the grid (a watch judging at
+  // once would stop there).
+  Gas probe(4000, 0.0, 11);
+  probe.feed(static_cast<int>(judged[judged.size() - 2]));
+  int64_t early = 0;
+  for (int64_t m = judged[judged.size() - 2] + 1; m < stop && !early; ++m) {
+    probe.feed(1);
+    if (probe.stats().verdict(c).steady) early = m;
+  }
+  ASSERT_GT(early, 0);  // so with this seed
+  for (const int64_t resumed : {early - 1, stop - 1, int64_t{400}}) {
+    Gas again(4000, 0.0, 11);
+    again.feed(static_cast<int>(resumed));
+    sim::ConvergenceWatch watch_again(again.stats(), c, 0.1);
+    int64_t m = resumed;
+    do again.feed(1), ++m;
+    while (!watch_again.steady() && m < 4000);
+    EXPECT_EQ(m, stop) << "resumed at " << resumed;
+  }
 }
 
 }  // namespace

@@ -92,8 +92,6 @@ TEST(ConvergencePhysics, ElasticGasBetweenStaticWallsIsSteadyWithinABoundedLengt
   const sim::StatsResult r = run.stats.result();
   EXPECT_TRUE(r.verdict.steady) << sim::describe(r.verdict, r.criteria);
   EXPECT_LT(r.convergence, 1.5);
-  std::printf("elastic gas steady at %.0f collisions per ball: %s\n", stop,
-              sim::describe(r.verdict, r.criteria).c_str());
 }
 
 }  // namespace

@@ -105,9 +105,12 @@ class StatsAccumulator {
   // series of its snapshots [first, first + len); NaN and no effective samples below min_count.
   struct TermEstimate {
     double count = 0.0;  // balls counted there over the window
-    double mean = std::numeric_limits<double>::quiet_NaN(), error = mean, effective = 0.0;
+    double mean = std::numeric_limits<double>::quiet_NaN();
+    double error = std::numeric_limits<double>::quiet_NaN();
+    double effective = 0.0;  // 0 where the blocking did not resolve the correlation
   };
-  std::vector<TermEstimate> term_estimates(int first, int len, const ConvergenceCriteria& criteria) const;
+  std::vector<TermEstimate> term_estimates(int first, int len,
+                                           const ConvergenceCriteria& criteria) const;
   std::pair<int, int> row_span(const std::vector<int>& first, int row) const;
   void fill_profiles(StatsResult& out, int row, int first, int last) const;
   void fill_pdfs(StatsResult& out, const std::vector<int>& first) const;

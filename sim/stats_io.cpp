@@ -121,11 +121,19 @@ StatsResult read_stats(hid_t file, StatsMeta* meta) {
     v.whole.samples = static_cast<int64_t>(r.samples);
     v.whole.effective_samples = h5::read_double_attribute(s, "effective_samples");
     v.whole.collisions_per_ball = h5::read_double_attribute(s, "collisions_per_ball");
-    v.held = static_cast<int>(h5::read_double_attribute(s, "steady_checks_held"));
+    // Counts from a file: whole numbers in a range, before they become integers.
+    auto count = [&](const char* name) {
+      const double x = h5::read_double_attribute(s, name);
+      if (!(x >= 0.0 && x <= 1000.0) || x != std::floor(x))
+        throw h5::Error(std::string("HDF5: /stats attribute ") + name +
+                        " is not a count in [0, 1000]");
+      return static_cast<int>(x);
+    };
+    v.held = count("steady_checks_held");
     c.threshold = h5::read_double_attribute(s, "steady_threshold");
     c.min_effective_samples = h5::read_double_attribute(s, "steady_min_effective_samples");
     c.min_collisions_per_ball = h5::read_double_attribute(s, "steady_min_collisions_per_ball");
-    c.checks = static_cast<int>(h5::read_double_attribute(s, "steady_checks"));
+    c.checks = count("steady_checks");
   }
   r.z = h5::read_doubles(s, "z", nullptr);
   r.z_pair = h5::read_doubles(s, "z_pair", nullptr);

@@ -254,7 +254,8 @@ TEST(Convergence, ADriftOfTheFirstWindowsShowsThoughTheLastTwoAgree) {
   EXPECT_GT(k.number, 2.0) << k.worst;
   EXPECT_FALSE(g.stats().verdict(c).steady);
   // The last two windows alone (the number before) would not see it: their T agree.
-  const sim::Table& t = g.stats().result().profiles.at("T_plus");
+  const sim::StatsResult r = g.stats().result();
+  const sim::Table& t = r.profiles.at("T_plus");
   double z2 = 0;
   for (int b = 0; b < t.cols; ++b)
     z2 += std::pow(t.at(3, b) - t.at(2, b), 2) /

@@ -21,6 +21,8 @@
 #include "app/progress.h"
 #include "app/resources.h"
 #include "app/resume.h"
+#include "app/run_control.h"
+#include "app/summary.h"
 #include "sim/h5md.h"
 #include "sim/stats_io.h"
 
@@ -36,7 +38,7 @@ extern "C" void on_stop_signal(int sig) {
 }
 
 // Ctrl-C (SIGINT) and SIGTERM (what Slurm sends at a job's time limit, before SIGKILL) stop the
-// run between two chunks of work, with a checkpoint; the previous handlers come back at the end.
+// run between two chunks of work (kChunkWork: well under a second), with a checkpoint; the previous handlers come back at the end.
 struct StopSignalGuard {
   void (*previous_int)(int);
   void (*previous_term)(int);
@@ -54,7 +56,7 @@ struct StopSignalGuard {
 // The exit code of a run stopped by a signal: 128 + its number (130 for Ctrl-C, 143 for SIGTERM).
 int stopped_code() { return 128 + (stop_signal ? stop_signal.load() : SIGINT); }
 
-constexpr uint64_t kMaxChunk = 1 << 20;  // collisions run between two looks at the stop signal
+constexpr uint64_t kMaxChunk = 1 << 20;  // collisions between two convergence checks at most
 
 sim::SamplingRule snapshot_rule(const RunSettings& run) {
   return run.sampling == "time" ? sim::SamplingRule::time(*run.snapshot_dt)
@@ -72,7 +74,7 @@ void warm_up(CellRun& c, const std::string& tag, bool quiet) {
   Progress p("warm-up" + tag, static_cast<double>(target), quiet);
   const uint64_t chunk = std::clamp<uint64_t>(target / 100, 1, kMaxChunk);
   while (c.kernel.collisions() < target && !interrupted) {
-    c.kernel.run({std::min(chunk, target - c.kernel.collisions())});
+    c.kernel.run({std::min(chunk, target - c.kernel.collisions()), sim::kInf, kChunkWork});
     p.update(static_cast<double>(c.kernel.collisions()));
   }
   p.finish();
@@ -95,12 +97,7 @@ void attach_outputs(CellRun& c, const Scene& scene, const std::filesystem::path&
               scene.data.trajectory};
   c.kernel.subscribe(snapshot_rule(c.spec.run), [&c](const sim::Frame& f) { c.writer->write(f); });
   if (!scene.data.stats) return;
-  sim::StatsConfig config = stats_config(scene);
-  config.height = c.spec.gas.box.z();
-  // The steady verdict's threshold: the scene's run.until_converged, so that a run that stopped
-  // converged is called steady by every reader of its file.
-  if (c.spec.run.until_converged) config.convergence.threshold = *c.spec.run.until_converged;
-  c.stats = std::make_unique<sim::StatsAccumulator>(config);
+  c.stats = std::make_unique<sim::StatsAccumulator>(stats_config(c.spec));
   sim::StatsAccumulator* acc = c.stats.get();
   c.kernel.subscribe(snapshot_rule(c.spec.run), [acc](const sim::Frame& f) { acc->add(f); });
   const int k = scene.stats.phase_bins;
@@ -118,8 +115,9 @@ bool run_cell(CellRun& c, const std::string& tag, bool quiet, const std::functio
   const double t0 = c.start_time;
   const bool on_time = run.collisions == 0;
   Progress p("run" + tag, on_time ? *run.time : static_cast<double>(run.collisions), quiet);
-  // Chunks: 1/200 of the run, at most kMaxChunk collisions (a stop signal waits for the end of
-  // one: about a second); checkpoints fall between them, so resumed runs cut the same chunks.
+  // Chunks: 1/200 of the run, at most kMaxChunk collisions and kChunkWork of kernel work (a stop
+  // signal waits for the end of one); checkpoints fall between them, so resumed runs cut the same
+  // chunks.
   const uint64_t chunk = std::clamp<uint64_t>(run.collisions / 200, 1, kMaxChunk);
   const double dt_chunk = run.time ? *run.time / 200 : sim::kInf;
   bool converged = false;
@@ -131,8 +129,9 @@ bool run_cell(CellRun& c, const std::string& tag, bool quiet, const std::functio
     if (!on_time && done_c >= run.collisions) break;
     if (run.time && done_t >= *run.time) break;
     sim::StopRule stop;
-    stop.collisions = on_time ? kMaxChunk : std::min(chunk, run.collisions - done_c);
+    stop.collisions = on_time ? UINT64_MAX : std::min(chunk, run.collisions - done_c);
     if (run.time) stop.time = std::min(dt_chunk, *run.time - done_t);
+    stop.work = kChunkWork;
     k.run(stop);
     p.update(on_time ? k.time() - t0 : static_cast<double>(k.collisions() - c0));
     if (watch && watch->steady()) {
@@ -180,6 +179,8 @@ void finish_outputs(CellRun& c, const Scene& scene, bool quiet, bool checkpointe
     sim::write_stats(c.writer->file(), result, {c.spec.drive.v_scale(), c.spec.run.sampling, scene.stats.frame});
     log(quiet, "vibrobox: statistics from " + std::to_string(result.samples) + " snapshots; " +
                    sim::describe(result.verdict, result.criteria));
+    if (const std::string overflow = pdf_overflow_line(result); !overflow.empty())
+      log(quiet, "vibrobox: " + overflow);
   }
   const sim::KernelCounters& counts = c.kernel.counters();
   if (c.writer) {
@@ -228,16 +229,20 @@ void make_plots(const Scene& scene, const std::vector<std::filesystem::path>& da
 
 }  // namespace
 
-sim::StatsConfig stats_config(const Scene& scene) {
+sim::StatsConfig stats_config(const CellScene& cell) {
+  const StatsSettings& st = cell.stats;
   sim::StatsConfig c;
-  c.height = scene.gas.box.z();
-  c.bins = scene.stats.bins;
-  c.pdf_z = scene.stats.pdf_z;
-  c.pdf_bins = scene.stats.pdf_bins;
-  c.pdf_vmax = scene.stats.pdf_vmax;
-  c.cell_frame = scene.stats.frame == "cell";
-  c.blocks = scene.stats.blocks;
-  c.phase_bins = scene.stats.phase_bins;
+  c.height = cell.gas.box.z();
+  c.bins = st.bins;
+  c.pdf_z = st.pdf_z;
+  c.pdf_bins = st.pdf_bins;
+  c.pdf_vmax = st.pdf_vmax;
+  c.cell_frame = st.frame == "cell";
+  c.blocks = st.blocks;
+  c.phase_bins = st.phase_bins;
+  // The steady verdict's threshold: the cell's run.until_converged, so that a run that stopped
+  // converged is called steady by every reader of its file.
+  if (cell.run.until_converged) c.convergence.threshold = *cell.run.until_converged;
   return c;
 }
 
@@ -273,6 +278,7 @@ int run_scene(const Scene& scene, const RunOptions& options) {
                    ", e = " + std::to_string(spec.gas.e) + ", drive " + spec.drive.law +
                    ", V_e = " + std::to_string(spec.drive.v_scale()));
   }
+  for (const std::string& w : scene.warnings) log(quiet, "vibrobox: warning: " + w);
   if (!keeps_data)
     log(quiet, "vibrobox: data.trajectory and data.stats are false: no data file");
   else if (!scene.data.trajectory)
@@ -302,7 +308,12 @@ int run_scene(const Scene& scene, const RunOptions& options) {
   if (!resuming) {
     // Warm up every cell; the run proper, the images and the movies begin at the end.
     for (size_t i = 0; i < cells.size(); ++i) {
-      warm_up(*cells[i], cell_tag(scene, i), quiet);
+      try {
+        warm_up(*cells[i], cell_tag(scene, i), quiet);
+      } catch (const sim::StallError& e) {
+        throw std::runtime_error("stopped during the warm-up" + cell_tag(scene, i) + ": " +
+                                 stall_message(e, scene.cells[i], true) + " (nothing was recorded yet)");
+      }
       cells[i]->start_collisions = cells[i]->kernel.collisions();
       cells[i]->start_time = cells[i]->kernel.time();
       progress.t0 = std::max(progress.t0, cells[i]->kernel.time());
@@ -359,11 +370,28 @@ int run_scene(const Scene& scene, const RunOptions& options) {
     }
     return stopped_code();
   };
+  // A stall (sim/stall.h) keeps what was computed as an interruption does, then stops the run
+  // with one message: what happened, where, and the key that changes it.
+  auto stalled = [&](const sim::StallError& e, size_t i, const std::string& what) {
+    std::string kept = "no data file kept";
+    if (checkpointed) {
+      checkpoint();
+      kept = "what was computed so far is in " + cells[i]->data_file->temp_path().string() + " (checkpoint " +
+             std::to_string(progress.serial) + ")";
+    }
+    return std::runtime_error("stopped " + what + cell_tag(scene, i) + ": " + stall_message(e, scene.cells[i], false) +
+                              " (" + kept + ")");
+  };
   if (!resuming) checkpoint();
 
   if (movies) {
-    if (!movies->make(interrupted, quiet, [&] { return clock.due(total_collisions(cells)); }, checkpoint))
-      return stopped("while making the movies");
+    bool made = false;
+    try {
+      made = movies->make(interrupted, quiet, [&] { return clock.due(total_collisions(cells)); }, checkpoint);
+    } catch (const CellStallError& e) {
+      throw stalled(e, e.cell(), "while making the movies");
+    }
+    if (!made) return stopped("while making the movies");
     progress.stage = RunProgress::kRun;
     checkpoint();
     movies->remove_segments();  // only now: until this checkpoint, a resume needs them
@@ -376,11 +404,23 @@ int run_scene(const Scene& scene, const RunOptions& options) {
   for (size_t i = static_cast<size_t>(progress.cell); i < cells.size(); ++i) {
     progress.cell = static_cast<int64_t>(i);
     if (cells[i]->finished) continue;
-    if (!run_cell(*cells[i], cell_tag(scene, i), quiet, checkpoint_if_due)) return stopped("during the run");
+    bool done = false;
+    try {
+      done = run_cell(*cells[i], cell_tag(scene, i), quiet, checkpoint_if_due);
+    } catch (const sim::StallError& e) {
+      throw stalled(e, i, "during the run");
+    }
+    if (!done) return stopped("during the run");
     cells[i]->finished = true;
     checkpoint();
   }
-  images.finish(kernels, quiet);
+  bool imaged = false;
+  try {
+    imaged = images.finish(kernels, quiet, interrupted);
+  } catch (const CellStallError& e) {
+    throw stalled(e, e.cell(), "while running on to an image's moment");
+  }
+  if (!imaged) return stopped("while running on to an image's moment");
   // Every data file completed, then all put in place, then the partial files removed (a run
   // killed in between is finished by --resume: see finish_completed).
   for (auto& c : cells) finish_outputs(*c, scene, quiet, checkpointed);

@@ -1,5 +1,6 @@
 #include "app/scene.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -7,7 +8,10 @@
 #include <sstream>
 
 #include "app/param_reader.h"
+#include "app/text.h"
 #include "sim/initial_state.h"
+#include "sim/pdf_range.h"
+#include "sim/snapshot_times.h"
 
 namespace app {
 namespace {
@@ -62,16 +66,22 @@ void apply_override(toml::table& root, const std::string& assignment) {
   while (std::getline(parts, part, '.')) path.push_back(part);
   if (path.empty() || key.back() == '.') throw SceneError(where + ": empty key component in " + key);
   const toml::node& value = *parsed.get("v");
-  assign(root, path, 0, value, where);
-  // In a scene of several cells, gas.N sets every cell, also those that set it themselves.
+  // In a scene of several cells, gas.N (stats.bins) sets every cell: those that set it
+  // themselves, and the scene's table for those that fall back on it.
   toml::array* cells = root.get("cell") ? root.get("cell")->as_array() : nullptr;
-  const bool per_cell = path.size() >= 2 && (path[0] == "gas" || path[0] == "drive" || path[0] == "run");
+  const bool per_cell = path.size() >= 2 && (path[0] == "gas" || path[0] == "drive" ||
+                                             path[0] == "run" || path[0] == "stats");
+  auto sets_it = [&](toml::node& c) {
+    const toml::table* t = c.as_table();
+    const toml::node* sub = t ? t->get(path[0]) : nullptr;
+    return sub && sub->is_table() && sub->as_table()->get(path[1]);
+  };
+  const bool every_cell_sets_it = cells && per_cell && !cells->empty() &&
+                                  std::all_of(cells->begin(), cells->end(), sets_it);
+  if (!every_cell_sets_it) assign(root, path, 0, value, where);
   if (cells && per_cell)
     for (auto& c : *cells)
-      if (toml::table* t = c.as_table()) {
-        toml::node* sub = t->get(path[0]);
-        if (sub && sub->is_table() && sub->as_table()->get(path[1])) assign(*t, path, 0, value, where);
-      }
+      if (sets_it(c)) assign(*c.as_table(), path, 0, value, where);
 }
 
 std::string default_name(const std::string& file) {
@@ -101,11 +111,42 @@ void read_gas(Section& gas, Section& drive, sim::GasParams& g, sim::DriveParams&
   g.t_init = gas.number("T_init", ve > 0 ? ve * ve : 1.0, {0.0, kInf, true});
   g.tc = gas.number("tc", 1e-6, {0.0, kInf});
   g.wall_rest_speed = gas.number("wall_rest_speed", 1e-3 * (ve > 0 ? ve : 1.0), {0.0, kInf});
+  // Without the guard a ball that loses speed on every hit of a moving wall settles on it in
+  // ever shorter bounces (a Zeno cascade that never ends): refused rather than stopped later.
+  const bool moving = d.law != "thermal" && d.law != "static";
+  if (moving && g.wall_rest_speed == 0.0 && d.e_wall < 1.0)
+    gas.fail("wall_rest_speed", "must be > 0 with gas.e_wall < 1 on a moving wall (e_wall = " + fmt("%g", d.e_wall) +
+                                    "): a ball would settle on the wall in ever shorter bounces; the default is 1e-3 V_e");
   if (d.law != "thermal" && d.law != "static" && d.amplitude == 0.0)
     drive.fail("amplitude", "must be > 0 for a moving wall (use law = \"static\" for fixed walls)");
 }
 
-void read_run(Section& r, int64_t n, double period, const std::string& quality, RunSettings& run) {
+// A user's snapshot_dt that is a simple fraction p/q of a moving wall's period: the snapshots see
+// only q phases of the drive. Allowed (a stroboscopic study may want it), but said.
+void warn_if_locked(Section& r, const sim::DriveParams& drive, const RunSettings& run,
+                    std::vector<std::string>& warnings) {
+  if (run.sampling != "time" || !r.has("snapshot_dt") || drive.law == "static" ||
+      drive.law == "thermal")
+    return;
+  const auto f = sim::locked_fraction(*run.snapshot_dt, drive.period);
+  if (!f) return;
+  const std::string fraction = std::to_string(f->p) + "/" + std::to_string(f->q);
+  const std::string phases = f->q == 1 ? "only one phase of the drive (stroboscopic)"
+                                       : "only " + std::to_string(f->q) + " phases of the drive";
+  const std::string warning = r.located(
+      "snapshot_dt", fraction + " of the drive period T = " + fmt("%g", drive.period) +
+                         ": the snapshots see " + phases +
+                         ", which biases time averages next to the walls (the cell-frame "
+                         "flux does not vanish); leave it out for the default T/(9 + φ′) = " +
+                         fmt("%.10g", sim::default_snapshot_dt(drive.period)) +
+                         ", or use a spacing that is no simple fraction of T");
+  if (std::find(warnings.begin(), warnings.end(), warning) == warnings.end())
+    warnings.push_back(warning);
+}
+
+void read_run(Section& r, int64_t n, const sim::DriveParams& drive, const std::string& quality,
+              RunSettings& run, std::vector<std::string>& warnings) {
+  const double period = drive.period;
   run.time = r.optional_number("time", {0.0, kInf, true});
   // N = 1 has no ball-ball collisions: such a run stops on time (default 1000 periods). The
   // paper's length is 100 N collisions; a draft is 20 N.
@@ -116,13 +157,18 @@ void read_run(Section& r, int64_t n, double period, const std::string& quality, 
   if (n == 1 && run.collisions > 0) r.fail("collisions", "a single ball has no ball-ball collisions: use run.time");
   if (run.collisions == 0 && !run.time) r.fail("collisions", "must be > 0 unless run.time is given");
   run.warmup = r.integer("warmup", 0, 0, INT64_MAX / 2);
+  if (n == 1 && run.warmup > 0)
+    r.fail("warmup", "counts ball-ball collisions, and a single ball has none: use run.warmup = 0");
   run.sampling = r.choice("sampling", "collisions", {"collisions", "time"});
   // Default N/10, but never longer than a short run.
   const int64_t every = std::max<int64_t>(1, n / 10);
   run.snapshot_every = r.integer("snapshot_every", run.collisions > 0 ? std::min<int64_t>(every, run.collisions) : every,
                                  1, INT64_MAX / 2);
   run.snapshot_dt = r.optional_number("snapshot_dt", {0.0, kInf, true});
-  if (run.sampling == "time" && !run.snapshot_dt) run.snapshot_dt = period / 10.0;
+  // Default: T/(9 + φ′), which no fraction of T approximates well (sim/snapshot_times.h).
+  if (run.sampling == "time" && !run.snapshot_dt)
+    run.snapshot_dt = sim::default_snapshot_dt(period);
+  warn_if_locked(r, drive, run, warnings);
   if (run.sampling == "collisions" && n == 1)
     r.fail("sampling", "a single ball has no collisions to count: use sampling = \"time\"");
   if (run.sampling == "collisions" && run.collisions > 0 && run.snapshot_every > run.collisions)
@@ -131,16 +177,19 @@ void read_run(Section& r, int64_t n, double period, const std::string& quality, 
   if (run.sampling == "time" && run.time && *run.snapshot_dt > *run.time)
     r.fail("snapshot_dt", "longer than the run (run.time)");
   run.until_converged = r.optional_number("until_converged", {0.0, kInf, true});
+  if (n == 1 && run.until_converged)
+    r.fail("until_converged", "needs ball-ball collisions, and a single ball has none: stop on run.time");
 }
 
 // One cell from its sections (each may fall back on the scene's).
-CellScene read_cell(Section& where, Section& gas, Section& drive, Section& run, const sim::Vec3& box,
-                    const std::string& quality, std::string& mode) {
+CellScene read_cell(Section& where, Section& gas, Section& drive, Section& run,
+                    const sim::Vec3& box, const std::string& quality, std::string& mode,
+                    std::vector<std::string>& warnings) {
   CellScene c;
   c.gas.box = box;
   read_drive(drive, box.z(), c.drive, mode);  // first: T_init defaults to V_e^2
   read_gas(gas, drive, c.gas, c.drive);
-  read_run(run, c.gas.n, c.drive.period, quality, c.run);
+  read_run(run, c.gas.n, c.drive, quality, c.run, warnings);
   c.label = where.string("label", "N = " + std::to_string(c.gas.n));
   return c;
 }
@@ -150,10 +199,58 @@ sim::Vec3 read_size(Section& s) {
   return sim::Vec3(size[0], size[1], size[2]);
 }
 
+// The paper's pdf positions: Fig. 3 (L/10, 3L/10, L/2, 7L/10, 9L/10) and Fig. 4a (L/30, L/10,
+// L/6, 7L/30, 3L/10, 11L/30, 13L/30, L/2), merged and sorted.
+std::vector<double> paper_pdf_positions(double lz) {
+  return {lz / 30,      lz / 10,      lz / 6, 7 * lz / 30, 3 * lz / 10,
+          11 * lz / 30, 13 * lz / 30, lz / 2, 7 * lz / 10, 9 * lz / 10};
+}
+
+// The scene's own [stats] keys, shared by every cell.
+void read_shared_stats(Section& st, StatsSettings& out) {
+  out.phase_bins = static_cast<int>(st.integer("phase_bins", 0, 0, 1000));
+  out.blocks = static_cast<int>(st.integer("blocks", 10, 2, 1000));
+  out.frame = st.choice("frame", "lab", {"lab", "cell"});
+}
+
+// One cell's binning: bins and pdf positions from its own height, the speed range from its drive
+// (sim/pdf_range.h), unless st (the scene's [stats], or a [[cell]]'s stats table falling back on
+// it) gives them. `cell` names the cell in errors ("" for a scene of one).
+void read_cell_stats(Section& st, const CellScene& c, const std::string& cell, StatsSettings& out) {
+  const double lz = c.gas.box.z();
+  const int default_bins = std::max(2, static_cast<int>(std::lround(lz - 1.0)));
+  out.bins = static_cast<int>(st.integer("bins", default_bins, 2, 10000));
+  out.pdf_z = paper_pdf_positions(lz);
+  if (const toml::node* n = st.get("pdf_z")) {
+    out.pdf_z.clear();
+    const auto* a = n->as_array();
+    if (!a) st.fail("pdf_z", "expected an array of cell-frame positions");
+    for (const auto& e : *a) {
+      if (!e.is_number()) st.fail("pdf_z", "expected an array of numbers");
+      const double z = e.value<double>().value();
+      if (!(z >= 0.5 && z <= lz - 0.5))
+        st.fail("pdf_z", "position " + std::to_string(z) + " is outside " +
+                             (cell.empty() ? "the cell" : cell) + ": each must be in [0.5, " +
+                             std::to_string(lz - 0.5) + "]" +
+                             (cell.empty() ? "" : " (its height is " + fmt("%g", lz) + ")"));
+      out.pdf_z.push_back(z);
+    }
+    if (out.pdf_z.size() > 4095) st.fail("pdf_z", "at most 4095 positions");
+  }
+  // The speed range: what the drive gives a ball, in bins of 0.1 V_e.
+  out.pdf_vmax =
+      st.number("pdf_vmax", sim::default_pdf_vmax(c.drive, c.gas.t_init), {0.0, kInf, true});
+  out.pdf_bins = static_cast<int>(
+      st.integer("pdf_bins", sim::default_pdf_bins(out.pdf_vmax, c.drive.v_scale()), 2, 65535));
+}
+
 void read_cells(Section& top, const toml::table& root, Scene& s) {
   Section& gas = top.table("gas");
   Section& drive = top.table("drive");
   Section& run = top.table("run");
+  Section& stats = top.table("stats");
+  StatsSettings shared;
+  read_shared_stats(stats, shared);
   const toml::node* cell = root.get("cell");
   if (cell && cell->is_array()) {
     s.multi_cell = true;
@@ -161,20 +258,28 @@ void read_cells(Section& top, const toml::table& root, Scene& s) {
       Section& cg = c->table("gas");
       Section& cd = c->table("drive");
       Section& cr = c->table("run");
+      Section& cs = c->table("stats");
       cg.set_fallback(&gas);
       cd.set_fallback(&drive);
       cr.set_fallback(&run);
-      s.cells.push_back(read_cell(*c, cg, cd, cr, read_size(*c), s.quality, s.mode));
+      cs.set_fallback(&stats);
+      s.cells.push_back(read_cell(*c, cg, cd, cr, read_size(*c), s.quality, s.mode, s.warnings));
+      s.cells.back().stats = shared;
+      read_cell_stats(cs, s.cells.back(), "cell " + std::to_string(s.cells.size()),
+                      s.cells.back().stats);
     }
     if (s.cells.empty()) top.fail("cell", "a scene needs at least one cell");
     if (s.cells.size() > 16) top.fail("cell", "at most 16 cells side by side");
   } else {
     Section& c = top.table("cell");
-    s.cells.push_back(read_cell(c, gas, drive, run, read_size(c), s.quality, s.mode));
+    s.cells.push_back(read_cell(c, gas, drive, run, read_size(c), s.quality, s.mode, s.warnings));
+    s.cells.back().stats = shared;
+    read_cell_stats(stats, s.cells.back(), "", s.cells.back().stats);
   }
   s.gas = s.cells[0].gas;
   s.drive = s.cells[0].drive;
   s.run = s.cells[0].run;
+  s.stats = s.cells[0].stats;
 }
 
 void read_look(Section& im, const Scene& s, ImageSpec& out, int width, int height);
@@ -278,41 +383,6 @@ void read_plot(Section& p, PlotSpec& out, size_t cells) {
   if ((out.figure == "fig5" || out.figure == "fig6") && cells != 2)
     p.fail("figure", "compares two runs: the scene needs two [[cell]]s");
 }
-// The paper's pdf positions: Fig. 3 (L/10, 3L/10, L/2, 7L/10, 9L/10) and Fig. 4a (L/30, L/10,
-// L/6, 7L/30, 3L/10, 11L/30, 13L/30, L/2), merged and sorted.
-std::vector<double> paper_pdf_positions(double lz) {
-  return {lz / 30, lz / 10, lz / 6, 7 * lz / 30, 3 * lz / 10, 11 * lz / 30, 13 * lz / 30,
-          lz / 2, 7 * lz / 10, 9 * lz / 10};
-}
-
-void read_stats(Section& st, Scene& s) {
-  StatsSettings& out = s.stats;
-  const double lz = s.gas.box.z();
-  const int default_bins = std::max(2, static_cast<int>(std::lround(lz - 1.0)));
-  out.bins = static_cast<int>(st.integer("bins", default_bins, 2, 10000));
-  out.pdf_z = paper_pdf_positions(lz);
-  if (st.has("pdf_z")) {
-    out.pdf_z.clear();
-    const auto* a = st.raw()["pdf_z"].as_array();
-    if (!a) st.fail("pdf_z", "expected an array of cell-frame positions");
-    for (const auto& e : *a) {
-      if (!e.is_number()) st.fail("pdf_z", "expected an array of numbers");
-      const double z = e.value<double>().value();
-      if (!(z >= 0.5 && z <= lz - 0.5))
-        st.fail("pdf_z", "position " + std::to_string(z) + " is outside the cell: each must be in [0.5, " +
-                             std::to_string(lz - 0.5) + "]");
-      out.pdf_z.push_back(z);
-    }
-    if (out.pdf_z.size() > 4095) st.fail("pdf_z", "at most 4095 positions");
-  }
-  st.mark("pdf_z");
-  out.pdf_bins = static_cast<int>(st.integer("pdf_bins", 100, 2, 65535));
-  out.pdf_vmax = st.number("pdf_vmax", 5.0 * s.drive.v_scale(), {0.0, kInf, true});
-  out.phase_bins = static_cast<int>(st.integer("phase_bins", 0, 0, 1000));
-  out.blocks = static_cast<int>(st.integer("blocks", 10, 2, 1000));
-  out.frame = st.choice("frame", "lab", {"lab", "cell"});
-}
-
 Scene read_scene(const toml::table& root, const std::string& file,
                  const std::vector<std::string>& overrides) {
   Scene s;
@@ -326,8 +396,7 @@ Scene read_scene(const toml::table& root, const std::string& file,
     top.fail("name", "use letters, digits, '.', '_' and '-' only (it names the output files)");
   // Quality first: it changes the defaults of the run length and of movies.
   s.quality = top.table("run").choice("quality", "", {"", "draft", "paper"});
-  read_cells(top, root, s);
-  read_stats(top.table("stats"), s);
+  read_cells(top, root, s);  // and each cell's statistics
   const auto images = top.tables("image");
   for (size_t i = 0; i < images.size(); ++i) {
     s.images.emplace_back();
@@ -437,6 +506,14 @@ toml::table image_table(const ImageSpec& im) {
 
 toml::array size_array(const sim::Vec3& b) { return toml::array{b.x(), b.y(), b.z()}; }
 
+// A cell's binning, as a [[cell]]'s stats table or in the [stats] of a scene of one cell.
+toml::table binning_table(const StatsSettings& st) {
+  return toml::table{{"bins", st.bins},
+                     {"pdf_z", numbers(st.pdf_z)},
+                     {"pdf_bins", st.pdf_bins},
+                     {"pdf_vmax", st.pdf_vmax}};
+}
+
 }  // namespace
 
 std::string Scene::resolved_toml() const {
@@ -451,17 +528,20 @@ std::string Scene::resolved_toml() const {
   } else {
     toml::array a;
     for (const CellScene& c : cells)
-      a.push_back(toml::table{{"size", size_array(c.gas.box)}, {"label", c.label}, {"gas", gas_table(c)},
-                              {"drive", drive_table(c, mode)}, {"run", run_table(c.run, quality)}});
+      a.push_back(toml::table{{"size", size_array(c.gas.box)},
+                              {"label", c.label},
+                              {"gas", gas_table(c)},
+                              {"drive", drive_table(c, mode)},
+                              {"run", run_table(c.run, quality)},
+                              {"stats", binning_table(c.stats)}});
     t.insert("cell", a);
   }
-  t.insert("stats", toml::table{{"bins", stats.bins},
-                                {"pdf_z", numbers(stats.pdf_z)},
-                                {"pdf_bins", stats.pdf_bins},
-                                {"pdf_vmax", stats.pdf_vmax},
-                                {"phase_bins", stats.phase_bins},
-                                {"blocks", stats.blocks},
-                                {"frame", stats.frame}});
+  // The binning is each cell's: in [stats] for a scene of one cell, in each [[cell]] otherwise.
+  toml::table st = multi_cell ? toml::table{} : binning_table(cells[0].stats);
+  st.insert("phase_bins", stats.phase_bins);
+  st.insert("blocks", stats.blocks);
+  st.insert("frame", stats.frame);
+  t.insert("stats", st);
   t.insert("data", toml::table{{"trajectory", data.trajectory}, {"stats", data.stats}});
   if (!images.empty()) {
     toml::array a;

@@ -19,6 +19,28 @@ std::string fmt(double x) {
 
 }  // namespace
 
+std::string pdf_overflow_line(const sim::StatsResult& r) {
+  const char* names[3] = {"vz", "vx", "vy"};
+  double worst = 0;
+  int comp = 0, at = 0;
+  for (int c = 0; c < 3; ++c) {
+    const sim::PdfTable& p = r.pdf[c];
+    for (int k = 0; k < p.positions && p.rows > 0; ++k)
+      if (p.overflow_fraction(p.rows - 1, k) > worst)
+        worst = p.overflow_fraction(p.rows - 1, k), comp = c, at = k;
+  }
+  if (worst == 0) return "";
+  const sim::PdfTable& p = r.pdf[comp];
+  const double vmax = p.v.back() + (p.v[1] - p.v[0]) / 2;
+  char line[256];
+  std::snprintf(
+      line, sizeof line,
+      "pdfs: %.3g%% of the balls at z = %g have |%s| beyond %g (counted in /stats/pdf_%s/overflow; "
+      "stats.pdf_vmax widens the range)",
+      100 * worst, p.z[at], names[comp], vmax, names[comp]);
+  return line;
+}
+
 void print_stats_summary(const std::string& path, std::ostream& out) {
   sim::h5::Handle file = open_data_file(path);
   sim::StatsMeta meta;
@@ -68,14 +90,14 @@ void print_stats_summary(const std::string& path, std::ostream& out) {
                   "steady: unknown (the file holds no verdict; run it again to get one)\n",
                   r.convergence);
     out << line;
-    return;
+  } else {
+    std::snprintf(line, sizeof line,
+                  "convergence: %.3g (the largest, over n, T+ and T-, of the RMS over bins of the "
+                  "%d windows' scatter and trend against their errors)\n",
+                  r.convergence, rows - 1);
+    out << line << sim::describe(r.verdict, r.criteria) << "\n";
   }
-  std::snprintf(
-      line, sizeof line,
-      "convergence: %.3g (the largest, over n, T+ and T-, of the RMS over bins of the %d windows' "
-      "scatter and trend against their errors)\n",
-      r.convergence, rows - 1);
-  out << line << sim::describe(r.verdict, r.criteria) << "\n";
+  if (const std::string overflow = pdf_overflow_line(r); !overflow.empty()) out << overflow << "\n";
 }
 
 }  // namespace app

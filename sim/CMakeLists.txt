@@ -12,12 +12,15 @@ add_library(vibrobox_sim STATIC
   kernel.cpp
   kernel_checkpoint.cpp
   kernel_predict.cpp
+  pdf_range.cpp
   piecewise_law.cpp
   rng.cpp
   sawtooth.cpp
   sine.cpp
+  snapshot_times.cpp
   static_wall.cpp
   stats.cpp
+  stall.cpp
   stats_io.cpp
   thermal_wall.cpp
   wall_law.cpp

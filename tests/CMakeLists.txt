@@ -2,6 +2,7 @@
 add_executable(vibrobox_tests
   render/test_plot.cpp
   render/test_renderer.cpp
+  app/test_figures.cpp
   app/test_scene.cpp
   sim/test_checkpoint.cpp
   sim/test_convergence.cpp
@@ -9,10 +10,14 @@ add_executable(vibrobox_tests
   sim/test_event_queue.cpp
   sim/test_extremes.cpp
   sim/test_kernel.cpp
+  sim/test_pdf_range.cpp
   sim/test_roots.cpp
+  sim/test_roots_property.cpp
+  sim/test_snapshot_times.cpp
   sim/test_stats.cpp
   sim/test_stats_physics.cpp
   sim/test_thermal_gas.cpp
+  sim/test_watchdog.cpp
   sim/test_wall_laws.cpp
 )
 target_link_libraries(vibrobox_tests PRIVATE vibrobox_app GTest::gtest_main)
@@ -22,7 +27,7 @@ include(GoogleTest)
 gtest_discover_tests(vibrobox_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
 # Tests written in Python run on Debian's interpreter, which has h5py and MDAnalysis.
-foreach(name cli h5md hostile outputs resume sweep)
+foreach(name cli extremes h5md hostile outputs resume sweep)
   add_test(NAME python.${name}
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/app/test_${name}.py -v)
   set_tests_properties(python.${name} PROPERTIES TIMEOUT 300

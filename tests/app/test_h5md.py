@@ -3,6 +3,7 @@
 Run by CTest with Debian's /usr/bin/python3; VIBROBOX names the binary.
 """
 import os
+import re
 import subprocess
 import tempfile
 import unittest
@@ -23,6 +24,25 @@ law = "biparabolic"
 [run]
 collisions = 3000
 snapshot_every = 100
+"""
+
+
+TWO_CELLS = """
+name = "two"
+[gas]
+N = 200
+seed = 4
+[run]
+collisions = 2000
+snapshot_every = 100
+[data]
+trajectory = false
+[[cell]]
+size = [20, 20, 60]
+[[cell]]
+size = [20, 20, 30]
+[cell.drive]
+law = "biparabolic"
 """
 
 
@@ -112,9 +132,18 @@ class H5mdLayout(unittest.TestCase):
                 g = s[pdf]
                 self.assertEqual(g["value"].shape, (5, len(g["z"]), len(g["v"])))
                 self.assertEqual(g["count"].shape, g["value"].shape)
+                self.assertEqual(g["overflow"].shape, (5, len(g["z"]), 2))  # below, above the range
+                # The bi-parabola's default range: +-9 V_e in bins of 0.1 V_e.
+                self.assertAlmostEqual(g["v"][-1], 9.0 - 0.05)
+                self.assertEqual(len(g["v"]), 180)
                 dv = g["v"][1] - g["v"][0]
+                # The density of all the balls at each position: it integrates to 1 less the
+                # fraction beyond the range.
+                count = g["count"][4].sum(axis=1)
+                out = g["overflow"][4].sum(axis=1)
                 sums = g["value"][4].sum(axis=1) * dv
-                np.testing.assert_allclose(sums[g["count"][4].sum(axis=1) > 0], 1.0, rtol=1e-12)
+                seen = count + out > 0
+                np.testing.assert_allclose(sums[seen], (count / (count + out))[seen], rtol=1e-12)
             self.assertEqual(s.attrs["sampling"], b"collisions")
             self.assertEqual(s.attrs["frame"], b"lab")
             self.assertEqual(s.attrs["samples"], 30)
@@ -131,6 +160,95 @@ class H5mdLayout(unittest.TestCase):
             # Nothing but per-frame elements under /observables.
             self.assertEqual(sorted(f["observables"].keys()),
                              ["collisions", "drive_phase", "wall_events", "wall_offset"])
+
+    def test_stats_recomputed_from_the_trajectory(self):
+        # /stats is what the stored snapshots say: every profile of the whole run and the pdf
+        # counts, recomputed here from positions, velocities and wall offsets alone.
+        with h5py.File(self.path, "r") as f:
+            r = f["particles/all/position/value"][()]
+            v = f["particles/all/velocity/value"][()]
+            s = f["observables/wall_offset/value"][()]
+            st = f["stats"]
+            lz = f["particles/all/box/edges/value"][0][2]
+            bins = st["z"].shape[0]
+            self.assertEqual(st.attrs["samples"], r.shape[0])
+            self.assertEqual(st.attrs["frame"], b"lab")
+            width = (lz - 1.0) / bins
+            k = np.clip(np.floor((r[:, :, 2] - s[:, None] - 0.5) / width).astype(int), 0, bins - 1)
+            vz, m = v[:, :, 2], r.shape[0]
+            plus, minus = vz > 0, vz < 0
+
+            def per_bin(weights):
+                return np.bincount(k.ravel(), weights=weights.ravel(), minlength=bins)
+
+            n, n_plus, n_minus = per_bin(np.ones_like(vz)), per_bin(plus * 1.0), per_bin(minus * 1.0)
+            p_plus, p_minus = per_bin(plus * vz * vz), per_bin(minus * vz * vz)
+            expect = {"n": n / m, "N_plus": n_plus / m, "N_minus": n_minus / m,
+                      "F_plus": per_bin(plus * vz) / m, "F_minus": per_bin(minus * vz) / m,
+                      "P_plus": p_plus / m, "P_minus": p_minus / m, "flux": per_bin(vz) / m,
+                      "Tx": per_bin(v[:, :, 0] ** 2) / n, "Tz": (p_plus + p_minus) / n}
+            with np.errstate(invalid="ignore", divide="ignore"):
+                expect["T_plus"], expect["T_minus"] = p_plus / n_plus, p_minus / n_minus
+            for name, value in expect.items():
+                stored = st[name][4]
+                both = np.isfinite(value)
+                self.assertTrue((np.isfinite(stored) == both).all(), name)
+                np.testing.assert_allclose(stored[both], value[both], rtol=1e-12, atol=1e-12, err_msg=name)
+            # The pdf counts of vz at each position: the snapshots' vz in that bin, histogrammed.
+            pdf = st["pdf_vz"]
+            centres, vs = pdf["z"][()], pdf["v"][()]
+            dv = vs[1] - vs[0]
+            edges = np.append(vs - dv / 2, vs[-1] + dv / 2)
+            for p, z in enumerate(centres):
+                kz = int(np.clip(np.floor((z - 0.5) / width), 0, bins - 1))
+                counts, _ = np.histogram(vz[k == kz], bins=edges)
+                np.testing.assert_array_equal(pdf["count"][4][p], counts, err_msg="z = %g" % z)
+
+    def test_stats_command_prints_the_files_numbers(self):
+        # `vibrobox stats`: N+, N-, T+, T- next to each wall and at the centre, per window and
+        # for the whole run, as /stats holds them (to the 3 decimals printed).
+        out = subprocess.run([VIBROBOX, "stats", self.path], capture_output=True, text=True, check=True).stdout
+        rows = re.findall(r"(lower wall|centre|upper wall)\s+z =\s*([\d.]+)\s+N\+\s+(\S+)\s+N-\s+(\S+)"
+                          r"\s+T\+\s+(\S+)\s+T-\s+(\S+)", out)
+        self.assertEqual(len(rows), 15, out)  # 3 places x (4 windows + whole run)
+        with h5py.File(self.path, "r") as f:
+            st = f["stats"]
+            bins = st["z"].shape[0]
+            column = {"lower wall": 0, "centre": bins // 2, "upper wall": bins - 1}
+            self.assertIn("%d snapshots" % st.attrs["samples"], out)
+            for i, (place, z, *values) in enumerate(rows):
+                row, c = i // 3, column[place]
+                self.assertAlmostEqual(float(z), st["z"][c], delta=0.05)
+                for name, text in zip(("N_plus", "N_minus", "T_plus", "T_minus"), values):
+                    stored = st[name][row][c]
+                    if np.isnan(stored):
+                        self.assertEqual(text, "-")
+                    else:
+                        self.assertAlmostEqual(float(text), stored, delta=5e-4, msg=(place, row, name))
+
+    def test_each_cell_bins_its_own_height(self):
+        # Two cells, 60 and 30 high: each data file's /stats has the bins and pdf positions of
+        # its own cell (before, the second got 59 bins of 0.49 and positions clamped at 29.25).
+        with tempfile.TemporaryDirectory() as tmp:
+            scene = os.path.join(tmp, "two.toml")
+            with open(scene, "w") as f:
+                f.write(TWO_CELLS)
+            subprocess.run([VIBROBOX, "run", scene, "--out", tmp, "--quiet"], check=True)
+            with h5py.File(os.path.join(tmp, "two-cell1.h5"), "r") as a, \
+                    h5py.File(os.path.join(tmp, "two-cell2.h5"), "r") as b:
+                for f, lz in [(a, 60.0), (b, 30.0)]:
+                    z = f["stats/z"][:]
+                    self.assertEqual(len(z), lz - 1)
+                    np.testing.assert_allclose(np.diff(z), 1.0)
+                    self.assertAlmostEqual(z[0], 1.0)
+                    self.assertAlmostEqual(z[-1], lz - 1)
+                    self.assertEqual(f["stats/n"].shape, (5, lz - 1))
+                    # The paper's positions as fractions of this cell's height (bin centres).
+                    np.testing.assert_allclose(f["stats/pdf_vz/z"][[0, -1]], [round(lz / 30), round(0.9 * lz)])
+                    self.assertAlmostEqual(f["parameters"].attrs["stats.bins"], lz - 1)
+                # Each cell's speed range from its own drive: saw-tooth +-7, bi-parabola +-9 V_e.
+                self.assertAlmostEqual(a["stats/pdf_vz/v"][-1], 7.0 - 0.05)
+                self.assertAlmostEqual(b["stats/pdf_vz/v"][-1], 9.0 - 0.05)
 
     def test_mdanalysis_reads_it(self):
         with warnings.catch_warnings():

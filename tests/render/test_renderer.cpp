@@ -8,6 +8,7 @@
 #include <fstream>
 #include <iterator>
 
+#include "render/overlay.h"
 #include "render/renderer.h"
 
 namespace {
@@ -68,6 +69,26 @@ TEST(Renderer, BallsAtTheirProjectedCentresBackgroundElsewhere) {
     const Eigen::Vector2d q = render::project(cam, empty, 320, 480);
     EXPECT_TRUE(near_color(img.pixel(int(q.x()), int(q.y())), {1, 1, 1})) << empty.transpose();
   }
+}
+
+// A ball is as wide on screen as its diameter projects: the row through its centre is the
+// ball's colour over 2 r pixels (r the projected radius), background around.
+TEST(Renderer, BallDiameterInPixelsIsItsProjectedDiameter) {
+  render::Renderer renderer(context());
+  HandScene s{{Vector3d(10, 10, 30)}, {}};
+  render::Picture p = s.picture(400, 600);
+  const render::Image img = renderer.render(p);
+  const render::Camera cam = render::Renderer::cell_camera(p, 0);
+  const Eigen::Vector2d c = render::project(cam, s.r[0], 400, 600);
+  // The front view looks along x: y runs across the screen.
+  const double radius = (render::project(cam, s.r[0] + Vector3d(0, 0.5, 0), 400, 600) - c).norm();
+  ASSERT_GT(radius, 4.0);
+  const int row = static_cast<int>(c.y());
+  int width = 0;
+  // Within three radii of the centre (the cell's edges are farther).
+  for (int x = static_cast<int>(c.x() - 3 * radius); x <= static_cast<int>(c.x() + 3 * radius); ++x)
+    width += !near_color(img.pixel(x, row), {1, 1, 1}, 40);
+  EXPECT_NEAR(width, 2 * radius, 2.0);
 }
 
 TEST(Renderer, NearerBallHidesFartherOne) {
@@ -142,6 +163,86 @@ TEST(Renderer, RefusesImpossibleSizes) {
   HandScene s{{Vector3d(10, 10, 30)}, {}};
   render::Picture p = s.picture(100000, 100);
   EXPECT_THROW(renderer.render(p), render::RenderError);
+}
+
+}  // namespace
+
+namespace {
+
+// The bottom band at any size: the text, the drive-phase inset and the legend (its title and
+// first tick label included) side by side, none over another, all inside the picture. At
+// 900x1000 the inset used to be drawn over the legend's title and its -2 tick.
+TEST(Overlay, BottomBandPartsNeverOverlap) {
+  for (const auto& [w, h] : std::vector<std::pair<int, int>>{
+           {900, 1000}, {320, 240}, {1280, 720}, {1920, 1080}, {1500, 1200}, {600, 1200}, {300, 900}}) {
+    render::Picture p;
+    p.width = w, p.height = h;
+    p.text = {"t = 2.00   phase 0.50 (apogee)", "e = 0.8   sawtooth   V_e = 1"};
+    p.phase = 0.5;
+    p.drive_curve = {-1, 0, 1, 0, -1};
+    p.style.legend_title = "V_z";
+    const render::BottomLayout l = render::bottom_layout(p);
+    ASSERT_TRUE(l.legend);
+    EXPECT_LE(l.legend_x1, w) << w << "x" << h;
+    if (l.inset) {
+      EXPECT_GE(l.inset_x0, l.text_right) << w << "x" << h;
+      EXPECT_LE(l.inset_x1, l.legend_left) << w << "x" << h;
+    }
+    if (w >= 900) EXPECT_TRUE(l.inset) << w << "x" << h;  // room enough for all three
+    EXPECT_GE(l.legend_left, l.text_right) << w << "x" << h;
+  }
+}
+
+}  // namespace
+
+namespace {
+
+// Colour by vz (diverging) and by speed (sequential): the centre of an unlit ball has the map's
+// colour of its velocity over the colour range; an explicit camera looking at a ball puts it at
+// the image centre, a perspective one draws a nearer ball larger.
+TEST(Renderer, ColourModesAndExplicitCameras) {
+  render::Renderer renderer(context());
+  HandScene s{{Vector3d(10, 4, 10), Vector3d(10, 10, 30), Vector3d(10, 16, 50)},
+              {Vector3d(0, 0, 2), Vector3d(0, 0, -1), Vector3d(0, 0.6, 0.8)}};
+  render::Picture p = s.picture(320, 480);
+  p.style.legend = false;
+  p.style.color_range = 2.0;
+  const render::Camera cam = render::Renderer::cell_camera(p, 0);
+  auto centre_of = [&](const render::Image& img, int i) {
+    const Eigen::Vector2d q = render::project(cam, s.r[i], 320, 480);
+    return img.pixel(int(q.x()), int(q.y()));
+  };
+  p.style.color_by = "vz";
+  const render::Image vz = renderer.render(p);
+  EXPECT_TRUE(near_color(centre_of(vz, 0), render::diverging(1.0), 6));
+  EXPECT_TRUE(near_color(centre_of(vz, 1), render::diverging(-0.5), 6));
+  EXPECT_TRUE(near_color(centre_of(vz, 2), render::diverging(0.4), 6));
+  p.style.color_by = "speed";
+  const render::Image speed = renderer.render(p);
+  EXPECT_TRUE(near_color(centre_of(speed, 0), render::sequential(1.0), 6));
+  EXPECT_TRUE(near_color(centre_of(speed, 1), render::sequential(0.5), 6));
+  EXPECT_TRUE(near_color(centre_of(speed, 2), render::sequential(0.5), 6));
+  // An explicit camera from -x at the middle ball: it is at the centre of the picture.
+  p.style.color_by = "uniform";
+  p.camera.preset = "explicit";
+  p.camera.eye = Vector3d(-60, 10, 30);
+  p.camera.target = Vector3d(10, 10, 30);
+  p.camera.up = Vector3d(0, 0, 1);
+  p.camera.perspective = true;
+  p.camera.fov_deg = 30;
+  const render::Image look = renderer.render(p);
+  EXPECT_TRUE(near_color(look.pixel(160, 240), p.style.uniform));
+  // Perspective: the same ball from half as far is about twice as wide.
+  auto width_at_centre = [&](const render::Image& img) {
+    int w = 0;
+    for (int x = 0; x < 320; ++x) w += near_color(img.pixel(x, 240), p.style.uniform, 40);
+    return w;
+  };
+  const int far = width_at_centre(look);
+  p.camera.eye = Vector3d(-25, 10, 30);
+  const int near = width_at_centre(renderer.render(p));
+  EXPECT_GT(far, 3);
+  EXPECT_NEAR(double(near) / far, 2.0, 0.25);
 }
 
 }  // namespace

@@ -26,7 +26,11 @@ void check_resources(const Scene& scene, const std::filesystem::path& dir) {
     if (r.sampling == "time" && !r.time) frames = static_cast<double>(r.collisions) / std::max(1, c.gas.n / 10);
     if (scene.data.trajectory) disk += frames * (48.0 * c.gas.n + 64.0);
     // Per snapshot: 9 sums per bin, and about a fifth of the balls in some pdf bin, 3 components.
-    if (scene.data.stats) memory += frames * (72.0 * c.stats.bins + 12.0 * 0.2 * c.gas.n);
+    // Twice that for the vectors' spare capacity, and a checkpoint holds one more copy in its own
+    // types (the pdf entries as 8-byte integers) while it is written: 17 GB were seen where the
+    // sums alone came to 3.4 GB.
+    const double copies = scene.checkpoint.enabled() ? 5.0 : 2.0;
+    if (scene.data.stats) memory += copies * frames * (72.0 * c.stats.bins + 12.0 * 0.2 * c.gas.n);
     // The kernel: a ball's record, candidate, cell links, queue leaf and frame copy.
     memory += 256.0 * c.gas.n;
   }

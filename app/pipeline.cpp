@@ -23,6 +23,7 @@
 #include "app/resume.h"
 #include "app/run_control.h"
 #include "app/summary.h"
+#include "app/text.h"
 #include "sim/h5md.h"
 #include "sim/stats_io.h"
 
@@ -80,6 +81,15 @@ void warm_up(CellRun& c, const std::string& tag, bool quiet) {
   p.finish();
 }
 
+// Whether a frame belongs to the run proper: a movie or an image may run the gas on past its end
+// (its collisions after the warm-up, its time), and those frames are not the run's.
+bool in_run(const CellRun& c, const sim::Frame& f) {
+  const RunSettings& run = c.spec.run;
+  if (c.finished) return false;
+  if (run.collisions > 0 && f.collisions > c.start_collisions + run.collisions) return false;
+  return !run.time || f.time - c.start_time <= *run.time;
+}
+
 // The data file (resumable when checkpointed) and the statistics, as frame subscribers in a
 // fixed order. The file is opened by open_writer, before the first frame.
 void attach_outputs(CellRun& c, const Scene& scene, const std::filesystem::path& dir, const std::string& stem,
@@ -95,15 +105,21 @@ void attach_outputs(CellRun& c, const Scene& scene, const std::filesystem::path&
   single.multi_cell = false;
   c.header = {std::string(kVersion), scene.resolved_toml(), single.flattened(), c.spec.gas.box, c.spec.gas.n,
               scene.data.trajectory};
-  c.kernel.subscribe(snapshot_rule(c.spec.run), [&c](const sim::Frame& f) { c.writer->write(f); });
+  c.kernel.subscribe(snapshot_rule(c.spec.run), [&c](const sim::Frame& f) {
+    if (in_run(c, f)) c.writer->write(f);
+  });
   if (!scene.data.stats) return;
   c.stats = std::make_unique<sim::StatsAccumulator>(stats_config(c.spec));
   sim::StatsAccumulator* acc = c.stats.get();
-  c.kernel.subscribe(snapshot_rule(c.spec.run), [acc](const sim::Frame& f) { acc->add(f); });
+  c.kernel.subscribe(snapshot_rule(c.spec.run), [&c, acc](const sim::Frame& f) {
+    if (in_run(c, f)) acc->add(f);
+  });
   const int k = scene.stats.phase_bins;
   for (int j = 0; j < k; ++j)
     c.kernel.subscribe(sim::SamplingRule::at_phase((j + 0.5) / k),
-                       [acc](const sim::Frame& f) { acc->add_phase(f); });
+                       [&c, acc](const sim::Frame& f) {
+                         if (in_run(c, f)) acc->add_phase(f);
+                       });
 }
 
 // The run proper: stop on collisions or on time, whichever the scene names first, or once
@@ -120,10 +136,10 @@ bool run_cell(CellRun& c, const std::string& tag, bool quiet, const std::functio
   // chunks.
   const uint64_t chunk = std::clamp<uint64_t>(run.collisions / 200, 1, kMaxChunk);
   const double dt_chunk = run.time ? *run.time / 200 : sim::kInf;
-  bool converged = false;
+  bool converged = false, time_up = false;
   std::optional<sim::ConvergenceWatch> watch;
   if (run.until_converged && c.stats) watch.emplace(*c.stats, c.stats->config().convergence);
-  while (!interrupted) {
+  while (!interrupted && !time_up) {
     const uint64_t done_c = k.collisions() - c0;
     const double done_t = k.time() - t0;
     if (!on_time && done_c >= run.collisions) break;
@@ -132,7 +148,18 @@ bool run_cell(CellRun& c, const std::string& tag, bool quiet, const std::functio
     stop.collisions = on_time ? UINT64_MAX : std::min(chunk, run.collisions - done_c);
     if (run.time) stop.time = std::min(dt_chunk, *run.time - done_t);
     stop.work = kChunkWork;
-    k.run(stop);
+    const double before = k.time();
+    const bool last = run.time && stop.time == *run.time - done_t;
+    const bool timed_out = k.run(stop) == sim::RunEnd::Time;
+    // The kernel ran to the time asked: when that was all the run had left, the run is over, even
+    // where the remainder is below the clock's rounding (k.time() then stays short of the end).
+    time_up = timed_out && last;
+    // A clock so far from 0 that a chunk's time does not move it: the run would never end.
+    if (timed_out && !last && k.time() == before)
+      throw std::runtime_error("stopped during the run" + tag + ": the clock is at t = " + fmt("%g", before) +
+                               ", where steps of run.time / 200 = " + fmt("%g", stop.time) +
+                               " are below its resolution (the warm-up or a very cold gas, gas.T_init = " +
+                               fmt("%g", c.spec.gas.t_init) + ", took that long): run on collisions, or warm the gas");
     p.update(on_time ? k.time() - t0 : static_cast<double>(k.collisions() - c0));
     if (watch && watch->steady()) {
       log(quiet, "vibrobox: converged" + tag + " (" +
@@ -273,7 +300,12 @@ int run_scene(const Scene& scene, const RunOptions& options) {
   std::vector<std::unique_ptr<CellRun>> cells;
   for (size_t i = 0; i < scene.cells.size(); ++i) {
     const CellScene& spec = scene.cells[i];
-    cells.push_back(std::make_unique<CellRun>(CellRun{spec, make_kernel(spec), nullptr, {}, nullptr, nullptr, nullptr}));
+    try {
+      cells.push_back(std::make_unique<CellRun>(CellRun{spec, make_kernel(spec), nullptr, {}, nullptr, nullptr, nullptr}));
+    } catch (const sim::StallError& e) {  // the first predictions (a wall law's Resolution stall)
+      throw std::runtime_error("stopped as the gas was set up" + cell_tag(scene, i) + ": " +
+                               stall_message(e, spec, false) + " (nothing was recorded yet)");
+    }
     log(quiet, "vibrobox: " + scene.name + cell_tag(scene, i) + ": N = " + std::to_string(spec.gas.n) +
                    ", e = " + std::to_string(spec.gas.e) + ", drive " + spec.drive.law +
                    ", V_e = " + std::to_string(spec.drive.v_scale()));

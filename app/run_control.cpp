@@ -24,6 +24,12 @@ std::string stall_message(const sim::StallError& e, const CellScene& cell, bool 
                             " counts ball-ball collisions: set run.warmup = 0, or give the gas collisions"
                       : "run.collisions = " + std::to_string(cell.run.collisions) +
                             " cannot be reached: run on time instead (run.time, with run.collisions = 0)";
+  } else if (s.kind == sim::Stall::Kind::Resolution) {
+    hint = "gas.T_init = " + fmt("%g", cell.gas.t_init) +
+           ": a ball this slow reaches the wall only " + fmt("%.3g", s.span / cell.drive.period) +
+           " periods of drive.period = " + fmt("%g", cell.drive.period) +
+           " ahead, past what double precision resolves: a warmer gas (gas.T_init) brings its "
+           "contacts within it";
   } else if (s.collisions >= s.wall_hits) {
     hint = "gas.tc = " + fmt("%g", cell.gas.tc) +
            ": the TC model (gas.tc > 0, default 1e-6) makes such collisions elastic and ends the collapse";

@@ -66,15 +66,26 @@ double PiecewiseLaw::next_hit(double z, double vz, double t, double horizon, Sid
   horizon = std::min(horizon, envelope);
   const bool lower = side == Side::Lower;
   const int n = static_cast<int>(pieces_.size());
-  const double f = phase(t);
+  // No root before the ball's line enters the band the wall sweeps: the pieces are walked from a
+  // period before at most (a contact at the band's edge may be a kink's, found with the piece
+  // before it), not period by period across the distance a slow ball has to come.
+  const double entry = band_entry(z, vz, t, side);
+  if (entry > horizon) return kInf;
+  // The wall sweeps the whole band once a period: a ball in it is touched within a period, or
+  // gets out of the band first (then the envelope's horizon comes sooner). None found by then
+  // with the horizon later: the clock could not resolve the wall's motion there.
+  const double last = entry + period_ * (1.0 + 1e-6);
+  const bool must = horizon > last;
+  horizon = std::min(horizon, last);
+  double ta = std::max(t, entry - period_);
+  const double f = phase(ta);
   int k = piece_at(f);
-  double t_piece = t - (f - pieces_[k].u0) * period_;  // start time of piece k
-  double ta = t;
+  double t_piece = ta - (f - pieces_[k].u0) * period_;  // start time of piece k
   // The previous window's gap rate at its end, and that window's piece.
   double end_rate = 0.0;
   int k_prev = k;
   double t_prev = t_piece, len_prev = 0.0;
-  while (ta <= horizon) {
+  for (int walked = 0; walked <= 2 * n + 2 && ta <= horizon; ++walked) {
     const Piece& p = pieces_[k];
     const double len = (p.u1 - p.u0) * period_;
     const double t_end = t_piece + len;
@@ -108,6 +119,7 @@ double PiecewiseLaw::next_hit(double z, double vz, double t, double horizon, Sid
     t_piece = t_end;
     ta = t_end;
   }
+  if (must) unresolvable(ta, ta - t);
   return kInf;
 }
 

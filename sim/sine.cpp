@@ -40,23 +40,49 @@ double Sine::next_hit(double z, double vz, double t, double horizon, Side side) 
   double g = gap(0.0, &rate);
   if (g <= 0.0 && rate < 0.0) return t;  // overlapping and closing: now
   if (g < 0.0) g = 0.0;                  // leaving a contact: rounding below zero
-  const double span = horizon - t;
+  // Nothing can touch the ball before it reaches the band the wall sweeps: start there. Stepping
+  // the bound instead costs a few steps per period, for as many periods as a slow ball takes to
+  // come near (millions: the search ran out of steps).
+  const double entry = band_entry(z, vz, t, side);
+  if (entry > horizon) return kInf;
+  // The wall sweeps the whole band once a period: a ball in it is touched within a period, or
+  // gets out of the band first (then the envelope's horizon comes sooner). None found by then
+  // with the horizon later: the clock could not resolve the wall's motion there.
+  const double last = entry + period_ * (1.0 + 1e-6);
+  const double span = std::min(horizon, last) - t;
+  if (entry > t) {
+    u = entry - t;
+    g = std::max(0.0, gap(u, &rate));
+  }
   // The gap cannot be resolved below a few ulps of the heights it is computed from.
   const double floor = 8.0 * std::numeric_limits<double>::epsilon() *
                        (std::abs(z) + b_ + std::max(std::abs(contact_.lo), std::abs(contact_.hi)));
   const double tol = std::max(tolerance_, floor);
   for (int step = 0; step < 1000000; ++step) {
     if (g <= tol && rate < 0.0) return t + u;
-    // First zero of the lower bound g + rate s - a s^2 / 2: no root before it.
-    const double s = a > 0.0 ? (rate + std::sqrt(rate * rate + 2.0 * a * g)) / a
-                             : (rate < 0.0 ? g / -rate : kInf);
+    // First zero of the lower bound g + rate s - a s^2 / 2: no root before it. Closing (rate < 0),
+    // in the form 2g / (root + |rate|): (rate + root) / a cancels to nothing when rate^2 >> a g (a
+    // fast ball: the step came out 0 or huge, and the ball went through the wall).
+    const double root = std::sqrt(rate * rate + 2.0 * a * g);
+    const double s = rate < 0.0 ? 2.0 * g / (root - rate) : (a > 0.0 ? (rate + root) / a : kInf);
+    const double before = u;
     if (!(s > 0.0)) {
       // Touching, not closing (a graze): step over it by the smallest representable amount.
       u = std::nextafter(u, kInf) + 1e-15 * period_;
     } else {
       u += s;
     }
-    if (u > span) return kInf;
+    if (u > span) {
+      if (horizon > last) unresolvable(t + u, u);
+      return kInf;
+    }
+    if (u == before) {
+      // A step below one tick of the clock. So far ahead that a tick is no longer small against
+      // the period: the contact time cannot be resolved. Else, closing, the contact is this tick.
+      if (std::nextafter(u, kInf) - u > 0x1p-24 * period_) unresolvable(t + u, u);
+      if (rate < 0.0) return t + u;
+      u = std::nextafter(u, kInf);
+    }
     g = gap(u, &rate);
     if (g <= 0.0) return t + u;  // the bound is tight here: the root
   }

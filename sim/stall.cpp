@@ -1,5 +1,6 @@
 #include "sim/stall.h"
 
+#include <cmath>
 #include <cstdio>
 
 namespace sim {
@@ -15,6 +16,13 @@ std::string format(const char* f, double x) {
 
 std::string describe(const Stall& s) {
   const std::string at = "t = " + format("%.10g", s.time);
+  if (s.kind == Stall::Kind::Resolution) {
+    const double step = std::nextafter(s.time, INFINITY) - s.time;
+    return "a wall contact beyond the clock's resolution: a ball comes within the wall's reach "
+           "only " +
+           format("%.3g", s.span) + " ahead, at t = " + format("%.3g", s.time) +
+           ", where one tick of the clock is " + format("%.3g", step);
+  }
   if (s.kind == Stall::Kind::NoCollisions)
     return "no ball-ball collision in the last " + std::to_string(s.events) + " events (" + at + ", " +
            std::to_string(s.total_collisions) + " collisions so far): the balls no longer meet";

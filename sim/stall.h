@@ -4,6 +4,8 @@
 //   lower on a wall, or a cluster collapsing inelastically), so the clock stops advancing;
 // - no collisions: a run whose goal is a number of ball-ball collisions makes none for a long
 //   stretch of events (a single ball, a gas whose balls no longer meet, a gas at rest).
+// A wall law raises a third: a contact so far ahead (a ball too slow for the drive, 1e14 periods
+// from the wall's reach) that the clock cannot resolve the wall's motion there.
 #pragma once
 
 #include <cstdint>
@@ -18,13 +20,13 @@ inline constexpr uint64_t kZenoEvents = uint64_t{1} << 20;
 inline constexpr uint64_t kNoCollisionEvents = uint64_t{1} << 24;
 
 struct Stall {
-  enum class Kind { Zeno, NoCollisions };
+  enum class Kind { Zeno, NoCollisions, Resolution };
   Kind kind = Kind::Zeno;
   int ball = -1;             // the ball of the event where the stall was seen
   int partner = -1;          // its partner ball at that event, or -1
   int wall = -1;             // the z wall (0 lower, 1 upper) at that event, or -1
-  double time = 0.0;         // absolute simulated time
-  double span = 0.0;         // simulated time the stalled events spanned
+  double time = 0.0;  // absolute simulated time (Resolution: the wall law's time of the contact)
+  double span = 0.0;  // simulated time the stalled events spanned (Resolution: how far ahead)
   uint64_t events = 0;       // events in the stall
   uint64_t collisions = 0;   // of which ball-ball collisions
   uint64_t wall_hits = 0;    // of which z-wall events

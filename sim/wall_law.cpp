@@ -1,5 +1,7 @@
 #include "sim/wall_law.h"
 
+#include "sim/stall.h"
+
 namespace sim {
 
 double WallLaw::envelope_horizon(double z, double vz, double t, Side side) const {
@@ -16,6 +18,25 @@ double WallLaw::envelope_horizon(double z, double vz, double t, Side side) const
   }
   if (u < 0.0) return t + (d + r) / -u + margin;
   return d > r ? kInf : t + period() + margin;
+}
+
+void WallLaw::unresolvable(double t, double ahead) const {
+  Stall s;
+  s.kind = Stall::Kind::Resolution;
+  s.time = t;
+  s.span = ahead;
+  throw StallError(s);
+}
+
+double WallLaw::band_entry(double z, double vz, double t, Side side) const {
+  const bool lower = side == Side::Lower;
+  // Along the outward normal of the wall, as above: d into the cell, u away from the wall.
+  const double d = lower ? z - contact_.lo : contact_.hi - z;
+  const double u = lower ? vz : -vz;
+  const double beyond = d - reach();  // distance to the band's edge
+  if (beyond <= 0.0) return t;
+  if (!(u < 0.0)) return kInf;
+  return t + beyond / -u;
 }
 
 }  // namespace sim

@@ -58,6 +58,13 @@ class WallLaw {
   // it meets it at all: when the line leaves the band the wall's contact plane sweeps. kInf if it
   // never meets it; t + one period if it stays in the band.
   double envelope_horizon(double z, double vz, double t, Side side) const;
+  // Earliest time at or after t at which the ball's line enters that band (t if it is inside): no
+  // contact comes before. kInf if it is beyond the band and not closing. A search for the root
+  // starts there, not period by period across the distance a slow ball has to come.
+  double band_entry(double z, double vz, double t, Side side) const;
+  // A contact sought at local time t, `ahead` after the call's time, where the clock no longer
+  // moves by a step of the search: stops the run (sim::StallError, Stall::Kind::Resolution).
+  [[noreturn]] void unresolvable(double t, double ahead) const;
 
   WallContact contact_;
 };

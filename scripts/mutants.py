@@ -17,6 +17,7 @@ mutant survived or was stillborn.
 import argparse
 import os
 import shutil
+import signal
 import subprocess
 import sys
 import time
@@ -72,12 +73,15 @@ def run_test(scratch, test, timeout, log):
         cwd = build_dir
     else:
         sys.exit(f"unknown test kind in {test}: use gtest:FILTER or ctest:NAME")
+    # In a session of its own, so that a hanging test is killed with every process it started.
+    p = subprocess.Popen(cmd, cwd=cwd, stdout=log, stderr=log, start_new_session=True)
     try:
-        r = subprocess.run(cmd, cwd=cwd, stdout=log, stderr=log, timeout=timeout)
+        return p.wait(timeout=timeout) == 0
     except subprocess.TimeoutExpired:
+        os.killpg(p.pid, signal.SIGKILL)
+        p.wait()
         log.write(f"\n== {test}: past {timeout} s: killed by the time limit\n".encode())
         return False
-    return r.returncode == 0
 
 
 def main():

@@ -122,10 +122,14 @@ class Signals(unittest.TestCase):
                                   "--set", "run.collisions=0", "--set", "run.time=1e12", "--set", "run.sampling=time",
                                   "--set", "run.snapshot_dt=1e9", "--set", "data.trajectory=false"],
                                  stderr=subprocess.PIPE, text=True)
-            time.sleep(2)
-            self.assertIsNone(p.poll())
-            p.send_signal(signal.SIGTERM)
-            _, err = p.communicate(timeout=LIMIT)
+            try:
+                time.sleep(2)
+                self.assertIsNone(p.poll())
+                p.send_signal(signal.SIGTERM)
+                _, err = p.communicate(timeout=LIMIT)
+            finally:
+                p.kill()  # never left running, whatever failed
+                p.wait()
             self.assertEqual(p.returncode, 143, err)
             self.assertEqual(sorted(os.listdir(tmp)), ["static.partial.h5"])  # its checkpoint
 

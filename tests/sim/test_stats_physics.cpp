@@ -13,6 +13,7 @@
 #include "sim/pdf_range.h"
 #include "sim/snapshot_times.h"
 #include "sim/stats.h"
+#include "tests/test_seed.h"
 
 namespace {
 
@@ -30,7 +31,7 @@ const DrivenRun& paper_case() {
     sim::GasParams gas;
     gas.n = 1200;
     gas.e = 0.8;
-    gas.seed = 2;
+    gas.seed = test::seed(2);
     sim::DriveParams drive;  // sawtooth, symmetric
     sim::Kernel k(gas, sim::make_wall_law(drive, 60.0));
     k.run({200000});  // warm-up
@@ -131,7 +132,7 @@ TEST(StatsPhysics, CellFrameFluxVanishesUnderTheDefaultTimeSampling) {
     sim::GasParams gas;
     gas.n = 1200;
     gas.e = 0.8;
-    gas.seed = 2;
+    gas.seed = test::seed(2);
     sim::DriveParams drive;
     drive.law = c.law;
     drive.asymmetry = c.asymmetry;
@@ -168,7 +169,7 @@ TEST(StatsPhysics, DefaultSpeedRangeHoldsTheBallsOffABiparabolicWall) {
     sim::GasParams gas;
     gas.n = 1200;
     gas.e = 0.8;
-    gas.seed = 3;
+    gas.seed = test::seed(3);
     sim::DriveParams drive;
     drive.law = "biparabolic";
     drive.asymmetry = asymmetry;
@@ -236,7 +237,7 @@ TEST(StatsPhysics, EqualThermalWallsGiveEquilibrium) {
   sim::GasParams gas;
   gas.n = 200;
   gas.e = 1.0;
-  gas.seed = 9;
+  gas.seed = test::seed(9);
   sim::DriveParams drive;
   drive.law = "thermal";
   drive.t_lower = drive.t_upper = T;

@@ -12,8 +12,9 @@ namespace {
 
 namespace h5 = sim::h5;
 
-// The layout of the checkpoints this version writes (2: the statistics keep their collisions).
-constexpr int64_t kFormat = 2;
+// The layout of the checkpoints this version writes (2: the statistics keep their collisions;
+// 3: the watchdog keeps its ride).
+constexpr int64_t kFormat = 3;
 
 std::string group_name(int64_t serial) { return "s" + std::to_string(serial); }
 

@@ -30,6 +30,10 @@ std::string stall_message(const sim::StallError& e, const CellScene& cell, bool 
            " periods of drive.period = " + fmt("%g", cell.drive.period) +
            " ahead, past what double precision resolves: a warmer gas (gas.T_init) brings its "
            "contacts within it";
+  } else if (s.kind == sim::Stall::Kind::Ride) {
+    hint = "gas.wall_rest_speed = " + fmt("%g", cell.gas.wall_rest_speed) +
+           " is too small for the wall's acceleration (a ride takes about the change of the wall's speed over "
+           "twice it in hops); a larger gas.wall_rest_speed (default 1e-3 V_e) makes the hops higher and fewer";
   } else if (s.collisions >= s.wall_hits) {
     hint = "gas.tc = " + fmt("%g", cell.gas.tc) +
            ": the TC model (gas.tc > 0, default 1e-6) makes such collisions elastic and ends the collapse";

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <span>
 #include <stdexcept>
 #include <string>
@@ -82,6 +83,7 @@ void Kernel::reset_events() {
   cand_.assign(n, Candidate{});
   cross_t_.assign(n, kInf);
   last_collision_.assign(n, -kInf);
+  ride_.assign(n, 0);
   cross_dir_.assign(n, -1);
   grid_.clear(n);
   for (int i = 0; i < n; ++i) grid_.insert(i, grid_.cell_of(balls_[i].r));
@@ -223,6 +225,19 @@ void Kernel::watch(int i, double t_event, bool needs_collisions) {
   if (++since_collision_ >= kNoCollisionEvents && needs_collisions) stalled(Stall::Kind::NoCollisions, i);
 }
 
+void Kernel::ride_stalled(int i, Side side, double hop) {
+  Stall s;
+  s.kind = Stall::Kind::Ride;
+  s.time = time();
+  s.period = law_->period();
+  s.hop = hop;
+  s.events = kRideHops;
+  s.ball = i;
+  s.wall = static_cast<int>(side);
+  s.total_collisions = collisions_;
+  throw StallError(s);
+}
+
 void Kernel::stalled(Stall::Kind kind, int i) {
   Stall s;
   s.kind = kind;
@@ -289,6 +304,7 @@ void Kernel::pair_collision(int i, int j) {
     ++counters_.tc_elastic;
   }
   last_collision_[i] = last_collision_[j] = now_;
+  ride_[i] = ride_[j] = 0;
   since_collision_ = 0;
   streak_collisions_ += streak_ > 0;
   const Vec3 dv = (0.5 * (1.0 + e) * (a.v - b.v).dot(n)) * n;
@@ -307,13 +323,21 @@ void Kernel::pair_collision(int i, int j) {
 }
 
 void Kernel::wall_event(int i, const Candidate& c) {
+  const double since = now_ - balls_[i].t;  // since the ball's last event: a hop, when riding
   advance(i);
   Ball& b = balls_[i];
+  // The ball's ride: guard-set hops on one z wall since its velocity last changed otherwise
+  // (another wall, a side wall, a ball). Hops on that wall the guard did not set (the rounding of
+  // hops too fine for the heights) neither count nor end it. Signed: + lower wall, - upper wall.
+  int32_t ride = 0;
   if (c.kind == Kind::SideWall) {
     const int axis = c.partner / 2;
     b.v[axis] = -b.v[axis];  // fixed specular side wall
   } else {
     const Side side = static_cast<Side>(c.partner);
+    const int32_t sign = side == Side::Lower ? 1 : -1;
+    ride = ride_[i] * sign > 0 ? ride_[i] : 0;  // a ride on this wall goes on
+    check_inside(i, b.r);
     law_->apply(b.v, now_, side, rng_);
     streak_walls_ += streak_ > 0;
     // The resting-contact guard (moving walls only): leave at least at wall_rest_speed.
@@ -323,10 +347,13 @@ void Kernel::wall_event(int i, const Candidate& c) {
       if (leaving < gas_.wall_rest_speed) {
         b.v.z() = side == Side::Lower ? w + gas_.wall_rest_speed : w - gas_.wall_rest_speed;
         ++counters_.wall_guard;
+        ride += sign;
+        if (ride * sign >= static_cast<int32_t>(kRideHops)) ride_stalled(i, side, since);
       }
     }
     if (wall_observer_) wall_observer_(i, side, time(), b.v);
   }
+  ride_[i] = ride;
   ++b.count;
   ++wall_events_;
   full_scan(i);
@@ -361,6 +388,7 @@ Frame Kernel::frame() {
   for (int i = 0; i < n; ++i) {
     frame_r_[i] = position_now(i);
     frame_v_[i] = balls_[i].v;
+    check_inside(i, frame_r_[i]);
   }
   Frame f;
   f.time = time();
@@ -415,6 +443,19 @@ double Kernel::min_pair_distance() {
         if (j > i) best = std::min(best, (ri - position_now(j)).norm());
   }
   return best;
+}
+
+void Kernel::check_inside(int i, const Vec3& r) const {
+  // Always on: a wall search that missed its contact lets a ball through the wall.
+  bool inside = law_->contains(r.z(), now_, kInsideTol);
+  for (int a = 0; a < 2; ++a)
+    inside = inside && r[a] >= 0.5 - kInsideTol && r[a] <= gas_.box[a] - 0.5 + kInsideTol;
+  if (inside) return;
+  char text[200];
+  std::snprintf(text, sizeof text,
+                "ball %d is outside the cell at t = %.17g: (%.17g, %.17g, %.17g), wall offset %.17g",
+                i, time(), r.x(), r.y(), r.z(), law_->offset(now_));
+  throw std::logic_error(text);
 }
 
 bool Kernel::all_inside(double tol) {

@@ -21,6 +21,9 @@ namespace sim {
 
 // Slack on the squared centre distance (in diameters²) of the always-on overlap check.
 inline constexpr double kOverlapTol = 1e-6;
+// Slack (in diameters) of the always-on check that every ball is inside the cell, at each z-wall
+// event (the ball) and at each frame (every ball).
+inline constexpr double kInsideTol = 1e-6;
 
 struct GasParams {
   Vec3 box{20.0, 20.0, 60.0};
@@ -149,7 +152,9 @@ class Kernel {
   void update_schedule();    // the next frame due by time, and by collisions, over all subscribers
   void validate_restored();  // throws std::runtime_error for a state the kernel cannot be in
   void rebase();
+  void check_inside(int i, const Vec3& r) const;  // throws std::logic_error naming the ball
   void watch(int i, double t_event, bool needs_collisions);  // the stall watchdog, before event i
+  [[noreturn]] void ride_stalled(int i, Side side, double hop);  // kRideHops hops in a row
   [[noreturn]] void stalled(Stall::Kind kind, int i);
 
   GasParams gas_;
@@ -183,6 +188,7 @@ class Kernel {
   uint64_t streak_ = 0, streak_collisions_ = 0, streak_walls_ = 0;
   double streak_start_ = 0.0;
   uint64_t since_collision_ = 0;
+  std::vector<int32_t> ride_;  // per ball: its ride's hops (wall_event), + lower, - upper wall
 };
 
 }  // namespace sim

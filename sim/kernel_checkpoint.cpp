@@ -26,6 +26,7 @@ void Kernel::save(Checkpoint& c, const std::string& p) const {
                                           static_cast<int64_t>(streak_), static_cast<int64_t>(streak_collisions_),
                                           static_cast<int64_t>(streak_walls_)});
   c.put(p + "watch_time", std::vector<double>{streak_start_});
+  c.put(p + "ride", std::vector<int64_t>(ride_.begin(), ride_.end()));
   std::vector<int64_t> rng;
   for (uint64_t w : rng_.save()) rng.push_back(std::bit_cast<int64_t>(w));
   c.put(p + "rng", rng);
@@ -108,6 +109,12 @@ void Kernel::restore(const Checkpoint& c, const std::string& p) {
   streak_collisions_ = watch[3], streak_walls_ = watch[4];
   streak_start_ = c.reals(p + "watch_time", 1)[0];
   if (!std::isfinite(streak_start_)) throw std::runtime_error("checkpoint: the watchdog's time is not finite");
+  const auto& ride = c.ints(p + "ride", n);
+  ride_.resize(n);
+  for (size_t i = 0; i < n; ++i) {
+    if (std::abs(ride[i]) >= kRideHops) throw std::runtime_error("checkpoint: a ride count is out of range");
+    ride_[i] = static_cast<int32_t>(ride[i]);
+  }
   std::array<uint64_t, 6> rng;
   const auto& saved = c.ints(p + "rng", 6);
   for (int k = 0; k < 6; ++k) rng[k] = std::bit_cast<uint64_t>(saved[k]);

@@ -23,6 +23,11 @@ std::string describe(const Stall& s) {
            format("%.3g", s.span) + " ahead, at t = " + format("%.3g", s.time) +
            ", where one tick of the clock is " + format("%.3g", step);
   }
+  if (s.kind == Stall::Kind::Ride)
+    return "a ball resting on a wall hops too often to get through the drive: ball " +
+           std::to_string(s.ball) + (s.wall == 0 ? " on the lower wall" : " on the upper wall") + " made " +
+           std::to_string(s.events) + " resting-contact hops in a row, the last " + format("%.3g", s.hop) +
+           " long (" + format("%.3g", s.hop / s.period) + " periods), " + at;
   if (s.kind == Stall::Kind::NoCollisions)
     return "no ball-ball collision in the last " + std::to_string(s.events) + " events (" + at + ", " +
            std::to_string(s.total_collisions) + " collisions so far): the balls no longer meet";

@@ -1,11 +1,23 @@
 #include "sim/wall_law.h"
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
 #include "sim/stall.h"
 
 namespace sim {
 
+double WallLaw::resolution(double z) const {
+  // A few ulps of the heights a gap is computed from.
+  return 8.0 * std::numeric_limits<double>::epsilon() *
+         (std::abs(z) + reach() + std::max(std::abs(contact_.lo), std::abs(contact_.hi)));
+}
+
 double WallLaw::envelope_horizon(double z, double vz, double t, Side side) const {
-  const double r = reach();
+  // The band is widened by the heights' resolution: a graze on its edge (a slow ball overtaken
+  // at the wall's turning point) may round to just beyond it.
+  const double r = reach() + resolution(z);
   // Work along the outward normal of the wall: positive d means into the cell.
   const bool lower = side == Side::Lower;
   const double plane = lower ? contact_.lo : contact_.hi;

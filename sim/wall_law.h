@@ -54,6 +54,8 @@ class WallLaw {
  protected:
   explicit WallLaw(WallContact contact) : contact_(contact) {}
 
+  // The resolution of the heights near the walls for a ball at z: a gap below it is rounding.
+  double resolution(double z) const;
   // Latest time after t by which a ball moving on a straight line must have met the given wall if
   // it meets it at all: when the line leaves the band the wall's contact plane sweeps. kInf if it
   // never meets it; t + one period if it stays in the band.

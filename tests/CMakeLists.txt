@@ -20,6 +20,7 @@ add_executable(vibrobox_tests
   sim/test_thermal_gas.cpp
   sim/test_watchdog.cpp
   sim/test_wall_laws.cpp
+  sim/test_wall_search.cpp
 )
 target_link_libraries(vibrobox_tests PRIVATE vibrobox_app GTest::gtest_main)
 target_compile_definitions(vibrobox_tests PRIVATE VIBROBOX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

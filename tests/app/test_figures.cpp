@@ -121,7 +121,9 @@ TEST(Figures, Fig4cDrawsTPlusAndTMinusOfEachWindow) {
       ASSERT_EQ(s.y.size(), static_cast<size_t>(t.cols));
       for (int c = 0; c < t.cols; ++c) {
         EXPECT_DOUBLE_EQ(s.x[c], r.stats.z_pair[c]);
-        if (std::isfinite(t.at(w, c))) EXPECT_DOUBLE_EQ(s.y[c], t.at(w, c)) << sign << " " << w << " " << c;
+        if (std::isfinite(t.at(w, c))) {
+          EXPECT_DOUBLE_EQ(s.y[c], t.at(w, c)) << sign << " " << w << " " << c;
+        }
       }
       EXPECT_EQ(s.dash.empty(), w == 0);  // window 1 solid, the others dashed
     }

@@ -55,6 +55,45 @@ TEST(Watchdog, ZenoCascadeOnAWallStopsWithTheBallAndTheWall) {
   EXPECT_NE(std::string(sim::StallError(s).what()).find("lower wall"), std::string::npos);
 }
 
+// A ball at rest on a bi-parabolic wall at perigee, accelerating into it: the guard keeps it
+// hopping, about (change of the wall's speed) / (2 guard speed) hops a ride. With the default
+// guard, 1e-3 V_e, that is at most 2000 a ride, and the run goes through; with a guard of 1e-9 V_e,
+// 2e9 a ride, more than a run can make: it stops with a ride, naming the ball and its wall.
+sim::Kernel resting_on_the_wall(double rest, sim::DriveParams& d) {
+  d.law = "biparabolic";
+  d.e_wall = 0.5;
+  sim::Kernel k = make(d, 1, 0.8, 1e-6, rest);
+  const std::vector<Vec3> r{Vec3(10, 10, k.law().offset(0.0) + 0.5 + 1e-9)}, v{Vec3(0, 0, 0)};
+  k.place(r, v);
+  return k;
+}
+
+TEST(Watchdog, ARideTooFineForTheDriveStopsWithTheBallAndTheWall) {
+  sim::DriveParams d;
+  sim::Kernel k = resting_on_the_wall(1e-9 * d.v_scale(), d);
+  const sim::Stall s = stall_of(k, {UINT64_MAX, 400.0});
+  EXPECT_EQ(s.kind, sim::Stall::Kind::Ride);
+  EXPECT_EQ(s.ball, 0);
+  EXPECT_EQ(s.wall, 0);
+  EXPECT_EQ(s.events, sim::kRideHops);
+  EXPECT_LT(s.time, d.period);  // within the first ride
+  EXPECT_GT(s.hop, 0.0);
+  EXPECT_LT(s.hop, 1e-6 * d.period);
+  EXPECT_GE(k.counters().wall_guard, sim::kRideHops);
+  EXPECT_TRUE(k.all_inside(1e-9));
+  EXPECT_NE(std::string(sim::StallError(s).what()).find("lower wall"), std::string::npos);
+}
+
+TEST(Watchdog, TheDefaultGuardRidesThrough) {
+  sim::DriveParams d;
+  sim::Kernel k = resting_on_the_wall(1e-3 * d.v_scale(), d);
+  EXPECT_NO_THROW(k.run({UINT64_MAX, 100 * d.period}));
+  EXPECT_DOUBLE_EQ(k.time(), 100 * d.period);
+  // It rode from rest at perigee to the peak wall speed 2 V_e, (2 V_e) / (2 guard speed) = 1000
+  // hops, far below the watchdog's count, and was thrown off.
+  EXPECT_GE(k.counters().wall_guard, 900u);
+}
+
 // Three balls on a line with e far below 7 - 4 sqrt(3) and no TC model: inelastic collapse,
 // infinitely many collisions in a finite time in exact arithmetic. In doubles the relative
 // speeds shrink by e per collision until they vanish within rounding, a few dozen collisions

@@ -1,0 +1,88 @@
+// The wall searches of every moving law against the one thing geometry guarantees: a ball whose
+// line crosses the whole band the wall's contact plane sweeps, towards the wall, is met by the wall
+// before it leaves the band. A search that returns "never" for such a ball lets it through the
+// wall (the soak's scene 247 of seed 1: a ball 1800 diameters above a 21-high cell).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+
+#include "sim/biparabolic.h"
+#include "sim/rng.h"
+#include "sim/sawtooth.h"
+#include "sim/sine.h"
+#include "sim/stall.h"
+#include "tests/test_seed.h"
+
+namespace {
+
+using sim::kInf;
+using sim::Side;
+using sim::WallContact;
+
+// 10^(lo + (hi - lo) u): log-uniform draws over decades.
+double decades(sim::Rng& rng, double lo, double hi) {
+  return std::pow(10.0, lo + (hi - lo) * rng.uniform());
+}
+
+std::unique_ptr<sim::WallLaw> make_law(int which, WallContact wc, double amplitude, double period,
+                                       double asymmetry) {
+  if (which == 0) return std::make_unique<sim::Biparabolic>(wc, amplitude, period, asymmetry, 0.5);
+  if (which == 1) return std::make_unique<sim::Sawtooth>(wc, amplitude, period, asymmetry, 0.5);
+  return std::make_unique<sim::Sine>(wc, amplitude, period, 0.5);
+}
+
+TEST(WallSearch, ASlowBallOvertakenAtApogeeIsMet) {
+  // Soak scene 247's cell: a ball at 8.5e-9 against a wall of peak speed 1.1e-8 that turns at
+  // apogee just as the ball's line leaves its band. The contact rounds to just past the band.
+  const WallContact wc{0.5, 21.015695981 - 0.5};
+  const sim::Biparabolic law(wc, 5.2539239952500006e-09, 3.7082741487540205, 0.001, 0.1);
+  const double t = 0.3193188289192892, z = 20.515695720547775, vz = 8.5158057952428075e-09;
+  const double hit = law.next_hit(z, vz, t, t + 1e4, Side::Upper);
+  ASSERT_NE(hit, kInf);
+  // At the contact the ball is at the wall, to the heights' resolution.
+  const double gap = law.offset(hit) + wc.hi - (z + vz * (hit - t));
+  EXPECT_NEAR(gap, 0.0, 1e-13);
+  EXPECT_NEAR(law.phase(hit), 0.5, 1e-3);  // at apogee
+}
+
+TEST(WallSearch, EveryClosingBallInsideIsMetBeforeItLeavesTheBand) {
+  sim::Rng rng(test::seed(247));
+  int drawn = 0, met = 0;
+  for (int k = 0; k < 150000; ++k) {
+    // Cells from 1 to 100 high, periods from 1e-3 to 1e4, amplitudes from 1e-12 of the half
+    // height to all of it, asymmetries from 1e-6 to 1.
+    const double height = decades(rng, 0.0, 2.0);
+    const WallContact wc{0.5, height - 0.5};
+    const double period = decades(rng, -3.0, 4.0);
+    const double amplitude = decades(rng, -12.0, 0.0) * 0.5 * height;
+    const double asymmetry = decades(rng, -6.0, 0.0);
+    const int which = k % 3;
+    const auto law = make_law(which, wc, amplitude, period, asymmetry);
+    // Speeds from 1e-3 to 1e3 of the wall's, towards the wall; starting from 1e-3 of the reach
+    // to ten reaches inside the rest plane, or up to 0.3 reach behind it (inside the band).
+    const double reach = law->reach();
+    const double vz = reach / period * decades(rng, -3.0, 3.0) * (rng.uniform() < 0.5 ? -1 : 1);
+    const Side side = vz > 0.0 ? Side::Upper : Side::Lower;
+    const double d = reach * decades(rng, -3.0, 1.0) * (rng.uniform() < 0.3 ? -0.3 : 1.0);
+    const double z = side == Side::Upper ? wc.hi - d : wc.lo + d;
+    const double t = rng.uniform() * period * (rng.uniform() < 0.5 ? 1.0 : 1e6);
+    // Only states inside the cell at t: the kernel never has a ball behind a wall.
+    const double s = law->offset(t);
+    if ((side == Side::Lower ? z - (s + wc.lo) : (s + wc.hi) - z) < 0.0) continue;
+    ++drawn;
+    const double hit = law->next_hit(z, vz, t, kInf, side);
+    if (hit == kInf) {
+      ADD_FAILURE() << "law " << which << " height " << height << " period " << period
+                    << " amplitude " << amplitude << " asymmetry " << asymmetry << ": t " << t
+                    << " z " << z << " vz " << vz << " never met";
+      if (drawn - met > 5) return;
+      continue;
+    }
+    ++met;
+  }
+  EXPECT_EQ(met, drawn);
+  EXPECT_GT(drawn, 80000);
+}
+
+}  // namespace

@@ -74,6 +74,19 @@ class Stopped(unittest.TestCase):
                 if "particles" in f:
                     self.assertTrue(np.isfinite(f["particles/all/position/value"][()]).all())
 
+    def test_a_guard_too_small_for_the_wall_stops_with_a_ride(self):
+        # A ball resting on the bi-parabola makes about 2 V_e / (2 wall_rest_speed) hops a ride:
+        # 2e9 with 1e-9, hops far below the heights' resolution. It used to run for hours.
+        with tempfile.TemporaryDirectory() as tmp:
+            r = vibrobox("run", scene("biparabolic"), "--out", tmp, "--quiet", "--set", "gas.e_wall=0.5",
+                         "--set", "gas.wall_rest_speed=1e-9")
+            self.assertEqual(r.returncode, 1, r.stderr)
+            line = one_line(self, r)
+            for words in ("stopped during the run", "hops too often", "on the lower wall", "262144",
+                          "gas.wall_rest_speed = 1e-09 is too small"):
+                self.assertIn(words, line)
+            self.assertEqual(sorted(os.listdir(tmp)), ["biparabolic.partial.h5"])
+
     def test_zeno_cascade_during_a_movie_keeps_the_frames(self):
         with tempfile.TemporaryDirectory() as tmp:
             path = os.path.join(tmp, "zeno.toml")

@@ -6,6 +6,7 @@
 
 #include "sim/drive.h"
 #include "sim/kernel.h"
+#include "sim/static_wall.h"
 
 namespace {
 
@@ -17,6 +18,34 @@ sim::Kernel make(const std::string& law, int n, double e, uint64_t seed) {
   sim::DriveParams drive;
   drive.law = law;
   return sim::Kernel(gas, sim::make_wall_law(drive, gas.box.z()));
+}
+
+// A wall search that misses the upper wall (as the search envelope once did at a graze): the
+// always-on check stops the run at the ball's first frame outside, naming the ball.
+class MissesTheUpperWall final : public sim::FixedWalls {
+ public:
+  explicit MissesTheUpperWall(sim::WallContact c) : FixedWalls(c, 1.0) {}
+  std::string_view name() const override { return "broken"; }
+  double next_hit(double z, double vz, double t, double horizon, sim::Side side) const override {
+    return side == sim::Side::Upper ? sim::kInf : FixedWalls::next_hit(z, vz, t, horizon, side);
+  }
+  void apply(sim::Vec3& v, double, sim::Side, sim::Rng&) const override { v.z() = -v.z(); }
+};
+
+TEST(Kernel, ABallThroughAWallStopsTheRunNamingIt) {
+  sim::GasParams gas;
+  gas.n = 1;
+  sim::Kernel k(gas, std::make_unique<MissesTheUpperWall>(sim::WallContact{0.5, gas.box.z() - 0.5}));
+  const std::vector<sim::Vec3> r{sim::Vec3(10, 10, 58)}, v{sim::Vec3(0, 0, 1)};
+  k.place(r, v);
+  k.subscribe(sim::SamplingRule::time(0.5), [](const sim::Frame&) {});
+  try {
+    k.run({UINT64_MAX, 10.0});
+    FAIL() << "the ball left the cell unseen";
+  } catch (const std::logic_error& e) {
+    EXPECT_NE(std::string(e.what()).find("ball 0 is outside the cell"), std::string::npos) << e.what();
+  }
+  EXPECT_LT(k.time(), 2.5);  // the first frame past 59.5 + 1e-6, at t = 2
 }
 
 // e = 1, static elastic walls: energy is a constant of the motion; momentum is conserved in every

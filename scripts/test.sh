@@ -14,7 +14,7 @@ bash scripts/mutants.sh --in-place --rotate 2
 
 echo "== sanitizer build (clang, ASan + UBSan) =="
 CC=clang CXX=clang++ cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DVIBROBOX_SANITIZE=ON -DPython3_EXECUTABLE=/usr/bin/python3
+  -DVIBROBOX_SANITIZE=ON -DVIBROBOX_SOAK_COUNT=100 -DPython3_EXECUTABLE=/usr/bin/python3
 cmake --build build-asan -j "$(nproc)"
 # Leaks are reported too, except those of the system libraries listed in tests/lsan.supp.
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1"

@@ -57,10 +57,10 @@ if(VIBROBOX_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
 endif()
 
 # The soak: seeded scenes at the edges of every key's range, run and their outputs checked, after
-# the regression corpus (tests/soak/soak.py; scripts/soak.sh for long runs). 80 scenes of seed 1:
-# scenes 99, 246 and 247 of that stream still fail (two time-outs, a ball outside the cell) and
-# are left for the next session (issue 14 stays open).
+# the regression corpus (tests/soak/soak.py; scripts/soak.sh for long runs): 300 scenes of seed 1
+# (about 2.5 minutes), fewer in the sanitizer build (scripts/test.sh sets VIBROBOX_SOAK_COUNT).
+set(VIBROBOX_SOAK_COUNT 300 CACHE STRING "scenes of the CTest soak")
 add_test(NAME soak.scenes
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/soak/soak.py run --vibrobox $<TARGET_FILE:vibrobox>
-                 --count 80 --seed 1 --corpus ${CMAKE_CURRENT_SOURCE_DIR}/data/soak --timeout 120)
+                 --count ${VIBROBOX_SOAK_COUNT} --seed 1 --corpus ${CMAKE_CURRENT_SOURCE_DIR}/data/soak --timeout 120)
 set_tests_properties(soak.scenes PROPERTIES TIMEOUT 900)

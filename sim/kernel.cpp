@@ -327,8 +327,9 @@ void Kernel::wall_event(int i, const Candidate& c) {
   advance(i);
   Ball& b = balls_[i];
   // The ball's ride: guard-set hops on one z wall since its velocity last changed otherwise
-  // (another wall, a side wall, a ball). Hops on that wall the guard did not set (the rounding of
-  // hops too fine for the heights) neither count nor end it. Signed: + lower wall, - upper wall.
+  // (another wall, a side wall, a ball) or it last flew off (a flight over kRideFlight periods).
+  // Hops on that wall the guard did not set (the rounding of hops too fine for the heights)
+  // neither count nor end it. Signed: + lower wall, - upper wall.
   int32_t ride = 0;
   if (c.kind == Kind::SideWall) {
     const int axis = c.partner / 2;
@@ -336,7 +337,8 @@ void Kernel::wall_event(int i, const Candidate& c) {
   } else {
     const Side side = static_cast<Side>(c.partner);
     const int32_t sign = side == Side::Lower ? 1 : -1;
-    ride = ride_[i] * sign > 0 ? ride_[i] : 0;  // a ride on this wall goes on
+    const bool flew = since > kRideFlight * law_->period();
+    ride = !flew && ride_[i] * sign > 0 ? ride_[i] : 0;  // a ride on this wall goes on
     check_inside(i, b.r);
     law_->apply(b.v, now_, side, rng_);
     streak_walls_ += streak_ > 0;

@@ -21,6 +21,8 @@ namespace sim {
 inline constexpr uint64_t kZenoEvents = uint64_t{1} << 20;
 // Guard-set hops of one ball on one wall, nothing but that wall changing its velocity: a ride.
 inline constexpr uint32_t kRideHops = uint32_t{1} << 18;
+// A flight longer than this (in periods) ends a ride: the default guard's hops last < 1e-3 period.
+inline constexpr double kRideFlight = 1e-2;
 // Events without a ball-ball collision, while a collision count is the goal.
 inline constexpr uint64_t kNoCollisionEvents = uint64_t{1} << 24;
 

@@ -168,6 +168,35 @@ TEST(Kernel, RebasingKeepsAbsoluteTimeAndPhase) {
 
 namespace {
 
+// The TC model's rule: a collision is elastic when either ball collided less than tc ago. Three
+// balls on a line, e = 0.5: A hits B (both fresh: inelastic, B leaves at (1 + e)/2 = 0.75), then
+// B, 0.0027 later, hits C, which never collided: elastic (B stops, C takes 0.75), since B is
+// within tc = 0.01; a third collision with tc = 0 is inelastic.
+TEST(Kernel, TcModelMakesACollisionElasticWhenEitherBallIsFresh) {
+  for (const double tc : {0.01, 0.0}) {
+    sim::GasParams gas;
+    gas.n = 3;
+    gas.e = 0.5;
+    gas.tc = tc;
+    sim::DriveParams drive;
+    drive.law = "static";
+    sim::Kernel k(gas, sim::make_wall_law(drive, gas.box.z()));
+    const std::vector<sim::Vec3> r{sim::Vec3(5, 10, 30), sim::Vec3(6.001, 10, 30), sim::Vec3(7.003, 10, 30)};
+    const std::vector<sim::Vec3> v{sim::Vec3(1, 0, 0), sim::Vec3(0, 0, 0), sim::Vec3(0, 0, 0)};
+    k.place(r, v);
+    std::vector<sim::CollisionRecord> seen;
+    k.observe_collisions([&](const sim::CollisionRecord& c) { seen.push_back(c); });
+    k.run({2});
+    ASSERT_EQ(seen.size(), 2u);
+    EXPECT_NEAR(seen[0].vj_after.x(), 0.75, 1e-12);  // A on B: inelastic either way
+    const bool bc = (seen[1].i == 1 && seen[1].j == 2) || (seen[1].i == 2 && seen[1].j == 1);
+    ASSERT_TRUE(bc);
+    const sim::Vec3 c_after = seen[1].i == 2 ? seen[1].vi_after : seen[1].vj_after;
+    EXPECT_NEAR(c_after.x(), tc > 0 ? 0.75 : 0.75 * 0.75, 1e-12) << "tc " << tc;
+    EXPECT_EQ(k.counters().tc_elastic, tc > 0 ? 1u : 0u);
+  }
+}
+
 // e = 0.1, dense: without a guard the gas collapses (collisions pile up with time standing still);
 // the TC model keeps time going, and no overlap appears. Bounded by CTest's TIMEOUT.
 TEST(Kernel, TcModelStopsInelasticCollapse) {

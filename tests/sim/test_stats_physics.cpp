@@ -98,7 +98,10 @@ TEST(StatsPhysics, SymmetricDriveIsMirrorSymmetric) {
     EXPECT_LT(std::abs(fp.at(kWhole, c) + fm.at(kWhole, m)), 4 * combined(fp.err(kWhole, c), fm.err(kWhole, m))) << c;
     EXPECT_LT(std::abs(tx.at(kWhole, c) - ty.at(kWhole, c)), 4 * combined(tx.err(kWhole, c), ty.err(kWhole, c))) << c;
   }
-  // p(Vx | z) symmetric: its odd moments vanish within the spread of the 4 windows.
+  // p(Vx | z) symmetric: its odd moments vanish within the spread of the 4 windows. The mean over
+  // the spread's standard error is a Student t with 3 degrees of freedom, whose tails are heavy:
+  // P(|t| > 6) = 0.9%, which over these 16 checks failed 2 seeds of 20 (scripts/seeds.sh);
+  // P(|t| > 30) = 8e-5, 0.13% for the 16. A broken symmetry is the same in every window: t huge.
   const sim::PdfTable& vx = r.pdf[1];
   for (int p = 0; p < vx.positions; ++p) {
     for (int power : {1, 3}) {
@@ -114,7 +117,7 @@ TEST(StatsPhysics, SymmetricDriveIsMirrorSymmetric) {
       }
       double var = 0;
       for (double x : w) var += (x - mean) * (x - mean) / 3;
-      EXPECT_LT(std::abs(mean), 6 * std::sqrt(var / 4)) << "position " << vx.z[p] << " power " << power;
+      EXPECT_LT(std::abs(mean), 30 * std::sqrt(var / 4)) << "position " << vx.z[p] << " power " << power;
     }
   }
 }

@@ -1,6 +1,7 @@
 #include "render/camera.h"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -83,9 +84,16 @@ Camera make_camera(const CameraSpec& spec, const Eigen::Vector3d& lo, const Eige
   } else {
     double fov = spec.fov_deg * std::numbers::pi / 180.0;
     if (spec.preset != "explicit") {
-      // Fit the bounding sphere vertically or horizontally, whichever is tighter.
-      const double fit = std::asin(std::min(1.0, radius / dist)) * 1.05;
-      fov = 2.0 * (aspect >= 1.0 ? fit : std::atan(std::tan(fit) / aspect));
+      // Fit the box's corners, seen from the eye, across and along the view with a 4% margin.
+      double tan_h = 0.0;
+      for (int corner = 0; corner < 8; ++corner) {
+        const Eigen::Vector3d p((corner & 1) ? hi.x() : lo.x(), (corner & 2) ? hi.y() : lo.y(),
+                                (corner & 4) ? hi.z() : lo.z());
+        const Eigen::Vector4f q = cam.view * Eigen::Vector4f(p.x(), p.y(), p.z(), 1.0f);
+        const double depth = -double(q.z());  // the eye looks along -z, 3 radii from the centre
+        tan_h = std::max({tan_h, std::abs(double(q.y())) / depth, std::abs(double(q.x())) / depth / aspect});
+      }
+      fov = 2.0 * std::atan(1.04 * tan_h);
     }
     cam.projection = perspective(fov, aspect, std::max(1e-3, dist - 1.5 * radius), dist + 1.5 * radius);
     cam.ortho = false;

@@ -1,6 +1,7 @@
 # One gtest binary for every unit and physics test; the folders mirror the sources.
 add_executable(vibrobox_tests
   render/test_plot.cpp
+  render/test_camera.cpp
   render/test_renderer.cpp
   app/test_figures.cpp
   app/test_scene.cpp

@@ -202,12 +202,19 @@ RunEnd Kernel::run(const StopRule& stop) {
     if (t_event < now_ - 1e-9 * (1.0 + std::abs(now_)))
       throw std::logic_error("event scheduled in the past (t = " + std::to_string(t_event) +
                              ", now = " + std::to_string(now_) + ")");
+    // An event far ahead (a slow ball's long flight): the clock is shifted to it first, so that
+    // what the event predicts is reckoned at a small local time, to full resolution (at 2.7e14
+    // one tick is 0.03: a ball thrown off a thermal wall met its neighbour a tick late, overlapping).
+    if (t_event > rebase_after_) {
+      rebase(t_event);
+      continue;
+    }
     watch(i, t_event, needs_collisions);
     now_ = std::max(now_, t_event);
     dispatch(i);
     ++events_;
     ++work;
-    if (now_ > rebase_after_) rebase();
+    if (now_ > rebase_after_) rebase(now_);
   }
   stop_time_ = kInf;
   return why;
@@ -404,10 +411,10 @@ Frame Kernel::frame() {
   return f;
 }
 
-void Kernel::rebase() {
-  // Shift every time by whole periods: the drive's phase is unchanged, times stay small.
+void Kernel::rebase(double t) {
+  // Shift every time by whole periods, to bring t below one: the drive's phase is unchanged.
   const double period = law_->period();
-  const double shift = std::floor(now_ / period) * period;
+  const double shift = std::floor(t / period) * period;
   if (shift <= 0.0) return;
   for (int i = 0; i < size(); ++i) {
     balls_[i].t -= shift;

@@ -23,7 +23,7 @@ namespace sim {
 inline constexpr double kOverlapTol = 1e-6;
 // Slack (in diameters) of the always-on check that every ball is inside the cell, at each z-wall
 // event (the ball) and at each frame (every ball).
-inline constexpr double kInsideTol = 1e-6;
+inline constexpr double kInsideTol = kBandSlack;
 
 struct GasParams {
   Vec3 box{20.0, 20.0, 60.0};
@@ -151,7 +151,7 @@ class Kernel {
   void emit(Subscription& s);
   void update_schedule();    // the next frame due by time, and by collisions, over all subscribers
   void validate_restored();  // throws std::runtime_error for a state the kernel cannot be in
-  void rebase();
+  void rebase(double t);  // shifts every local time so that t falls within the first period
   void check_inside(int i, const Vec3& r) const;  // throws std::logic_error naming the ball
   void watch(int i, double t_event, bool needs_collisions);  // the stall watchdog, before event i
   [[noreturn]] void ride_stalled(int i, Side side, double hop);  // kRideHops hops in a row

@@ -63,6 +63,8 @@ double PiecewiseLaw::next_hit(double z, double vz, double t, double horizon, Sid
   // No root lies beyond the time the ball's line leaves the band the wall sweeps.
   const double envelope = envelope_horizon(z, vz, t, side);
   if (envelope == kInf) return kInf;
+  // Past this the ball's line is out of the wall's reach (the slack beyond is for rounding).
+  const double reach_end = std::min(horizon, envelope_horizon(z, vz, t, side, false));
   horizon = std::min(horizon, envelope);
   const bool lower = side == Side::Lower;
   const int n = static_cast<int>(pieces_.size());
@@ -75,7 +77,7 @@ double PiecewiseLaw::next_hit(double z, double vz, double t, double horizon, Sid
   // gets out of the band first (then the envelope's horizon comes sooner). None found by then
   // with the horizon later: the clock could not resolve the wall's motion there.
   const double last = entry + period_ * (1.0 + 1e-6);
-  const bool must = horizon > last;
+  const bool must = reach_end > last;
   horizon = std::min(horizon, last);
   double ta = std::max(t, entry - period_);
   const double f = phase(ta);

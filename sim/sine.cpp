@@ -27,6 +27,8 @@ double Sine::phase(double t) const {
 double Sine::next_hit(double z, double vz, double t, double horizon, Side side) const {
   const double envelope = envelope_horizon(z, vz, t, side);
   if (envelope == kInf) return kInf;
+  // Past this the ball's line is out of the wall's reach (the slack beyond is for rounding).
+  const double reach_end = std::min(horizon, envelope_horizon(z, vz, t, side, false));
   horizon = std::min(horizon, envelope);
   const bool lower = side == Side::Lower;
   const double a = b_ * omega_ * omega_;  // bound on |g''|
@@ -73,7 +75,7 @@ double Sine::next_hit(double z, double vz, double t, double horizon, Side side) 
       u += s;
     }
     if (u > span) {
-      if (horizon > last) unresolvable(t + u, u);
+      if (reach_end > last) unresolvable(t + u, u);
       return kInf;
     }
     if (u == before) {

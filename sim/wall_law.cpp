@@ -14,10 +14,12 @@ double WallLaw::resolution(double z) const {
          (std::abs(z) + reach() + std::max(std::abs(contact_.lo), std::abs(contact_.hi)));
 }
 
-double WallLaw::envelope_horizon(double z, double vz, double t, Side side) const {
+double WallLaw::envelope_horizon(double z, double vz, double t, Side side, bool slack) const {
   // The band is widened by the heights' resolution: a graze on its edge (a slow ball overtaken
-  // at the wall's turning point) may round to just beyond it.
-  const double r = reach() + resolution(z);
+  // at the wall's turning point) may round to just beyond it. And by kBandSlack: a ball left just
+  // beyond the wall by the clock's rounding (a contact 1e8 periods ahead, where a tick moves a
+  // fast wall by 1e-9) is still met, at once, where the wall comes back at it.
+  const double r = reach() + std::max(resolution(z), slack ? kBandSlack : 0.0);
   // Work along the outward normal of the wall: positive d means into the cell.
   const bool lower = side == Side::Lower;
   const double plane = lower ? contact_.lo : contact_.hi;

@@ -46,6 +46,20 @@ TEST(WallSearch, ASlowBallOvertakenAtApogeeIsMet) {
   EXPECT_NEAR(law.phase(hit), 0.5, 1e-3);  // at apogee
 }
 
+TEST(WallSearch, ABallLeftJustBeyondARisingWallIsMetWhereTheWallComesBack) {
+  // Soak scene 921 of seed 2: a contact 4e7 periods ahead, where a clock tick moves the
+  // saw-tooth's fast leg by 1e-9, left a ball 2.5e-10 beyond the upper wall, riding up with it.
+  // The wall comes back at the kink (phase alpha): the ball must be met there, not let through.
+  const WallContact wc{0.5, 2.001 - 0.5};
+  const double period = 621.8614414810528, alpha = 0.999999;
+  const sim::Sawtooth law(wc, 5.0025e-07, period, alpha, 0.01);
+  const double t = 0.00038352236151695251;  // just after perigee, on the rising leg
+  const double z = law.offset(t) + wc.hi + 2.5e-10, vz = law.speed(t) - 3.2e-21;
+  const double hit = law.next_hit(z, vz, t, kInf, Side::Upper);
+  ASSERT_NE(hit, kInf);
+  EXPECT_NEAR(hit, alpha * period, 1e-6 * period);
+}
+
 TEST(WallSearch, EveryClosingBallInsideIsMetBeforeItLeavesTheBand) {
   sim::Rng rng(test::seed(247));
   int drawn = 0, met = 0;

@@ -92,11 +92,14 @@ TEST(StatsPhysics, SymmetricDriveIsMirrorSymmetric) {
   const auto& tx = r.profiles.at("Tx");
   const auto& ty = r.profiles.at("Ty");
   const int bins = tp.cols;
+  // 177 checks of block errors from 40 blocks: 5 errors is the t39 1.25e-5 point, 2e-3 over them
+  // (4 errors, 5% over them, failed seed 16 of 20 at 4.97 errors in the heap's bin 23).
+  const double kZ = 5.0;
   for (int c = 0; c < bins; ++c) {
     const int m = bins - 1 - c;  // the bin at L - z
-    EXPECT_LT(std::abs(tp.at(kWhole, c) - tm.at(kWhole, m)), 4 * combined(tp.err(kWhole, c), tm.err(kWhole, m))) << c;
-    EXPECT_LT(std::abs(fp.at(kWhole, c) + fm.at(kWhole, m)), 4 * combined(fp.err(kWhole, c), fm.err(kWhole, m))) << c;
-    EXPECT_LT(std::abs(tx.at(kWhole, c) - ty.at(kWhole, c)), 4 * combined(tx.err(kWhole, c), ty.err(kWhole, c))) << c;
+    EXPECT_LT(std::abs(tp.at(kWhole, c) - tm.at(kWhole, m)), kZ * combined(tp.err(kWhole, c), tm.err(kWhole, m))) << c;
+    EXPECT_LT(std::abs(fp.at(kWhole, c) + fm.at(kWhole, m)), kZ * combined(fp.err(kWhole, c), fm.err(kWhole, m))) << c;
+    EXPECT_LT(std::abs(tx.at(kWhole, c) - ty.at(kWhole, c)), kZ * combined(tx.err(kWhole, c), ty.err(kWhole, c))) << c;
   }
   // p(Vx | z) symmetric: its odd moments vanish within the spread of the 4 windows. The mean over
   // the spread's standard error is a Student t with 3 degrees of freedom, whose tails are heavy:

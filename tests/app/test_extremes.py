@@ -64,8 +64,11 @@ class Stopped(unittest.TestCase):
                          "--set", "gas.wall_rest_speed=1e-300")
             self.assertEqual(r.returncode, 1, r.stderr)
             line = r.stderr.strip().splitlines()[-1]
-            for words in ("stopped during the run", "Zeno cascade", "at the lower wall", "gas.wall_rest_speed = 1e-300"):
+            for words in ("stopped during the run", "lower wall", "gas.wall_rest_speed = 1e-300"):
                 self.assertIn(words, line)
+            # A guard of 1e-300 sets every hop, so the ride stop may come first (it does in the
+            # clang build, not in the g++ one): either names the wall and the key.
+            self.assertTrue("Zeno cascade" in line or "hops too often" in line, line)
             self.assertEqual(sum("error" in l for l in r.stderr.splitlines()), 1, r.stderr)
             # What was computed so far: the partial file with its checkpoint, finite and inside.
             self.assertEqual(sorted(os.listdir(tmp)), ["sine.partial.h5"])

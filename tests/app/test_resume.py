@@ -202,7 +202,14 @@ class Resume(unittest.TestCase):
             with h5py.File(path, "r") as f:  # opens, as it is after the kill
                 serials = sorted(int(n[1:]) for n in f["checkpoint"])
                 self.assertTrue(1 <= len(serials) <= 2, serials)
-                self.assertEqual(f["checkpoint/s%d/run.serial" % serials[-1]][0], serials[-1])
+                # The newest is whole, or, killed as HDF5 flushed it (its link written, its data
+                # not), the one before is, and --resume reads that one (app/checkpoints.cpp).
+                def whole(serial):
+                    try:
+                        return f["checkpoint/s%d/run.serial" % serial][0] == serial
+                    except (KeyError, OSError):
+                        return False
+                self.assertTrue(whole(serials[-1]) or (len(serials) == 2 and whole(serials[0])), serials)
 
     def test_killed_at_several_points_resumes_bit_identically(self):
         # Markers in the progress lines: during the warm-up, early, middle and late in each

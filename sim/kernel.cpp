@@ -232,20 +232,7 @@ void Kernel::watch(int i, double t_event, bool needs_collisions) {
   if (++since_collision_ >= kNoCollisionEvents && needs_collisions) stalled(Stall::Kind::NoCollisions, i);
 }
 
-void Kernel::ride_stalled(int i, Side side, double hop) {
-  Stall s;
-  s.kind = Stall::Kind::Ride;
-  s.time = time();
-  s.period = law_->period();
-  s.hop = hop;
-  s.events = kRideHops;
-  s.ball = i;
-  s.wall = static_cast<int>(side);
-  s.total_collisions = collisions_;
-  throw StallError(s);
-}
-
-void Kernel::stalled(Stall::Kind kind, int i) {
+void Kernel::stalled(Stall::Kind kind, int i, double hop) {
   Stall s;
   s.kind = kind;
   s.time = time();
@@ -253,6 +240,8 @@ void Kernel::stalled(Stall::Kind kind, int i) {
   if (kind == Stall::Kind::Zeno) {
     s.events = streak_, s.span = now_ - streak_start_;
     s.collisions = streak_collisions_, s.wall_hits = streak_walls_;
+  } else if (kind == Stall::Kind::Ride) {
+    s.events = kRideHops, s.period = law_->period(), s.hop = hop;
   } else {
     s.events = since_collision_;
   }
@@ -346,7 +335,7 @@ void Kernel::wall_event(int i, const Candidate& c) {
     const int32_t sign = side == Side::Lower ? 1 : -1;
     const bool flew = since > kRideFlight * law_->period();
     ride = !flew && ride_[i] * sign > 0 ? ride_[i] : 0;  // a ride on this wall goes on
-    check_inside(i, b.r);
+    check_inside(i, b.r, law_->offset(now_));
     law_->apply(b.v, now_, side, rng_);
     streak_walls_ += streak_ > 0;
     // The resting-contact guard (moving walls only): leave at least at wall_rest_speed.
@@ -357,7 +346,8 @@ void Kernel::wall_event(int i, const Candidate& c) {
         b.v.z() = side == Side::Lower ? w + gas_.wall_rest_speed : w - gas_.wall_rest_speed;
         ++counters_.wall_guard;
         ride += sign;
-        if (ride * sign >= static_cast<int32_t>(kRideHops)) ride_stalled(i, side, since);
+        // Its wall is the candidate's, still in cand_[i] (the next is predicted below).
+        if (ride * sign >= static_cast<int32_t>(kRideHops)) stalled(Stall::Kind::Ride, i, since);
       }
     }
     if (wall_observer_) wall_observer_(i, side, time(), b.v);
@@ -392,17 +382,18 @@ void Kernel::emit(Subscription& s) {
 
 Frame Kernel::frame() {
   const int n = size();
+  const double s = law_->offset(now_);
   frame_r_.resize(n);
   frame_v_.resize(n);
   for (int i = 0; i < n; ++i) {
     frame_r_[i] = position_now(i);
     frame_v_[i] = balls_[i].v;
-    check_inside(i, frame_r_[i]);
+    check_inside(i, frame_r_[i], s);
   }
   Frame f;
   f.time = time();
   f.phase = law_->phase(now_);
-  f.wall_offset = law_->offset(now_);
+  f.wall_offset = s;
   f.wall_speed = law_->speed(now_);
   f.collisions = collisions_;
   f.wall_events = wall_events_;
@@ -454,16 +445,17 @@ double Kernel::min_pair_distance() {
   return best;
 }
 
-void Kernel::check_inside(int i, const Vec3& r) const {
+void Kernel::check_inside(int i, const Vec3& r, double s) const {
   // Always on: a wall search that missed its contact lets a ball through the wall.
-  bool inside = law_->contains(r.z(), now_, kInsideTol);
+  const WallContact& wc = law_->contact();
+  bool inside = r.z() >= s + wc.lo - kInsideTol && r.z() <= s + wc.hi + kInsideTol;
   for (int a = 0; a < 2; ++a)
     inside = inside && r[a] >= 0.5 - kInsideTol && r[a] <= gas_.box[a] - 0.5 + kInsideTol;
   if (inside) return;
   char text[200];
   std::snprintf(text, sizeof text,
                 "ball %d is outside the cell at t = %.17g: (%.17g, %.17g, %.17g), wall offset %.17g",
-                i, time(), r.x(), r.y(), r.z(), law_->offset(now_));
+                i, time(), r.x(), r.y(), r.z(), s);
   throw std::logic_error(text);
 }
 

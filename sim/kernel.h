@@ -152,10 +152,10 @@ class Kernel {
   void update_schedule();    // the next frame due by time, and by collisions, over all subscribers
   void validate_restored();  // throws std::runtime_error for a state the kernel cannot be in
   void rebase(double t);  // shifts every local time so that t falls within the first period
-  void check_inside(int i, const Vec3& r) const;  // throws std::logic_error naming the ball
+  // Throws std::logic_error naming ball i if r is outside the cell, the wall offset being s.
+  void check_inside(int i, const Vec3& r, double s) const;
   void watch(int i, double t_event, bool needs_collisions);  // the stall watchdog, before event i
-  [[noreturn]] void ride_stalled(int i, Side side, double hop);  // kRideHops hops in a row
-  [[noreturn]] void stalled(Stall::Kind kind, int i);
+  [[noreturn]] void stalled(Stall::Kind kind, int i, double hop = 0.0);  // hop: a ride's last
 
   GasParams gas_;
   std::unique_ptr<WallLaw> law_;

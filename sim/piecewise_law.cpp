@@ -61,11 +61,11 @@ double PiecewiseLaw::into_piece(double t_hit, int k, double t_piece, double len)
 
 double PiecewiseLaw::next_hit(double z, double vz, double t, double horizon, Side side) const {
   // No root lies beyond the time the ball's line leaves the band the wall sweeps.
-  const double envelope = envelope_horizon(z, vz, t, side);
-  if (envelope == kInf) return kInf;
-  // Past this the ball's line is out of the wall's reach (the slack beyond is for rounding).
-  const double reach_end = std::min(horizon, envelope_horizon(z, vz, t, side, false));
-  horizon = std::min(horizon, envelope);
+  const Envelope band = envelope(z, vz, t, side);
+  if (band.search == kInf) return kInf;
+  // Past reach_end the ball's line is out of the wall's reach (the slack beyond is for rounding).
+  const double reach_end = std::min(horizon, band.reach_end);
+  horizon = std::min(horizon, band.search);
   const bool lower = side == Side::Lower;
   const int n = static_cast<int>(pieces_.size());
   // No root before the ball's line enters the band the wall sweeps: the pieces are walked from a

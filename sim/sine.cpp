@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <numbers>
 #include <stdexcept>
 
@@ -25,11 +24,11 @@ double Sine::phase(double t) const {
 }
 
 double Sine::next_hit(double z, double vz, double t, double horizon, Side side) const {
-  const double envelope = envelope_horizon(z, vz, t, side);
-  if (envelope == kInf) return kInf;
-  // Past this the ball's line is out of the wall's reach (the slack beyond is for rounding).
-  const double reach_end = std::min(horizon, envelope_horizon(z, vz, t, side, false));
-  horizon = std::min(horizon, envelope);
+  const Envelope band = envelope(z, vz, t, side);
+  if (band.search == kInf) return kInf;
+  // Past reach_end the ball's line is out of the wall's reach (the slack beyond is for rounding).
+  const double reach_end = std::min(horizon, band.reach_end);
+  horizon = std::min(horizon, band.search);
   const bool lower = side == Side::Lower;
   const double a = b_ * omega_ * omega_;  // bound on |g''|
   // The gap and its rate at time t + u.
@@ -57,9 +56,7 @@ double Sine::next_hit(double z, double vz, double t, double horizon, Side side) 
     g = std::max(0.0, gap(u, &rate));
   }
   // The gap cannot be resolved below a few ulps of the heights it is computed from.
-  const double floor = 8.0 * std::numeric_limits<double>::epsilon() *
-                       (std::abs(z) + b_ + std::max(std::abs(contact_.lo), std::abs(contact_.hi)));
-  const double tol = std::max(tolerance_, floor);
+  const double tol = std::max(tolerance_, resolution(z));
   for (int step = 0; step < 1000000; ++step) {
     if (g <= tol && rate < 0.0) return t + u;
     // First zero of the lower bound g + rate s - a s^2 / 2: no root before it. Closing (rate < 0),

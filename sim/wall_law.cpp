@@ -14,24 +14,26 @@ double WallLaw::resolution(double z) const {
          (std::abs(z) + reach() + std::max(std::abs(contact_.lo), std::abs(contact_.hi)));
 }
 
-double WallLaw::envelope_horizon(double z, double vz, double t, Side side, bool slack) const {
+WallLaw::Envelope WallLaw::envelope(double z, double vz, double t, Side side) const {
   // The band is widened by the heights' resolution: a graze on its edge (a slow ball overtaken
-  // at the wall's turning point) may round to just beyond it. And by kBandSlack: a ball left just
-  // beyond the wall by the clock's rounding (a contact 1e8 periods ahead, where a tick moves a
-  // fast wall by 1e-9) is still met, at once, where the wall comes back at it.
-  const double r = reach() + std::max(resolution(z), slack ? kBandSlack : 0.0);
+  // at the wall's turning point) may round to just beyond it. The search's also by kBandSlack: a
+  // ball left just beyond the wall by the clock's rounding (a contact 1e8 periods ahead, where a
+  // tick moves a fast wall by 1e-9) is still met, at once, where the wall comes back at it.
+  const double rounding = resolution(z);
+  const double tight = reach() + rounding, wide = reach() + std::max(rounding, kBandSlack);
   // Work along the outward normal of the wall: positive d means into the cell.
   const bool lower = side == Side::Lower;
   const double plane = lower ? contact_.lo : contact_.hi;
   const double d = lower ? z - plane : plane - z;  // distance to the rest plane
   const double u = lower ? vz : -vz;               // speed away from the wall
   const double margin = 1e-9 * period();
-  if (u > 0.0) {
-    if (d > r) return kInf;  // moving away and already beyond the wall's reach
-    return t + (r - d) / u + margin;
-  }
-  if (u < 0.0) return t + (d + r) / -u + margin;
-  return d > r ? kInf : t + period() + margin;
+  // When the line leaves the band of half-width r around the rest plane.
+  auto leaves = [&](double r) {
+    if (u > 0.0) return d > r ? kInf : t + (r - d) / u + margin;  // beyond the reach, moving away: never
+    if (u < 0.0) return t + (d + r) / -u + margin;
+    return d > r ? kInf : t + period() + margin;
+  };
+  return {leaves(wide), leaves(tight)};
 }
 
 void WallLaw::unresolvable(double t, double ahead) const {

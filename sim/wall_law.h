@@ -11,12 +11,12 @@
 
 namespace sim {
 
-// The part of the cell geometry a wall law needs: ball centres touch the lower wall at
-// z = s(t) + lo and the upper wall at z = s(t) + hi.
 // How far beyond the band a wall sweeps a ball may be left by rounding and still be sought and met
 // (the kernel's inside check allows the same, kInsideTol).
 inline constexpr double kBandSlack = 1e-6;
 
+// The part of the cell geometry a wall law needs: ball centres touch the lower wall at
+// z = s(t) + lo and the upper wall at z = s(t) + hi.
 struct WallContact {
   double lo = 0.5;
   double hi = 59.5;
@@ -61,11 +61,13 @@ class WallLaw {
   // The resolution of the heights near the walls for a ball at z: a gap below it is rounding.
   double resolution(double z) const;
   // Latest time after t by which a ball moving on a straight line must have met the given wall if
-  // it meets it at all: when the line leaves the band the wall's contact plane sweeps. kInf if it
-  // never meets it; t + one period if it stays in the band.
-  // With slack, the band is widened by kBandSlack too: the search's horizon; without, the time
-  // the ball's line leaves the band the wall reaches (to the heights' resolution).
-  double envelope_horizon(double z, double vz, double t, Side side, bool slack = true) const;
+  // it meets it at all: when the line leaves the band the wall's contact plane sweeps (to the
+  // heights' resolution), reach_end. kInf if it never meets it; t + one period if it stays in the
+  // band. search: the same for the band widened by kBandSlack, the search's horizon.
+  struct Envelope {
+    double search, reach_end;
+  };
+  Envelope envelope(double z, double vz, double t, Side side) const;
   // Earliest time at or after t at which the ball's line enters that band (t if it is inside): no
   // contact comes before. kInf if it is beyond the band and not closing. A search for the root
   // starts there, not period by period across the distance a slow ball has to come.

@@ -27,8 +27,16 @@ find_package(Threads REQUIRED)
 
 enable_testing()
 
+# The version, said once (project() above): vibrobox/version.h, generated.
+configure_file(cmake/version.h.in ${PROJECT_BINARY_DIR}/generated/vibrobox/version.h @ONLY)
+add_library(vibrobox_version INTERFACE)
+target_include_directories(vibrobox_version INTERFACE ${PROJECT_BINARY_DIR}/generated)
+
+# The layers, each a library, each including only those listed before it (README, "The code").
 add_subdirectory(sim)
 add_subdirectory(render)
+add_subdirectory(io)
 add_subdirectory(app)
 add_subdirectory(bench)
+add_subdirectory(cli)
 add_subdirectory(tests)

@@ -8,4 +8,4 @@ add_library(vibrobox_bench STATIC
   bench_render.cpp
   bench_tradeoff.cpp
 )
-target_link_libraries(vibrobox_bench PUBLIC vibrobox_app)
+target_link_libraries(vibrobox_bench PUBLIC vibrobox_run)

@@ -14,9 +14,11 @@
 #include "bench/bench.h"
 #include "sim/checkpoint.h"
 #include "sim/drive.h"
-#include "sim/h5md.h"
+#include "io/checkpoint_file.h"
+#include "io/h5md.h"
 #include "sim/kernel.h"
 #include "sim/stats.h"
+#include "vibrobox/version.h"
 
 namespace bench {
 namespace {
@@ -51,7 +53,7 @@ sim::Kernel paper_kernel() {
   return sim::Kernel(paper_gas(), sim::make_wall_law(drive, 60.0));
 }
 
-sim::H5mdHeader header(int n) { return {"0.1.0", "name = \"bench\"\n", {}, {20.0, 20.0, 60.0}, n, true}; }
+io::H5mdHeader header(int n) { return {vibrobox::kVersion, "name = \"bench\"\n", {}, {20.0, 20.0, 60.0}, n, true}; }
 
 void print(std::ostream& out, const char* name, double value, const char* unit) {
   char line[160];
@@ -66,18 +68,18 @@ void checkpoint_at(std::ostream& out, sim::Kernel& k, sim::StatsAccumulator& sta
   for (int r = 0; r < 5; ++r) {
     const auto t0 = Clock::now();
     {
-      sim::H5mdWriter w(path, header(k.size()), true);
+      io::H5mdWriter w(path, header(k.size()), true);
       sim::Checkpoint fresh;  // saving is part of the cost
       k.save(fresh, "kernel.");
       stats.save(fresh, "stats.");
-      fresh.write(w.file(), "s1");
-      sim::h5::flush(w.file());
+      io::write_checkpoint(w.file(), "s1", fresh);
+      h5::flush(w.file());
     }
     write.push_back(ms_since(t0));
     const auto t1 = Clock::now();
     {
-      sim::h5::Handle f = sim::h5::open_file(path);
-      const sim::Checkpoint back = sim::Checkpoint::read(f.id(), "s1");
+      h5::Handle f = h5::open_file(path);
+      const sim::Checkpoint back = io::read_checkpoint(f.id(), "s1");
       sim::Kernel fresh = paper_kernel();
       sim::StatsAccumulator fresh_stats(stats.config());
       fresh.subscribe(sim::SamplingRule::collisions(120), [&](const sim::Frame& f) { fresh_stats.add(f); });
@@ -106,7 +108,7 @@ double ms_per_frame(sim::Kernel& k, bool crash_safe) {
     const sim::Frame f = k.frame();
     const auto t0 = Clock::now();
     {
-      sim::H5mdWriter w(path, header(k.size()), crash_safe);
+      io::H5mdWriter w(path, header(k.size()), crash_safe);
       for (int i = 0; i < frames; ++i) w.write(f);
       w.close();
     }

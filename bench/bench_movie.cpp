@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <vector>
 
-#include "app/pipeline.h"
+#include "app/run/pipeline.h"
 #include "bench/bench.h"
 
 namespace bench {

@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <vector>
 
-#include "app/figures.h"
+#include "app/products/figures.h"
 #include "bench/bench.h"
 #include "sim/kernel.h"
 

@@ -36,4 +36,4 @@ add_library(vibrobox_render STATIC
 )
 target_include_directories(vibrobox_render PUBLIC ${PROJECT_SOURCE_DIR}
                            PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(vibrobox_render PUBLIC Eigen3::Eigen PkgConfig::CAIRO PkgConfig::FFMPEG PNG::PNG ${CMAKE_DL_LIBS})
+target_link_libraries(vibrobox_render PUBLIC Eigen3::Eigen vibrobox_version PkgConfig::CAIRO PkgConfig::FFMPEG PNG::PNG ${CMAKE_DL_LIBS})

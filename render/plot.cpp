@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "render/gl_functions.h"
+#include "vibrobox/version.h"
 
 namespace render {
 namespace {
@@ -328,7 +329,7 @@ void save_figure(const Figure& f, const std::string& path, const std::string& fo
     cairo_surface_flush(surface);
     try {
       write_png_cairo(path, cairo_image_surface_get_data(surface), f.width, f.height,
-                      cairo_image_surface_get_stride(surface), {{"Software", "vibrobox 0.1.0"}}, 1);
+                      cairo_image_surface_get_stride(surface), {{"Software", vibrobox::kSoftware}}, 1);
     } catch (...) {
       cairo_surface_destroy(surface);
       throw;

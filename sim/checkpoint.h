@@ -1,9 +1,7 @@
 // A checkpoint: the state needed to continue a run exactly, as named flat arrays of doubles and
 // of 64-bit integers (the kernel, the statistics, the app's own progress each add theirs under a
-// prefix). Stored as a group of datasets in the data file; values are kept bit for bit.
+// prefix). Values are kept bit for bit; io/checkpoint_file.h stores them in the data file.
 #pragma once
-
-#include <hdf5.h>
 
 #include <cstdint>
 #include <map>
@@ -31,9 +29,9 @@ class Checkpoint {
   int64_t integer(const std::string& key) const { return ints(key, 1)[0]; }
   bool has(const std::string& key) const { return reals_.count(key) || ints_.count(key); }
 
-  // Into (and from) a group of the given name under loc, a dataset per key.
-  void write(hid_t loc, const std::string& group) const;
-  static Checkpoint read(hid_t loc, const std::string& group);
+  // Every array, by key: what a store writes.
+  const std::map<std::string, std::vector<double>>& real_arrays() const { return reals_; }
+  const std::map<std::string, std::vector<int64_t>>& int_arrays() const { return ints_; }
 
   bool operator==(const Checkpoint&) const = default;
 

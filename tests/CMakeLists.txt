@@ -3,8 +3,8 @@ add_executable(vibrobox_tests
   render/test_plot.cpp
   render/test_camera.cpp
   render/test_renderer.cpp
-  app/test_figures.cpp
-  app/test_scene.cpp
+  app/products/test_figures.cpp
+  app/scene/test_scene.cpp
   sim/test_checkpoint.cpp
   sim/test_convergence.cpp
   sim/test_convergence_physics.cpp
@@ -23,22 +23,25 @@ add_executable(vibrobox_tests
   sim/test_wall_laws.cpp
   sim/test_wall_search.cpp
 )
-target_link_libraries(vibrobox_tests PRIVATE vibrobox_app GTest::gtest_main)
+target_link_libraries(vibrobox_tests PRIVATE vibrobox_run vibrobox_study GTest::gtest_main)
 target_compile_definitions(vibrobox_tests PRIVATE VIBROBOX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 include(GoogleTest)
 # Each test bounded by CTest (the kernel guards are tested to finish, never timed).
 gtest_discover_tests(vibrobox_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
 # Tests written in Python run on Debian's interpreter, which has h5py and MDAnalysis.
-foreach(name cli extremes h5md hostile outputs resume sweep)
+foreach(path cli/test_cli cli/test_extremes io/test_h5md cli/test_hostile app/run/test_outputs
+             app/run/test_resume app/study/test_sweep)
+  get_filename_component(file ${path} NAME)
+  string(REPLACE "test_" "" name ${file})
   add_test(NAME python.${name}
-           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/app/test_${name}.py -v)
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/${path}.py -v)
   set_tests_properties(python.${name} PROPERTIES TIMEOUT 300
     ENVIRONMENT "VIBROBOX=$<TARGET_FILE:vibrobox>;SOURCE=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1")
 endforeach()
 
 # Sweeps through a real one-node Slurm that the test starts and stops (tests/slurm/cluster.py).
-add_test(NAME python.slurm COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/app/test_slurm.py -v)
+add_test(NAME python.slurm COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/app/study/test_slurm.py -v)
 set_tests_properties(python.slurm PROPERTIES TIMEOUT 600 LABELS slurm
   ENVIRONMENT "VIBROBOX=$<TARGET_FILE:vibrobox>;SOURCE=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1")
 
@@ -46,7 +49,7 @@ set_tests_properties(python.slurm PROPERTIES TIMEOUT 600 LABELS slurm
 # what libFuzzer derives from it, for a bounded number of runs.
 if(VIBROBOX_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   add_executable(fuzz_scene fuzz/fuzz_scene.cpp)
-  target_link_libraries(fuzz_scene PRIVATE vibrobox_app)
+  target_link_libraries(fuzz_scene PRIVATE vibrobox_scene)
   target_compile_options(fuzz_scene PRIVATE -fsanitize=fuzzer)
   target_link_options(fuzz_scene PRIVATE -fsanitize=fuzzer)
   add_test(NAME fuzz.scene

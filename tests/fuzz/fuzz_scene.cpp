@@ -5,8 +5,8 @@
 #include <cstdint>
 #include <string>
 
-#include "app/param_reader.h"
-#include "app/scene.h"
+#include "app/scene/param_reader.h"
+#include "app/scene/scene.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);

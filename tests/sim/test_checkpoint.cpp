@@ -13,7 +13,8 @@
 
 #include "sim/checkpoint.h"
 #include "sim/drive.h"
-#include "sim/hdf5.h"
+#include "io/checkpoint_file.h"
+#include "io/hdf5.h"
 #include "sim/kernel.h"
 #include "sim/stats.h"
 
@@ -98,13 +99,13 @@ TEST_P(CheckpointResume, ContinuesBitForBitThroughAnHdf5File) {
   const std::string path =
       (std::filesystem::temp_directory_path() / ("vibrobox-ckpt-" + law + ".h5")).string();
   {
-    sim::h5::Handle f = sim::h5::create_file(path);
-    saved.write(f.id(), "checkpoint");
+    h5::Handle f = h5::create_file(path);
+    io::write_checkpoint(f.id(), "checkpoint", saved);
   }
   sim::Checkpoint loaded;
   {
-    sim::h5::Handle f = sim::h5::open_file(path);
-    loaded = sim::Checkpoint::read(f.id(), "checkpoint");
+    h5::Handle f = h5::open_file(path);
+    loaded = io::read_checkpoint(f.id(), "checkpoint");
   }
   std::filesystem::remove(path);
   EXPECT_TRUE(loaded == saved);

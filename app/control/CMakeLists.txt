@@ -1,0 +1,7 @@
+# Running kernels so that every run ends: bounded chunks between looks at the stop signal, stall
+# messages naming the scene key; the log and progress lines on stderr.
+add_library(vibrobox_control STATIC
+  progress.cpp
+  run_control.cpp
+)
+target_link_libraries(vibrobox_control PUBLIC vibrobox_scene)

@@ -1,0 +1,69 @@
+#include "app/products/picture.h"
+
+#include <cmath>
+#include <cstdio>
+
+#include "app/scene/text.h"
+
+namespace app {
+
+CellState state_of(const sim::Frame& f, const sim::WallLaw& law) {
+  CellState c;
+  c.r = f.positions, c.v = f.velocities;
+  c.time = f.time, c.phase = f.phase, c.offset = f.wall_offset;
+  // The drive's phase is that of the absolute time: look a little ahead along it.
+  const double T = law.period();
+  const double local = f.time - std::floor(f.time / T) * T;
+  c.direction = law.offset(local + 0.01 * T) - f.wall_offset;
+  return c;
+}
+
+render::Picture picture_of(const Scene& scene, const ImageSpec& look,
+                           const std::vector<sim::Kernel*>& kernels,
+                           const std::vector<CellState>& cells, const std::string& moment) {
+  render::Picture p;
+  p.width = look.width, p.height = look.height, p.samples = look.samples;
+  p.camera = look.camera;
+  p.style.color_by = look.color;
+  p.style.color_range = look.color_range;
+  p.style.lighting = look.lighting;
+  p.style.labels = look.labels;
+  p.style.legend = look.legend;
+  p.style.legend_title = look.color == "vz" ? "V_z" : "|V|";
+  for (size_t i = 0; i < cells.size(); ++i) {
+    const CellState& c = cells[i];
+    render::CellView v;
+    v.box = scene.cells[i].gas.box;
+    v.wall_offset = c.offset;
+    v.wall_speed = c.direction;
+    v.reach = kernels[i]->law().reach();
+    v.positions = c.r;
+    v.velocities = c.v;
+    v.label = scene.cells[i].label;
+    p.cells.push_back(v);
+  }
+  if (look.overlay && !cells.empty()) {
+    const CellScene& c0 = scene.cells[0];
+    const CellState& k0 = cells[0];
+    p.text.push_back("t = " + fmt("%.2f", k0.time) + "   phase " + fmt("%.2f", k0.phase) +
+                     (moment.empty() || moment[0] == 't' ? "" : " (" + moment + ")"));
+    p.text.push_back("e = " + fmt("%g", c0.gas.e) + "   " + c0.drive.law + "   V_e = " +
+                     fmt("%g", c0.drive.v_scale()));
+    // The phase indicator: the drive over one period, a dot at the present.
+    const sim::WallLaw& law = kernels[0]->law();
+    const double reach = law.reach() > 0 ? law.reach() : 1.0;
+    for (int k = 0; k <= 64; ++k) p.drive_curve.push_back(law.offset(k / 64.0 * law.period()) / reach);
+    p.phase = k0.phase;
+  }
+  return p;
+}
+
+render::Picture picture_of(const Scene& scene, const ImageSpec& look,
+                           const std::vector<sim::Kernel*>& kernels,
+                           const std::vector<sim::Frame>& frames, const std::string& moment) {
+  std::vector<CellState> cells;
+  for (size_t i = 0; i < frames.size(); ++i) cells.push_back(state_of(frames[i], kernels[i]->law()));
+  return picture_of(scene, look, kernels, cells, moment);
+}
+
+}  // namespace app

@@ -1,0 +1,103 @@
+#include "app/products/summary.h"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include "io/data_file.h"
+#include "io/stats_tables.h"
+
+namespace app {
+namespace {
+
+std::string fmt(double x) {
+  char buf[32];
+  if (std::isnan(x)) return "    -";
+  std::snprintf(buf, sizeof buf, "%7.3f", x);
+  return buf;
+}
+
+}  // namespace
+
+std::string pdf_overflow_line(const sim::StatsResult& r) {
+  const char* names[3] = {"vz", "vx", "vy"};
+  double worst = 0;
+  int comp = 0, at = 0;
+  for (int c = 0; c < 3; ++c) {
+    const sim::PdfTable& p = r.pdf[c];
+    for (int k = 0; k < p.positions && p.rows > 0; ++k)
+      if (p.overflow_fraction(p.rows - 1, k) > worst)
+        worst = p.overflow_fraction(p.rows - 1, k), comp = c, at = k;
+  }
+  if (worst == 0) return "";
+  const sim::PdfTable& p = r.pdf[comp];
+  const double vmax = p.v.back() + (p.v[1] - p.v[0]) / 2;
+  char line[256];
+  std::snprintf(
+      line, sizeof line,
+      "pdfs: %.3g%% of the balls at z = %g have |%s| beyond %g (counted in /stats/pdf_%s/overflow; "
+      "stats.pdf_vmax widens the range)",
+      100 * worst, p.z[at], names[comp], vmax, names[comp]);
+  return line;
+}
+
+void print_stats_summary(const std::string& path, std::ostream& out) {
+  h5::Handle file = io::open_data_file(path);
+  io::StatsMeta meta;
+  sim::StatsResult r;
+  try {
+    r = io::read_stats(file.id(), &meta);
+  } catch (const std::exception& e) {
+    throw std::runtime_error(path + ": " + e.what());
+  }
+  const int bins = static_cast<int>(r.z.size());
+  if (bins < 3) throw std::runtime_error(path + ": /stats has fewer than 3 bins");
+  // The bins next to each wall and the centre.
+  const int where[3] = {0, bins / 2, bins - 1};
+  const char* label[3] = {"lower wall", "centre", "upper wall"};
+  char line[256];
+  std::snprintf(line, sizeof line, "%s: %llu snapshots (sampling: %s, velocities: %s frame), V_e = %g\n",
+                path.c_str(), static_cast<unsigned long long>(r.samples), meta.sampling.c_str(),
+                meta.frame.c_str(), meta.v_e);
+  out << line;
+  const auto& np = r.profiles.at("N_plus");
+  const auto& nm = r.profiles.at("N_minus");
+  const auto& tp = r.profiles.at("T_plus");
+  const auto& tm = r.profiles.at("T_minus");
+  const int rows = np.rows;
+  for (int w = 0; w < rows; ++w) {
+    const bool whole = w == rows - 1;
+    if (whole)
+      std::snprintf(line, sizeof line, "whole run:\n");
+    else if (w + 1 < static_cast<int>(r.window_edges.size()))
+      std::snprintf(line, sizeof line, "window %d (t = %.6g to %.6g):\n", w + 1, r.window_edges[w],
+                    r.window_edges[w + 1]);
+    else
+      std::snprintf(line, sizeof line, "window %d:\n", w + 1);
+    out << line;
+    for (int k = 0; k < 3; ++k) {
+      const int c = where[k];
+      std::snprintf(line, sizeof line, "  %-10s z = %5.1f  N+ %s  N- %s  T+ %s  T- %s\n", label[k],
+                    r.z[c], fmt(np.at(w, c)).c_str(), fmt(nm.at(w, c)).c_str(),
+                    fmt(tp.at(w, c)).c_str(), fmt(tm.at(w, c)).c_str());
+      out << line;
+    }
+  }
+  // The verdict the file holds (the same one the run's log and a sweep's manifest give).
+  if (!r.verdict_known) {
+    std::snprintf(line, sizeof line,
+                  "convergence: %.3g (last two windows only: a file of an older vibrobox)\n"
+                  "steady: unknown (the file holds no verdict; run it again to get one)\n",
+                  r.convergence);
+    out << line;
+  } else {
+    std::snprintf(line, sizeof line,
+                  "convergence: %.3g (the largest, over n, T+ and T-, of the RMS over bins of the "
+                  "%d windows' scatter and trend against their errors)\n",
+                  r.convergence, rows - 1);
+    out << line << sim::describe(r.verdict, r.criteria) << "\n";
+  }
+  if (const std::string overflow = pdf_overflow_line(r); !overflow.empty()) out << overflow << "\n";
+}
+
+}  // namespace app

@@ -1,0 +1,130 @@
+#include "app/products/thumbs.h"
+
+#include "app/scene/text.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+#include "io/data_file.h"
+#include "io/output_file.h"
+#include "app/products/picture.h"
+#include "app/scene/kernel_setup.h"
+#include "render/renderer.h"
+#include "io/hdf5.h"
+#include "vibrobox/version.h"
+
+namespace app {
+namespace {
+
+
+ImageSpec thumb_look(const ThumbOptions& o) {
+  ImageSpec look;
+  look.width = o.width, look.height = o.height;
+  look.camera.preset = "side";
+  look.labels = look.legend = look.overlay = false;
+  return look;
+}
+
+// A scene: warm up every cell, run to the next asked phase, draw.
+render::Image scene_thumb(const std::string& path, render::Renderer& renderer, const ThumbOptions& o,
+                          render::TextChunks& text) {
+  const Scene scene = load_scene(path);
+  std::vector<sim::Kernel> kernels;
+  std::vector<sim::Kernel*> ptrs;
+  kernels.reserve(scene.cells.size());
+  double t0 = 0;
+  for (const CellScene& c : scene.cells) {
+    kernels.push_back(make_kernel(c));
+    kernels.back().run({c.run.warmup});
+    t0 = std::max(t0, kernels.back().time());
+  }
+  const sim::WallLaw& law = kernels[0].law();
+  const double phase = o.phase == "apogee" ? law.apogee_phase() : 0.0;
+  double t = (std::floor(t0 / law.period()) + phase) * law.period();
+  if (t < t0) t += law.period();
+  std::vector<sim::Frame> frames;
+  for (auto& k : kernels) {
+    k.run({UINT64_MAX, t - k.time()});
+    ptrs.push_back(&k);
+  }
+  for (auto& k : kernels) frames.push_back(k.frame());
+  // The moment shown, as the images of a run say it (cell 1's).
+  text.push_back({"time", fmt("%.17g", frames[0].time)});
+  text.push_back({"phase", fmt("%.17g", frames[0].phase)});
+  ImageSpec look = thumb_look(o);
+  if (scene.cells.size() > 1) look.camera.preset = "front";  // cells side by side, z up
+  return renderer.render(picture_of(scene, look, ptrs, frames, o.phase));
+}
+
+// A data file: its last snapshot, drawn where the cell was then.
+render::Image data_thumb(const std::string& path, render::Renderer& renderer, const ThumbOptions& o) {
+  h5::Handle f = io::open_data_file(path);
+  std::vector<hsize_t> shape;
+  const auto r = h5::read_record(f.id(), "/particles/all/position/value", -1, &shape);
+  if (shape.size() != 2 || shape[1] != 3) throw std::runtime_error("positions are not [N][3]");
+  const auto v = h5::read_record(f.id(), "/particles/all/velocity/value", -1, &shape);
+  if (v.size() != r.size()) throw std::runtime_error("velocities do not match positions");
+  const auto offset = h5::read_record(f.id(), "/observables/wall_offset/value", -1, nullptr);
+  const auto edges = h5::read_record(f.id(), "/particles/all/box/edges/value", -1, nullptr);
+  if (offset.size() != 1 || edges.size() != 3) throw std::runtime_error("wall offset or box edges malformed");
+  for (double x : r)
+    if (!std::isfinite(x)) throw std::runtime_error("positions hold NaN or infinite values");
+  h5::Handle params = h5::open_group(f.id(), "parameters");
+  double reach = 0.0;
+  const std::string law = h5::read_string_attribute(params.id(), "drive.law");
+  if (law != "static" && law != "thermal") reach = h5::read_double_attribute(params.id(), "drive.amplitude");
+  std::vector<sim::Vec3> pos(r.size() / 3), vel(v.size() / 3);
+  for (size_t i = 0; i < pos.size(); ++i) {
+    pos[i] = sim::Vec3(r[3 * i], r[3 * i + 1], r[3 * i + 2]);
+    vel[i] = sim::Vec3(v[3 * i], v[3 * i + 1], v[3 * i + 2]);
+  }
+  const ImageSpec look = thumb_look(o);
+  render::Picture p;
+  p.width = look.width, p.height = look.height;
+  p.camera = look.camera;
+  p.style.labels = p.style.legend = false;
+  render::CellView c;
+  c.box = Eigen::Vector3d(edges[0], edges[1], edges[2]);
+  c.wall_offset = offset[0];
+  c.reach = reach;
+  c.positions = pos;
+  c.velocities = vel;
+  p.cells.push_back(c);
+  return renderer.render(p);
+}
+
+}  // namespace
+
+int make_thumbnails(const std::vector<std::string>& inputs, const ThumbOptions& o) {
+  std::filesystem::create_directories(o.out_dir);
+  auto context = render::make_context();
+  render::Renderer renderer(*context);
+  int failed = 0;
+  const auto start = std::chrono::steady_clock::now();
+  for (const auto& input : inputs) {
+    const std::filesystem::path in(input);
+    try {
+      const auto target = o.out_dir / (in.stem().string() + ".png");
+      io::OutputFile file(target, o.force);
+      render::TextChunks text = {{"Software", vibrobox::kSoftware}, {"source", input}};
+      const render::Image img =
+          in.extension() == ".toml" ? scene_thumb(input, renderer, o, text) : data_thumb(input, renderer, o);
+      render::write_png(file.temp_path().string(), img, text, 1);
+      file.commit();
+    } catch (const std::exception& e) {
+      ++failed;
+      const std::string what = e.what();
+      std::fprintf(stderr, "vibrobox thumbs: %s (skipped)\n",
+                   (what.rfind(input, 0) == 0 ? what : input + ": " + what).c_str());
+    }
+  }
+  if (!o.quiet) {
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::fprintf(stderr, "vibrobox thumbs: %zu of %zu written to %s in %.2f s\n", inputs.size() - failed,
+                 inputs.size(), o.out_dir.c_str(), s);
+  }
+  return failed ? 1 : 0;
+}
+
+}  // namespace app

@@ -1,0 +1,450 @@
+#include "app/run/pipeline.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <functional>
+#include <memory>
+#include <optional>
+
+#include <unistd.h>
+
+#include "app/run/cell_run.h"
+#include "app/scene/kernel_setup.h"
+#include "app/run/checkpoints.h"
+#include "io/data_file.h"
+#include "app/products/figures.h"
+#include "app/products/images.h"
+#include "app/products/movies.h"
+#include "io/output_file.h"
+#include "app/control/progress.h"
+#include "app/run/resources.h"
+#include "app/run/resume.h"
+#include "app/control/run_control.h"
+#include "app/products/summary.h"
+#include "app/scene/text.h"
+#include "io/h5md.h"
+#include "io/stats_tables.h"
+#include "vibrobox/version.h"
+
+namespace app {
+namespace {
+
+std::atomic<bool> interrupted{false};
+std::atomic<int> stop_signal{0};
+
+extern "C" void on_stop_signal(int sig) {
+  stop_signal = sig;
+  interrupted = true;
+}
+
+// Ctrl-C (SIGINT) and SIGTERM (what Slurm sends at a job's time limit, before SIGKILL) stop the
+// run between two chunks of work (kChunkWork: well under a second), with a checkpoint; the previous handlers come back at the end.
+struct StopSignalGuard {
+  void (*previous_int)(int);
+  void (*previous_term)(int);
+  StopSignalGuard()
+      : previous_int(std::signal(SIGINT, on_stop_signal)), previous_term(std::signal(SIGTERM, on_stop_signal)) {
+    interrupted = false;
+    stop_signal = 0;
+  }
+  ~StopSignalGuard() {
+    std::signal(SIGINT, previous_int);
+    std::signal(SIGTERM, previous_term);
+  }
+};
+
+// The exit code of a run stopped by a signal: 128 + its number (130 for Ctrl-C, 143 for SIGTERM).
+int stopped_code() { return 128 + (stop_signal ? stop_signal.load() : SIGINT); }
+
+constexpr uint64_t kMaxChunk = 1 << 20;  // collisions between two convergence checks at most
+
+sim::SamplingRule snapshot_rule(const RunSettings& run) {
+  return run.sampling == "time" ? sim::SamplingRule::time(*run.snapshot_dt)
+                                : sim::SamplingRule::collisions(run.snapshot_every);
+}
+
+
+std::string cell_tag(const Scene& scene, size_t i) {
+  return scene.cells.size() > 1 ? " (cell " + std::to_string(i + 1) + ")" : "";
+}
+
+void warm_up(CellRun& c, const std::string& tag, bool quiet) {
+  const uint64_t target = c.spec.run.warmup;
+  if (target == 0) return;
+  Progress p("warm-up" + tag, static_cast<double>(target), quiet);
+  const uint64_t chunk = std::clamp<uint64_t>(target / 100, 1, kMaxChunk);
+  while (c.kernel.collisions() < target && !interrupted) {
+    c.kernel.run({std::min(chunk, target - c.kernel.collisions()), sim::kInf, kChunkWork});
+    p.update(static_cast<double>(c.kernel.collisions()));
+  }
+  p.finish();
+}
+
+// Whether a frame belongs to the run proper: a movie or an image may run the gas on past its end
+// (its collisions after the warm-up, its time), and those frames are not the run's.
+bool in_run(const CellRun& c, const sim::Frame& f) {
+  const RunSettings& run = c.spec.run;
+  if (c.finished) return false;
+  if (run.collisions > 0 && f.collisions > c.start_collisions + run.collisions) return false;
+  return !run.time || f.time - c.start_time <= *run.time;
+}
+
+// The data file (resumable when checkpointed) and the statistics, as frame subscribers in a
+// fixed order. The file is opened by open_writer, before the first frame.
+void attach_outputs(CellRun& c, const Scene& scene, const std::filesystem::path& dir, const std::string& stem,
+                    const RunOptions& options, bool checkpointed, bool resume) {
+  if (!scene.data.trajectory && !scene.data.stats) return;
+  const std::filesystem::path path = dir / (stem + ".h5");
+  c.data_file = checkpointed ? io::OutputFile::resumable(path, dir / (stem + ".partial.h5"), options.force, resume)
+                             : std::make_unique<io::OutputFile>(path, options.force);
+  // The parameters of this cell, flattened as for a scene of one cell, and the whole scene.
+  Scene single = scene;
+  single.cells = {c.spec};
+  single.gas = c.spec.gas, single.drive = c.spec.drive, single.run = c.spec.run;
+  single.multi_cell = false;
+  c.header = {std::string(vibrobox::kVersion), scene.resolved_toml(), single.flattened(), c.spec.gas.box, c.spec.gas.n,
+              scene.data.trajectory};
+  c.kernel.subscribe(snapshot_rule(c.spec.run), [&c](const sim::Frame& f) {
+    if (in_run(c, f)) c.writer->write(f);
+  });
+  if (!scene.data.stats) return;
+  c.stats = std::make_unique<sim::StatsAccumulator>(stats_config(c.spec));
+  sim::StatsAccumulator* acc = c.stats.get();
+  c.kernel.subscribe(snapshot_rule(c.spec.run), [&c, acc](const sim::Frame& f) {
+    if (in_run(c, f)) acc->add(f);
+  });
+  const int k = scene.stats.phase_bins;
+  for (int j = 0; j < k; ++j)
+    c.kernel.subscribe(sim::SamplingRule::at_phase((j + 0.5) / k),
+                       [&c, acc](const sim::Frame& f) {
+                         if (in_run(c, f)) acc->add_phase(f);
+                       });
+}
+
+// The run proper: stop on collisions or on time, whichever the scene names first, or once
+// steady (sim::ConvergenceWatch, checked after each chunk). Returns false when interrupted.
+bool run_cell(CellRun& c, const std::string& tag, bool quiet, const std::function<void()>& after_chunk) {
+  const RunSettings& run = c.spec.run;
+  sim::Kernel& k = c.kernel;
+  const uint64_t c0 = c.start_collisions;  // counted from the end of the warm-up
+  const double t0 = c.start_time;
+  const bool on_time = run.collisions == 0;
+  Progress p("run" + tag, on_time ? *run.time : static_cast<double>(run.collisions), quiet);
+  // Chunks: 1/200 of the run, at most kMaxChunk collisions and kChunkWork of kernel work (a stop
+  // signal waits for the end of one); checkpoints fall between them, so resumed runs cut the same
+  // chunks.
+  const uint64_t chunk = std::clamp<uint64_t>(run.collisions / 200, 1, kMaxChunk);
+  const double dt_chunk = run.time ? *run.time / 200 : sim::kInf;
+  bool converged = false, time_up = false;
+  std::optional<sim::ConvergenceWatch> watch;
+  if (run.until_converged && c.stats) watch.emplace(*c.stats, c.stats->config().convergence);
+  while (!interrupted && !time_up) {
+    const uint64_t done_c = k.collisions() - c0;
+    const double done_t = k.time() - t0;
+    if (!on_time && done_c >= run.collisions) break;
+    if (run.time && done_t >= *run.time) break;
+    sim::StopRule stop;
+    stop.collisions = on_time ? UINT64_MAX : std::min(chunk, run.collisions - done_c);
+    if (run.time) stop.time = std::min(dt_chunk, *run.time - done_t);
+    stop.work = kChunkWork;
+    const double before = k.time();
+    const bool last = run.time && stop.time == *run.time - done_t;
+    const bool timed_out = k.run(stop) == sim::RunEnd::Time;
+    // The kernel ran to the time asked: when that was all the run had left, the run is over, even
+    // where the remainder is below the clock's rounding (k.time() then stays short of the end).
+    time_up = timed_out && last;
+    // A clock so far from 0 that a chunk's time does not move it: the run would never end.
+    if (timed_out && !last && k.time() == before)
+      throw std::runtime_error("stopped during the run" + tag + ": the clock is at t = " + fmt("%g", before) +
+                               ", where steps of run.time / 200 = " + fmt("%g", stop.time) +
+                               " are below its resolution (the warm-up or a very cold gas, gas.T_init = " +
+                               fmt("%g", c.spec.gas.t_init) + ", took that long): run on collisions, or warm the gas");
+    p.update(on_time ? k.time() - t0 : static_cast<double>(k.collisions() - c0));
+    if (watch && watch->steady()) {
+      log(quiet, "vibrobox: converged" + tag + " (" +
+                     sim::describe(watch->last(), c.stats->config().convergence) + ")");
+      converged = true;  // done, even if a stop signal came during this chunk
+      break;
+    }
+    after_chunk();
+  }
+  if (interrupted && !converged) return false;
+  p.finish();
+  return true;
+}
+
+// Opens the data file: a new one, or (resume) the partial file cut back to the checkpoint's
+// frames; only after the checkpoint was restored, so that a refused one leaves the file as it is.
+void open_writer(CellRun& c, bool checkpointed, const sim::Checkpoint* resume_from) {
+  if (!c.data_file) return;
+  const std::string file = c.data_file->temp_path().string();
+  if (!resume_from) {
+    c.writer = std::make_unique<io::H5mdWriter>(file, c.header, checkpointed);
+    return;
+  }
+  try {
+    const auto frames = static_cast<uint64_t>(resume_from->integer("cell.frames"));
+    c.writer = std::make_unique<io::H5mdWriter>(file, c.header, io::H5mdWriter::Resume{frames});
+  } catch (const std::exception& e) {
+    throw std::runtime_error("cannot resume from " + file + ": " + e.what());
+  }
+}
+
+void finish_outputs(CellRun& c, const Scene& scene, bool quiet, bool checkpointed) {
+  if (c.writer && checkpointed) {
+    // The data file written anew from the partial one, without the checkpoints' leftovers: the
+    // same bytes as a run without checkpoints. The partial file stays until it is in place.
+    const uint64_t frames = c.writer->frames();
+    c.writer->close();
+    c.final_file = std::make_unique<io::OutputFile>(c.data_file->final_path(), true);
+    c.writer = std::make_unique<io::H5mdWriter>(c.final_file->temp_path().string(), c.header, false);
+    c.writer->copy_frames(c.data_file->temp_path().string(), frames);
+  }
+  if (c.stats) {
+    const sim::StatsResult result = c.stats->result();
+    io::write_stats(c.writer->file(), result, {c.spec.drive.v_scale(), c.spec.run.sampling, scene.stats.frame});
+    log(quiet, "vibrobox: statistics from " + std::to_string(result.samples) + " snapshots; " +
+                   sim::describe(result.verdict, result.criteria));
+    if (const std::string overflow = pdf_overflow_line(result); !overflow.empty())
+      log(quiet, "vibrobox: " + overflow);
+  }
+  const sim::KernelCounters& counts = c.kernel.counters();
+  if (c.writer) {
+    // What the run did, and how often the guards acted (not a per-frame observable).
+    h5::Handle g = h5::create_group(c.writer->file(), "run");
+    h5::write_attribute(g.id(), "collisions", static_cast<int64_t>(c.kernel.collisions()));
+    h5::write_attribute(g.id(), "wall_events", static_cast<int64_t>(c.kernel.wall_events()));
+    h5::write_attribute(g.id(), "time", c.kernel.time());
+    h5::write_attribute(g.id(), "tc_elastic", static_cast<int64_t>(counts.tc_elastic));
+    h5::write_attribute(g.id(), "wall_guard", static_cast<int64_t>(counts.wall_guard));
+    c.writer->close();
+  }
+  log(quiet, "vibrobox: " + std::to_string(c.kernel.collisions()) + " collisions, " +
+                 std::to_string(c.kernel.wall_events()) + " wall events, t = " +
+                 std::to_string(c.kernel.time()) + "; TC model made " + std::to_string(counts.tc_elastic) +
+                 " collisions elastic (tc = " + std::to_string(c.spec.gas.tc) + "), the resting-contact guard acted " +
+                 std::to_string(counts.wall_guard) + " times");
+}
+
+// The scene's figures, from the data files just written: a figure of one run for each cell, a
+// comparison of two runs from cells 1 and 2.
+void make_plots(const Scene& scene, const std::vector<std::filesystem::path>& data_files,
+                const std::filesystem::path& dir, const RunOptions& options) {
+  if (scene.plots.empty()) return;
+  std::vector<RunData> runs;
+  for (const auto& path : data_files) runs.push_back(read_run_data(path.string()));
+  for (const PlotSpec& p : scene.plots) {
+    std::vector<std::pair<std::string, std::vector<RunData>>> outputs;
+    if (figure_inputs(p.figure) == 2) {
+      outputs.emplace_back(p.name, std::vector<RunData>{runs[0], runs[1]});
+    } else {
+      for (size_t i = 0; i < runs.size(); ++i)
+        outputs.emplace_back(p.name + (runs.size() > 1 ? "-cell" + std::to_string(i + 1) : ""),
+                             std::vector<RunData>{runs[i]});
+    }
+    for (const auto& [stem, inputs] : outputs) {
+      io::OutputFile file(dir / (stem + "." + p.format), options.force);
+      const render::Figure fig = make_figure(p.figure, inputs);
+      warn_if_empty(fig, stem);
+      render::save_figure(fig, file.temp_path().string(), p.format);
+      file.commit();
+      log(options.quiet, "vibrobox: wrote " + file.final_path().string());
+    }
+  }
+}
+
+uint64_t total_collisions(const std::vector<std::unique_ptr<CellRun>>& cells) {
+  uint64_t n = 0;
+  for (const auto& c : cells) n += c->kernel.collisions();
+  return n;
+}
+
+}  // namespace
+
+int run_scene(const Scene& scene, const RunOptions& options) {
+  const std::filesystem::path dir =
+      options.out_dir.empty() ? std::filesystem::path("out") / scene.name : options.out_dir;
+  std::filesystem::create_directories(dir);
+  check_resources(scene, dir);
+  StopSignalGuard guard;
+  const bool quiet = options.quiet;
+  const bool keeps_data = scene.data.trajectory || scene.data.stats;
+  const bool checkpointed = keeps_data && scene.checkpoint.enabled();
+
+  std::vector<std::unique_ptr<CellRun>> cells;
+  for (size_t i = 0; i < scene.cells.size(); ++i) {
+    const CellScene& spec = scene.cells[i];
+    try {
+      cells.push_back(std::make_unique<CellRun>(CellRun{spec, make_kernel(spec), nullptr, {}, nullptr, nullptr, nullptr}));
+    } catch (const sim::StallError& e) {  // the first predictions (a wall law's Resolution stall)
+      throw std::runtime_error("stopped as the gas was set up" + cell_tag(scene, i) + ": " +
+                               stall_message(e, spec, false) + " (nothing was recorded yet)");
+    }
+    log(quiet, "vibrobox: " + scene.name + cell_tag(scene, i) + ": N = " + std::to_string(spec.gas.n) +
+                   ", e = " + std::to_string(spec.gas.e) + ", drive " + spec.drive.law +
+                   ", V_e = " + std::to_string(spec.drive.v_scale()));
+  }
+  for (const std::string& w : scene.warnings) log(quiet, "vibrobox: warning: " + w);
+  if (!keeps_data)
+    log(quiet, "vibrobox: data.trajectory and data.stats are false: no data file");
+  else if (!scene.data.trajectory)
+    log(quiet, "vibrobox: data.trajectory = false: positions and velocities not stored");
+  if (!scene.data.stats) log(quiet, "vibrobox: data.stats = false: no statistics accumulated");
+  if (scene.images.empty() && scene.movies.empty())
+    log(quiet, "vibrobox: no [[image]] or [[movie]]: no OpenGL context created");
+
+  RunProgress progress;
+  std::vector<sim::Checkpoint> restored;
+  if (options.resume) {
+    bool finished = false;
+    restored = plan_resume(scene, dir, checkpointed, progress, quiet, finished);
+    if (finished) {
+      std::vector<std::filesystem::path> data_files;
+      for (size_t i = 0; i < cells.size(); ++i) data_files.push_back(dir / (cell_stem(scene, i) + ".h5"));
+      RunOptions again = options;
+      again.force = true;  // the run's own figures, if it had begun them
+      make_plots(scene, data_files, dir, again);
+      return 0;
+    }
+  }
+  const bool resuming = !restored.empty();
+  // A resumed run writes its outputs over those it finds: they are its own (or the same again).
+  RunOptions outputs = options;
+  outputs.force = options.force || resuming;
+  if (!resuming) {
+    // Warm up every cell; the run proper, the images and the movies begin at the end.
+    for (size_t i = 0; i < cells.size(); ++i) {
+      try {
+        warm_up(*cells[i], cell_tag(scene, i), quiet);
+      } catch (const sim::StallError& e) {
+        throw std::runtime_error("stopped during the warm-up" + cell_tag(scene, i) + ": " +
+                                 stall_message(e, scene.cells[i], true) + " (nothing was recorded yet)");
+      }
+      cells[i]->start_collisions = cells[i]->kernel.collisions();
+      cells[i]->start_time = cells[i]->kernel.time();
+      progress.t0 = std::max(progress.t0, cells[i]->kernel.time());
+    }
+    if (interrupted) return stopped_code();
+  }
+  // The outputs and the image captures, attached as in the run a checkpoint comes from.
+  for (size_t i = 0; i < cells.size(); ++i)
+    attach_outputs(*cells[i], scene, dir, cell_stem(scene, i), outputs, checkpointed, resuming);
+  std::vector<sim::Kernel*> kernels;
+  for (auto& c : cells) kernels.push_back(&c->kernel);
+  ImageJobs images(scene, kernels, progress.t0, dir, outputs.force);
+  std::unique_ptr<Movies> movies;
+  if (progress.stage == RunProgress::kMovies && !scene.movies.empty())
+    movies = std::make_unique<Movies>(scene, kernels, progress.t0, dir, outputs.force, checkpointed);
+  if (resuming) {
+    for (size_t i = 0; i < cells.size(); ++i) {
+      try {
+        restore_cell(*cells[i], restored[i]);
+        images.restore(restored[i], i);
+        if (movies && i == 0) movies->restore(restored[i]);
+      } catch (const std::exception& e) {
+        throw std::runtime_error("cannot resume from " + cells[i]->data_file->temp_path().string() + ": " + e.what());
+      }
+    }
+  } else if (movies) {
+    movies->start_afresh();
+  }
+  for (size_t i = 0; i < cells.size(); ++i) open_writer(*cells[i], checkpointed, resuming ? &restored[i] : nullptr);
+
+  // Checkpoints: now (so that the partial files exist), at the scene's interval, when interrupted.
+  CheckpointClock clock(scene.checkpoint, total_collisions(cells));
+  auto checkpoint = [&]() {
+    if (!checkpointed) return;
+    ++progress.serial;
+    write_checkpoints(cells, progress, [&](sim::Checkpoint& c, size_t i) {
+      images.save(c, i);
+      if (movies) movies->save(c);
+    });
+    for (auto& c : cells) c->data_file->keep();
+    clock.reset(total_collisions(cells));
+  };
+  auto checkpoint_if_due = [&]() {
+    if (checkpointed && clock.due(total_collisions(cells))) checkpoint();
+  };
+  auto stopped = [&](const std::string& what) {
+    if (checkpointed) {
+      checkpoint();
+      log(quiet, "\nvibrobox: interrupted " + what + "; checkpoint " + std::to_string(progress.serial) + " in " +
+                     cells[0]->data_file->temp_path().string() + ": continue with `vibrobox run " + scene.file +
+                     " --resume` (and the same --out and --set)");
+    } else {
+      log(quiet, "\nvibrobox: interrupted " + what + "; no data file kept");
+    }
+    return stopped_code();
+  };
+  // A stall (sim/stall.h) keeps what was computed as an interruption does, then stops the run
+  // with one message: what happened, where, and the key that changes it.
+  auto stalled = [&](const sim::StallError& e, size_t i, const std::string& what) {
+    std::string kept = "no data file kept";
+    if (checkpointed) {
+      checkpoint();
+      kept = "what was computed so far is in " + cells[i]->data_file->temp_path().string() + " (checkpoint " +
+             std::to_string(progress.serial) + ")";
+    }
+    return std::runtime_error("stopped " + what + cell_tag(scene, i) + ": " + stall_message(e, scene.cells[i], false) +
+                              " (" + kept + ")");
+  };
+  if (!resuming) checkpoint();
+
+  if (movies) {
+    bool made = false;
+    try {
+      made = movies->make(interrupted, quiet, [&] { return clock.due(total_collisions(cells)); }, checkpoint);
+    } catch (const CellStallError& e) {
+      throw stalled(e, e.cell(), "while making the movies");
+    }
+    if (!made) return stopped("while making the movies");
+    progress.stage = RunProgress::kRun;
+    checkpoint();
+    movies->remove_segments();  // only now: until this checkpoint, a resume needs them
+    movies.reset();
+  } else {
+    progress.stage = RunProgress::kRun;
+    if (scene.movies.empty()) log(quiet, "vibrobox: no [[movie]]: no frames rendered or encoded");
+  }
+
+  for (size_t i = static_cast<size_t>(progress.cell); i < cells.size(); ++i) {
+    progress.cell = static_cast<int64_t>(i);
+    if (cells[i]->finished) continue;
+    bool done = false;
+    try {
+      done = run_cell(*cells[i], cell_tag(scene, i), quiet, checkpoint_if_due);
+    } catch (const sim::StallError& e) {
+      throw stalled(e, i, "during the run");
+    }
+    if (!done) return stopped("during the run");
+    cells[i]->finished = true;
+    checkpoint();
+  }
+  bool imaged = false;
+  try {
+    imaged = images.finish(kernels, quiet, interrupted);
+  } catch (const CellStallError& e) {
+    throw stalled(e, e.cell(), "while running on to an image's moment");
+  }
+  if (!imaged) return stopped("while running on to an image's moment");
+  // Every data file completed, then all put in place, then the partial files removed (a run
+  // killed in between is finished by --resume: see finish_completed).
+  for (auto& c : cells) finish_outputs(*c, scene, quiet, checkpointed);
+  std::vector<std::filesystem::path> data_files;
+  for (auto& c : cells)
+    if (c->data_file) {
+      (c->final_file ? c->final_file : c->data_file)->commit();
+      data_files.push_back(c->data_file->final_path());
+      log(quiet, "vibrobox: wrote " + data_files.back().string() + " (" + std::to_string(c->writer->frames()) +
+                     " frames)");
+    }
+  for (auto& c : cells)
+    if (c->final_file) std::filesystem::remove(c->data_file->temp_path());
+  make_plots(scene, data_files, dir, outputs);
+  return 0;
+}
+
+}  // namespace app

@@ -1,0 +1,23 @@
+// The scene pipeline: build the kernel from a scene, attach the outputs it asks for as frame
+// subscribers, run, and put every finished file in place.
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+#include "app/scene/scene.h"
+
+namespace app {
+
+struct RunOptions {
+  std::filesystem::path out_dir;  // empty: out/<scene name>
+  bool force = false;
+  bool quiet = false;
+  bool resume = false;  // continue from the partial data files' last checkpoint
+};
+
+// Runs the scene; returns the process exit code (0, or 128 + the signal when stopped by SIGINT
+// or SIGTERM: 130, 143).
+int run_scene(const Scene& scene, const RunOptions& options);
+
+}  // namespace app

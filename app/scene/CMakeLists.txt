@@ -1,0 +1,7 @@
+# Scenes: the TOML reader with its checks, the resolved scene, and what it makes of the simulator.
+add_library(vibrobox_scene STATIC
+  kernel_setup.cpp
+  param_reader.cpp
+  scene.cpp
+)
+target_link_libraries(vibrobox_scene PUBLIC vibrobox_sim vibrobox_io vibrobox_render tomlplusplus::tomlplusplus)

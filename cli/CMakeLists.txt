@@ -1,0 +1,7 @@
+# The `vibrobox` command: one function per subcommand, and main, which only dispatches.
+add_library(vibrobox_cli STATIC cli.cpp)
+target_link_libraries(vibrobox_cli PUBLIC vibrobox_run vibrobox_study vibrobox_bench CLI11::CLI11)
+
+add_executable(vibrobox main.cpp)
+target_link_libraries(vibrobox PRIVATE vibrobox_cli)
+set_target_properties(vibrobox PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -1,0 +1,190 @@
+// The paper's figures hold the data where the data put them: for fig4a the pdfs of the eight
+// Fig. 4a positions, whole run, in the paper's colour order; for fig4c T+ and T- of each window;
+// and the drawn curves pass through the plot area's image of their points. A figure without its
+// data says so instead of drawing an empty frame; a pdf that lost balls beyond its speed range
+// says how many in its legend, in the figures of the whole run and in each frame of the phase
+// animation.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+#include <memory>
+
+#include "app/products/figures.h"
+#include "app/products/summary.h"
+#include "render/plot.h"
+#include "sim/drive.h"
+#include "sim/kernel.h"
+#include "sim/stats.h"
+
+namespace {
+
+const std::vector<double> kFig4 = {1.0 / 30, 1.0 / 10, 1.0 / 6, 7.0 / 30, 3.0 / 10, 11.0 / 30, 13.0 / 30, 0.5};
+
+// ST Sym, N = 1200, e = 0.8: the paper's case, short, with pdfs at the Fig. 4a positions.
+app::RunData make_run(bool pdfs) {
+  sim::GasParams gas;
+  gas.seed = 3;
+  gas.e = 0.8;
+  sim::DriveParams drive;
+  sim::Kernel k(gas, sim::make_wall_law(drive, 60.0));
+  k.run({24000});
+  sim::StatsConfig c;
+  if (pdfs)
+    for (double f : kFig4) c.pdf_z.push_back(f * 60.0);
+  sim::StatsAccumulator acc(c);
+  k.subscribe(sim::SamplingRule::collisions(120), [&](const sim::Frame& f) { acc.add(f); });
+  k.run({60000});
+  app::RunData r;
+  r.title = "ST Sym, N = 1200, e = 0.8";
+  r.stats = acc.result();
+  r.meta.v_e = drive.v_scale();
+  r.drive = drive;
+  return r;
+}
+
+const app::RunData& paper_run() {
+  static const app::RunData r = make_run(true);
+  return r;
+}
+
+// Whether a pixel near (x, y) has the colour c (antialiased lines: a 5x5 neighbourhood).
+bool drawn_near(const render::Image& img, double x, double y, const render::Rgb& c) {
+  for (int dy = -2; dy <= 2; ++dy)
+    for (int dx = -2; dx <= 2; ++dx) {
+      const int px = static_cast<int>(std::lround(x)) + dx, py = static_cast<int>(std::lround(y)) + dy;
+      if (px < 0 || py < 0 || px >= img.width || py >= img.height) continue;
+      const uint8_t* p = img.pixel(px, py);
+      bool near = true;
+      for (int k = 0; k < 3; ++k) near &= std::abs(p[k] - std::lround(c[k] * 255)) <= 40;
+      if (near) return true;
+    }
+  return false;
+}
+
+// The fraction of a series' points (inside the axes) whose image shows the series' colour.
+double fraction_drawn(const render::Figure& f, const render::Image& img, const render::Series& s) {
+  const render::PlotArea a = render::plot_area(f, 0);
+  int inside = 0, drawn = 0;
+  for (size_t i = 0; i < s.x.size(); ++i) {
+    if (!std::isfinite(s.y[i]) || (a.ylog && s.y[i] <= 0)) continue;
+    const double x = a.map_x(s.x[i]), y = a.map_y(s.y[i]);
+    if (x < a.x0 + 3 || x > a.x1 - 3 || y < a.y0 + 3 || y > a.y1 - 3) continue;
+    ++inside;
+    drawn += drawn_near(img, x, y, s.color);
+  }
+  return inside ? double(drawn) / inside : 0.0;
+}
+
+TEST(Figures, Fig4aDrawsThePdfsOfTheEightPositionsInThePapersColours) {
+  const app::RunData& r = paper_run();
+  const render::Figure f = app::make_figure("fig4a", {r});
+  ASSERT_EQ(f.panels.size(), 1u);
+  const render::Panel& panel = f.panels[0];
+  EXPECT_TRUE(panel.y.log);
+  ASSERT_EQ(panel.series.size(), 8u);
+  // Red, blue, blue-green, black, grey, green, purple, yellow (PHYSICS.md).
+  const render::Rgb hues[] = {{0.85f, 0.10f, 0.10f}, {0.10f, 0.25f, 0.85f}, {0.00f, 0.60f, 0.60f},
+                              {0.00f, 0.00f, 0.00f}, {0.55f, 0.55f, 0.55f}, {0.10f, 0.60f, 0.10f},
+                              {0.55f, 0.10f, 0.65f}, {0.85f, 0.70f, 0.00f}};
+  const sim::PdfTable& pdf = r.stats.pdf[0];
+  for (int i = 0; i < 8; ++i) {
+    const render::Series& s = panel.series[i];
+    EXPECT_EQ(s.color, hues[i]) << i;
+    // Position i's pdf of the whole run (row 4), v in units of V_e.
+    int k = -1;
+    for (size_t j = 0; j < pdf.z.size(); ++j)
+      if (std::abs(pdf.z[j] - kFig4[i] * 60.0) < 0.6) k = static_cast<int>(j);
+    ASSERT_GE(k, 0);
+    ASSERT_EQ(s.y.size(), static_cast<size_t>(pdf.bins));
+    for (int b = 0; b < pdf.bins; ++b) {
+      EXPECT_DOUBLE_EQ(s.x[b], pdf.v[b] / r.meta.v_e);
+      EXPECT_DOUBLE_EQ(s.y[b], pdf.at(4, k, b) * r.meta.v_e);
+    }
+  }
+  // Drawn where the plot area maps the points: the last curve (on top) everywhere, the others
+  // mostly (later curves cover parts of them).
+  const render::Image img = render::rasterize(f);
+  EXPECT_GT(fraction_drawn(f, img, panel.series[7]), 0.9);
+  for (int i = 0; i < 7; ++i) EXPECT_GT(fraction_drawn(f, img, panel.series[i]), 0.3) << i;
+}
+
+TEST(Figures, Fig4cDrawsTPlusAndTMinusOfEachWindow) {
+  const app::RunData& r = paper_run();
+  const render::Figure f = app::make_figure("fig4c", {r});
+  const render::Panel& panel = f.panels.at(0);
+  ASSERT_EQ(panel.series.size(), 8u);
+  for (int sign = 0; sign < 2; ++sign)
+    for (int w = 0; w < 4; ++w) {
+      const render::Series& s = panel.series[sign * 4 + w];
+      const sim::Table& t = r.stats.pairs.at(sign == 0 ? "T_plus" : "T_minus");
+      ASSERT_EQ(s.y.size(), static_cast<size_t>(t.cols));
+      for (int c = 0; c < t.cols; ++c) {
+        EXPECT_DOUBLE_EQ(s.x[c], r.stats.z_pair[c]);
+        if (std::isfinite(t.at(w, c))) {
+          EXPECT_DOUBLE_EQ(s.y[c], t.at(w, c)) << sign << " " << w << " " << c;
+        }
+      }
+      EXPECT_EQ(s.dash.empty(), w == 0);  // window 1 solid, the others dashed
+    }
+  // T+ (red) and T- (blue) curves of window 1 drawn where their points map.
+  const render::Image img = render::rasterize(f);
+  EXPECT_GT(fraction_drawn(f, img, panel.series[0]), 0.3);
+  EXPECT_GT(fraction_drawn(f, img, panel.series[4]), 0.3);
+}
+
+TEST(Figures, APdfFigureWithoutPdfsSaysSo) {
+  const app::RunData r = make_run(false);
+  const render::Figure f = app::make_figure("fig4a", {r});
+  EXPECT_FALSE(render::has_data(f.panels.at(0)));
+  EXPECT_FALSE(f.panels[0].note.empty());
+}
+
+}  // namespace
+
+namespace {
+
+using sim::Vec3;
+
+// A run of 60 high with pdfs at L/30 = 2 and L/10 = 6: 3 balls at z = 2, one of them at 10 V_e.
+app::RunData run_with_a_fast_ball() {
+  sim::StatsConfig c;
+  c.pdf_z = {2.0, 6.0};
+  c.phase_bins = 2;
+  sim::StatsAccumulator acc(c);
+  const std::vector<Vec3> r = {Vec3(5, 5, 2.0), Vec3(6, 5, 2.1), Vec3(7, 5, 2.2), Vec3(5, 5, 6.0)};
+  const std::vector<Vec3> v = {Vec3(0, 0, 10.0), Vec3(0, 0, 1.0), Vec3(0, 0, -1.0),
+                               Vec3(0, 0, 0.5)};
+  for (int t = 0; t < 8; ++t) {
+    sim::Frame f;
+    f.time = t, f.phase = 0.1;
+    f.positions = r, f.velocities = v;
+    acc.add(f);
+    acc.add_phase(f);
+  }
+  app::RunData run;
+  run.stats = acc.result();
+  run.meta.v_e = 1.0;
+  run.title = "test";
+  return run;
+}
+
+TEST(Figures, APdfWithOverflowSaysSoInItsLegend) {
+  const app::RunData run = run_with_a_fast_ball();
+  const render::Figure f = app::make_figure("fig4a", {run});
+  ASSERT_EQ(f.panels.size(), 1u);
+  ASSERT_GE(f.panels[0].series.size(), 2u);
+  EXPECT_EQ(f.panels[0].series[0].label, "z = L/30 (33% beyond ±5 V_e)");
+  EXPECT_EQ(f.panels[0].series[1].label, "z = L/10");  // nothing lost there
+  const auto frames = app::make_animation("phase_pdf_vz", run);
+  ASSERT_EQ(frames.size(), 2u);
+  EXPECT_EQ(frames[0].panels[0].series.at(0).label, "z = L/30 (33% beyond ±5 V_e)");
+  EXPECT_EQ(frames[1].panels[0].series.at(0).label, "z = L/30");  // no frame in that phase bin
+  // The run's log and `vibrobox stats` name the worst position.
+  EXPECT_EQ(app::pdf_overflow_line(run.stats).rfind(
+                "pdfs: 33.3% of the balls at z = 2 have |vz| beyond 5", 0),
+            0u)
+      << app::pdf_overflow_line(run.stats);
+}
+
+}  // namespace

@@ -1,15 +1,19 @@
 #include "bench/bench.h"
 
+#include <stdexcept>
+
 namespace bench {
 
-int run(const std::string& what, std::ostream& out) {
-  if (what == "kernel") kernel(out);
-  if (what == "render") render(out);
-  if (what == "plot") plot(out);
-  if (what == "movie") movie(out);
-  if (what == "tradeoff") tradeoff(out);
-  if (what == "checkpoint") checkpoint(out);
-  return 0;
+const std::vector<Benchmark>& benchmarks() {
+  static const std::vector<Benchmark> all = {{"kernel", kernel}, {"render", render},         {"plot", plot},
+                                             {"movie", movie},   {"tradeoff", tradeoff}, {"checkpoint", checkpoint}};
+  return all;
+}
+
+const Benchmark& find(const std::string& name) {
+  for (const Benchmark& b : benchmarks())
+    if (name == b.name) return b;
+  throw std::invalid_argument("no benchmark " + name);
 }
 
 }  // namespace bench

@@ -3,11 +3,18 @@
 
 #include <ostream>
 #include <string>
+#include <vector>
 
 namespace bench {
 
-// Returns the exit code; unknown names are refused by the command line before this.
-int run(const std::string& what, std::ostream& out);
+// A benchmark by the name `vibrobox bench NAME` gives it: the one list of them.
+struct Benchmark {
+  const char* name;
+  void (*run)(std::ostream& out);
+};
+const std::vector<Benchmark>& benchmarks();
+// Throws std::invalid_argument for a name not in benchmarks().
+const Benchmark& find(const std::string& name);
 
 // Milliseconds per figure (fig4a alone, and the figure set of one case).
 void plot(std::ostream& out);

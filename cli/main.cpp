@@ -1,3 +1,35 @@
-#include "cli/cli.h"
+// `vibrobox`: parses the command line, runs the one subcommand asked for, and turns every error
+// into one message on stderr and an exit code (2: a scene error, 1: any other).
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <exception>
+#include <vector>
 
-int main(int argc, char** argv) { return app::main_cli(argc, argv); }
+#include "app/scene/param_reader.h"
+#include "cli/commands.h"
+#include "vibrobox/version.h"
+
+int main(int argc, char** argv) {
+  CLI::App root{"vibrobox: event-driven simulation and movies of vibrated granular gases"};
+  root.set_version_flag("--version", vibrobox::kSoftware);
+  root.require_subcommand(1);
+  const std::vector<cli::Command> commands = {cli::add_run(root),    cli::add_check(root), cli::add_plot(root),
+                                              cli::add_sweep(root),  cli::add_thumbs(root), cli::add_stats(root),
+                                              cli::add_bench(root)};
+  try {
+    root.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return root.exit(e);
+  }
+  try {
+    for (const cli::Command& c : commands)
+      if (*c.app) return c.run();
+  } catch (const app::SceneError& e) {
+    std::fprintf(stderr, "vibrobox: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "vibrobox: error: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

@@ -32,6 +32,24 @@ class Cli(unittest.TestCase):
             expected = open(path).readline()[len("# expect: "):].strip()
             self.assertIn(expected, r.stderr, path)
 
+    def test_version_is_the_projects_and_the_data_files(self):
+        # The one version (CMakeLists.txt's project()), printed, and written into data files.
+        import re
+        cmake = open(os.path.join(SOURCE, "CMakeLists.txt")).read()
+        version = re.search(r"project\(vibrobox VERSION ([0-9.]+)", cmake).group(1)
+        r = vibrobox("--version")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertEqual(r.stdout.strip(), "vibrobox " + version)
+        with tempfile.TemporaryDirectory() as d:
+            r = vibrobox("run", os.path.join(SOURCE, "scenes/default.toml"), "--out", d, "--quiet",
+                         "--set", "gas.N=20", "--set", "run.collisions=200", "--set", "run.warmup=0")
+            self.assertEqual(r.returncode, 0, r.stderr)
+            import h5py
+            with h5py.File(os.path.join(d, "default.h5"), "r") as f:
+                self.assertEqual(f["h5md/creator"].attrs["version"].decode()
+                                 if isinstance(f["h5md/creator"].attrs["version"], bytes)
+                                 else f["h5md/creator"].attrs["version"], version)
+
     def test_shipped_scenes_check(self):
         for path in glob.glob(os.path.join(SOURCE, "scenes/*.toml")):
             r = vibrobox("check", path)

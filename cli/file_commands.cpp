@@ -1,0 +1,63 @@
+// `vibrobox thumbs INPUT...` and `vibrobox stats FILE`.
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "app/products/summary.h"
+#include "app/products/thumbs.h"
+#include "cli/commands.h"
+
+namespace cli {
+namespace {
+
+struct ThumbArgs {
+  std::vector<std::string> inputs;
+  std::string size = "320x180", out_dir;
+  app::ThumbOptions options;
+};
+
+// --size WxH, each side in [16, 16384].
+void parse_size(const std::string& size, app::ThumbOptions& o) {
+  int w = 0, h = 0;
+  char x = 0, extra = 0;
+  if (std::sscanf(size.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || x != 'x' || w < 16 || h < 16 || w > 16384 ||
+      h > 16384)
+    throw std::runtime_error("--size " + size + ": expected WxH, each in [16, 16384], e.g. 320x180");
+  o.width = w, o.height = h;
+}
+
+int thumbs(const ThumbArgs& a) {
+  app::ThumbOptions o = a.options;
+  parse_size(a.size, o);
+  if (!a.out_dir.empty()) o.out_dir = a.out_dir;
+  return app::make_thumbnails(a.inputs, o);
+}
+
+}  // namespace
+
+Command add_thumbs(CLI::App& root) {
+  auto a = std::make_shared<ThumbArgs>();
+  CLI::App* c = root.add_subcommand("thumbs", "batch thumbnails of scenes or data files");
+  c->add_option("inputs", a->inputs, "scenes (.toml) or data files (.h5)")->required();
+  c->add_option("--size", a->size, "WxH (default 320x180)");
+  c->add_option("--out", a->out_dir, "output folder (default out/thumbs)");
+  c->add_option("--phase", a->options.phase, "scenes: perigee or apogee")->check(CLI::IsMember({"perigee", "apogee"}));
+  c->add_flag("--force", a->options.force, "overwrite existing thumbnails");
+  c->add_flag("--quiet", a->options.quiet, "no summary on stderr");
+  return {c, [a] { return thumbs(*a); }};
+}
+
+Command add_stats(CLI::App& root) {
+  auto path = std::make_shared<std::string>();
+  CLI::App* c = root.add_subcommand("stats", "summarise the statistics of a data file");
+  c->add_option("file", *path, "data file (.h5)")->required();
+  return {c, [path] {
+            app::print_stats_summary(*path, std::cout);
+            return 0;
+          }};
+}
+
+}  // namespace cli

@@ -1,0 +1,91 @@
+// `vibrobox plot FILE... --figure NAME`: a figure from data files, without simulating; the phase
+// animations as MP4.
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "app/products/figures.h"
+#include "cli/commands.h"
+#include "io/output_file.h"
+#include "render/video.h"
+
+namespace cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct PlotArgs {
+  std::vector<std::string> files;
+  std::string figure, format = "png", out_dir;
+  int cycles = 4, fps = 12;
+  bool force = false;
+};
+
+bool is_animated(const std::string& figure) {
+  const auto& names = app::animated_figure_names();
+  return std::find(names.begin(), names.end(), figure) != names.end();
+}
+
+// The folder the figure goes to (default: the first file's), made.
+fs::path out_dir(const PlotArgs& a) {
+  const fs::path dir = a.out_dir.empty() ? fs::path(a.files[0]).parent_path() : fs::path(a.out_dir);
+  if (!dir.empty()) fs::create_directories(dir);
+  return dir;
+}
+
+// The phase animation, its cycle repeated --cycles times.
+int plot_animation(const PlotArgs& a, const std::vector<app::RunData>& runs) {
+  if (runs.size() != 1) throw std::runtime_error("figure " + a.figure + " takes 1 data file");
+  const auto frames = app::make_animation(a.figure, runs[0]);
+  io::OutputFile file(out_dir(a) / (a.figure + ".mp4"), a.force);
+  render::VideoEncoder video(file.temp_path().string(), {frames[0].width, frames[0].height, a.fps, 20, "veryfast"});
+  for (int c = 0; c < a.cycles; ++c)
+    for (const auto& f : frames) video.add(render::rasterize(f));
+  video.finish();
+  file.commit();
+  std::printf("%s\n", file.final_path().string().c_str());
+  return 0;
+}
+
+int plot(const PlotArgs& a) {
+  std::vector<app::RunData> runs;
+  for (const auto& f : a.files) runs.push_back(app::read_run_data(f));
+  const bool animated = is_animated(a.figure);
+  if (animated != (a.format == "mp4"))
+    throw std::runtime_error(animated ? "figure " + a.figure + " is a movie: use --format mp4"
+                                      : "--format mp4 is for the phase animations (" +
+                                            app::animated_figure_names()[0] + ", " +
+                                            app::animated_figure_names()[1] + ")");
+  if (animated) return plot_animation(a, runs);
+  const render::Figure fig = app::make_figure(a.figure, runs);  // refuses unfit inputs first
+  app::warn_if_empty(fig, a.figure);
+  io::OutputFile file(out_dir(a) / (a.figure + "." + a.format), a.force);
+  render::save_figure(fig, file.temp_path().string(), a.format);
+  file.commit();
+  std::printf("%s\n", file.final_path().string().c_str());
+  return 0;
+}
+
+}  // namespace
+
+Command add_plot(CLI::App& root) {
+  auto a = std::make_shared<PlotArgs>();
+  CLI::App* c = root.add_subcommand("plot", "draw a figure from data files, without simulating");
+  c->add_option("files", a->files, "data files (.h5)")->required();
+  std::vector<std::string> all = app::figure_names();
+  for (const auto& n : app::animated_figure_names()) all.push_back(n);
+  c->add_option("--figure", a->figure, "figure name")->required()->check(CLI::IsMember(all));
+  c->add_option("--format", a->format, "png, pdf, svg; mp4 for the phase animations")
+      ->check(CLI::IsMember({"png", "pdf", "svg", "mp4"}));
+  c->add_option("--cycles", a->cycles, "mp4: drive cycles shown")->check(CLI::Range(1, 1000));
+  c->add_option("--fps", a->fps, "mp4: frames per second")->check(CLI::Range(1, 120));
+  c->add_option("--out", a->out_dir, "output folder (default: the first file's)");
+  c->add_flag("--force", a->force, "overwrite an existing figure");
+  return {c, [a] { return plot(*a); }};
+}
+
+}  // namespace cli

@@ -49,7 +49,7 @@ sim::GasParams paper_gas() {
 
 sim::Kernel paper_kernel() {
   sim::DriveParams drive;
-  drive.law = "sawtooth";
+  drive.law = sim::Law::Sawtooth;
   return sim::Kernel(paper_gas(), sim::make_wall_law(drive, 60.0));
 }
 

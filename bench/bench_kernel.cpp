@@ -30,7 +30,7 @@ double collisions_per_second(const Case& c, int repeats) {
   gas.e = c.e;
   gas.seed = 7;
   sim::DriveParams drive;
-  drive.law = c.law;
+  drive.law = sim::law_from_name(c.law);
   std::vector<double> rates;
   for (int r = 0; r < repeats; ++r) {
     sim::Kernel k(gas, sim::make_wall_law(drive, gas.box.z()));

@@ -96,7 +96,7 @@ double chi2_per_bin(const sim::PdfTable& a, const sim::PdfTable& b, int pos) {
 
 void sine_against_biparabola(std::ostream& out) {
   sim::DriveParams sine, bp;
-  sine.law = "sine", bp.law = "biparabolic";  // same b = 1 and T = 4 (V_e = 1)
+  sine.law = sim::Law::Sine, bp.law = sim::Law::Biparabolic;  // same b = 1 and T = 4 (V_e = 1)
   const Run a = simulate(sine, 1200, 500, false), b = simulate(bp, 1200, 500, false);
   line(out, "sine_N1200_rate", a.rate, "collisions/s");
   line(out, "bp_sym_N1200_rate", b.rate, "collisions/s");
@@ -113,7 +113,7 @@ void sine_against_biparabola(std::ostream& out) {
 void sine_tolerance(std::ostream& out) {
   for (double tol : {1e-6, 1e-9, 1e-12, 1e-15}) {
     sim::DriveParams d;
-    d.law = "sine";
+    d.law = sim::Law::Sine;
     d.sine_tolerance = tol;
     const Run r = simulate(d, 1200, 200, false);
     // Collision-time error on random wall hits, against bisection to machine precision.

@@ -40,7 +40,7 @@ int check(const std::string& path, const std::vector<std::string>& overrides) {
   const app::Scene scene = app::load_scene(path, overrides);
   for (const std::string& w : scene.warnings) std::fprintf(stderr, "vibrobox: warning: %s\n", w.c_str());
   std::printf("%s: ok (%s, N = %d, e = %g, drive %s, V_e = %g)\n", path.c_str(), scene.name.c_str(),
-              scene.gas.n, scene.gas.e, scene.drive.law.c_str(), scene.drive.v_scale());
+              scene.gas.n, scene.gas.e, sim::law_name(scene.drive.law).c_str(), scene.drive.v_scale());
   return 0;
 }
 

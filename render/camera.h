@@ -15,6 +15,8 @@ struct CameraSpec {
   Eigen::Vector3d eye{-80.0, 10.0, 30.0}, target{10.0, 10.0, 30.0}, up{0.0, 0.0, 1.0};
   double fov_deg = 30.0;     // vertical, perspective only
   double ortho_height = 0.0;  // explicit orthographic: view height in box units (0: fit)
+
+  bool operator==(const CameraSpec&) const = default;
 };
 
 struct Camera {

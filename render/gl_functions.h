@@ -4,15 +4,11 @@
 
 #include <GL/glcorearb.h>
 
-#include <stdexcept>
 #include <string>
 
-namespace render {
+#include "render/render_error.h"
 
-class RenderError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+namespace render {
 
 #define VIBROBOX_GL_FUNCTIONS(X)                                                              \
   X(PFNGLGETSTRINGPROC, GetString)                                                            \

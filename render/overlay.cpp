@@ -2,6 +2,8 @@
 
 #include <cairo.h>
 
+#include "render/cairo_handle.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -20,16 +22,19 @@ void swap_red_blue(Image& img, int y0, int y1) {
 void draw_band(Image& img, const Picture& p, int y0, int y1, void (*draw)(cairo_t*, const Picture&)) {
   if (y1 <= y0) return;
   swap_red_blue(img, y0, y1);
-  cairo_surface_t* surface = cairo_image_surface_create_for_data(
-      img.rgba.data() + static_cast<size_t>(y0) * img.width * 4, CAIRO_FORMAT_RGB24, img.width, y1 - y0,
-      img.width * 4);
-  cairo_t* cr = cairo_create(surface);
-  cairo_translate(cr, 0, -y0);
-  cairo_set_antialias(cr, CAIRO_ANTIALIAS_GRAY);
-  draw(cr, p);
-  cairo_destroy(cr);
-  cairo_surface_flush(surface);
-  cairo_surface_destroy(surface);
+  {
+    CairoSurface surface(cairo_image_surface_create_for_data(img.rgba.data() + static_cast<size_t>(y0) * img.width * 4,
+                                                             CAIRO_FORMAT_RGB24, img.width, y1 - y0, img.width * 4),
+                         "cairo overlay surface");
+    {
+      CairoContext cr(surface);
+      cairo_translate(cr.get(), 0, -y0);
+      cairo_set_antialias(cr.get(), CAIRO_ANTIALIAS_GRAY);
+      draw(cr.get(), p);
+      cr.check("drawing the overlay");
+    }
+    surface.data();  // flushed into the image, checked
+  }
   swap_red_blue(img, y0, y1);
   const size_t end = static_cast<size_t>(y1) * img.width * 4;
   for (size_t k = static_cast<size_t>(y0) * img.width * 4 + 3; k < end; k += 4) img.rgba[k] = 255;
@@ -252,12 +257,9 @@ void bottom_band(cairo_t* cr, const Picture& p) {
 }  // namespace
 
 BottomLayout bottom_layout(const Picture& p) {
-  cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, 1, 1);
-  cairo_t* cr = cairo_create(surface);
-  const BottomLayout l = layout(cr, p);
-  cairo_destroy(cr);
-  cairo_surface_destroy(surface);
-  return l;
+  const CairoSurface surface = CairoSurface::image(CAIRO_FORMAT_ARGB32, 1, 1);
+  const CairoContext cr(surface);
+  return layout(cr.get(), p);
 }
 
 void draw_overlays(Image& img, const Picture& p) {

@@ -7,7 +7,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "render/gl_functions.h"
+#include "render/cairo_handle.h"
+#include "render/render_error.h"
 #include "vibrobox/version.h"
 
 namespace render {
@@ -296,17 +297,22 @@ void draw_figure(cairo_t* cr, const Figure& f) {
   }
 }
 
+// The figure drawn on an image surface of its size, checked.
+CairoSurface draw_image(const Figure& f) {
+  CairoSurface surface = CairoSurface::image(CAIRO_FORMAT_RGB24, f.width, f.height);
+  CairoContext cr(surface);
+  draw_figure(cr.get(), f);
+  cr.check("drawing the figure");
+  return surface;
+}
+
 Image rasterize(const Figure& f) {
-  cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_RGB24, f.width, f.height);
-  cairo_t* cr = cairo_create(surface);
-  draw_figure(cr, f);
-  cairo_destroy(cr);
-  cairo_surface_flush(surface);
+  const CairoSurface surface = draw_image(f);
   Image img;
   img.width = f.width, img.height = f.height;
   img.rgba.resize(static_cast<size_t>(f.width) * f.height * 4);
-  const unsigned char* data = cairo_image_surface_get_data(surface);
-  const int stride = cairo_image_surface_get_stride(surface);
+  const unsigned char* data = surface.data();
+  const int stride = surface.stride();
   for (int y = 0; y < f.height; ++y) {
     const uint32_t* row = reinterpret_cast<const uint32_t*>(data + static_cast<size_t>(y) * stride);
     uint8_t* out = &img.rgba[static_cast<size_t>(y) * f.width * 4];
@@ -316,42 +322,26 @@ Image rasterize(const Figure& f) {
       out[4 * x + 3] = 255;
     }
   }
-  cairo_surface_destroy(surface);
   return img;
 }
 
 void save_figure(const Figure& f, const std::string& path, const std::string& format) {
   if (format == "png") {
-    cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_RGB24, f.width, f.height);
-    cairo_t* cr = cairo_create(surface);
-    draw_figure(cr, f);
-    cairo_destroy(cr);
-    cairo_surface_flush(surface);
-    try {
-      write_png_cairo(path, cairo_image_surface_get_data(surface), f.width, f.height,
-                      cairo_image_surface_get_stride(surface), {{"Software", vibrobox::kSoftware}}, 1);
-    } catch (...) {
-      cairo_surface_destroy(surface);
-      throw;
-    }
-    cairo_surface_destroy(surface);
+    const CairoSurface surface = draw_image(f);
+    write_png_cairo(path, surface.data(), f.width, f.height, surface.stride(), {{"Software", vibrobox::kSoftware}}, 1);
     return;
   }
-  cairo_surface_t* surface = nullptr;
-  if (format == "pdf") surface = cairo_pdf_surface_create(path.c_str(), f.width, f.height);
-  else if (format == "svg") surface = cairo_svg_surface_create(path.c_str(), f.width, f.height);
+  cairo_surface_t* s = nullptr;
+  if (format == "pdf") s = cairo_pdf_surface_create(path.c_str(), f.width, f.height);
+  else if (format == "svg") s = cairo_svg_surface_create(path.c_str(), f.width, f.height);
   else throw RenderError("unknown figure format '" + format + "' (png, pdf or svg)");
-  if (cairo_surface_status(surface) != CAIRO_STATUS_SUCCESS) {
-    cairo_surface_destroy(surface);
-    throw RenderError("cannot write " + path);
+  CairoSurface surface(s, "cannot write " + path);
+  {
+    CairoContext cr(surface);
+    draw_figure(cr.get(), f);
+    cr.check("cannot write " + path);
   }
-  cairo_t* cr = cairo_create(surface);
-  draw_figure(cr, f);
-  cairo_destroy(cr);
-  cairo_surface_finish(surface);
-  const cairo_status_t status = cairo_surface_status(surface);
-  cairo_surface_destroy(surface);
-  if (status != CAIRO_STATUS_SUCCESS) throw RenderError("cannot write " + path + ": " + cairo_status_to_string(status));
+  surface.finish("cannot write " + path);
 }
 
 }  // namespace render

@@ -8,7 +8,7 @@
 #include <cstdio>
 #include <memory>
 
-#include "render/gl_functions.h"
+#include "render/render_error.h"
 #include "render/image.h"
 
 namespace render {

@@ -86,12 +86,7 @@ VideoEncoder::VideoEncoder(const std::string& path, const VideoSettings& setting
   av_check(avcodec_open2(s.codec, h264, nullptr), "open libx264");
   av_check(avcodec_parameters_from_context(s.stream->codecpar, s.codec), "copy codec parameters");
   s.stream->time_base = s.codec->time_base;
-  av_check(avio_open(&s.format->pb, path.c_str(), AVIO_FLAG_WRITE), "open " + path);
-  AVDictionary* options = nullptr;
-  av_dict_set(&options, "movflags", "+faststart", 0);
-  const int err = avformat_write_header(s.format, &options);
-  av_dict_free(&options);
-  av_check(err, "write the MP4 header");
+  write_mp4_header(s.format, path);
   s.header = true;
   s.frame = av_frame_alloc();
   s.packet = av_packet_alloc();

@@ -66,12 +66,7 @@ void concat_mp4(const std::vector<std::string>& parts, const std::string& path) 
       os->codecpar->codec_tag = 0;
       os->time_base = in.stream()->time_base;
       os->avg_frame_rate = in.stream()->avg_frame_rate;
-      av_check(avio_open(&out.ctx->pb, path.c_str(), AVIO_FLAG_WRITE), "open " + path);
-      AVDictionary* options = nullptr;
-      av_dict_set(&options, "movflags", "+faststart", 0);
-      const int err = avformat_write_header(out.ctx, &options);
-      av_dict_free(&options);
-      av_check(err, "write the MP4 header");
+      write_mp4_header(out.ctx, path);
     } else if (par->width != os->codecpar->width || par->height != os->codecpar->height) {
       throw RenderError("video: " + part + " is not of the size of the movie's first part");
     }

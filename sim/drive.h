@@ -3,13 +3,27 @@
 
 #include <memory>
 #include <string>
+#include <string_view>
+#include <vector>
 
 #include "sim/wall_law.h"
 
 namespace sim {
 
+// The wall laws (PHYSICS.md): fixed walls, the paper's three moving laws, and thermal walls.
+enum class Law { Static, Sawtooth, Biparabolic, Sine, Thermal };
+
+// Each law's name in scenes and data files ("static", "sawtooth", "biparabolic", "sine",
+// "thermal"), said once, in that order.
+const std::vector<std::string>& law_names();
+const std::string& law_name(Law law);
+// Throws std::invalid_argument naming the law and the names allowed.
+Law law_from_name(std::string_view name);
+// The z walls move (saw-tooth, bi-parabola, sine); fixed and thermal walls do not.
+bool moves(Law law);
+
 struct DriveParams {
-  std::string law = "sawtooth";  // static | sawtooth | biparabolic | sine | thermal
+  Law law = Law::Sawtooth;
   double amplitude = 1.0;        // b
   double period = 4.0;           // T
   double asymmetry = 0.5;        // alpha; 0.5 is symmetric
@@ -20,6 +34,8 @@ struct DriveParams {
 
   // The drive's speed scale V_e = 4b/T: the wall's mean speed over a period.
   double v_scale() const { return 4.0 * amplitude / period; }
+
+  bool operator==(const DriveParams&) const = default;
 };
 
 // The fastest the z walls move, max |ds/dt|: the saw-tooth's faster leg 2b / (T min(α, 1 − α)),

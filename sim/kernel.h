@@ -40,6 +40,8 @@ struct GasParams {
   // wall (or collapsing onto it with e_wall < 1) would meet it again at once, forever; with it,
   // it rides the wall in hops of height v^2 / 2a. Counted in KernelCounters::wall_guard.
   double wall_rest_speed = 1e-3;
+
+  bool operator==(const GasParams&) const = default;
 };
 
 // What a ball-ball collision did: velocities before and after, the unit normal at contact.

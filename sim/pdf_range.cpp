@@ -8,7 +8,7 @@ namespace sim {
 double default_pdf_vmax(const DriveParams& d, double t_init) {
   // The largest temperature the scene names: the initial one, and the thermal walls'.
   double t_max = t_init;
-  if (d.law == "thermal") t_max = std::max({t_max, d.t_lower, d.t_upper});
+  if (d.law == Law::Thermal) t_max = std::max({t_max, d.t_lower, d.t_upper});
   // A ball off the fastest wall, plus the gas's 5-sigma speed; never below 5 V_e.
   const double off_wall = (1.0 + d.e_wall) * max_wall_speed(d) + 5.0 * std::sqrt(t_max);
   return std::max(5.0 * d.v_scale(), off_wall);

@@ -40,6 +40,10 @@ foreach(path cli/test_cli cli/test_extremes io/test_h5md cli/test_hostile app/ru
     ENVIRONMENT "VIBROBOX=$<TARGET_FILE:vibrobox>;SOURCE=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1")
 endforeach()
 
+# The include graph against the README's table of layers (needs nothing built).
+add_test(NAME python.layers COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_layers.py -v)
+set_tests_properties(python.layers PROPERTIES TIMEOUT 60 ENVIRONMENT "SOURCE=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1")
+
 # Sweeps through a real one-node Slurm that the test starts and stops (tests/slurm/cluster.py).
 add_test(NAME python.slurm COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/app/study/test_slurm.py -v)
 set_tests_properties(python.slurm PROPERTIES TIMEOUT 600 LABELS slurm

@@ -24,11 +24,9 @@ const std::vector<double> kDashes[] = {{}, {5, 3}, {1, 2.5}, {6, 2.5, 1, 2.5}};
 
 std::string law_short(const sim::DriveParams& d) {
   const bool sym = std::abs(d.asymmetry - 0.5) < 1e-9;
-  if (d.law == "sawtooth") return sym ? "ST Sym" : "ST Nsym";
-  if (d.law == "biparabolic") return sym ? "BP Sym" : "BP Nsym";
-  if (d.law == "thermal") return "thermal";
-  if (d.law == "sine") return "sine";
-  return d.law;
+  if (d.law == sim::Law::Sawtooth) return sym ? "ST Sym" : "ST Nsym";
+  if (d.law == sim::Law::Biparabolic) return sym ? "BP Sym" : "BP Nsym";
+  return sim::law_name(d.law);
 }
 
 // The pdf position of a run nearest to z; -1 if none within half a bin.
@@ -136,13 +134,15 @@ render::Panel drive_panel(const RunData& r) {
   panel.y.lo = -1.15, panel.y.hi = 1.15;
   const double alpha = std::abs(r.drive.asymmetry - 0.5) > 1e-9 ? r.drive.asymmetry : 0.25;
   struct Law {
-    const char* law;
+    sim::Law law;
     double a;
     const char* label;
   };
-  const Law laws[] = {{"sawtooth", 0.5, "ST Sym"}, {"sawtooth", alpha, "ST Nsym"},
-                      {"biparabolic", 0.5, "BP Sym"}, {"biparabolic", alpha, "BP Nsym"},
-                      {"static", 0.5, "thermal (static walls)"}};
+  const Law laws[] = {{sim::Law::Sawtooth, 0.5, "ST Sym"},
+                      {sim::Law::Sawtooth, alpha, "ST Nsym"},
+                      {sim::Law::Biparabolic, 0.5, "BP Sym"},
+                      {sim::Law::Biparabolic, alpha, "BP Nsym"},
+                      {sim::Law::Static, 0.5, "thermal (static walls)"}};
   int colour = 0;
   for (const Law& l : laws) {
     sim::DriveParams d = r.drive;
@@ -167,14 +167,6 @@ const std::vector<double> kFig4 = {1.0 / 30, 1.0 / 10, 1.0 / 6, 7.0 / 30, 3.0 / 
 const std::vector<std::string> kFig4Names = {"L/30", "L/10", "L/6", "7L/30", "3L/10", "11L/30", "13L/30", "L/2"};
 
 }  // namespace
-
-const std::vector<std::string>& figure_names() {
-  static const std::vector<std::string> names = {"fig3a", "fig3b", "fig3c", "fig4a", "fig4b",
-                                                 "fig4c", "fig5", "fig6", "profiles"};
-  return names;
-}
-
-int figure_inputs(const std::string& name) { return name == "fig5" || name == "fig6" ? 2 : 1; }
 
 render::Figure make_figure(const std::string& name, const std::vector<RunData>& runs) {
   const int need = figure_inputs(name);
@@ -219,11 +211,6 @@ void warn_if_empty(const render::Figure& figure, const std::string& name) {
   for (const auto& p : figure.panels)
     if (!render::has_data(p))
       std::fprintf(stderr, "vibrobox: %s: panel \"%s\" has no data to draw\n", name.c_str(), p.title.c_str());
-}
-
-const std::vector<std::string>& animated_figure_names() {
-  static const std::vector<std::string> names = {"phase_pdf_vz", "phase_profiles"};
-  return names;
 }
 
 std::vector<render::Figure> make_animation(const std::string& name, const RunData& r) {
@@ -288,7 +275,7 @@ RunData read_run_data(const std::string& path) {
   }
   if (!h5::exists(file.id(), "parameters")) throw std::runtime_error(path + ": no /parameters");
   h5::Handle params = h5::open_group(file.id(), "parameters");
-  r.drive.law = h5::read_string_attribute(params.id(), "drive.law");
+  r.drive.law = sim::law_from_name(h5::read_string_attribute(params.id(), "drive.law"));
   r.drive.amplitude = h5::read_double_attribute(params.id(), "drive.amplitude");
   r.drive.period = h5::read_double_attribute(params.id(), "drive.period");
   r.drive.asymmetry = h5::read_double_attribute(params.id(), "drive.asymmetry");

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "app/scene/figure_names.h"
 #include "render/plot.h"
 #include "sim/drive.h"
 #include "io/stats_tables.h"
@@ -23,17 +24,12 @@ struct RunData {
   double height = 60.0;  // Lz
 };
 
-const std::vector<std::string>& figure_names();
-// How many runs (data files) the figure takes.
-int figure_inputs(const std::string& name);
-
 // Throws std::runtime_error when the runs do not fit the figure (how many, what they hold).
 render::Figure make_figure(const std::string& name, const std::vector<RunData>& runs);
 
 // Animated figures over the drive phase, from /stats/phase (scenes with stats.phase_bins > 0):
 // "phase_pdf_vz" (log-linear p(Vz) at the Fig. 4a positions) and "phase_profiles" (n, T+, T-
 // along z). frame k of n shows phase bin k; the axes stay fixed over the movie.
-const std::vector<std::string>& animated_figure_names();
 std::vector<render::Figure> make_animation(const std::string& name, const RunData& run);
 
 // Says on stderr which panels of a figure have nothing to draw (the figure says "no data" too).

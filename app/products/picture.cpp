@@ -47,7 +47,7 @@ render::Picture picture_of(const Scene& scene, const ImageSpec& look,
     const CellState& k0 = cells[0];
     p.text.push_back("t = " + fmt("%.2f", k0.time) + "   phase " + fmt("%.2f", k0.phase) +
                      (moment.empty() || moment[0] == 't' ? "" : " (" + moment + ")"));
-    p.text.push_back("e = " + fmt("%g", c0.gas.e) + "   " + c0.drive.law + "   V_e = " +
+    p.text.push_back("e = " + fmt("%g", c0.gas.e) + "   " + sim::law_name(c0.drive.law) + "   V_e = " +
                      fmt("%g", c0.drive.v_scale()));
     // The phase indicator: the drive over one period, a dot at the present.
     const sim::WallLaw& law = kernels[0]->law();

@@ -72,8 +72,7 @@ render::Image data_thumb(const std::string& path, render::Renderer& renderer, co
     if (!std::isfinite(x)) throw std::runtime_error("positions hold NaN or infinite values");
   h5::Handle params = h5::open_group(f.id(), "parameters");
   double reach = 0.0;
-  const std::string law = h5::read_string_attribute(params.id(), "drive.law");
-  if (law != "static" && law != "thermal") reach = h5::read_double_attribute(params.id(), "drive.amplitude");
+  if (sim::moves(sim::law_from_name(h5::read_string_attribute(params.id(), "drive.law")))) reach = h5::read_double_attribute(params.id(), "drive.amplitude");
   std::vector<sim::Vec3> pos(r.size() / 3), vel(v.size() / 3);
   for (size_t i = 0; i < pos.size(); ++i) {
     pos[i] = sim::Vec3(r[3 * i], r[3 * i + 1], r[3 * i + 2]);

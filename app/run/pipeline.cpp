@@ -256,195 +256,268 @@ void make_plots(const Scene& scene, const std::vector<std::filesystem::path>& da
   }
 }
 
-uint64_t total_collisions(const std::vector<std::unique_ptr<CellRun>>& cells) {
+// One scene's run, step by step: its cells, a resume's plan, the warm-ups, the outputs attached,
+// the movies, the run proper of each cell, the images, the files put in place, the figures.
+class SceneRun {
+ public:
+  SceneRun(const Scene& scene, const RunOptions& options);
+  int run();
+
+ private:
+  void make_cells();
+  void log_choices() const;
+  bool warm_up_cells();  // false when interrupted
+  void attach();
+  void restore();
+  void checkpoint();
+  void checkpoint_if_due();
+  uint64_t total_collisions() const;
+  int stopped(const std::string& what);
+  std::runtime_error stalled(const sim::StallError& e, size_t i, const std::string& what);
+  bool make_movies();     // false when interrupted
+  bool run_cells();       // false when interrupted
+  bool make_images();     // false when interrupted
+  void put_in_place();    // the data files completed and committed, then the figures
+  int finish_finished();  // a resumed run that had ended: its figures, if it had begun them
+
+  const Scene& scene_;
+  const RunOptions options_;
+  RunOptions outputs_;  // a resumed run writes over the outputs it finds: its own
+  const std::filesystem::path dir_;
+  const bool quiet_, checkpointed_;
+  std::vector<std::unique_ptr<CellRun>> cells_;
+  std::vector<sim::Kernel*> kernels_;
+  RunProgress progress_;
+  std::vector<sim::Checkpoint> restored_;
+  std::unique_ptr<ImageJobs> images_;
+  std::unique_ptr<Movies> movies_;
+  std::optional<CheckpointClock> clock_;
+};
+
+SceneRun::SceneRun(const Scene& scene, const RunOptions& options)
+    : scene_(scene),
+      options_(options),
+      outputs_(options),
+      dir_(options.out_dir.empty() ? std::filesystem::path("out") / scene.name : options.out_dir),
+      quiet_(options.quiet),
+      checkpointed_((scene.data.trajectory || scene.data.stats) && scene.checkpoint.enabled()) {}
+
+int SceneRun::run() {
+  std::filesystem::create_directories(dir_);
+  check_resources(scene_, dir_);
+  StopSignalGuard guard;
+  make_cells();
+  log_choices();
+  if (options_.resume) {
+    bool finished = false;
+    restored_ = plan_resume(scene_, dir_, checkpointed_, progress_, quiet_, finished);
+    if (finished) return finish_finished();
+  }
+  const bool resuming = !restored_.empty();
+  outputs_.force = options_.force || resuming;
+  if (!resuming && !warm_up_cells()) return stopped_code();
+  attach();
+  // Checkpoints: now (so that the partial files exist), at the scene's interval, when interrupted.
+  clock_.emplace(scene_.checkpoint, total_collisions());
+  if (!resuming) checkpoint();
+  if (!make_movies()) return stopped("while making the movies");
+  if (!run_cells()) return stopped("during the run");
+  if (!make_images()) return stopped("while running on to an image's moment");
+  put_in_place();
+  return 0;
+}
+
+void SceneRun::make_cells() {
+  for (size_t i = 0; i < scene_.cells.size(); ++i) {
+    const CellScene& spec = scene_.cells[i];
+    try {
+      cells_.push_back(std::make_unique<CellRun>(CellRun{spec, make_kernel(spec), nullptr, {}, nullptr, nullptr, nullptr}));
+    } catch (const sim::StallError& e) {  // the first predictions (a wall law's Resolution stall)
+      throw std::runtime_error("stopped as the gas was set up" + cell_tag(scene_, i) + ": " +
+                               stall_message(e, spec, false) + " (nothing was recorded yet)");
+    }
+    log(quiet_, "vibrobox: " + scene_.name + cell_tag(scene_, i) + ": N = " + std::to_string(spec.gas.n) +
+                    ", e = " + std::to_string(spec.gas.e) + ", drive " + sim::law_name(spec.drive.law) +
+                    ", V_e = " + std::to_string(spec.drive.v_scale()));
+  }
+  for (auto& c : cells_) kernels_.push_back(&c->kernel);
+}
+
+// What the scene leaves out, said once at the start.
+void SceneRun::log_choices() const {
+  for (const std::string& w : scene_.warnings) log(quiet_, "vibrobox: warning: " + w);
+  if (!scene_.data.trajectory && !scene_.data.stats)
+    log(quiet_, "vibrobox: data.trajectory and data.stats are false: no data file");
+  else if (!scene_.data.trajectory)
+    log(quiet_, "vibrobox: data.trajectory = false: positions and velocities not stored");
+  if (!scene_.data.stats) log(quiet_, "vibrobox: data.stats = false: no statistics accumulated");
+  if (scene_.images.empty() && scene_.movies.empty())
+    log(quiet_, "vibrobox: no [[image]] or [[movie]]: no OpenGL context created");
+}
+
+int SceneRun::finish_finished() {
+  std::vector<std::filesystem::path> data_files;
+  for (size_t i = 0; i < cells_.size(); ++i) data_files.push_back(dir_ / (cell_stem(scene_, i) + ".h5"));
+  RunOptions again = options_;
+  again.force = true;  // the run's own figures, if it had begun them
+  make_plots(scene_, data_files, dir_, again);
+  return 0;
+}
+
+// Every cell warmed up; the run proper, the images and the movies begin at the end.
+bool SceneRun::warm_up_cells() {
+  for (size_t i = 0; i < cells_.size(); ++i) {
+    try {
+      warm_up(*cells_[i], cell_tag(scene_, i), quiet_);
+    } catch (const sim::StallError& e) {
+      throw std::runtime_error("stopped during the warm-up" + cell_tag(scene_, i) + ": " +
+                               stall_message(e, scene_.cells[i], true) + " (nothing was recorded yet)");
+    }
+    cells_[i]->start_collisions = cells_[i]->kernel.collisions();
+    cells_[i]->start_time = cells_[i]->kernel.time();
+    progress_.t0 = std::max(progress_.t0, cells_[i]->kernel.time());
+  }
+  return !interrupted;
+}
+
+// The outputs and the image captures, attached as in the run a checkpoint comes from, then the
+// checkpoint restored and the data files opened.
+void SceneRun::attach() {
+  const bool resuming = !restored_.empty();
+  for (size_t i = 0; i < cells_.size(); ++i)
+    attach_outputs(*cells_[i], scene_, dir_, cell_stem(scene_, i), outputs_, checkpointed_, resuming);
+  images_ = std::make_unique<ImageJobs>(scene_, kernels_, progress_.t0, dir_, outputs_.force);
+  if (progress_.stage == RunProgress::kMovies && !scene_.movies.empty())
+    movies_ = std::make_unique<Movies>(scene_, kernels_, progress_.t0, dir_, outputs_.force, checkpointed_);
+  if (resuming) restore();
+  else if (movies_) movies_->start_afresh();
+  for (size_t i = 0; i < cells_.size(); ++i)
+    open_writer(*cells_[i], checkpointed_, resuming ? &restored_[i] : nullptr);
+}
+
+void SceneRun::restore() {
+  for (size_t i = 0; i < cells_.size(); ++i) {
+    try {
+      restore_cell(*cells_[i], restored_[i]);
+      images_->restore(restored_[i], i);
+      if (movies_ && i == 0) movies_->restore(restored_[i]);
+    } catch (const std::exception& e) {
+      throw std::runtime_error("cannot resume from " + cells_[i]->data_file->temp_path().string() + ": " + e.what());
+    }
+  }
+}
+
+uint64_t SceneRun::total_collisions() const {
   uint64_t n = 0;
-  for (const auto& c : cells) n += c->kernel.collisions();
+  for (const auto& c : cells_) n += c->kernel.collisions();
   return n;
+}
+
+void SceneRun::checkpoint() {
+  if (!checkpointed_) return;
+  ++progress_.serial;
+  write_checkpoints(cells_, progress_, [this](sim::Checkpoint& c, size_t i) {
+    images_->save(c, i);
+    if (movies_) movies_->save(c);
+  });
+  for (auto& c : cells_) c->data_file->keep();
+  clock_->reset(total_collisions());
+}
+
+void SceneRun::checkpoint_if_due() {
+  if (checkpointed_ && clock_->due(total_collisions())) checkpoint();
+}
+
+int SceneRun::stopped(const std::string& what) {
+  if (checkpointed_) {
+    checkpoint();
+    log(quiet_, "\nvibrobox: interrupted " + what + "; checkpoint " + std::to_string(progress_.serial) + " in " +
+                    cells_[0]->data_file->temp_path().string() + ": continue with `vibrobox run " + scene_.file +
+                    " --resume` (and the same --out and --set)");
+  } else {
+    log(quiet_, "\nvibrobox: interrupted " + what + "; no data file kept");
+  }
+  return stopped_code();
+}
+
+// A stall (sim/stall.h) keeps what was computed as an interruption does, then stops the run with
+// one message: what happened, where, and the key that changes it.
+std::runtime_error SceneRun::stalled(const sim::StallError& e, size_t i, const std::string& what) {
+  std::string kept = "no data file kept";
+  if (checkpointed_) {
+    checkpoint();
+    kept = "what was computed so far is in " + cells_[i]->data_file->temp_path().string() + " (checkpoint " +
+           std::to_string(progress_.serial) + ")";
+  }
+  return std::runtime_error("stopped " + what + cell_tag(scene_, i) + ": " + stall_message(e, scene_.cells[i], false) +
+                            " (" + kept + ")");
+}
+
+bool SceneRun::make_movies() {
+  if (!movies_) {
+    progress_.stage = RunProgress::kRun;
+    if (scene_.movies.empty()) log(quiet_, "vibrobox: no [[movie]]: no frames rendered or encoded");
+    return true;
+  }
+  bool made = false;
+  try {
+    made = movies_->make(
+        interrupted, quiet_, [this] { return clock_->due(total_collisions()); }, [this] { checkpoint(); });
+  } catch (const CellStallError& e) {
+    throw stalled(e, e.cell(), "while making the movies");
+  }
+  if (!made) return false;
+  progress_.stage = RunProgress::kRun;
+  checkpoint();
+  movies_->remove_segments();  // only now: until this checkpoint, a resume needs them
+  movies_.reset();
+  return true;
+}
+
+bool SceneRun::run_cells() {
+  for (size_t i = static_cast<size_t>(progress_.cell); i < cells_.size(); ++i) {
+    progress_.cell = static_cast<int64_t>(i);
+    if (cells_[i]->finished) continue;
+    bool done = false;
+    try {
+      done = run_cell(*cells_[i], cell_tag(scene_, i), quiet_, [this] { checkpoint_if_due(); });
+    } catch (const sim::StallError& e) {
+      throw stalled(e, i, "during the run");
+    }
+    if (!done) return false;
+    cells_[i]->finished = true;
+    checkpoint();
+  }
+  return true;
+}
+
+bool SceneRun::make_images() {
+  try {
+    return images_->finish(kernels_, quiet_, interrupted);
+  } catch (const CellStallError& e) {
+    throw stalled(e, e.cell(), "while running on to an image's moment");
+  }
+}
+
+// Every data file completed, then all put in place, then the partial files removed (a run killed
+// in between is finished by --resume: see finish_completed), then the figures.
+void SceneRun::put_in_place() {
+  for (auto& c : cells_) finish_outputs(*c, scene_, quiet_, checkpointed_);
+  std::vector<std::filesystem::path> data_files;
+  for (auto& c : cells_)
+    if (c->data_file) {
+      (c->final_file ? c->final_file : c->data_file)->commit();
+      data_files.push_back(c->data_file->final_path());
+      log(quiet_, "vibrobox: wrote " + data_files.back().string() + " (" + std::to_string(c->writer->frames()) +
+                      " frames)");
+    }
+  for (auto& c : cells_)
+    if (c->final_file) std::filesystem::remove(c->data_file->temp_path());
+  make_plots(scene_, data_files, dir_, outputs_);
 }
 
 }  // namespace
 
-int run_scene(const Scene& scene, const RunOptions& options) {
-  const std::filesystem::path dir =
-      options.out_dir.empty() ? std::filesystem::path("out") / scene.name : options.out_dir;
-  std::filesystem::create_directories(dir);
-  check_resources(scene, dir);
-  StopSignalGuard guard;
-  const bool quiet = options.quiet;
-  const bool keeps_data = scene.data.trajectory || scene.data.stats;
-  const bool checkpointed = keeps_data && scene.checkpoint.enabled();
-
-  std::vector<std::unique_ptr<CellRun>> cells;
-  for (size_t i = 0; i < scene.cells.size(); ++i) {
-    const CellScene& spec = scene.cells[i];
-    try {
-      cells.push_back(std::make_unique<CellRun>(CellRun{spec, make_kernel(spec), nullptr, {}, nullptr, nullptr, nullptr}));
-    } catch (const sim::StallError& e) {  // the first predictions (a wall law's Resolution stall)
-      throw std::runtime_error("stopped as the gas was set up" + cell_tag(scene, i) + ": " +
-                               stall_message(e, spec, false) + " (nothing was recorded yet)");
-    }
-    log(quiet, "vibrobox: " + scene.name + cell_tag(scene, i) + ": N = " + std::to_string(spec.gas.n) +
-                   ", e = " + std::to_string(spec.gas.e) + ", drive " + spec.drive.law +
-                   ", V_e = " + std::to_string(spec.drive.v_scale()));
-  }
-  for (const std::string& w : scene.warnings) log(quiet, "vibrobox: warning: " + w);
-  if (!keeps_data)
-    log(quiet, "vibrobox: data.trajectory and data.stats are false: no data file");
-  else if (!scene.data.trajectory)
-    log(quiet, "vibrobox: data.trajectory = false: positions and velocities not stored");
-  if (!scene.data.stats) log(quiet, "vibrobox: data.stats = false: no statistics accumulated");
-  if (scene.images.empty() && scene.movies.empty())
-    log(quiet, "vibrobox: no [[image]] or [[movie]]: no OpenGL context created");
-
-  RunProgress progress;
-  std::vector<sim::Checkpoint> restored;
-  if (options.resume) {
-    bool finished = false;
-    restored = plan_resume(scene, dir, checkpointed, progress, quiet, finished);
-    if (finished) {
-      std::vector<std::filesystem::path> data_files;
-      for (size_t i = 0; i < cells.size(); ++i) data_files.push_back(dir / (cell_stem(scene, i) + ".h5"));
-      RunOptions again = options;
-      again.force = true;  // the run's own figures, if it had begun them
-      make_plots(scene, data_files, dir, again);
-      return 0;
-    }
-  }
-  const bool resuming = !restored.empty();
-  // A resumed run writes its outputs over those it finds: they are its own (or the same again).
-  RunOptions outputs = options;
-  outputs.force = options.force || resuming;
-  if (!resuming) {
-    // Warm up every cell; the run proper, the images and the movies begin at the end.
-    for (size_t i = 0; i < cells.size(); ++i) {
-      try {
-        warm_up(*cells[i], cell_tag(scene, i), quiet);
-      } catch (const sim::StallError& e) {
-        throw std::runtime_error("stopped during the warm-up" + cell_tag(scene, i) + ": " +
-                                 stall_message(e, scene.cells[i], true) + " (nothing was recorded yet)");
-      }
-      cells[i]->start_collisions = cells[i]->kernel.collisions();
-      cells[i]->start_time = cells[i]->kernel.time();
-      progress.t0 = std::max(progress.t0, cells[i]->kernel.time());
-    }
-    if (interrupted) return stopped_code();
-  }
-  // The outputs and the image captures, attached as in the run a checkpoint comes from.
-  for (size_t i = 0; i < cells.size(); ++i)
-    attach_outputs(*cells[i], scene, dir, cell_stem(scene, i), outputs, checkpointed, resuming);
-  std::vector<sim::Kernel*> kernels;
-  for (auto& c : cells) kernels.push_back(&c->kernel);
-  ImageJobs images(scene, kernels, progress.t0, dir, outputs.force);
-  std::unique_ptr<Movies> movies;
-  if (progress.stage == RunProgress::kMovies && !scene.movies.empty())
-    movies = std::make_unique<Movies>(scene, kernels, progress.t0, dir, outputs.force, checkpointed);
-  if (resuming) {
-    for (size_t i = 0; i < cells.size(); ++i) {
-      try {
-        restore_cell(*cells[i], restored[i]);
-        images.restore(restored[i], i);
-        if (movies && i == 0) movies->restore(restored[i]);
-      } catch (const std::exception& e) {
-        throw std::runtime_error("cannot resume from " + cells[i]->data_file->temp_path().string() + ": " + e.what());
-      }
-    }
-  } else if (movies) {
-    movies->start_afresh();
-  }
-  for (size_t i = 0; i < cells.size(); ++i) open_writer(*cells[i], checkpointed, resuming ? &restored[i] : nullptr);
-
-  // Checkpoints: now (so that the partial files exist), at the scene's interval, when interrupted.
-  CheckpointClock clock(scene.checkpoint, total_collisions(cells));
-  auto checkpoint = [&]() {
-    if (!checkpointed) return;
-    ++progress.serial;
-    write_checkpoints(cells, progress, [&](sim::Checkpoint& c, size_t i) {
-      images.save(c, i);
-      if (movies) movies->save(c);
-    });
-    for (auto& c : cells) c->data_file->keep();
-    clock.reset(total_collisions(cells));
-  };
-  auto checkpoint_if_due = [&]() {
-    if (checkpointed && clock.due(total_collisions(cells))) checkpoint();
-  };
-  auto stopped = [&](const std::string& what) {
-    if (checkpointed) {
-      checkpoint();
-      log(quiet, "\nvibrobox: interrupted " + what + "; checkpoint " + std::to_string(progress.serial) + " in " +
-                     cells[0]->data_file->temp_path().string() + ": continue with `vibrobox run " + scene.file +
-                     " --resume` (and the same --out and --set)");
-    } else {
-      log(quiet, "\nvibrobox: interrupted " + what + "; no data file kept");
-    }
-    return stopped_code();
-  };
-  // A stall (sim/stall.h) keeps what was computed as an interruption does, then stops the run
-  // with one message: what happened, where, and the key that changes it.
-  auto stalled = [&](const sim::StallError& e, size_t i, const std::string& what) {
-    std::string kept = "no data file kept";
-    if (checkpointed) {
-      checkpoint();
-      kept = "what was computed so far is in " + cells[i]->data_file->temp_path().string() + " (checkpoint " +
-             std::to_string(progress.serial) + ")";
-    }
-    return std::runtime_error("stopped " + what + cell_tag(scene, i) + ": " + stall_message(e, scene.cells[i], false) +
-                              " (" + kept + ")");
-  };
-  if (!resuming) checkpoint();
-
-  if (movies) {
-    bool made = false;
-    try {
-      made = movies->make(interrupted, quiet, [&] { return clock.due(total_collisions(cells)); }, checkpoint);
-    } catch (const CellStallError& e) {
-      throw stalled(e, e.cell(), "while making the movies");
-    }
-    if (!made) return stopped("while making the movies");
-    progress.stage = RunProgress::kRun;
-    checkpoint();
-    movies->remove_segments();  // only now: until this checkpoint, a resume needs them
-    movies.reset();
-  } else {
-    progress.stage = RunProgress::kRun;
-    if (scene.movies.empty()) log(quiet, "vibrobox: no [[movie]]: no frames rendered or encoded");
-  }
-
-  for (size_t i = static_cast<size_t>(progress.cell); i < cells.size(); ++i) {
-    progress.cell = static_cast<int64_t>(i);
-    if (cells[i]->finished) continue;
-    bool done = false;
-    try {
-      done = run_cell(*cells[i], cell_tag(scene, i), quiet, checkpoint_if_due);
-    } catch (const sim::StallError& e) {
-      throw stalled(e, i, "during the run");
-    }
-    if (!done) return stopped("during the run");
-    cells[i]->finished = true;
-    checkpoint();
-  }
-  bool imaged = false;
-  try {
-    imaged = images.finish(kernels, quiet, interrupted);
-  } catch (const CellStallError& e) {
-    throw stalled(e, e.cell(), "while running on to an image's moment");
-  }
-  if (!imaged) return stopped("while running on to an image's moment");
-  // Every data file completed, then all put in place, then the partial files removed (a run
-  // killed in between is finished by --resume: see finish_completed).
-  for (auto& c : cells) finish_outputs(*c, scene, quiet, checkpointed);
-  std::vector<std::filesystem::path> data_files;
-  for (auto& c : cells)
-    if (c->data_file) {
-      (c->final_file ? c->final_file : c->data_file)->commit();
-      data_files.push_back(c->data_file->final_path());
-      log(quiet, "vibrobox: wrote " + data_files.back().string() + " (" + std::to_string(c->writer->frames()) +
-                     " frames)");
-    }
-  for (auto& c : cells)
-    if (c->final_file) std::filesystem::remove(c->data_file->temp_path());
-  make_plots(scene, data_files, dir, outputs);
-  return 0;
-}
+int run_scene(const Scene& scene, const RunOptions& options) { return SceneRun(scene, options).run(); }
 
 }  // namespace app

@@ -7,6 +7,7 @@
 #include <regex>
 #include <sstream>
 
+#include "app/scene/figure_names.h"
 #include "app/scene/param_reader.h"
 #include "app/scene/text.h"
 #include "sim/initial_state.h"
@@ -17,7 +18,6 @@ namespace app {
 namespace {
 
 constexpr double kInf = sim::kInf;
-const std::vector<std::string> kLaws = {"static", "sawtooth", "biparabolic", "sine", "thermal"};
 
 // Puts value at the dotted path under t, creating tables on the way; an array of tables takes a
 // 1-based index as the next component (cell.2.gas.N).
@@ -90,7 +90,7 @@ std::string default_name(const std::string& file) {
 }
 
 void read_drive(Section& d, double lz, sim::DriveParams& p, std::string& mode) {
-  p.law = d.choice("law", "sawtooth", kLaws);
+  p.law = sim::law_from_name(d.choice("law", "sawtooth", sim::law_names()));
   p.amplitude = d.number("amplitude", 1.0, {0.0, lz / 4.0, true, false});
   p.period = d.number("period", 4.0, {0.0, kInf, true});
   p.asymmetry = d.number("asymmetry", 0.5, {0.0, 1.0, true, true});
@@ -113,11 +113,11 @@ void read_gas(Section& gas, Section& drive, sim::GasParams& g, sim::DriveParams&
   g.wall_rest_speed = gas.number("wall_rest_speed", 1e-3 * (ve > 0 ? ve : 1.0), {0.0, kInf});
   // Without the guard a ball that loses speed on every hit of a moving wall settles on it in
   // ever shorter bounces (a Zeno cascade that never ends): refused rather than stopped later.
-  const bool moving = d.law != "thermal" && d.law != "static";
+  const bool moving = sim::moves(d.law);
   if (moving && g.wall_rest_speed == 0.0 && d.e_wall < 1.0)
     gas.fail("wall_rest_speed", "must be > 0 with gas.e_wall < 1 on a moving wall (e_wall = " + fmt("%g", d.e_wall) +
                                     "): a ball would settle on the wall in ever shorter bounces; the default is 1e-3 V_e");
-  if (d.law != "thermal" && d.law != "static" && d.amplitude == 0.0)
+  if (sim::moves(d.law) && d.amplitude == 0.0)
     drive.fail("amplitude", "must be > 0 for a moving wall (use law = \"static\" for fixed walls)");
 }
 
@@ -125,8 +125,7 @@ void read_gas(Section& gas, Section& drive, sim::GasParams& g, sim::DriveParams&
 // only q phases of the drive. Allowed (a stroboscopic study may want it), but said.
 void warn_if_locked(Section& r, const sim::DriveParams& drive, const RunSettings& run,
                     std::vector<std::string>& warnings) {
-  if (run.sampling != "time" || !r.has("snapshot_dt") || drive.law == "static" ||
-      drive.law == "thermal")
+  if (run.sampling != "time" || !r.has("snapshot_dt") || !sim::moves(drive.law))
     return;
   const auto f = sim::locked_fraction(*run.snapshot_dt, drive.period);
   if (!f) return;
@@ -373,14 +372,12 @@ void read_movie(Section& m, const Scene& s, int index, MovieSpec& out) {
 }
 
 void read_plot(Section& p, PlotSpec& out, size_t cells) {
-  const std::vector<std::string> figures = {"fig3a", "fig3b", "fig3c", "fig4a", "fig4b", "fig4c", "fig5", "fig6",
-                                            "profiles"};
-  out.figure = p.choice("figure", "fig4a", figures);
+  out.figure = p.choice("figure", "fig4a", figure_names());
   out.format = p.choice("format", "png", {"png", "pdf", "svg"});
   out.name = p.string("name", out.figure);
   if (!std::regex_match(out.name, std::regex("[A-Za-z0-9._-]+")))
     p.fail("name", "use letters, digits, '.', '_' and '-' only");
-  if ((out.figure == "fig5" || out.figure == "fig6") && cells != 2)
+  if (figure_inputs(out.figure) == 2 && cells != 2)
     p.fail("figure", "compares two runs: the scene needs two [[cell]]s");
 }
 Scene read_scene(const toml::table& root, const std::string& file,
@@ -460,7 +457,7 @@ toml::table gas_table(const CellScene& c) {
 
 toml::table drive_table(const CellScene& c, const std::string& mode) {
   const sim::DriveParams& d = c.drive;
-  return toml::table{{"law", d.law}, {"amplitude", d.amplitude}, {"period", d.period}, {"asymmetry", d.asymmetry},
+  return toml::table{{"law", sim::law_name(d.law)}, {"amplitude", d.amplitude}, {"period", d.period}, {"asymmetry", d.asymmetry},
           {"T0", d.t_lower}, {"T1", d.t_upper}, {"tolerance", d.sine_tolerance}, {"mode", mode}};
 }
 

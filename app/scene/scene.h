@@ -23,6 +23,8 @@ struct RunSettings {
   std::optional<double> snapshot_dt;  // time between snapshots (sampling = "time")
   std::string sampling = "collisions";
   std::optional<double> until_converged;  // stop once the convergence number is below this
+
+  bool operator==(const RunSettings&) const = default;
 };
 
 // [stats]: bins, pdf_z, pdf_bins and pdf_vmax are each cell's (by default from its height and its
@@ -35,6 +37,8 @@ struct StatsSettings {
   int phase_bins = 0;
   int blocks = 10;
   std::string frame = "lab";
+
+  bool operator==(const StatsSettings&) const = default;
 };
 
 // How a run protects itself ([checkpoint]): not what it computes, so not part of the resolved
@@ -43,11 +47,15 @@ struct CheckpointSettings {
   uint64_t every = 0;    // ball-ball collisions (over all cells) between checkpoints; 0: none
   double minutes = 10;   // wall-clock minutes between checkpoints; 0: none
   bool enabled() const { return every > 0 || minutes > 0; }
+
+  bool operator==(const CheckpointSettings&) const = default;
 };
 
 struct DataSettings {
   bool trajectory = true;
   bool stats = true;
+
+  bool operator==(const DataSettings&) const = default;
 };
 
 // One cell of a scene: its own gas, drive and run (a scene of several cells, [[cell]], inherits
@@ -58,6 +66,8 @@ struct CellScene {
   sim::DriveParams drive;
   RunSettings run;
   StatsSettings stats;  // this cell's binning, with the scene's other [stats] keys
+
+  bool operator==(const CellScene&) const = default;
 };
 
 // An image the scene asks for ([[image]]): one PNG per phase or time.
@@ -71,6 +81,8 @@ struct ImageSpec {
   double color_range = 2.0;
   int samples = 1;  // 1: analytic edge antialiasing; 2-4: multisampling
   bool lighting = true, labels = true, legend = true, overlay = true;
+
+  bool operator==(const ImageSpec&) const = default;
 };
 
 // A movie the scene asks for ([[movie]]), streamed from the kernels through the renderer into
@@ -86,6 +98,8 @@ struct MovieSpec {
   int crf = 23;
   std::string preset = "veryfast";
   int64_t frame_count() const { return static_cast<int64_t>(std::llround(duration * fps)); }
+
+  bool operator==(const MovieSpec&) const = default;
 };
 
 // A figure the scene asks for ([[plot]]), drawn from the run's statistics when it ends.
@@ -93,6 +107,8 @@ struct PlotSpec {
   std::string figure;
   std::string format = "png";
   std::string name;  // file stem, default the figure's name
+
+  bool operator==(const PlotSpec&) const = default;
 };
 
 struct Scene {
@@ -119,6 +135,8 @@ struct Scene {
   // The resolved scene as TOML text, and flattened ("gas.N" -> 1200), for the data file.
   std::string resolved_toml() const;
   std::vector<std::pair<std::string, io::ParamValue>> flattened() const;
+
+  bool operator==(const Scene&) const = default;
 };
 
 // Reads and validates a scene; overrides are "dotted.key=VALUE" (VALUE in TOML syntax, or a bare

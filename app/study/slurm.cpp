@@ -138,19 +138,12 @@ std::vector<std::string> read_case_list(const fs::path& file) {
   return names;
 }
 
-int submit_sweep(const Sweep& sw, const fs::path& out_dir, const SlurmOptions& o,
-                 const std::string& self) {
-  const fs::path out = fs::absolute(out_dir).lexically_normal();
-  // sbatch first (a clear message, nothing written), then the folder the nodes write into.
-  if (o.emit_script.empty() && find_on_path("sbatch").empty())
-    throw std::runtime_error(
-        "sbatch is not on PATH: --backend slurm runs where Slurm's commands are "
-        "(a login node), or use --emit-script FILE");
-  const fs::path dir = slurm_dir(out);
-  // Pending: neither done nor queued or running under an earlier submission.
+namespace {
+
+// The cases neither done nor queued or running under an earlier submission; counts the others.
+std::vector<size_t> pending_cases(const Sweep& sw, const fs::path& out, size_t& done, size_t& busy) {
   const std::vector<CaseStatus> st = slurm_case_states(sw, out, nullptr);
   std::vector<size_t> pending;
-  size_t done = 0, busy = 0;
   for (size_t i = 0; i < sw.cases.size(); ++i) {
     if (st[i].state == "done")
       ++done;
@@ -159,36 +152,25 @@ int submit_sweep(const Sweep& sw, const fs::path& out_dir, const SlurmOptions& o
     else
       pending.push_back(i);
   }
-  if (pending.empty()) {
-    std::printf("nothing pending: %zu done, %zu queued or running; nothing submitted\n", done,
-                busy);
-    return 0;
-  }
-  // Each pending case gets a fresh folder with its scene, and a line in the cases file.
-  const std::string tag = next_tag(dir);
-  const fs::path cases_file = dir / (tag + ".cases");
-  std::string list;
-  for (size_t i : pending) {
-    prepare_case(case_dir(out, sw.cases[i]), sw.cases[i]);
-    list += sw.cases[i].name + "\n";
-  }
-  write_file(cases_file, list);
-  const fs::path sweep_abs = fs::absolute(sw.file).lexically_normal();
-  Sweep abs = sw;
-  abs.file = sweep_abs;
-  const Scripts s = make_scripts(abs, out, o, self, cases_file, tag, pending.size());
-  const size_t tasks = (pending.size() + o.cases_per_task - 1) / o.cases_per_task;
-  if (!o.emit_script.empty()) {
-    const fs::path assemble = o.emit_script.string() + ".assemble";
-    write_file(o.emit_script, s.array);
-    write_file(assemble, s.assemble);
-    std::printf(
-        "wrote %s (%zu cases in %zu tasks) and %s; submit with:\n  id=$(sbatch --parsable %s) && "
-        "sbatch --dependency=afterany:$id %s\n",
-        o.emit_script.c_str(), pending.size(), tasks, assemble.c_str(),
-        shell_quote(o.emit_script.string()).c_str(), shell_quote(assemble.string()).c_str());
-    return 0;
-  }
+  return pending;
+}
+
+// --emit-script: the two scripts written where asked, and how to submit them.
+int emit_scripts(const SlurmOptions& o, const Scripts& s, size_t cases, size_t tasks) {
+  const fs::path assemble = o.emit_script.string() + ".assemble";
+  write_file(o.emit_script, s.array);
+  write_file(assemble, s.assemble);
+  std::printf(
+      "wrote %s (%zu cases in %zu tasks) and %s; submit with:\n  id=$(sbatch --parsable %s) && "
+      "sbatch --dependency=afterany:$id %s\n",
+      o.emit_script.c_str(), cases, tasks, assemble.c_str(), shell_quote(o.emit_script.string()).c_str(),
+      shell_quote(assemble.string()).c_str());
+  return 0;
+}
+
+// The job array, then the assembling job after it, each recorded in <slurm dir>/jobs.
+int submit_jobs(const fs::path& out, const fs::path& dir, const std::string& tag, const SlurmOptions& o,
+                const Scripts& s, size_t cases, size_t tasks, size_t done) {
   write_file(dir / (tag + ".sbatch"), s.array);
   write_file(dir / (tag + ".assemble.sbatch"), s.assemble);
   SlurmJob job{sbatch({"sbatch", "--parsable", (dir / (tag + ".sbatch")).string()}, "job array"),
@@ -196,7 +178,7 @@ int submit_sweep(const Sweep& sw, const fs::path& out_dir, const SlurmOptions& o
   std::ofstream(dir / "jobs", std::ios::app)
       << job.array_id << " - " << job.cases_per_task << " " << job.cases_file << "\n";
   std::printf("submitted job array %s: %zu cases in %zu tasks (%zu done already)\n",
-              job.array_id.c_str(), pending.size(), tasks, done);
+              job.array_id.c_str(), cases, tasks, done);
   job.assemble_id = sbatch({"sbatch", "--parsable", "--dependency=afterany:" + job.array_id,
                             (dir / (tag + ".assemble.sbatch")).string()},
                            "assembling job");
@@ -211,6 +193,41 @@ int submit_sweep(const Sweep& sw, const fs::path& out_dir, const SlurmOptions& o
   std::printf("submitted assembling job %s (after %s): %s\n", job.assemble_id.c_str(),
               job.array_id.c_str(), (out / "index.html").c_str());
   return 0;
+}
+
+}  // namespace
+
+int submit_sweep(const Sweep& sw, const fs::path& out_dir, const SlurmOptions& o,
+                 const std::string& self) {
+  const fs::path out = fs::absolute(out_dir).lexically_normal();
+  // sbatch first (a clear message, nothing written), then the folder the nodes write into.
+  if (o.emit_script.empty() && find_on_path("sbatch").empty())
+    throw std::runtime_error(
+        "sbatch is not on PATH: --backend slurm runs where Slurm's commands are "
+        "(a login node), or use --emit-script FILE");
+  const fs::path dir = slurm_dir(out);
+  size_t done = 0, busy = 0;
+  const std::vector<size_t> pending = pending_cases(sw, out, done, busy);
+  if (pending.empty()) {
+    std::printf("nothing pending: %zu done, %zu queued or running; nothing submitted\n", done,
+                busy);
+    return 0;
+  }
+  // Each pending case gets a fresh folder with its scene, and a line in the cases file.
+  const std::string tag = next_tag(dir);
+  const fs::path cases_file = dir / (tag + ".cases");
+  std::string list;
+  for (size_t i : pending) {
+    prepare_case(case_dir(out, sw.cases[i]), sw.cases[i]);
+    list += sw.cases[i].name + "\n";
+  }
+  write_file(cases_file, list);
+  Sweep abs = sw;
+  abs.file = fs::absolute(sw.file).lexically_normal();
+  const Scripts s = make_scripts(abs, out, o, self, cases_file, tag, pending.size());
+  const size_t tasks = (pending.size() + o.cases_per_task - 1) / o.cases_per_task;
+  if (!o.emit_script.empty()) return emit_scripts(o, s, pending.size(), tasks);
+  return submit_jobs(out, dir, tag, o, s, pending.size(), tasks, done);
 }
 
 }  // namespace app

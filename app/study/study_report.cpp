@@ -185,7 +185,7 @@ void index_html(const Sweep& sw, const std::vector<CaseStatus>& st, const std::v
         h << "<figcaption>"
           << html(sw.first_key.empty() ? c.name : sw.first_key + " = " + c.order_key)
           << (res[i].steady == "false" ? " (not steady)" : "") << "<br>";
-        for (const char* f : {"fig3b", "fig3c", "fig4a", "fig4b", "fig4c", "profiles"}) {
+        for (const std::string& f : study_figures()) {
           const std::string rel = base + f + ".png";
           if (std::find(res[i].files.begin(), res[i].files.end(), rel) != res[i].files.end())
             h << "<a href=\"" << rel << "\">" << f << "</a> ";
@@ -206,6 +206,11 @@ void index_html(const Sweep& sw, const std::vector<CaseStatus>& st, const std::v
 }
 
 }  // namespace
+
+const std::vector<std::string>& study_figures() {
+  static const std::vector<std::string> names = {"fig3b", "fig3c", "fig4a", "fig4b", "fig4c", "profiles"};
+  return names;
+}
 
 void write_study_report(const Sweep& sw, const std::vector<CaseStatus>& st, const fs::path& out, bool quiet) {
   std::vector<CaseResult> res;

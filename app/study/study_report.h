@@ -19,6 +19,9 @@ struct CaseStatus {
   std::string message;
 };
 
+// The figures every case of a study draws, as PNG and PDF; the contact sheet links the PNGs.
+const std::vector<std::string>& study_figures();
+
 void write_study_report(const Sweep& sweep, const std::vector<CaseStatus>& status,
                         const std::filesystem::path& out, bool quiet);
 

@@ -55,39 +55,13 @@ std::string slug_part(const std::string& key, const toml::node& v) {
   return out;
 }
 
-// The study's additions to every case: its figure set and a thumbnail.
-const char* kCaseOutputs = R"(
-[[plot]]
-figure = "fig3b"
-[[plot]]
-figure = "fig3c"
-[[plot]]
-figure = "fig4a"
-[[plot]]
-figure = "fig4b"
-[[plot]]
-figure = "fig4c"
-[[plot]]
-figure = "profiles"
-[[plot]]
-figure = "fig3b"
-format = "pdf"
-[[plot]]
-figure = "fig3c"
-format = "pdf"
-[[plot]]
-figure = "fig4a"
-format = "pdf"
-[[plot]]
-figure = "fig4b"
-format = "pdf"
-[[plot]]
-figure = "fig4c"
-format = "pdf"
-[[plot]]
-figure = "profiles"
-format = "pdf"
-[[image]]
+// The study's additions to every case: its figure set (PNG, then PDF) and a thumbnail.
+std::string case_outputs() {
+  std::string out = "\n";
+  for (const char* format : {"", "pdf"})
+    for (const std::string& f : study_figures())
+      out += "[[plot]]\nfigure = \"" + f + "\"\n" + (*format ? "format = \"" + std::string(format) + "\"\n" : "");
+  return out + R"([[image]]
 name = "thumb"
 phases = ["perigee"]
 size = [320, 180]
@@ -96,6 +70,7 @@ labels = false
 legend = false
 overlay = false
 )";
+}
 
 struct Entry {
   std::string key;
@@ -112,47 +87,52 @@ bool is_sweep_file(const std::string& path) {
   }
 }
 
-Sweep load_sweep(const std::string& path) {
-  Sweep sw;
-  sw.file = path;
-  toml::table root;
-  try {
-    root = toml::parse_file(path);
-  } catch (const toml::parse_error& e) {
-    throw SceneError(e.source(), std::string(e.description()));
-  }
-  Section top(&root, "", path);
+namespace {
+
+// A sweep file as read: its base scene's text, [vary]'s lists in the file's order, [set]'s values,
+// the [[case]] tables (one unnamed table when there are none).
+struct SweepFile {
+  std::string path;
+  std::filesystem::path base;
+  std::string base_text;
+  std::vector<std::pair<std::string, std::vector<const toml::node*>>> vary;
+  std::vector<Entry> fixed;
+  std::vector<std::pair<std::string, std::vector<Entry>>> tables;
+  toml::table root;  // the nodes above point into it
+};
+
+void read_base(Section& top, SweepFile& f) {
   const std::string base = top.string("base", "");
   if (base.empty()) top.fail("base", "the sweep needs a base scene: base = \"scene.toml\"");
-  sw.base = std::filesystem::path(base).is_absolute() ? std::filesystem::path(base)
-                                                       : std::filesystem::path(path).parent_path() / base;
-  std::ifstream in(sw.base);
-  if (!in) top.fail("base", "cannot read " + sw.base.string());
+  f.base = std::filesystem::path(base).is_absolute() ? std::filesystem::path(base)
+                                                      : std::filesystem::path(f.path).parent_path() / base;
+  std::ifstream in(f.base);
+  if (!in) top.fail("base", "cannot read " + f.base.string());
   std::ostringstream text;
   text << in.rdbuf();
-  // [vary]: lists; [set]: values; [[case]]: tables of overrides (and an optional name).
-  std::vector<std::pair<std::string, std::vector<const toml::node*>>> vary;
-  if (const toml::table* v = root.get_as<toml::table>("vary")) {
-    for (auto&& [k, node] : *v) {
-      const toml::array* a = node.as_array();
-      if (!a || a->empty()) throw SceneError(node.source(), "vary." + std::string(k.str()) + ": expected a non-empty list");
-      std::vector<const toml::node*> values;
-      for (const auto& e : *a) values.push_back(&e);
-      vary.emplace_back(std::string(k.str()), values);
-    }
-    // In the order of the file (toml++ keeps tables sorted by key): the first is the x axis.
-    std::sort(vary.begin(), vary.end(), [&](const auto& a, const auto& b) {
-      const auto& sa = v->get(a.first)->source().begin;
-      const auto& sb = v->get(b.first)->source().begin;
-      return sa.line != sb.line ? sa.line < sb.line : sa.column < sb.column;
-    });
+  f.base_text = text.str();
+}
+
+// [vary]: lists, in the order of the file (toml++ keeps tables sorted by key): the first is the x axis.
+void read_vary(const toml::table& root, SweepFile& f) {
+  const toml::table* v = root.get_as<toml::table>("vary");
+  if (!v) return;
+  for (auto&& [k, node] : *v) {
+    const toml::array* a = node.as_array();
+    if (!a || a->empty()) throw SceneError(node.source(), "vary." + std::string(k.str()) + ": expected a non-empty list");
+    std::vector<const toml::node*> values;
+    for (const auto& e : *a) values.push_back(&e);
+    f.vary.emplace_back(std::string(k.str()), values);
   }
-  top.mark("vary");
-  std::vector<Entry> fixed;
-  if (const toml::table* s = root.get_as<toml::table>("set"))
-    for (auto&& [k, node] : *s) fixed.push_back({std::string(k.str()), &node});
-  top.mark("set");
-  std::vector<std::pair<std::string, std::vector<Entry>>> tables;
+  std::sort(f.vary.begin(), f.vary.end(), [&](const auto& a, const auto& b) {
+    const auto& sa = v->get(a.first)->source().begin;
+    const auto& sb = v->get(b.first)->source().begin;
+    return sa.line != sb.line ? sa.line < sb.line : sa.column < sb.column;
+  });
+}
+
+// [[case]]: tables of overrides, each with an optional name.
+void read_cases(const toml::table& root, SweepFile& f) {
   if (const toml::array* cs = root.get_as<toml::array>("case")) {
     for (size_t i = 0; i < cs->size(); ++i) {
       const toml::table* t = cs->get(i)->as_table();
@@ -163,53 +143,97 @@ Sweep load_sweep(const std::string& path) {
         if (k.str() == "name" && node.is_string()) name = node.as_string()->get();
         else entries.push_back({std::string(k.str()), &node});
       }
-      tables.emplace_back(name, entries);
+      f.tables.emplace_back(name, entries);
     }
   }
+  if (f.tables.empty()) f.tables.emplace_back("", std::vector<Entry>{});
+}
+
+// Parse: the file's keys, each checked, none unknown.
+void parse_sweep(SweepFile& f) {
+  try {
+    f.root = toml::parse_file(f.path);
+  } catch (const toml::parse_error& e) {
+    throw SceneError(e.source(), std::string(e.description()));
+  }
+  Section top(&f.root, "", f.path);
+  read_base(top, f);
+  read_vary(f.root, f);
+  top.mark("vary");
+  if (const toml::table* s = f.root.get_as<toml::table>("set"))
+    for (auto&& [k, node] : *s) f.fixed.push_back({std::string(k.str()), &node});
+  top.mark("set");
+  read_cases(f.root, f);
   top.mark("case");
   top.report_unused();
-  if (tables.empty()) tables.emplace_back("", std::vector<Entry>{});
-  if (!vary.empty()) sw.first_key = vary[0].first;
-  // The cartesian product: case tables x each varied list.
-  size_t combos = 1;
-  for (const auto& [k, values] : vary) combos *= values.size();
-  for (size_t ti = 0; ti < tables.size(); ++ti) {
-    const auto& [case_name, entries] = tables[ti];
-    for (size_t c = 0; c < combos; ++c) {
-      SweepCase sc;
-      sc.table = static_cast<int>(ti);
-      sc.variant = static_cast<int>(vary.empty() ? 0 : c / vary[0].second.size());
-      std::vector<std::string> parts;
-      if (!case_name.empty()) parts.push_back(case_name);
-      for (const Entry& e : fixed) sc.overrides.push_back(e.key + "=" + toml_value(*e.value));
-      for (const Entry& e : entries) sc.overrides.push_back(e.key + "=" + toml_value(*e.value));
-      std::string group = case_name;
-      size_t rest = c;
-      for (size_t k = 0; k < vary.size(); ++k) {
-        const auto& [key, values] = vary[k];
-        const toml::node* v = values[rest % values.size()];
-        rest /= values.size();
-        sc.overrides.push_back(key + "=" + toml_value(*v));
-        parts.push_back(slug_part(key, *v));
-        if (k == 0) {
-          sc.order_key = toml_value(*v);
-          sc.order_value = v->value<double>().value_or(0.0);
-        } else {
-          group += (group.empty() ? "" : ", ") + key + " = " + toml_value(*v);
-        }
-      }
-      for (const auto& p : parts) sc.name += (sc.name.empty() ? "" : "_") + p;
-      if (sc.name.empty()) sc.name = "case";
-      sc.group = group.empty() ? "all cases" : group;
-      std::vector<std::string> all = sc.overrides;
-      all.push_back("name=\"" + sc.name + "\"");
-      // Validated now: a bad key or value stops the sweep before any work.
-      const Scene scene = parse_scene(text.str(), sw.base.string(), all);
-      sc.scene_toml = scene.resolved_toml() + kCaseOutputs;
-      sc.hash = fnv1a(sc.scene_toml + kVersion);
-      sw.cases.push_back(std::move(sc));
+}
+
+// Case c of table ti: its overrides ([set], the table, then one value of each varied list), its
+// name from the table's name and the varied values, its group from all but the first.
+SweepCase make_case(const SweepFile& f, size_t ti, size_t c) {
+  const auto& [case_name, entries] = f.tables[ti];
+  SweepCase sc;
+  sc.table = static_cast<int>(ti);
+  sc.variant = static_cast<int>(f.vary.empty() ? 0 : c / f.vary[0].second.size());
+  std::vector<std::string> parts;
+  if (!case_name.empty()) parts.push_back(case_name);
+  for (const Entry& e : f.fixed) sc.overrides.push_back(e.key + "=" + toml_value(*e.value));
+  for (const Entry& e : entries) sc.overrides.push_back(e.key + "=" + toml_value(*e.value));
+  std::string group = case_name;
+  size_t rest = c;
+  for (size_t k = 0; k < f.vary.size(); ++k) {
+    const auto& [key, values] = f.vary[k];
+    const toml::node* v = values[rest % values.size()];
+    rest /= values.size();
+    sc.overrides.push_back(key + "=" + toml_value(*v));
+    parts.push_back(slug_part(key, *v));
+    if (k == 0) {
+      sc.order_key = toml_value(*v);
+      sc.order_value = v->value<double>().value_or(0.0);
+    } else {
+      group += (group.empty() ? "" : ", ") + key + " = " + toml_value(*v);
     }
   }
+  for (const auto& p : parts) sc.name += (sc.name.empty() ? "" : "_") + p;
+  if (sc.name.empty()) sc.name = "case";
+  sc.group = group.empty() ? "all cases" : group;
+  return sc;
+}
+
+// Expand: the cartesian product, the case tables x each varied list.
+std::vector<SweepCase> expand_sweep(const SweepFile& f) {
+  size_t combos = 1;
+  for (const auto& [k, values] : f.vary) combos *= values.size();
+  std::vector<SweepCase> cases;
+  for (size_t ti = 0; ti < f.tables.size(); ++ti)
+    for (size_t c = 0; c < combos; ++c) cases.push_back(make_case(f, ti, c));
+  return cases;
+}
+
+// Validate: every case's scene read now, so that a bad key or value stops the sweep before any
+// work; its resolved text and hash kept.
+void validate_cases(const SweepFile& f, std::vector<SweepCase>& cases) {
+  for (SweepCase& sc : cases) {
+    std::vector<std::string> all = sc.overrides;
+    all.push_back("name=\"" + sc.name + "\"");
+    const Scene scene = parse_scene(f.base_text, f.base.string(), all);
+    sc.scene_toml = scene.resolved_toml() + case_outputs();
+    sc.hash = fnv1a(sc.scene_toml + kVersion);
+  }
+}
+
+}  // namespace
+
+Sweep load_sweep(const std::string& path) {
+  SweepFile f;
+  f.path = path;
+  parse_sweep(f);
+  Sweep sw;
+  sw.file = path;
+  sw.base = f.base;
+  if (!f.vary.empty()) sw.first_key = f.vary[0].first;
+  sw.cases = expand_sweep(f);
+  validate_cases(f, sw.cases);
   return sw;
 }
 
@@ -227,21 +251,49 @@ std::filesystem::path sweep_out_dir(const Sweep& sw, const std::filesystem::path
   return out_dir.empty() ? std::filesystem::path("out") / sw.file.stem() : out_dir;
 }
 
+namespace {
+
+// Each case's folder; the cases whose done marker holds their hash are cached, the rest pending.
+std::vector<size_t> pending_cases(const Sweep& sw, const std::filesystem::path& out, std::vector<CaseStatus>& status) {
+  std::vector<size_t> pending;
+  for (size_t i = 0; i < sw.cases.size(); ++i) {
+    status[i].dir = case_dir(out, sw.cases[i]);
+    if (is_done(status[i].dir, sw.cases[i].hash)) status[i].state = "cached";
+    else pending.push_back(i);
+  }
+  return pending;
+}
+
+// Starts case i (a stale case starts afresh, an interrupted one resumes); -1 when it could not.
+pid_t start_case(const Sweep& sw, size_t i, const std::string& self, CaseStatus& status) {
+  prepare_case(status.dir, sw.cases[i]);
+  const pid_t pid = spawn_case(self, status.dir);
+  if (pid < 0) {
+    status.state = "failed";
+    status.message = "cannot start " + self;
+    record_end(status.dir, sw.cases[i], status.message);
+  }
+  return pid;
+}
+
+void report_case(const SweepCase& c, const CaseStatus& st, size_t finished, size_t total,
+                 std::chrono::steady_clock::time_point start) {
+  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double eta = elapsed / finished * (total - finished);
+  const bool ok = st.message.empty();
+  std::fprintf(stderr, "vibrobox sweep: [%zu/%zu] %s %s%s (%s elapsed, ETA %s)\n", finished, total, c.name.c_str(),
+               st.state.c_str(), ok ? "" : (": " + st.message + ", see " + (st.dir / "case.log").string()).c_str(),
+               seconds(elapsed).c_str(), seconds(eta).c_str());
+}
+
+}  // namespace
+
 int run_sweep(const Sweep& sw, const SweepOptions& options, const std::string& self) {
   const std::filesystem::path out = sweep_out_dir(sw, options.out_dir);
   std::filesystem::create_directories(out / "cases");
   const int jobs = options.jobs > 0 ? options.jobs : std::max(1u, std::thread::hardware_concurrency());
   std::vector<CaseStatus> status(sw.cases.size());
-  std::vector<size_t> pending;
-  for (size_t i = 0; i < sw.cases.size(); ++i) {
-    const auto dir = case_dir(out, sw.cases[i]);
-    status[i].dir = dir;
-    if (is_done(dir, sw.cases[i].hash)) {
-      status[i].state = "cached";
-    } else {
-      pending.push_back(i);
-    }
-  }
+  const std::vector<size_t> pending = pending_cases(sw, out, status);
   if (!options.quiet)
     std::fprintf(stderr, "vibrobox sweep: %zu cases, %zu done already, %zu to run on %d jobs\n",
                  sw.cases.size(), sw.cases.size() - pending.size(), pending.size(), jobs);
@@ -252,17 +304,9 @@ int run_sweep(const Sweep& sw, const SweepOptions& options, const std::string& s
   while (next < pending.size() || !running.empty()) {
     while (next < pending.size() && static_cast<int>(running.size()) < jobs) {
       const size_t i = pending[next++];
-      const SweepCase& c = sw.cases[i];
-      prepare_case(status[i].dir, c);  // a stale case starts afresh, an interrupted one resumes
-      const pid_t pid = spawn_case(self, status[i].dir);
-      if (pid < 0) {
-        status[i].state = "failed";
-        status[i].message = "cannot start " + self;
-        record_end(status[i].dir, c, status[i].message);
-        failed = true;
-        continue;
-      }
-      running[pid] = i;
+      const pid_t pid = start_case(sw, i, self, status[i]);
+      if (pid < 0) failed = true;
+      else running[pid] = i;
     }
     if (running.empty()) break;
     int ws = 0;
@@ -274,18 +318,10 @@ int run_sweep(const Sweep& sw, const SweepOptions& options, const std::string& s
     running.erase(it);
     ++finished;
     status[i].message = exit_message(ws);
-    const bool ok = status[i].message.empty();
     record_end(status[i].dir, sw.cases[i], status[i].message);
-    status[i].state = ok ? "done" : "failed";
-    failed |= !ok;
-    if (!options.quiet) {
-      const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      const double eta = elapsed / finished * (pending.size() - finished);
-      std::fprintf(stderr, "vibrobox sweep: [%zu/%zu] %s %s%s (%s elapsed, ETA %s)\n", finished, pending.size(),
-                   sw.cases[i].name.c_str(), status[i].state.c_str(),
-                   ok ? "" : (": " + status[i].message + ", see " + (status[i].dir / "case.log").string()).c_str(),
-                   seconds(elapsed).c_str(), seconds(eta).c_str());
-    }
+    status[i].state = status[i].message.empty() ? "done" : "failed";
+    failed |= !status[i].message.empty();
+    if (!options.quiet) report_case(sw.cases[i], status[i], finished, pending.size(), start);
   }
   write_study_report(sw, status, out, options.quiet);
   return failed ? 1 : 0;

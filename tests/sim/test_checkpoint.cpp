@@ -56,7 +56,7 @@ struct GasRun {
   }
   static sim::DriveParams drive(const std::string& law) {
     sim::DriveParams d;
-    d.law = law, d.amplitude = 1.0, d.period = 2.0;
+    d.law = sim::law_from_name(law), d.amplitude = 1.0, d.period = 2.0;
     return d;
   }
   static sim::StatsConfig config() {

@@ -34,7 +34,7 @@ struct GasRun {
   }
   static sim::DriveParams drive(const std::string& law, double asymmetry) {
     sim::DriveParams d;
-    d.law = law;
+    d.law = sim::law_from_name(law);
     d.asymmetry = asymmetry;
     return d;
   }

@@ -26,7 +26,7 @@ sim::Kernel make(const sim::DriveParams& drive, int n, double e, uint64_t seed =
 // resting-contact guard it would meet the wall again at once, forever.
 TEST(Extremes, BallAtRestOnAnAcceleratingWallRidesIt) {
   sim::DriveParams d;
-  d.law = "biparabolic";
+  d.law = sim::Law::Biparabolic;
   sim::Kernel k = make(d, 1, 1.0);
   const double s = k.law().offset(0.0);  // phase 0: perigee, speed 0, accelerating up
   const std::vector<Vec3> r{Vec3(10, 10, s + 0.5)}, v{Vec3(0, 0, 0)};
@@ -41,7 +41,7 @@ TEST(Extremes, BallAtRestOnAnAcceleratingWallRidesIt) {
 // a vibrating table); the guard turns the collapse into riding, released when the wall slows.
 TEST(Extremes, CollapseOntoAnInelasticSineWallFinishes) {
   sim::DriveParams d;
-  d.law = "sine";
+  d.law = sim::Law::Sine;
   d.e_wall = 0.5;
   sim::Kernel k = make(d, 1, 1.0);
   // At rest just above the wall at perigee, where the wall starts accelerating up into it.
@@ -130,7 +130,7 @@ TEST(Extremes, DensestPackingStartsAndOneMoreIsRefused) {
   const int cap = sim::max_balls(box);
   EXPECT_EQ(cap, 21299);  // 19 x 19 x 59 sites of spacing 1.001
   sim::DriveParams d;
-  d.law = "static";
+  d.law = sim::Law::Static;
   sim::Kernel k = make(d, cap, 1.0);
   EXPECT_GE(k.min_pair_distance(), 1.001 - 1e-9);
   k.run({20000});
@@ -149,7 +149,7 @@ namespace {
 TEST(Extremes, SingleBallLocksOntoTheDrive) {
   for (const char* law : {"sine", "biparabolic"}) {
     sim::DriveParams d;
-    d.law = law;
+    d.law = sim::law_from_name(law);
     d.amplitude = 5.0;
     d.e_wall = 0.9;
     sim::Kernel k = make(d, 1, 1.0, 3);

@@ -16,7 +16,7 @@ sim::Kernel make(const std::string& law, int n, double e, uint64_t seed) {
   gas.e = e;
   gas.seed = seed;
   sim::DriveParams drive;
-  drive.law = law;
+  drive.law = sim::law_from_name(law);
   return sim::Kernel(gas, sim::make_wall_law(drive, gas.box.z()));
 }
 
@@ -179,7 +179,7 @@ TEST(Kernel, TcModelMakesACollisionElasticWhenEitherBallIsFresh) {
     gas.e = 0.5;
     gas.tc = tc;
     sim::DriveParams drive;
-    drive.law = "static";
+    drive.law = sim::Law::Static;
     sim::Kernel k(gas, sim::make_wall_law(drive, gas.box.z()));
     const std::vector<sim::Vec3> r{sim::Vec3(5, 10, 30), sim::Vec3(6.001, 10, 30), sim::Vec3(7.003, 10, 30)};
     const std::vector<sim::Vec3> v{sim::Vec3(1, 0, 0), sim::Vec3(0, 0, 0), sim::Vec3(0, 0, 0)};

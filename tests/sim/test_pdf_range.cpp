@@ -14,7 +14,7 @@ TEST(PdfRange, FastestWallSpeedIsTheLawsOwn) {
   for (const char* law : {"sawtooth", "biparabolic", "sine", "static", "thermal"})
     for (double alpha : {0.5, 0.25, 0.8}) {
       sim::DriveParams d;
-      d.law = law, d.asymmetry = alpha, d.amplitude = 1.5, d.period = 3.0;
+      d.law = sim::law_from_name(law), d.asymmetry = alpha, d.amplitude = 1.5, d.period = 3.0;
       const auto w = sim::make_wall_law(d, 60.0);
       double fastest = 0;
       for (int k = 0; k < 100000; ++k)
@@ -28,19 +28,19 @@ TEST(PdfRange, FastestWallSpeedIsTheLawsOwn) {
 
 TEST(PdfRange, CoversABallOffTheFastestWallAndTheHottestGas) {
   sim::DriveParams d;  // b = 1, T = 4: V_e = 1
-  d.law = "sawtooth";
+  d.law = sim::Law::Sawtooth;
   EXPECT_DOUBLE_EQ(sim::default_pdf_vmax(d, 1.0), 2 * 1 + 5);  // W_max = V_e
   d.asymmetry = 0.25;
   EXPECT_DOUBLE_EQ(sim::default_pdf_vmax(d, 1.0), 2 * 2 + 5);  // the fast leg: 2b/(T/4) = 2
-  d.law = "biparabolic";
+  d.law = sim::Law::Biparabolic;
   EXPECT_DOUBLE_EQ(sim::default_pdf_vmax(d, 1.0), 2 * 2 + 5);  // peak 8b/T = 2 V_e
   d.e_wall = 0.5;
   EXPECT_DOUBLE_EQ(sim::default_pdf_vmax(d, 4.0), 1.5 * 2 + 10);
-  d.law = "sine", d.e_wall = 1;
+  d.law = sim::Law::Sine, d.e_wall = 1;
   EXPECT_DOUBLE_EQ(sim::default_pdf_vmax(d, 1.0), 2 * std::numbers::pi / 2 + 5);
-  d.law = "thermal", d.t_lower = 1, d.t_upper = 2;
+  d.law = sim::Law::Thermal, d.t_lower = 1, d.t_upper = 2;
   EXPECT_DOUBLE_EQ(sim::default_pdf_vmax(d, 1.0), 5 * std::sqrt(2.0));  // the hotter wall
-  d.law = "static";
+  d.law = sim::Law::Static;
   EXPECT_DOUBLE_EQ(sim::default_pdf_vmax(d, 0.25), 5.0);  // never below 5 V_e
   d.amplitude = 2;                                        // V_e = 2
   EXPECT_DOUBLE_EQ(sim::default_pdf_vmax(d, 0.25), 10.0);

@@ -17,7 +17,7 @@ using sim::Side;
 
 std::unique_ptr<sim::WallLaw> sine(double amplitude, double period, double height) {
   sim::DriveParams d;
-  d.law = "sine";
+  d.law = sim::Law::Sine;
   d.amplitude = amplitude;
   d.period = period;
   return sim::make_wall_law(d, height);

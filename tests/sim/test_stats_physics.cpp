@@ -140,7 +140,7 @@ TEST(StatsPhysics, CellFrameFluxVanishesUnderTheDefaultTimeSampling) {
     gas.e = 0.8;
     gas.seed = test::seed(2);
     sim::DriveParams drive;
-    drive.law = c.law;
+    drive.law = sim::law_from_name(c.law);
     drive.asymmetry = c.asymmetry;
     sim::Kernel k(gas, sim::make_wall_law(drive, 60.0));
     k.run({240000});  // warm-up: the heap formed
@@ -177,7 +177,7 @@ TEST(StatsPhysics, DefaultSpeedRangeHoldsTheBallsOffABiparabolicWall) {
     gas.e = 0.8;
     gas.seed = test::seed(3);
     sim::DriveParams drive;
-    drive.law = "biparabolic";
+    drive.law = sim::Law::Biparabolic;
     drive.asymmetry = asymmetry;
     sim::Kernel k(gas, sim::make_wall_law(drive, 60.0));
     k.run({120000});
@@ -245,7 +245,7 @@ TEST(StatsPhysics, EqualThermalWallsGiveEquilibrium) {
   gas.e = 1.0;
   gas.seed = test::seed(9);
   sim::DriveParams drive;
-  drive.law = "thermal";
+  drive.law = sim::Law::Thermal;
   drive.t_lower = drive.t_upper = T;
   sim::Kernel k(gas, sim::make_wall_law(drive, 60.0));
   k.run({sim::StopRule{UINT64_MAX, 300.0}});

@@ -23,7 +23,7 @@ TEST(ThermalGas, MaxwellianAtTheWallTemperatureAndUniformDensity) {
   gas.seed = test::seed(4);
   gas.t_init = 0.5;  // start away from T: the walls must bring the gas there
   sim::DriveParams drive;
-  drive.law = "thermal";
+  drive.law = sim::Law::Thermal;
   drive.t_lower = drive.t_upper = T;
   sim::Kernel k(gas, sim::make_wall_law(drive, gas.box.z()));
   k.run({sim::StopRule{UINT64_MAX, 500.0}});  // equilibrate

@@ -17,7 +17,7 @@ using sim::Side;
 
 std::unique_ptr<sim::WallLaw> law(const std::string& name, double alpha) {
   sim::DriveParams d;
-  d.law = name;
+  d.law = sim::law_from_name(name);
   d.asymmetry = alpha;
   return sim::make_wall_law(d, 60.0);
 }
@@ -212,7 +212,7 @@ TEST(WallLaws, StaticWallsReflect) {
 // Thermal walls re-emit with the flux law: <vz^2> = 2 T_w, <vx^2> = T_w over emitted balls.
 TEST(WallLaws, ThermalReemissionFollowsTheFluxLaw) {
   sim::DriveParams d;
-  d.law = "thermal";
+  d.law = sim::Law::Thermal;
   d.t_lower = 1.5;
   d.t_upper = 3.0;
   auto w = sim::make_wall_law(d, 60.0);
@@ -239,7 +239,7 @@ TEST(WallLaws, ThermalReemissionFollowsTheFluxLaw) {
 // The upper wall at its own temperature T1: the same flux law, pointing down.
 TEST(WallLaws, UpperThermalWallEmitsAtT1) {
   sim::DriveParams d;
-  d.law = "thermal";
+  d.law = sim::Law::Thermal;
   d.t_lower = 1.0;
   d.t_upper = 4.0;
   auto w = sim::make_wall_law(d, 60.0);
@@ -265,7 +265,7 @@ TEST(WallLaws, EveryLawAppliesTheWallFrameRule) {
   for (const char* name : {"static", "sawtooth", "biparabolic", "sine"}) {
     for (double alpha : {0.5, 0.3}) {
       sim::DriveParams d;
-      d.law = name;
+      d.law = sim::law_from_name(name);
       d.asymmetry = alpha;
       d.e_wall = 0.7;
       auto w = sim::make_wall_law(d, 60.0);
@@ -294,7 +294,7 @@ namespace {
 // (b = 5, T = 0.5: peak wall speed 63) against balls of 1e-3 to 1, by a very fine scan.
 TEST(SineWall, NoRootSkippedWithAFastWallAndSlowBalls) {
   sim::DriveParams d;
-  d.law = "sine";
+  d.law = sim::Law::Sine;
   d.amplitude = 5.0;
   d.period = 0.5;
   auto w = sim::make_wall_law(d, 60.0);
@@ -338,7 +338,7 @@ TEST(SineWall, NoRootSkippedWithAFastWallAndSlowBalls) {
 TEST(SineWall, ContactTimeWithinTheStatedTolerance) {
   for (double tol : {1e-6, 1e-9, 1e-12}) {
     sim::DriveParams d;
-    d.law = "sine";
+    d.law = sim::Law::Sine;
     d.sine_tolerance = tol;
     auto w = sim::make_wall_law(d, 60.0);
     sim::Rng rng(3);

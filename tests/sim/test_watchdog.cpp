@@ -38,7 +38,7 @@ sim::Stall stall_of(sim::Kernel& k, const sim::StopRule& stop) {
 // guard: ever shorter bounces that converge in time (the scenes/sine.toml reproducer).
 TEST(Watchdog, ZenoCascadeOnAWallStopsWithTheBallAndTheWall) {
   sim::DriveParams d;
-  d.law = "sine";
+  d.law = sim::Law::Sine;
   d.e_wall = 0.3;
   sim::Kernel k = make(d, 1, 0.8, 1e-6, 0.0);
   const std::vector<Vec3> r{Vec3(10, 10, k.law().offset(0.0) + 0.5 + 1e-3)}, v{Vec3(0, 0, 0)};
@@ -60,7 +60,7 @@ TEST(Watchdog, ZenoCascadeOnAWallStopsWithTheBallAndTheWall) {
 // guard, 1e-3 V_e, that is at most 2000 a ride, and the run goes through; with a guard of 1e-9 V_e,
 // 2e9 a ride, more than a run can make: it stops with a ride, naming the ball and its wall.
 sim::Kernel resting_on_the_wall(double rest, sim::DriveParams& d) {
-  d.law = "biparabolic";
+  d.law = sim::Law::Biparabolic;
   d.e_wall = 0.5;
   sim::Kernel k = make(d, 1, 0.8, 1e-6, rest);
   const std::vector<Vec3> r{Vec3(10, 10, k.law().offset(0.0) + 0.5 + 1e-9)}, v{Vec3(0, 0, 0)};
@@ -100,7 +100,7 @@ TEST(Watchdog, TheDefaultGuardRidesThrough) {
 // at one instant: the kernel comes out of it (no stall, no overlap) and runs to its end.
 TEST(Watchdog, InelasticCollapseOfThreeBallsEndsWithinRounding) {
   sim::DriveParams d;
-  d.law = "static";
+  d.law = sim::Law::Static;
   sim::Kernel k = make(d, 3, 0.02, 0.0);
   const std::vector<Vec3> r{Vec3(5, 10, 30), Vec3(6.2, 10, 30), Vec3(7.3, 10, 30)};
   const std::vector<Vec3> v{Vec3(1, 0, 0), Vec3(0, 0, 0), Vec3(-0.1, 0, 0)};
@@ -120,7 +120,7 @@ TEST(Watchdog, InelasticCollapseOfThreeBallsEndsWithinRounding) {
 // Two balls on lines that never meet: a collision goal cannot be reached, a time goal can.
 TEST(Watchdog, NoCollisionsStopsACollisionGoalButNotATimeGoal) {
   sim::DriveParams d;
-  d.law = "static";
+  d.law = sim::Law::Static;
   const std::vector<Vec3> r{Vec3(5, 5, 30), Vec3(15, 15, 30)};
   const std::vector<Vec3> v{Vec3(0, 0, 1), Vec3(0, 0, -1)};
   sim::Kernel a = make(d, 2, 0.8);
@@ -143,7 +143,7 @@ TEST(Watchdog, NoCollisionsStopsACollisionGoalButNotATimeGoal) {
 // trip the watchdog: its events are never that close for that long.
 TEST(Watchdog, DenseInelasticDrivenGasRunsThrough) {
   sim::DriveParams d;
-  d.law = "biparabolic";
+  d.law = sim::Law::Biparabolic;
   sim::Kernel k = make(d, 8000, 0.3);
   EXPECT_NO_THROW(k.run({400000}));
   EXPECT_EQ(k.collisions(), 400000u);

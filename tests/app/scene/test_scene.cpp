@@ -21,7 +21,7 @@ TEST(Scene, DefaultsAreThePapersCase) {
   EXPECT_EQ(s.name, "empty");
   EXPECT_EQ(s.gas.n, 1200);
   EXPECT_DOUBLE_EQ(s.gas.e, 0.8);
-  EXPECT_EQ(s.drive.law, "sawtooth");
+  EXPECT_EQ(s.drive.law, sim::Law::Sawtooth);
   EXPECT_DOUBLE_EQ(s.drive.v_scale(), 1.0);
   EXPECT_DOUBLE_EQ(s.gas.t_init, 1.0);  // V_e^2
   EXPECT_EQ(s.run.collisions, 120000u);  // 100 N
@@ -88,7 +88,7 @@ TEST(Scene, OverridesTakeTomlValuesOrBareWords) {
                                         {"gas.N=500", "drive.law=biparabolic", "gas.e=0.9",
                                          "run.collisions=1000", "run.sampling=time"});
   EXPECT_EQ(s.gas.n, 500);
-  EXPECT_EQ(s.drive.law, "biparabolic");
+  EXPECT_EQ(s.drive.law, sim::Law::Biparabolic);
   EXPECT_DOUBLE_EQ(s.gas.e, 0.9);
   EXPECT_EQ(s.run.collisions, 1000u);
   ASSERT_TRUE(s.run.snapshot_dt.has_value());
@@ -155,7 +155,7 @@ TEST(Scene, BadOverridesAreRefused) {
 TEST(Scene, ResolvedSceneReadsBackToTheSameScene) {
   const app::Scene a = app::parse_scene("[drive]\nlaw = \"thermal\"\nT0 = 2.0\n", "x.toml");
   const app::Scene b = app::parse_scene(a.resolved_toml(), "x.toml");
-  EXPECT_EQ(a.resolved_toml(), b.resolved_toml());
+  EXPECT_TRUE(a == b);  // every setting, compared as values
   EXPECT_DOUBLE_EQ(b.drive.t_upper, 4.0);  // T1 defaults to 2 T0
   bool found = false;
   for (const auto& [key, value] : a.flattened())
@@ -280,3 +280,20 @@ TEST(Scene, EveryBadSceneIsRefusedWithItsMessage) {
 }
 
 }  // namespace
+
+// Every shipped scene, written as its resolved TOML and read back, is the same Scene value, and a
+// changed setting is seen by the comparison.
+TEST(Scene, EveryShippedSceneReadsBackFromItsResolvedTextAsTheSameValue) {
+  int n = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(std::string(VIBROBOX_SOURCE_DIR) + "/scenes")) {
+    if (entry.path().extension() != ".toml" || app::is_sweep_file(entry.path().string())) continue;
+    const app::Scene a = app::load_scene(entry.path().string());
+    app::Scene b = app::parse_scene(a.resolved_toml(), a.file);
+    b.warnings = a.warnings;  // located messages: they name the line of the text they came from
+    EXPECT_TRUE(a == b) << entry.path();
+    b.cells.back().gas.e += 1e-12;
+    EXPECT_FALSE(a == b) << entry.path();
+    ++n;
+  }
+  EXPECT_GE(n, 5);
+}

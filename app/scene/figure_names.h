@@ -1,0 +1,17 @@
+// The figures vibrobox draws, by name, said once: [[plot]] and `vibrobox plot` accept these,
+// app/products/figures.cpp draws them (README, "Figures", says what each shows).
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace app {
+
+// fig3a, fig3b, fig3c, fig4a, fig4b, fig4c, fig5, fig6, profiles.
+const std::vector<std::string>& figure_names();
+// How many runs (data files) the figure takes: 2 for the comparisons fig5 and fig6, else 1.
+int figure_inputs(const std::string& name);
+// Animated over the drive phase (MP4 only): phase_pdf_vz, phase_profiles.
+const std::vector<std::string>& animated_figure_names();
+
+}  // namespace app

@@ -278,7 +278,9 @@ RunData read_run_data(const std::string& path) {
   r.drive.law = sim::law_from_name(h5::read_string_attribute(params.id(), "drive.law"));
   r.drive.amplitude = h5::read_double_attribute(params.id(), "drive.amplitude");
   r.drive.period = h5::read_double_attribute(params.id(), "drive.period");
-  r.drive.asymmetry = h5::read_double_attribute(params.id(), "drive.asymmetry");
+  // The saw-tooth's and the bi-parabola's only (files of other laws have none).
+  if (h5::has_attribute(params.id(), "drive.asymmetry"))
+    r.drive.asymmetry = h5::read_double_attribute(params.id(), "drive.asymmetry");
   const int n = static_cast<int>(h5::read_double_attribute(params.id(), "gas.N"));
   const double e = h5::read_double_attribute(params.id(), "gas.e");
   r.height = r.stats.z.empty() ? 60.0 : r.stats.z.back() + r.stats.z.front();  // bins are symmetric

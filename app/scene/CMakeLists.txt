@@ -1,5 +1,6 @@
 # Scenes: the TOML reader with its checks, the resolved scene, and what it makes of the simulator.
 add_library(vibrobox_scene STATIC
+  drive_reader.cpp
   figure_names.cpp
   kernel_setup.cpp
   param_reader.cpp

@@ -210,12 +210,18 @@ std::vector<Section*> Section::tables(const std::string& key) {
   return out;
 }
 
+void Section::applies_not(const std::string& key, const std::string& why) {
+  inapplicable_.emplace(key, why);
+  if (fallback_) fallback_->applies_not(key, why);
+}
+
 void Section::report_unused() const {
   if (!table_) return;
   std::vector<std::string> known(known_.begin(), known_.end());
   for (auto&& [k, node] : *table_) {
     const std::string key(k.str());
     if (known_.count(key)) continue;
+    if (auto it = inapplicable_.find(key); it != inapplicable_.end()) fail(key, it->second);
     const auto hint = nearest(key, known);
     const std::string q = qualified(key);
     const std::string where = origins_ && origins_->count(q) ? origins_->at(q) : describe(k.source(), file_);

@@ -64,7 +64,13 @@ class Section {
   // The tables of an array of tables ([[key]]); absent: none.
   std::vector<Section*> tables(const std::string& key);
 
-  // Throws SceneError for the first key of this table (or of a sub-table) nobody looked up.
+  // A key this scene's choices leave without effect (drive.T0 with a saw-tooth): not read, and if
+  // no one reads it (here or through a fallback), report_unused says why, e.g. "applies to
+  // law = \"thermal\" only".
+  void applies_not(const std::string& key, const std::string& why);
+
+  // Throws SceneError for the first key of this table (or of a sub-table) nobody looked up: an
+  // inapplicable key with its reason, an unknown one with the nearest known key.
   void report_unused() const;
   // An error about a key of this section, located at its value.
   [[noreturn]] void fail(const std::string& key, const std::string& message) const;
@@ -88,6 +94,7 @@ class Section {
   std::string path_, file_;
   std::shared_ptr<const std::map<std::string, std::string>> origins_;
   std::set<std::string> known_;
+  std::map<std::string, std::string> inapplicable_;  // key -> why it does not apply
   std::list<std::pair<std::string, Section>> children_;  // stable references
 };
 

@@ -7,6 +7,7 @@
 #include <regex>
 #include <sstream>
 
+#include "app/scene/drive_reader.h"
 #include "app/scene/figure_names.h"
 #include "app/scene/param_reader.h"
 #include "app/scene/text.h"
@@ -89,36 +90,15 @@ std::string default_name(const std::string& file) {
   return stem.empty() ? "scene" : stem;
 }
 
-void read_drive(Section& d, double lz, sim::DriveParams& p, std::string& mode) {
-  p.law = sim::law_from_name(d.choice("law", "sawtooth", sim::law_names()));
-  p.amplitude = d.number("amplitude", 1.0, {0.0, lz / 4.0, true, false});
-  p.period = d.number("period", 4.0, {0.0, kInf, true});
-  p.asymmetry = d.number("asymmetry", 0.5, {0.0, 1.0, true, true});
-  const double ve2 = p.v_scale() * p.v_scale();
-  p.t_lower = d.number("T0", ve2, {0.0, kInf, true});
-  p.t_upper = d.number("T1", 2.0 * p.t_lower, {0.0, kInf, true});
-  p.sine_tolerance = d.number("tolerance", 1e-12, {0.0, 1e-3, true, false});
-  mode = d.choice("mode", "rigid", {"rigid"});
-}
-
 void read_gas(Section& gas, Section& drive, sim::GasParams& g, sim::DriveParams& d) {
   const int64_t cap = sim::max_balls(g.box);
   g.n = static_cast<int>(gas.integer("N", 1200 < cap ? 1200 : cap, 1, cap));
   g.e = gas.number("e", 0.8, {0.0, 1.0, true, false});
-  d.e_wall = gas.number("e_wall", 1.0, {0.0, 1.0, true, false});
   g.seed = static_cast<uint64_t>(gas.integer("seed", 1, 0, INT64_MAX));
   const double ve = d.v_scale();
   g.t_init = gas.number("T_init", ve > 0 ? ve * ve : 1.0, {0.0, kInf, true});
   g.tc = gas.number("tc", 1e-6, {0.0, kInf});
-  g.wall_rest_speed = gas.number("wall_rest_speed", 1e-3 * (ve > 0 ? ve : 1.0), {0.0, kInf});
-  // Without the guard a ball that loses speed on every hit of a moving wall settles on it in
-  // ever shorter bounces (a Zeno cascade that never ends): refused rather than stopped later.
-  const bool moving = sim::moves(d.law);
-  if (moving && g.wall_rest_speed == 0.0 && d.e_wall < 1.0)
-    gas.fail("wall_rest_speed", "must be > 0 with gas.e_wall < 1 on a moving wall (e_wall = " + fmt("%g", d.e_wall) +
-                                    "): a ball would settle on the wall in ever shorter bounces; the default is 1e-3 V_e");
-  if (sim::moves(d.law) && d.amplitude == 0.0)
-    drive.fail("amplitude", "must be > 0 for a moving wall (use law = \"static\" for fixed walls)");
+  read_wall_keys(gas, drive, g, d);
 }
 
 // A user's snapshot_dt that is a simple fraction p/q of a moving wall's period: the snapshots see
@@ -161,9 +141,14 @@ void read_run(Section& r, int64_t n, const sim::DriveParams& drive, const std::s
   run.sampling = r.choice("sampling", "collisions", {"collisions", "time"});
   // Default N/10, but never longer than a short run.
   const int64_t every = std::max<int64_t>(1, n / 10);
-  run.snapshot_every = r.integer("snapshot_every", run.collisions > 0 ? std::min<int64_t>(every, run.collisions) : every,
-                                 1, INT64_MAX / 2);
-  run.snapshot_dt = r.optional_number("snapshot_dt", {0.0, kInf, true});
+  run.snapshot_every = run.collisions > 0 ? std::min<int64_t>(every, run.collisions) : every;
+  if (run.sampling == "collisions") {
+    run.snapshot_every = r.integer("snapshot_every", run.snapshot_every, 1, INT64_MAX / 2);
+    r.applies_not("snapshot_dt", "applies to sampling = \"time\" only, not to sampling = \"collisions\"");
+  } else {
+    run.snapshot_dt = r.optional_number("snapshot_dt", {0.0, kInf, true});
+    r.applies_not("snapshot_every", "applies to sampling = \"collisions\" only, not to sampling = \"time\"");
+  }
   // Default: T/(9 + φ′), which no fraction of T approximates well (sim/snapshot_times.h).
   if (run.sampling == "time" && !run.snapshot_dt)
     run.snapshot_dt = sim::default_snapshot_dt(period);
@@ -341,10 +326,16 @@ void read_look(Section& im, const Scene& s, ImageSpec& out, int width, int heigh
     if ((out.camera.eye - out.camera.target).norm() < 1e-6) im.fail("eye", "must differ from target");
     if (out.camera.up.norm() < 1e-6) im.fail("up", "must not be zero");
     out.camera.ortho_height = im.number("view_height", 0.0, {0.0, 1e6});
+  } else {
+    for (const char* key : {"eye", "target", "up", "view_height"})
+      im.applies_not(key, "applies to camera = \"explicit\" only, not to camera = \"" + out.camera.preset + "\"");
   }
-  out.camera.fov_deg = im.number("fov", 30.0, {1.0, 170.0});
+  if (out.camera.perspective) out.camera.fov_deg = im.number("fov", 30.0, {1.0, 170.0});
+  else im.applies_not("fov", "applies to projection = \"perspective\" only, not to an orthographic view");
   out.color = im.choice("color", "vz", {"vz", "speed", "uniform"});
-  out.color_range = im.number("color_range", 2.0 * s.drive.v_scale(), {0.0, kInf, true});
+  out.color_range = 2.0 * s.drive.v_scale();
+  if (out.color != "uniform") out.color_range = im.number("color_range", out.color_range, {0.0, kInf, true});
+  else im.applies_not("color_range", "applies to color = \"vz\" or \"speed\", not to color = \"uniform\"");
   out.samples = static_cast<int>(im.integer("samples", 1, 1, 16));
   out.lighting = im.boolean("lighting", true);
   out.labels = im.boolean("labels", true);
@@ -360,8 +351,14 @@ void read_movie(Section& m, const Scene& s, int index, MovieSpec& out) {
   out.duration = m.number("duration", 10.0, {0.0, 3600.0, true, false});
   out.fps = static_cast<int>(m.integer("fps", 30, 1, 240));
   out.frames = m.choice("frames", "time", {"time", "stroboscopic"});
-  out.time_per_second = m.number("time_per_second", s.drive.period, {0.0, kInf, true});
-  out.phase = m.number("phase", 0.0, {0.0, 1.0, false, true});
+  out.time_per_second = s.drive.period;
+  if (out.frames == "time") {
+    out.time_per_second = m.number("time_per_second", out.time_per_second, {0.0, kInf, true});
+    m.applies_not("phase", "applies to frames = \"stroboscopic\" only, not to frames = \"time\"");
+  } else {
+    out.phase = m.number("phase", 0.0, {0.0, 1.0, false, true});
+    m.applies_not("time_per_second", "applies to frames = \"time\" only, not to frames = \"stroboscopic\"");
+  }
   read_look(m, s, out.look, paper ? 1920 : 1280, paper ? 1080 : 720);
   if (out.look.width % 2 || out.look.height % 2)
     m.fail("size", "H.264 (yuv420p) needs an even width and height");
@@ -446,26 +443,20 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
 namespace {
 
 toml::table gas_table(const CellScene& c) {
-  return toml::table{{"N", c.gas.n},
-          {"e", c.gas.e},
-          {"e_wall", c.drive.e_wall},
-          {"seed", static_cast<int64_t>(c.gas.seed)},
-          {"T_init", c.gas.t_init},
-          {"tc", c.gas.tc},
-          {"wall_rest_speed", c.gas.wall_rest_speed}};
-}
-
-toml::table drive_table(const CellScene& c, const std::string& mode) {
-  const sim::DriveParams& d = c.drive;
-  return toml::table{{"law", sim::law_name(d.law)}, {"amplitude", d.amplitude}, {"period", d.period}, {"asymmetry", d.asymmetry},
-          {"T0", d.t_lower}, {"T1", d.t_upper}, {"tolerance", d.sine_tolerance}, {"mode", mode}};
+  toml::table t{{"N", c.gas.n},
+                {"e", c.gas.e},
+                {"seed", static_cast<int64_t>(c.gas.seed)},
+                {"T_init", c.gas.t_init},
+                {"tc", c.gas.tc}};
+  add_wall_keys(t, c.gas, c.drive);
+  return t;
 }
 
 toml::table run_table(const RunSettings& run, const std::string& quality) {
   toml::table r{{"collisions", static_cast<int64_t>(run.collisions)},
                 {"warmup", static_cast<int64_t>(run.warmup)},
-                {"sampling", run.sampling},
-                {"snapshot_every", static_cast<int64_t>(run.snapshot_every)}};
+                {"sampling", run.sampling}};
+  if (run.sampling == "collisions") r.insert("snapshot_every", static_cast<int64_t>(run.snapshot_every));
   if (run.time) r.insert("time", *run.time);
   if (run.snapshot_dt) r.insert("snapshot_dt", *run.snapshot_dt);
   if (run.until_converged) r.insert("until_converged", *run.until_converged);
@@ -486,11 +477,12 @@ toml::table image_table(const ImageSpec& im) {
                 {"size", toml::array{im.width, im.height}},
                 {"camera", im.camera.preset},
                 {"projection", im.camera.perspective ? "perspective" : "orthographic"},
-                {"fov", im.camera.fov_deg}, {"color", im.color},
-                {"color_range", im.color_range}, {"samples", im.samples},
+                {"color", im.color}, {"samples", im.samples},
                 {"lighting", im.lighting},  {"labels", im.labels},
                 {"legend", im.legend},      {"overlay", im.overlay}};
   if (!im.times.empty()) t.insert("times", numbers(im.times));
+  if (im.camera.perspective) t.insert("fov", im.camera.fov_deg);
+  if (im.color != "uniform") t.insert("color_range", im.color_range);
   if (im.camera.preset == "explicit") {
     const auto& c = im.camera;
     t.insert("eye", toml::array{c.eye.x(), c.eye.y(), c.eye.z()});
@@ -520,7 +512,7 @@ std::string Scene::resolved_toml() const {
     const CellScene& c = cells[0];
     t.insert("cell", toml::table{{"size", size_array(c.gas.box)}, {"label", c.label}});
     t.insert("gas", gas_table(c));
-    t.insert("drive", drive_table(c, mode));
+    t.insert("drive", drive_table(c.drive, mode));
     t.insert("run", run_table(c.run, quality));
   } else {
     toml::array a;
@@ -528,7 +520,7 @@ std::string Scene::resolved_toml() const {
       a.push_back(toml::table{{"size", size_array(c.gas.box)},
                               {"label", c.label},
                               {"gas", gas_table(c)},
-                              {"drive", drive_table(c, mode)},
+                              {"drive", drive_table(c.drive, mode)},
                               {"run", run_table(c.run, quality)},
                               {"stats", binning_table(c.stats)}});
     t.insert("cell", a);
@@ -554,8 +546,8 @@ std::string Scene::resolved_toml() const {
       mt.insert("duration", m.duration);
       mt.insert("fps", m.fps);
       mt.insert("frames", m.frames);
-      mt.insert("time_per_second", m.time_per_second);
-      mt.insert("phase", m.phase);
+      if (m.frames == "time") mt.insert("time_per_second", m.time_per_second);
+      else mt.insert("phase", m.phase);
       mt.insert("crf", m.crf);
       mt.insert("preset", m.preset);
       a.push_back(mt);

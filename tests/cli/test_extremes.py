@@ -50,10 +50,12 @@ class Refused(unittest.TestCase):
                          "--set", "gas.wall_rest_speed=0", "--set", "run.time=400", "--set", "run.sampling=time")
             self.assertEqual(r.returncode, 2, r.stderr)
             self.assertIn("gas.wall_rest_speed = 0", one_line(self, r))
-        # An elastic wall, or a fixed one, is accepted without the guard.
-        for law in ("sine", "static"):
-            r = vibrobox("check", scene("sine"), "--set", "gas.wall_rest_speed=0", "--set", "drive.law=" + law)
-            self.assertEqual(r.returncode, 0, r.stderr)
+        # An elastic moving wall is accepted without the guard; a fixed one has no guard to set.
+        r = vibrobox("check", scene("sine"), "--set", "gas.wall_rest_speed=0")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        r = vibrobox("check", scene("sine"), "--set", "gas.wall_rest_speed=0", "--set", "drive.law=static")
+        self.assertEqual(r.returncode, 2, r.stderr)
+        self.assertIn("applies to moving walls", one_line(self, r))
 
 
 class Stopped(unittest.TestCase):

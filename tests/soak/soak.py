@@ -311,6 +311,24 @@ def refusals(box, cap):
 
 # --- whole scenes ---------------------------------------------------------------------------------
 
+def applicable(section, table, law):
+    """The keys of a cell's table that its law reads (scenes/README.md): a key that does not apply
+    is refused, so the scenes write only these; the cost model keeps every drawn value."""
+    drop = set()
+    if section == "drive":
+        if law not in ("sawtooth", "biparabolic"):
+            drop.add("asymmetry")
+        if law != "thermal":
+            drop |= {"T0", "T1"}
+        if law != "sine":
+            drop.add("tolerance")
+    if section == "gas":
+        if law == "thermal":
+            drop.add("e_wall")
+        if law not in MOVING:
+            drop.add("wall_rest_speed")
+    return {k: v for k, v in table.items() if k not in drop}
+
 
 def draw_cell(rng, budget, huge_ok=True):
     """One cell: size, gas, drive, run, and its cost model."""
@@ -412,12 +430,12 @@ def make_scene(seed, index):
         for k, c in enumerate(cells):
             t = {"size": c["size"], "label": f"cell {k + 1}"}
             for section in ("gas", "drive", "run"):
-                t[section] = dict(c[section])
+                t[section] = applicable(section, c[section], c["drive"]["law"])
             scene["cell"].append(t)
         # Keys both cells share go to the scene's own tables (the cells inherit them).
         for section in ("gas", "drive", "run"):
-            common = {k: v for k, v in cells[0][section].items()
-                      if all(k in c[section] and c[section][k] == v for c in cells)}
+            written = [t[section] for t in scene["cell"]]
+            common = {k: v for k, v in written[0].items() if all(k in w and w[k] == v for w in written)}
             if common and rng.random() < 0.7:
                 scene[section] = common
                 for t in scene["cell"]:
@@ -427,7 +445,7 @@ def make_scene(seed, index):
         c = cells[0]
         scene["cell"] = {"size": c["size"]}
         for section in ("gas", "drive", "run"):
-            scene[section] = dict(c[section])
+            scene[section] = applicable(section, c[section], c["drive"]["law"])
     runs = [c["run"] for c in cells]
     stats = draw_stats(rng, [c["size"][2] for c in cells], runs, [c["drive"]["period"] for c in cells],
                        [c["gas"]["N"] for c in cells])

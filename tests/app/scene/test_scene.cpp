@@ -132,7 +132,13 @@ TEST(Scene, SnapshotsInTimeDoNotLockToTheDrive) {
   EXPECT_TRUE(app::parse_scene("", "x.toml",
                                {"drive.law=thermal", "run.sampling=time", "run.snapshot_dt=0.4"})
                   .warnings.empty());
-  EXPECT_TRUE(app::parse_scene("", "x.toml", {"run.snapshot_dt=0.4"}).warnings.empty());
+  // Snapshots on collisions: a spacing in time does not apply, and is refused as such.
+  try {
+    app::parse_scene("", "x.toml", {"run.snapshot_dt=0.4"});
+    ADD_FAILURE() << "run.snapshot_dt accepted with sampling = collisions";
+  } catch (const app::SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("applies to sampling = \"time\" only"), std::string::npos) << e.what();
+  }
   EXPECT_TRUE(app::parse_scene("", "x.toml", {"run.sampling=time", "run.snapshot_dt=0.1047197551"})
                   .warnings.empty());
   // Several cells sharing [run]: said once.

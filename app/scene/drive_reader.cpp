@@ -1,0 +1,75 @@
+#include "app/scene/drive_reader.h"
+
+#include "app/scene/text.h"
+
+namespace app {
+namespace {
+
+constexpr double kInf = sim::kInf;
+
+bool asymmetric(sim::Law law) { return law == sim::Law::Sawtooth || law == sim::Law::Biparabolic; }
+
+// "law = "sawtooth"", for the messages.
+std::string law_is(sim::Law law) { return "law = \"" + sim::law_name(law) + "\""; }
+
+std::string only(const std::string& laws, sim::Law law) {
+  return "applies to " + laws + " only, not to " + law_is(law);
+}
+
+// Each law's own keys: the saw-tooth's and the bi-parabola's asymmetry, the thermal walls'
+// temperatures, the sine's contact tolerance.
+void read_law_keys(Section& d, sim::DriveParams& p) {
+  if (asymmetric(p.law)) p.asymmetry = d.number("asymmetry", 0.5, {0.0, 1.0, true, true});
+  else d.applies_not("asymmetry", only("the saw-tooth and the bi-parabola (law = \"sawtooth\", \"biparabolic\")", p.law));
+  if (p.law == sim::Law::Thermal) {
+    const double ve2 = p.v_scale() * p.v_scale();
+    p.t_lower = d.number("T0", ve2, {0.0, kInf, true});
+    p.t_upper = d.number("T1", 2.0 * p.t_lower, {0.0, kInf, true});
+  } else {
+    for (const char* key : {"T0", "T1"}) d.applies_not(key, only("thermal walls (law = \"thermal\")", p.law));
+  }
+  if (p.law == sim::Law::Sine) p.sine_tolerance = d.number("tolerance", 1e-12, {0.0, 1e-3, true, false});
+  else d.applies_not("tolerance", only("the sine (law = \"sine\")", p.law));
+}
+
+}  // namespace
+
+void read_drive(Section& d, double lz, sim::DriveParams& p, std::string& mode) {
+  p.law = sim::law_from_name(d.choice("law", "sawtooth", sim::law_names()));
+  p.amplitude = d.number("amplitude", 1.0, {0.0, lz / 4.0, true, false});
+  p.period = d.number("period", 4.0, {0.0, kInf, true});
+  read_law_keys(d, p);
+  mode = d.choice("mode", "rigid", {"rigid"});
+}
+
+void read_wall_keys(Section& gas, Section& drive, sim::GasParams& g, sim::DriveParams& d) {
+  const double ve = d.v_scale();
+  if (d.law != sim::Law::Thermal) d.e_wall = gas.number("e_wall", 1.0, {0.0, 1.0, true, false});
+  else gas.applies_not("e_wall", "applies to walls that reflect, not to thermal walls (law = \"thermal\"), which re-emit");
+  // The default is kept where the key does not apply: the kernel's state is the same either way.
+  g.wall_rest_speed = 1e-3 * (ve > 0 ? ve : 1.0);
+  if (sim::moves(d.law)) g.wall_rest_speed = gas.number("wall_rest_speed", g.wall_rest_speed, {0.0, kInf});
+  else gas.applies_not("wall_rest_speed", only("moving walls (law = \"sawtooth\", \"biparabolic\", \"sine\")", d.law));
+  // Without the guard a ball that loses speed on every hit of a moving wall settles on it in
+  // ever shorter bounces (a Zeno cascade that never ends): refused rather than stopped later.
+  if (sim::moves(d.law) && g.wall_rest_speed == 0.0 && d.e_wall < 1.0)
+    gas.fail("wall_rest_speed", "must be > 0 with gas.e_wall < 1 on a moving wall (e_wall = " + fmt("%g", d.e_wall) +
+                                    "): a ball would settle on the wall in ever shorter bounces; the default is 1e-3 V_e");
+  if (sim::moves(d.law) && d.amplitude == 0.0)
+    drive.fail("amplitude", "must be > 0 for a moving wall (use law = \"static\" for fixed walls)");
+}
+
+toml::table drive_table(const sim::DriveParams& d, const std::string& mode) {
+  toml::table t{{"law", sim::law_name(d.law)}, {"amplitude", d.amplitude}, {"period", d.period}, {"mode", mode}};
+  if (asymmetric(d.law)) t.insert("asymmetry", d.asymmetry);
+  if (d.law == sim::Law::Thermal) t.insert("T0", d.t_lower), t.insert("T1", d.t_upper);
+  if (d.law == sim::Law::Sine) t.insert("tolerance", d.sine_tolerance);
+  return t;
+}
+
+void add_wall_keys(toml::table& gas, const sim::GasParams& g, const sim::DriveParams& d) {
+  if (d.law != sim::Law::Thermal) gas.insert("e_wall", d.e_wall);
+  if (sim::moves(d.law)) gas.insert("wall_rest_speed", g.wall_rest_speed);
+}
+
+}  // namespace app

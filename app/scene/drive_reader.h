@@ -1,0 +1,27 @@
+// A cell's [drive] and the wall keys of its [gas], read as pbrt's Create(parameters) reads a
+// shape: each wall law reads and validates its own keys, a key that does not apply to the law is
+// refused with what it applies to, and the resolved scene writes back only the keys that apply.
+#pragma once
+
+#include <string>
+#include <toml++/toml.h>
+
+#include "app/scene/param_reader.h"
+#include "sim/drive.h"
+#include "sim/kernel.h"
+
+namespace app {
+
+// [drive] of a cell of height lz: the law, b and T (every law: they set V_e = 4b/T), then the
+// law's own keys; mode ("rigid", the only one).
+void read_drive(Section& d, double lz, sim::DriveParams& p, std::string& mode);
+
+// The law's keys of [gas]: e_wall (not for thermal walls, which re-emit), wall_rest_speed (moving
+// walls only); the checks between gas and drive.
+void read_wall_keys(Section& gas, Section& drive, sim::GasParams& g, sim::DriveParams& d);
+
+// The resolved [drive], with the law's keys only; and the wall keys of the resolved [gas].
+toml::table drive_table(const sim::DriveParams& d, const std::string& mode);
+void add_wall_keys(toml::table& gas, const sim::GasParams& g, const sim::DriveParams& d);
+
+}  // namespace app

@@ -221,7 +221,7 @@ void render_and_encode(std::ostream& out) {
   auto picture = [&](int w, int h, int samples) {
     render::Picture p;
     p.width = w, p.height = h, p.samples = samples;
-    p.camera.preset = "side";
+    p.camera.preset = render::CameraPreset::Side;
     render::CellView c;
     c.positions = r, c.velocities = v, c.wall_offset = f.wall_offset, c.reach = 1, c.label = "N = 1200";
     p.cells.push_back(c);

@@ -15,7 +15,7 @@ namespace {
 
 struct ThumbArgs {
   std::vector<std::string> inputs;
-  std::string size = "320x180", out_dir;
+  std::string size = "320x180", out_dir, phase = "perigee";
   app::ThumbOptions options;
 };
 
@@ -32,6 +32,7 @@ void parse_size(const std::string& size, app::ThumbOptions& o) {
 int thumbs(const ThumbArgs& a) {
   app::ThumbOptions o = a.options;
   parse_size(a.size, o);
+  o.phase = app::moment_names().value(a.phase);
   if (!a.out_dir.empty()) o.out_dir = a.out_dir;
   return app::make_thumbnails(a.inputs, o);
 }
@@ -44,7 +45,7 @@ Command add_thumbs(CLI::App& root) {
   c->add_option("inputs", a->inputs, "scenes (.toml) or data files (.h5)")->required();
   c->add_option("--size", a->size, "WxH (default 320x180)");
   c->add_option("--out", a->out_dir, "output folder (default out/thumbs)");
-  c->add_option("--phase", a->options.phase, "scenes: perigee or apogee")->check(CLI::IsMember({"perigee", "apogee"}));
+  c->add_option("--phase", a->phase, "scenes: perigee or apogee")->check(CLI::IsMember(app::moment_names().names()));
   c->add_flag("--force", a->options.force, "overwrite existing thumbnails");
   c->add_flag("--quiet", a->options.quiet, "no summary on stderr");
   return {c, [a] { return thumbs(*a); }};

@@ -51,12 +51,12 @@ Camera make_camera(const CameraSpec& spec, const Eigen::Vector3d& lo, const Eige
   const double radius = 0.5 * extent.norm(), aspect = double(width) / height;
   Eigen::Vector3d eye, target = centre, up(0, 0, 1);
   bool persp = spec.perspective;
-  if (spec.preset == "front") {
+  if (spec.preset == CameraPreset::Front) {
     eye = centre + Eigen::Vector3d(3.0 * radius, 0, 0);  // looking along -x: y right, z up
-  } else if (spec.preset == "side") {
+  } else if (spec.preset == CameraPreset::Side) {
     eye = centre + Eigen::Vector3d(3.0 * radius, 0, 0);  // looking along -x: z right, y down
     up = Eigen::Vector3d(0, -1, 0);
-  } else if (spec.preset == "oblique") {
+  } else if (spec.preset == CameraPreset::Oblique) {
     eye = centre + 3.0 * radius * Eigen::Vector3d(-0.62, -0.50, 0.30).normalized();
     persp = true;
   } else {
@@ -76,14 +76,14 @@ Camera make_camera(const CameraSpec& spec, const Eigen::Vector3d& lo, const Eige
       half_h = std::max(half_h, std::abs(double(q.y())));
     }
     half_w *= 1.04, half_h *= 1.04;
-    if (spec.preset == "explicit" && spec.ortho_height > 0) half_h = spec.ortho_height / 2, half_w = 0;
+    if (spec.preset == CameraPreset::Explicit && spec.ortho_height > 0) half_h = spec.ortho_height / 2, half_w = 0;
     if (half_w / half_h > aspect) half_h = half_w / aspect; else half_w = half_h * aspect;
     cam.projection = orthographic(half_w, half_h, std::max(1e-3, dist - 2 * radius), dist + 2 * radius);
     cam.ortho = true;
     cam.pixel_size = 2.0 * half_h / height;
   } else {
     double fov = spec.fov_deg * std::numbers::pi / 180.0;
-    if (spec.preset != "explicit") {
+    if (spec.preset != CameraPreset::Explicit) {
       // Fit the box's corners, seen from the eye, across and along the view with a 4% margin.
       double tan_h = 0.0;
       for (int corner = 0; corner < 8; ++corner) {

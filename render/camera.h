@@ -7,10 +7,12 @@
 
 namespace render {
 
+// Front (along -x: y right, z up), side (along -x: z right, for wide frames), oblique (a 3/4 view
+// in perspective), or explicit (eye, target, up).
+enum class CameraPreset { Front, Side, Oblique, Explicit };
+
 struct CameraSpec {
-  // "front" (along -x: y right, z up), "side" (along -x: z right, for wide frames), "oblique"
-  // (a 3/4 view in perspective) or "explicit".
-  std::string preset = "front";
+  CameraPreset preset = CameraPreset::Front;
   bool perspective = false;      // the oblique preset is drawn in perspective unless asked
   Eigen::Vector3d eye{-80.0, 10.0, 30.0}, target{10.0, 10.0, 30.0}, up{0.0, 0.0, 1.0};
   double fov_deg = 30.0;     // vertical, perspective only

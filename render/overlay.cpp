@@ -130,7 +130,7 @@ void legend(cairo_t* cr, const Picture& p, const LegendBox& box) {
   cairo_pattern_t* grad = cairo_pattern_create_linear(x0, 0, x0 + w, 0);
   for (int k = 0; k <= 16; ++k) {
     const double t = k / 16.0;
-    const Rgb c = s.color_by == "vz" ? diverging(2 * t - 1) : sequential(t);
+    const Rgb c = s.color_by == ColorBy::Vz ? diverging(2 * t - 1) : sequential(t);
     cairo_pattern_add_color_stop_rgb(grad, t, c[0], c[1], c[2]);
   }
   cairo_rectangle(cr, x0, y0, w, h);
@@ -142,7 +142,7 @@ void legend(cairo_t* cr, const Picture& p, const LegendBox& box) {
   cairo_stroke(cr);
   set_font(cr, band * 0.2, false);
   char buf[32];
-  const double lo = s.color_by == "vz" ? -s.color_range : 0.0;
+  const double lo = s.color_by == ColorBy::Vz ? -s.color_range : 0.0;
   for (int k = 0; k <= 4; ++k) {
     const double x = x0 + w * k / 4;
     std::snprintf(buf, sizeof buf, "%g", lo + (s.color_range - lo) * k / 4);
@@ -174,7 +174,7 @@ double text_width(cairo_t* cr, const Picture& p, double size) {
 // reach past half the width beside a legend (6 px at least).
 double text_size(cairo_t* cr, const Picture& p) {
   const double size = std::max(9.0, p.height * 0.022);
-  const bool legend = p.style.legend && p.style.color_by != "uniform";
+  const bool legend = p.style.legend && p.style.color_by != ColorBy::Uniform;
   const double right = text_width(cr, p, size);
   if (!legend || right <= 0.5 * p.width) return size;
   return std::max(6.0, size * 0.5 * p.width / right);
@@ -233,7 +233,7 @@ BottomLayout layout(cairo_t* cr, const Picture& p) {
   out.inset = p.phase >= 0 && p.drive_curve.size() >= 2;
   out.inset_x0 = out.text_right + gap;
   out.inset_x1 = out.inset_x0 + band * 1.6;
-  out.legend = p.style.legend && p.style.color_by != "uniform";
+  out.legend = p.style.legend && p.style.color_by != ColorBy::Uniform;
   if (!out.legend) return out;
   // The first tick label reaches about a quarter band left of the bar.
   const double tick = band * 0.25, margin = legend_left_margin(cr, p);

@@ -38,8 +38,8 @@ void set_camera(const GlFunctions& gl, GLuint program, const Camera& cam) {
 }
 
 Rgb ball_color(const Style& style, const Eigen::Vector3d& v) {
-  if (style.color_by == "vz") return diverging(v.z() / style.color_range);
-  if (style.color_by == "speed") return sequential(v.norm() / style.color_range);
+  if (style.color_by == ColorBy::Vz) return diverging(v.z() / style.color_range);
+  if (style.color_by == ColorBy::Speed) return sequential(v.norm() / style.color_range);
   return style.uniform;
 }
 
@@ -135,7 +135,7 @@ void Renderer::ensure_targets(int width, int height, int samples) {
 Renderer::Viewport Renderer::cell_viewport(const Picture& p, int i) {
   const int n = std::max<int>(1, static_cast<int>(p.cells.size()));
   const int top = p.style.labels ? static_cast<int>(p.height * 0.08) : 0;
-  const bool legend = p.style.legend && p.style.color_by != "uniform";
+  const bool legend = p.style.legend && p.style.color_by != ColorBy::Uniform;
   const int bottom = legend || !p.text.empty() ? static_cast<int>(p.height * 0.10) : 0;
   const int x0 = p.width * i / n, x1 = p.width * (i + 1) / n;
   return {x0, top, x1 - x0, std::max(1, p.height - top - bottom)};

@@ -26,8 +26,11 @@ struct CellView {
   std::string label;  // drawn above the cell
 };
 
+// What a ball's colour says: its V_z (diverging map), its speed (sequential), or nothing.
+enum class ColorBy { Vz, Speed, Uniform };
+
 struct Style {
-  std::string color_by = "vz";  // "vz" (diverging), "speed" (sequential) or "uniform"
+  ColorBy color_by = ColorBy::Vz;
   double color_range = 2.0;     // |vz| or |v| at the ends of the map
   Rgb uniform{0.85f, 0.55f, 0.20f};
   Rgb background{1.0f, 1.0f, 1.0f};

@@ -1,6 +1,6 @@
 """The include graph: every #include "..." of the sources goes to its own layer or to one the
 README's table ("The code") lets it use; no header includes itself through others; sim/ does not
-see HDF5 and render/ does not see the simulator.
+see HDF5 and render/ does not see the simulator. And no function in app/ or cli/ over 60 lines.
 
 Run by CTest (SOURCE names the source tree); needs nothing built.
 """
@@ -86,6 +86,16 @@ class Layers(unittest.TestCase):
                 self.assertNotIn("hdf5.h", system, path)
             if layer_of(path) == "render":
                 self.assertFalse([i for i in quoted if i.startswith("sim/")], path)
+
+    def test_no_function_over_60_lines_in_app_or_cli(self):
+        import importlib.util
+        spec = importlib.util.spec_from_file_location("long_functions", SOURCE / "scripts/long_functions.py")
+        lf = importlib.util.module_from_spec(spec)
+        spec.loader.exec_module(lf)
+        found = lf.long_functions(SOURCE / "app", 60) + lf.long_functions(SOURCE / "cli", 60)
+        self.assertEqual(found, [])
+        # The check itself finds a long one (the kernel has a few over 20 lines).
+        self.assertTrue(lf.long_functions(SOURCE / "sim", 20))
 
     def test_a_wrong_edge_is_caught(self):
         # The check itself: an edge upwards (sim -> app) is not allowed.

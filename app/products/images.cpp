@@ -31,8 +31,8 @@ ImageJobs::ImageJobs(const Scene& scene, const std::vector<sim::Kernel*>& kernel
   const sim::WallLaw& law = kernels[0]->law();
   for (const ImageSpec& spec : scene.images) {
     std::vector<std::pair<std::string, double>> moments;
-    for (const auto& p : spec.phases)
-      moments.emplace_back(p, next_phase_time(law, t0, p == "perigee" ? 0.0 : law.apogee_phase()));
+    for (const Moment p : spec.phases)
+      moments.emplace_back(moment_names().name(p), next_phase_time(law, t0, p == Moment::Perigee ? 0.0 : law.apogee_phase()));
     for (double t : spec.times) {
       if (t < t0)
         throw std::runtime_error("image " + spec.name + ": time " + fmt("%g", t) +

@@ -88,7 +88,7 @@ std::vector<double> frame_times(const MovieSpec& m, const sim::WallLaw& law, dou
   std::vector<double> t;
   const int64_t n = m.frame_count();
   const double T = law.period();
-  if (m.frames == "stroboscopic") {
+  if (m.frames == MovieFrames::Stroboscopic) {
     double first = (std::floor(t0 / T) + m.phase) * T;
     if (first < t0) first += T;
     for (int64_t k = 0; k < n; ++k) t.push_back(first + k * T);

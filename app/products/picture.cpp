@@ -29,7 +29,7 @@ render::Picture picture_of(const Scene& scene, const ImageSpec& look,
   p.style.lighting = look.lighting;
   p.style.labels = look.labels;
   p.style.legend = look.legend;
-  p.style.legend_title = look.color == "vz" ? "V_z" : "|V|";
+  p.style.legend_title = look.color == render::ColorBy::Vz ? "V_z" : "|V|";
   for (size_t i = 0; i < cells.size(); ++i) {
     const CellState& c = cells[i];
     render::CellView v;

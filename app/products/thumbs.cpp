@@ -21,7 +21,7 @@ namespace {
 ImageSpec thumb_look(const ThumbOptions& o) {
   ImageSpec look;
   look.width = o.width, look.height = o.height;
-  look.camera.preset = "side";
+  look.camera.preset = render::CameraPreset::Side;
   look.labels = look.legend = look.overlay = false;
   return look;
 }
@@ -40,7 +40,7 @@ render::Image scene_thumb(const std::string& path, render::Renderer& renderer, c
     t0 = std::max(t0, kernels.back().time());
   }
   const sim::WallLaw& law = kernels[0].law();
-  const double phase = o.phase == "apogee" ? law.apogee_phase() : 0.0;
+  const double phase = o.phase == Moment::Apogee ? law.apogee_phase() : 0.0;
   double t = (std::floor(t0 / law.period()) + phase) * law.period();
   if (t < t0) t += law.period();
   std::vector<sim::Frame> frames;
@@ -53,8 +53,8 @@ render::Image scene_thumb(const std::string& path, render::Renderer& renderer, c
   text.push_back({"time", fmt("%.17g", frames[0].time)});
   text.push_back({"phase", fmt("%.17g", frames[0].phase)});
   ImageSpec look = thumb_look(o);
-  if (scene.cells.size() > 1) look.camera.preset = "front";  // cells side by side, z up
-  return renderer.render(picture_of(scene, look, ptrs, frames, o.phase));
+  if (scene.cells.size() > 1) look.camera.preset = render::CameraPreset::Front;  // cells side by side, z up
+  return renderer.render(picture_of(scene, look, ptrs, frames, moment_names().name(o.phase)));
 }
 
 // A data file: its last snapshot, drawn where the cell was then.

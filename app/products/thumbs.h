@@ -7,12 +7,14 @@
 #include <string>
 #include <vector>
 
+#include "app/scene/setting_names.h"
+
 namespace app {
 
 struct ThumbOptions {
   int width = 320, height = 180;
   std::filesystem::path out_dir = "out/thumbs";
-  std::string phase = "perigee";  // for scenes
+  Moment phase = Moment::Perigee;  // for scenes
   bool force = false, quiet = false;
 };
 

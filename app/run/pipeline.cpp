@@ -62,7 +62,7 @@ int stopped_code() { return 128 + (stop_signal ? stop_signal.load() : SIGINT); }
 constexpr uint64_t kMaxChunk = 1 << 20;  // collisions between two convergence checks at most
 
 sim::SamplingRule snapshot_rule(const RunSettings& run) {
-  return run.sampling == "time" ? sim::SamplingRule::time(*run.snapshot_dt)
+  return run.sampling == Sampling::Time ? sim::SamplingRule::time(*run.snapshot_dt)
                                 : sim::SamplingRule::collisions(run.snapshot_every);
 }
 
@@ -205,7 +205,7 @@ void finish_outputs(CellRun& c, const Scene& scene, bool quiet, bool checkpointe
   }
   if (c.stats) {
     const sim::StatsResult result = c.stats->result();
-    io::write_stats(c.writer->file(), result, {c.spec.drive.v_scale(), c.spec.run.sampling, scene.stats.frame});
+    io::write_stats(c.writer->file(), result, {c.spec.drive.v_scale(), sampling_names().name(c.spec.run.sampling), frame_names().name(scene.stats.frame)});
     log(quiet, "vibrobox: statistics from " + std::to_string(result.samples) + " snapshots; " +
                    sim::describe(result.verdict, result.criteria));
     if (const std::string overflow = pdf_overflow_line(result); !overflow.empty())

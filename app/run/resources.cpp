@@ -21,9 +21,9 @@ void check_resources(const Scene& scene, const std::filesystem::path& dir) {
   double disk = 0, memory = 0;
   for (const CellScene& c : scene.cells) {
     const RunSettings& r = c.run;
-    double frames = r.sampling == "time" ? (r.time ? *r.time / *r.snapshot_dt : 0.0)
+    double frames = r.sampling == Sampling::Time ? (r.time ? *r.time / *r.snapshot_dt : 0.0)
                                          : static_cast<double>(r.collisions) / r.snapshot_every;
-    if (r.sampling == "time" && !r.time) frames = static_cast<double>(r.collisions) / std::max(1, c.gas.n / 10);
+    if (r.sampling == Sampling::Time && !r.time) frames = static_cast<double>(r.collisions) / std::max(1, c.gas.n / 10);
     if (scene.data.trajectory) disk += frames * (48.0 * c.gas.n + 64.0);
     // Per snapshot: 9 sums per bin, and about a fifth of the balls in some pdf bin, 3 components.
     // Twice that for the vectors' spare capacity, and a checkpoint holds one more copy in its own

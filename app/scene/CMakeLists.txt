@@ -5,5 +5,6 @@ add_library(vibrobox_scene STATIC
   kernel_setup.cpp
   param_reader.cpp
   scene.cpp
+  setting_names.cpp
 )
 target_link_libraries(vibrobox_scene PUBLIC vibrobox_sim vibrobox_io vibrobox_render tomlplusplus::tomlplusplus)

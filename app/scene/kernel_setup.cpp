@@ -12,7 +12,7 @@ sim::StatsConfig stats_config(const CellScene& cell) {
   c.pdf_z = st.pdf_z;
   c.pdf_bins = st.pdf_bins;
   c.pdf_vmax = st.pdf_vmax;
-  c.cell_frame = st.frame == "cell";
+  c.cell_frame = st.frame == VelocityFrame::Cell;
   c.blocks = st.blocks;
   c.phase_bins = st.phase_bins;
   // The steady verdict's threshold: the cell's run.until_converged, so that a run that stopped

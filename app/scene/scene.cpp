@@ -105,7 +105,7 @@ void read_gas(Section& gas, Section& drive, sim::GasParams& g, sim::DriveParams&
 // only q phases of the drive. Allowed (a stroboscopic study may want it), but said.
 void warn_if_locked(Section& r, const sim::DriveParams& drive, const RunSettings& run,
                     std::vector<std::string>& warnings) {
-  if (run.sampling != "time" || !r.has("snapshot_dt") || !sim::moves(drive.law))
+  if (run.sampling != Sampling::Time || !r.has("snapshot_dt") || !sim::moves(drive.law))
     return;
   const auto f = sim::locked_fraction(*run.snapshot_dt, drive.period);
   if (!f) return;
@@ -138,11 +138,11 @@ void read_run(Section& r, int64_t n, const sim::DriveParams& drive, const std::s
   run.warmup = r.integer("warmup", 0, 0, INT64_MAX / 2);
   if (n == 1 && run.warmup > 0)
     r.fail("warmup", "counts ball-ball collisions, and a single ball has none: use run.warmup = 0");
-  run.sampling = r.choice("sampling", "collisions", {"collisions", "time"});
+  run.sampling = sampling_names().value(r.choice("sampling", "collisions", sampling_names().names()));
   // Default N/10, but never longer than a short run.
   const int64_t every = std::max<int64_t>(1, n / 10);
   run.snapshot_every = run.collisions > 0 ? std::min<int64_t>(every, run.collisions) : every;
-  if (run.sampling == "collisions") {
+  if (run.sampling == Sampling::Collisions) {
     run.snapshot_every = r.integer("snapshot_every", run.snapshot_every, 1, INT64_MAX / 2);
     r.applies_not("snapshot_dt", "applies to sampling = \"time\" only, not to sampling = \"collisions\"");
   } else {
@@ -150,15 +150,15 @@ void read_run(Section& r, int64_t n, const sim::DriveParams& drive, const std::s
     r.applies_not("snapshot_every", "applies to sampling = \"collisions\" only, not to sampling = \"time\"");
   }
   // Default: T/(9 + φ′), which no fraction of T approximates well (sim/snapshot_times.h).
-  if (run.sampling == "time" && !run.snapshot_dt)
+  if (run.sampling == Sampling::Time && !run.snapshot_dt)
     run.snapshot_dt = sim::default_snapshot_dt(period);
   warn_if_locked(r, drive, run, warnings);
-  if (run.sampling == "collisions" && n == 1)
+  if (run.sampling == Sampling::Collisions && n == 1)
     r.fail("sampling", "a single ball has no collisions to count: use sampling = \"time\"");
-  if (run.sampling == "collisions" && run.collisions > 0 && run.snapshot_every > run.collisions)
+  if (run.sampling == Sampling::Collisions && run.collisions > 0 && run.snapshot_every > run.collisions)
     r.fail("snapshot_every", "longer than the run (run.collisions = " +
                                  std::to_string(run.collisions) + ")");
-  if (run.sampling == "time" && run.time && *run.snapshot_dt > *run.time)
+  if (run.sampling == Sampling::Time && run.time && *run.snapshot_dt > *run.time)
     r.fail("snapshot_dt", "longer than the run (run.time)");
   run.until_converged = r.optional_number("until_converged", {0.0, kInf, true});
   if (n == 1 && run.until_converged)
@@ -194,7 +194,7 @@ std::vector<double> paper_pdf_positions(double lz) {
 void read_shared_stats(Section& st, StatsSettings& out) {
   out.phase_bins = static_cast<int>(st.integer("phase_bins", 0, 0, 1000));
   out.blocks = static_cast<int>(st.integer("blocks", 10, 2, 1000));
-  out.frame = st.choice("frame", "lab", {"lab", "cell"});
+  out.frame = frame_names().value(st.choice("frame", "lab", frame_names().names()));
 }
 
 // One cell's binning: bins and pdf positions from its own height, the speed range from its drive
@@ -282,7 +282,7 @@ void read_image(Section& im, const Scene& s, int index, ImageSpec& out) {
     }
   }
   im.mark("times");
-  out.phases = out.times.empty() ? std::vector<std::string>{"perigee", "apogee"} : std::vector<std::string>{};
+  out.phases = out.times.empty() ? std::vector<Moment>{Moment::Perigee, Moment::Apogee} : std::vector<Moment>{};
   if (im.has("phases")) {
     out.phases.clear();
     const auto* a = im.raw()["phases"].as_array();
@@ -290,7 +290,7 @@ void read_image(Section& im, const Scene& s, int index, ImageSpec& out) {
     for (const auto& e : *a) {
       const auto v = e.value<std::string>();
       if (!v || (*v != "perigee" && *v != "apogee")) im.fail("phases", "each must be \"perigee\" or \"apogee\"");
-      out.phases.push_back(*v);
+      out.phases.push_back(moment_names().value(*v));
     }
   }
   im.mark("phases");
@@ -311,12 +311,12 @@ void read_look(Section& im, const Scene& s, ImageSpec& out, int width, int heigh
       im.fail("size", "width and height must be in [16, 16384]");
   }
   im.mark("size");
-  out.camera.preset = im.choice("camera", "front", {"front", "side", "oblique", "explicit"});
-  const bool flat = out.camera.preset == "front" || out.camera.preset == "side";
+  out.camera.preset = camera_names().value(im.choice("camera", "front", camera_names().names()));
+  const bool flat = out.camera.preset == render::CameraPreset::Front || out.camera.preset == render::CameraPreset::Side;
   const std::string projection = im.choice("projection", flat ? "orthographic" : "perspective",
                                            {"orthographic", "perspective"});
   out.camera.perspective = projection == "perspective";
-  if (out.camera.preset == "explicit") {
+  if (out.camera.preset == render::CameraPreset::Explicit) {
     const auto eye = im.vec3("eye", {-80, 10, 30}, {-1e6, 1e6});
     const auto target = im.vec3("target", {10, 10, 30}, {-1e6, 1e6});
     const auto up = im.vec3("up", {0, 0, 1}, {-1, 1});
@@ -328,13 +328,13 @@ void read_look(Section& im, const Scene& s, ImageSpec& out, int width, int heigh
     out.camera.ortho_height = im.number("view_height", 0.0, {0.0, 1e6});
   } else {
     for (const char* key : {"eye", "target", "up", "view_height"})
-      im.applies_not(key, "applies to camera = \"explicit\" only, not to camera = \"" + out.camera.preset + "\"");
+      im.applies_not(key, "applies to camera = \"explicit\" only, not to camera = \"" + camera_names().name(out.camera.preset) + "\"");
   }
   if (out.camera.perspective) out.camera.fov_deg = im.number("fov", 30.0, {1.0, 170.0});
   else im.applies_not("fov", "applies to projection = \"perspective\" only, not to an orthographic view");
-  out.color = im.choice("color", "vz", {"vz", "speed", "uniform"});
+  out.color = color_names().value(im.choice("color", "vz", color_names().names()));
   out.color_range = 2.0 * s.drive.v_scale();
-  if (out.color != "uniform") out.color_range = im.number("color_range", out.color_range, {0.0, kInf, true});
+  if (out.color != render::ColorBy::Uniform) out.color_range = im.number("color_range", out.color_range, {0.0, kInf, true});
   else im.applies_not("color_range", "applies to color = \"vz\" or \"speed\", not to color = \"uniform\"");
   out.samples = static_cast<int>(im.integer("samples", 1, 1, 16));
   out.lighting = im.boolean("lighting", true);
@@ -350,9 +350,9 @@ void read_movie(Section& m, const Scene& s, int index, MovieSpec& out) {
     m.fail("name", "use letters, digits, '.', '_' and '-' only");
   out.duration = m.number("duration", 10.0, {0.0, 3600.0, true, false});
   out.fps = static_cast<int>(m.integer("fps", 30, 1, 240));
-  out.frames = m.choice("frames", "time", {"time", "stroboscopic"});
+  out.frames = movie_frames_names().value(m.choice("frames", "time", movie_frames_names().names()));
   out.time_per_second = s.drive.period;
-  if (out.frames == "time") {
+  if (out.frames == MovieFrames::Time) {
     out.time_per_second = m.number("time_per_second", out.time_per_second, {0.0, kInf, true});
     m.applies_not("phase", "applies to frames = \"stroboscopic\" only, not to frames = \"time\"");
   } else {
@@ -455,8 +455,8 @@ toml::table gas_table(const CellScene& c) {
 toml::table run_table(const RunSettings& run, const std::string& quality) {
   toml::table r{{"collisions", static_cast<int64_t>(run.collisions)},
                 {"warmup", static_cast<int64_t>(run.warmup)},
-                {"sampling", run.sampling}};
-  if (run.sampling == "collisions") r.insert("snapshot_every", static_cast<int64_t>(run.snapshot_every));
+                {"sampling", sampling_names().name(run.sampling)}};
+  if (run.sampling == Sampling::Collisions) r.insert("snapshot_every", static_cast<int64_t>(run.snapshot_every));
   if (run.time) r.insert("time", *run.time);
   if (run.snapshot_dt) r.insert("snapshot_dt", *run.snapshot_dt);
   if (run.until_converged) r.insert("until_converged", *run.until_converged);
@@ -472,18 +472,18 @@ toml::array numbers(const std::vector<double>& x) {
 
 toml::table image_table(const ImageSpec& im) {
   toml::array phases;
-  for (const auto& p : im.phases) phases.push_back(p);
+  for (const Moment p : im.phases) phases.push_back(moment_names().name(p));
   toml::table t{{"name", im.name},         {"phases", phases},
                 {"size", toml::array{im.width, im.height}},
-                {"camera", im.camera.preset},
+                {"camera", camera_names().name(im.camera.preset)},
                 {"projection", im.camera.perspective ? "perspective" : "orthographic"},
-                {"color", im.color}, {"samples", im.samples},
+                {"color", color_names().name(im.color)}, {"samples", im.samples},
                 {"lighting", im.lighting},  {"labels", im.labels},
                 {"legend", im.legend},      {"overlay", im.overlay}};
   if (!im.times.empty()) t.insert("times", numbers(im.times));
   if (im.camera.perspective) t.insert("fov", im.camera.fov_deg);
-  if (im.color != "uniform") t.insert("color_range", im.color_range);
-  if (im.camera.preset == "explicit") {
+  if (im.color != render::ColorBy::Uniform) t.insert("color_range", im.color_range);
+  if (im.camera.preset == render::CameraPreset::Explicit) {
     const auto& c = im.camera;
     t.insert("eye", toml::array{c.eye.x(), c.eye.y(), c.eye.z()});
     t.insert("target", toml::array{c.target.x(), c.target.y(), c.target.z()});
@@ -529,7 +529,7 @@ std::string Scene::resolved_toml() const {
   toml::table st = multi_cell ? toml::table{} : binning_table(cells[0].stats);
   st.insert("phase_bins", stats.phase_bins);
   st.insert("blocks", stats.blocks);
-  st.insert("frame", stats.frame);
+  st.insert("frame", frame_names().name(stats.frame));
   t.insert("stats", st);
   t.insert("data", toml::table{{"trajectory", data.trajectory}, {"stats", data.stats}});
   if (!images.empty()) {
@@ -545,8 +545,8 @@ std::string Scene::resolved_toml() const {
       mt.insert_or_assign("name", m.name);
       mt.insert("duration", m.duration);
       mt.insert("fps", m.fps);
-      mt.insert("frames", m.frames);
-      if (m.frames == "time") mt.insert("time_per_second", m.time_per_second);
+      mt.insert("frames", movie_frames_names().name(m.frames));
+      if (m.frames == MovieFrames::Time) mt.insert("time_per_second", m.time_per_second);
       else mt.insert("phase", m.phase);
       mt.insert("crf", m.crf);
       mt.insert("preset", m.preset);

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "app/scene/setting_names.h"
 #include "render/camera.h"
 #include "sim/drive.h"
 #include "io/h5md.h"
@@ -21,7 +22,7 @@ struct RunSettings {
   uint64_t warmup = 0;             // ball-ball collisions before anything is recorded
   uint64_t snapshot_every = 1;     // collisions between snapshots (sampling = "collisions")
   std::optional<double> snapshot_dt;  // time between snapshots (sampling = "time")
-  std::string sampling = "collisions";
+  Sampling sampling = Sampling::Collisions;
   std::optional<double> until_converged;  // stop once the convergence number is below this
 
   bool operator==(const RunSettings&) const = default;
@@ -36,7 +37,7 @@ struct StatsSettings {
   double pdf_vmax = 5.0;
   int phase_bins = 0;
   int blocks = 10;
-  std::string frame = "lab";
+  VelocityFrame frame = VelocityFrame::Lab;
 
   bool operator==(const StatsSettings&) const = default;
 };
@@ -73,11 +74,11 @@ struct CellScene {
 // An image the scene asks for ([[image]]): one PNG per phase or time.
 struct ImageSpec {
   std::string name;                 // file stem; the phase or time is appended
-  std::vector<std::string> phases;  // "perigee", "apogee"
+  std::vector<Moment> phases;
   std::vector<double> times;        // absolute times
   int width = 1280, height = 720;
   render::CameraSpec camera;
-  std::string color = "vz";
+  render::ColorBy color = render::ColorBy::Vz;
   double color_range = 2.0;
   int samples = 1;  // 1: analytic edge antialiasing; 2-4: multisampling
   bool lighting = true, labels = true, legend = true, overlay = true;
@@ -91,7 +92,7 @@ struct MovieSpec {
   std::string name;
   double duration = 10.0;        // seconds of video
   int fps = 30;
-  std::string frames = "time";   // "time": uniform in simulated time; "stroboscopic": one per period
+  MovieFrames frames = MovieFrames::Time;
   double time_per_second = 4.0;  // simulated time per second of video ("time" frames); default T
   double phase = 0.0;            // drive phase of the stroboscopic frames
   ImageSpec look;                // size, camera, colours, overlays (its phases/times unused)

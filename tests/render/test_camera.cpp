@@ -32,14 +32,15 @@ Framing framing(const render::CameraSpec& spec, int width, int height) {
 }
 
 TEST(Camera, PresetsFrameTheWholeCellAndFillThePicture) {
-  for (const std::string preset : {"front", "side", "oblique"}) {
+  for (const render::CameraPreset preset :
+       {render::CameraPreset::Front, render::CameraPreset::Side, render::CameraPreset::Oblique}) {
     for (const bool perspective : {false, true}) {
       for (const auto& [w, h] : {std::pair{800, 600}, std::pair{600, 900}, std::pair{1920, 1080}}) {
         render::CameraSpec spec;
         spec.preset = preset;
         spec.perspective = perspective;
         const Framing f = framing(spec, w, h);
-        const std::string what = preset + (perspective ? " perspective " : " ") + std::to_string(w) + "x" +
+        const std::string what = std::to_string(static_cast<int>(preset)) + (perspective ? " perspective " : " ") + std::to_string(w) + "x" +
                                  std::to_string(h);
         EXPECT_TRUE(f.inside) << what;
         // Each view fits the box's corners with a 4% margin.

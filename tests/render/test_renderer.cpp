@@ -33,7 +33,7 @@ struct HandScene {
     render::Picture p;
     p.width = w, p.height = h;
     p.samples = 4;
-    p.style.color_by = "uniform";
+    p.style.color_by = render::ColorBy::Uniform;
     p.style.lighting = false;
     p.style.labels = false;
     p.style.legend = false;
@@ -97,14 +97,14 @@ TEST(Renderer, NearerBallHidesFartherOne) {
   // is in front. Colour by vz to tell them apart: +2 red, -2 blue.
   HandScene s{{Vector3d(18, 10, 30), Vector3d(8, 10, 30)}, {Vector3d(0, 0, 2), Vector3d(0, 0, -2)}};
   render::Picture p = s.picture(200, 400);
-  p.style.color_by = "vz";
+  p.style.color_by = render::ColorBy::Vz;
   const render::Image img = renderer.render(p);
   const Eigen::Vector2d q = render::project(render::Renderer::cell_camera(p, 0), s.r[0], 200, 400);
   EXPECT_TRUE(near_color(img.pixel(int(q.x()), int(q.y())), render::diverging(1.0)));
   // And swapped.
   std::swap(s.v[0], s.v[1]);
   p = s.picture(200, 400);
-  p.style.color_by = "vz";
+  p.style.color_by = render::ColorBy::Vz;
   const render::Image img2 = renderer.render(p);
   EXPECT_TRUE(near_color(img2.pixel(int(q.x()), int(q.y())), render::diverging(-1.0)));
 }
@@ -113,7 +113,7 @@ TEST(Renderer, SameInputSamePngBytes) {
   render::Renderer renderer(context());
   HandScene s{{Vector3d(10, 5, 10), Vector3d(10, 15, 45)}, {Vector3d(0, 0, 1), Vector3d(0, 0, -1)}};
   render::Picture p = s.picture(256, 256);
-  p.style.color_by = "vz";
+  p.style.color_by = render::ColorBy::Vz;
   p.style.lighting = true;
   p.style.labels = true;
   p.style.legend = true;
@@ -212,19 +212,19 @@ TEST(Renderer, ColourModesAndExplicitCameras) {
     const Eigen::Vector2d q = render::project(cam, s.r[i], 320, 480);
     return img.pixel(int(q.x()), int(q.y()));
   };
-  p.style.color_by = "vz";
+  p.style.color_by = render::ColorBy::Vz;
   const render::Image vz = renderer.render(p);
   EXPECT_TRUE(near_color(centre_of(vz, 0), render::diverging(1.0), 6));
   EXPECT_TRUE(near_color(centre_of(vz, 1), render::diverging(-0.5), 6));
   EXPECT_TRUE(near_color(centre_of(vz, 2), render::diverging(0.4), 6));
-  p.style.color_by = "speed";
+  p.style.color_by = render::ColorBy::Speed;
   const render::Image speed = renderer.render(p);
   EXPECT_TRUE(near_color(centre_of(speed, 0), render::sequential(1.0), 6));
   EXPECT_TRUE(near_color(centre_of(speed, 1), render::sequential(0.5), 6));
   EXPECT_TRUE(near_color(centre_of(speed, 2), render::sequential(0.5), 6));
   // An explicit camera from -x at the middle ball: it is at the centre of the picture.
-  p.style.color_by = "uniform";
-  p.camera.preset = "explicit";
+  p.style.color_by = render::ColorBy::Uniform;
+  p.camera.preset = render::CameraPreset::Explicit;
   p.camera.eye = Vector3d(-60, 10, 30);
   p.camera.target = Vector3d(10, 10, 30);
   p.camera.up = Vector3d(0, 0, 1);

@@ -2,8 +2,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 
 #include "render/plot.h"
+#include "render/render_error.h"
 #include "render/ticks.h"
 
 namespace {
@@ -169,3 +171,23 @@ TEST(Plot, AxesMapTheirRangeLinearlyOrByDecades) {
 }
 
 }  // namespace
+
+// cairo's failures reach the caller as RenderError, never as a read of a broken surface: an
+// image beyond cairo's 32767-pixel limit, a PDF or PNG in a folder that does not exist.
+TEST(Plot, CairoFailuresBecomeRenderErrors) {
+  render::Figure huge;
+  huge.width = 40000, huge.height = 16;
+  huge.panels.emplace_back();
+  EXPECT_THROW(render::rasterize(huge), render::RenderError);
+  render::Figure f;
+  f.panels.emplace_back();
+  for (const char* format : {"png", "pdf", "svg"}) {
+    try {
+      render::save_figure(f, "/nonexistent-vibrobox-folder/figure." + std::string(format), format);
+      ADD_FAILURE() << format << ": no error";
+    } catch (const render::RenderError& e) {
+      EXPECT_NE(std::string(e.what()).find("nonexistent-vibrobox-folder"), std::string::npos) << e.what();
+    }
+  }
+  EXPECT_NO_THROW(render::rasterize(f));
+}

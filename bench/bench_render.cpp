@@ -1,8 +1,11 @@
-// Milliseconds per rendered frame, readback and overlays included, antialiased (4 samples), on
-// states taken from real runs: 1280x720 with N = 1200 and 1920x1080 with N = 4500.
+// Milliseconds per rendered frame, readback and overlays included, analytic edge antialiasing, on
+// states taken from real runs: 1280x720 with N = 1200 and 1920x1080 with N = 4500; on each OpenGL
+// backend this machine has (EGL: a GPU, else surfaceless; OSMesa).
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <memory>
+#include <utility>
 #include <vector>
 
 #include "bench/bench.h"
@@ -18,16 +21,14 @@ double median(std::vector<double> x) {
   return x[x.size() / 2];
 }
 
-}  // namespace
-
-void render(std::ostream& out) {
+// The cases on one context, each line's name ending in the backend's (render.720p_N1200_egl).
+void render_cases(std::ostream& out, render::GlContext& context, const char* backend) {
   struct Case {
     const char* name;
     int w, h, n;
   };
   const Case cases[] = {{"render.720p_N1200", 1280, 720, 1200}, {"render.1080p_N4500", 1920, 1080, 4500}};
-  auto context = render::make_context();
-  render::Renderer renderer(*context);
+  render::Renderer renderer(context);
   for (const Case& c : cases) {
     sim::GasParams gas;
     gas.n = c.n;
@@ -53,9 +54,27 @@ void render(std::ostream& out) {
       for (int i = 0; i < frames; ++i) renderer.render(p);
       ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count() / frames);
     }
-    char line[128];
-    std::snprintf(line, sizeof line, "%s: %.3g ms/frame\n", c.name, median(ms));
+    char line[160];
+    std::snprintf(line, sizeof line, "%s_%s: %.3g ms/frame\n", c.name, backend, median(ms));
     out << line << std::flush;
+  }
+}
+
+}  // namespace
+
+void render(std::ostream& out) {
+  const std::pair<render::Backend, const char*> backends[] = {{render::Backend::Egl, "egl"},
+                                                              {render::Backend::Osmesa, "osmesa"}};
+  for (const auto& [backend, name] : backends) {
+    std::unique_ptr<render::GlContext> context;
+    try {
+      context = render::make_context(backend);
+    } catch (const render::RenderError& e) {
+      out << "render." << name << ": not available: " << e.what() << "\n";
+      continue;
+    }
+    out << "render." << name << ": " << context->description() << "\n";
+    render_cases(out, *context, name);
   }
 }
 

@@ -15,7 +15,7 @@ namespace {
 
 struct ThumbArgs {
   std::vector<std::string> inputs;
-  std::string size = "320x180", out_dir, phase = "perigee";
+  std::string size = "320x180", out_dir, phase = "perigee", backend = "auto";
   app::ThumbOptions options;
 };
 
@@ -33,6 +33,7 @@ int thumbs(const ThumbArgs& a) {
   app::ThumbOptions o = a.options;
   parse_size(a.size, o);
   o.phase = app::moment_names().value(a.phase);
+  o.backend = app::backend_names().value(a.backend);
   if (!a.out_dir.empty()) o.out_dir = a.out_dir;
   return app::make_thumbnails(a.inputs, o);
 }
@@ -46,6 +47,8 @@ Command add_thumbs(CLI::App& root) {
   c->add_option("--size", a->size, "WxH (default 320x180)");
   c->add_option("--out", a->out_dir, "output folder (default out/thumbs)");
   c->add_option("--phase", a->phase, "scenes: perigee or apogee")->check(CLI::IsMember(app::moment_names().names()));
+  c->add_option("--backend", a->backend, "OpenGL: auto (a GPU through EGL, EGL surfaceless, OSMesa), egl, osmesa")
+      ->check(CLI::IsMember(app::backend_names().names()));
   c->add_flag("--force", a->options.force, "overwrite existing thumbnails");
   c->add_flag("--quiet", a->options.quiet, "no summary on stderr");
   return {c, [a] { return thumbs(*a); }};

@@ -1,4 +1,4 @@
-# The renderer: OSMesa context, sphere impostors, cairo overlays, PNG. Knows nothing of collisions.
+# The renderer: EGL and OSMesa contexts (opened at run time), sphere impostors, cairo overlays, PNG. Knows nothing of collisions.
 set(shader_files
   ${PROJECT_SOURCE_DIR}/shaders/sphere.vert
   ${PROJECT_SOURCE_DIR}/shaders/sphere.frag
@@ -24,6 +24,8 @@ add_library(vibrobox_render STATIC
   plot.cpp
   ticks.cpp
   colormap.cpp
+  egl_context.cpp
+  gl_context.cpp
   gl_functions.cpp
   osmesa_context.cpp
   overlay.cpp

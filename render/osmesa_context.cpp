@@ -1,16 +1,21 @@
 // The OSMesa backend. libOSMesa is opened at run time, so that a machine without it gets a clear
-// message (and the package name) instead of a loader failure, and nothing needs a display.
-// glcorearb.h first (through gl_context.h): osmesa.h pulls in GL/gl.h, whose guards would
-// otherwise hide glcorearb's GL 1.x typedefs.
-#include "render/gl_context.h"
-
-#include <GL/osmesa.h>
+// message (and the package name) instead of a loader failure, and nothing needs a display. The
+// few OSMesa names used are declared here (from Mesa's GL/osmesa.h): the build needs no OSMesa
+// headers.
 #include <dlfcn.h>
 
+#include <cstdlib>
+#include <string>
 #include <vector>
+
+#include "render/gl_context.h"
 
 namespace render {
 namespace {
+
+using OSMesaContext = struct osmesa_context*;
+constexpr int kFormat = 0x22, kDepthBits = 0x30, kStencilBits = 0x31, kAccumBits = 0x32, kProfile = 0x33,
+              kCoreProfile = 0x34, kMajorVersion = 0x36, kMinorVersion = 0x37;
 
 using CreateFn = OSMesaContext (*)(const int*, OSMesaContext);
 using MakeCurrentFn = GLboolean (*)(OSMesaContext, void*, GLenum, GLsizei, GLsizei);
@@ -24,20 +29,24 @@ void* get_proc(const char* name) { return g_getproc(name); }
 class OsmesaContext final : public GlContext {
  public:
   OsmesaContext() {
-    lib_ = dlopen("libOSMesa.so.8", RTLD_NOW | RTLD_LOCAL);
-    if (!lib_) lib_ = dlopen("libOSMesa.so", RTLD_NOW | RTLD_LOCAL);
+    const char* name = std::getenv("VIBROBOX_OSMESA_LIBRARY");  // another libOSMesa (README)
+    if (name && *name) {
+      lib_ = dlopen(name, RTLD_NOW | RTLD_LOCAL);
+    } else {
+      lib_ = dlopen("libOSMesa.so.8", RTLD_NOW | RTLD_LOCAL);
+      if (!lib_) lib_ = dlopen("libOSMesa.so", RTLD_NOW | RTLD_LOCAL);
+    }
     if (!lib_)
-      throw RenderError("OSMesa is not installed (Debian: apt-get install libosmesa6); it renders "
-                        "images without a display or GPU");
+      throw RenderError(std::string("OSMesa: cannot open ") + (name && *name ? name : "libOSMesa.so.8") +
+                        " (Debian: apt-get install libosmesa6; Mesa 25.1 and later have none: use EGL)");
     auto create = reinterpret_cast<CreateFn>(dlsym(lib_, "OSMesaCreateContextAttribs"));
     auto make_current = reinterpret_cast<MakeCurrentFn>(dlsym(lib_, "OSMesaMakeCurrent"));
     destroy_ = reinterpret_cast<DestroyFn>(dlsym(lib_, "OSMesaDestroyContext"));
     g_getproc = reinterpret_cast<GetProcFn>(dlsym(lib_, "OSMesaGetProcAddress"));
     if (!create || !make_current || !destroy_ || !g_getproc)
       throw RenderError("this libOSMesa lacks OSMesaCreateContextAttribs (need Mesa 11 or later)");
-    const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 0, OSMESA_STENCIL_BITS, 0,
-                           OSMESA_ACCUM_BITS, 0, OSMESA_PROFILE, OSMESA_CORE_PROFILE,
-                           OSMESA_CONTEXT_MAJOR_VERSION, 3, OSMESA_CONTEXT_MINOR_VERSION, 3, 0};
+    const int attribs[] = {kFormat,      GL_RGBA, kDepthBits,    0, kStencilBits,  0, kAccumBits, 0,
+                           kProfile,     kCoreProfile, kMajorVersion, 3, kMinorVersion, 3, 0};
     ctx_ = create(attribs, nullptr);
     if (!ctx_) throw RenderError("OSMesa could not create an OpenGL 3.3 core context");
     // We draw into framebuffer objects; the default buffer is a single pixel.
@@ -51,7 +60,7 @@ class OsmesaContext final : public GlContext {
   }
   const GlFunctions& gl() const override { return gl_; }
   std::string description() const override {
-    return std::string(reinterpret_cast<const char*>(gl_.GetString(GL_VERSION))) + ", " +
+    return std::string("OSMesa: OpenGL ") + reinterpret_cast<const char*>(gl_.GetString(GL_VERSION)) + ", " +
            reinterpret_cast<const char*>(gl_.GetString(GL_RENDERER));
   }
 
@@ -64,18 +73,6 @@ class OsmesaContext final : public GlContext {
 };
 
 }  // namespace
-
-int GlContext::max_samples() const {
-  GLint n = 0;
-  gl().GetIntegerv(GL_MAX_SAMPLES, &n);
-  return n;
-}
-
-int GlContext::max_size() const {
-  GLint n = 0;
-  gl().GetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &n);
-  return n;
-}
 
 std::unique_ptr<GlContext> make_osmesa_context() { return std::make_unique<OsmesaContext>(); }
 

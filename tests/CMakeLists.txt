@@ -31,13 +31,19 @@ gtest_discover_tests(vibrobox_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
 # Tests written in Python run on Debian's interpreter, which has h5py and MDAnalysis.
 foreach(path cli/test_cli cli/test_extremes io/test_h5md cli/test_hostile app/run/test_outputs
-             app/run/test_resume app/study/test_sweep)
+             app/run/test_resume app/study/test_sweep render/test_backends)
   get_filename_component(file ${path} NAME)
   string(REPLACE "test_" "" name ${file})
   add_test(NAME python.${name}
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/${path}.py -v)
   set_tests_properties(python.${name} PROPERTIES TIMEOUT 300
     ENVIRONMENT "VIBROBOX=$<TARGET_FILE:vibrobox>;SOURCE=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1")
+endforeach()
+
+# The renderer's tests on each OpenGL backend (the discovered run above takes auto: EGL here).
+foreach(backend egl osmesa)
+  add_test(NAME render.${backend} COMMAND vibrobox_tests --gtest_filter=Renderer.*:Overlay.*)
+  set_tests_properties(render.${backend} PROPERTIES TIMEOUT 300 ENVIRONMENT "VIBROBOX_TEST_BACKEND=${backend}")
 endforeach()
 
 # The include graph against the README's table of layers (needs nothing built).

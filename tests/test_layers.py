@@ -97,6 +97,13 @@ class Layers(unittest.TestCase):
         # The check itself finds a long one (the kernel has a few over 20 lines).
         self.assertTrue(lf.long_functions(SOURCE / "sim", 20))
 
+    def test_the_gl_backends_need_no_headers_of_their_own(self):
+        # libEGL and libOSMesa are opened at run time: the build needs neither libegl-dev nor
+        # libosmesa6-dev, only the GL core header (libgl-dev).
+        for path in sources():
+            for inc in includes(path)[1]:
+                self.assertFalse(inc.startswith(("EGL/", "GL/osmesa")), f"{path} includes <{inc}>")
+
     def test_a_wrong_edge_is_caught(self):
         # The check itself: an edge upwards (sim -> app) is not allowed.
         self.assertNotIn(layer_of("app/run/pipeline.h"), ALLOWED[layer_of("sim/kernel.h")])

@@ -101,7 +101,7 @@ bool ImageJobs::finish(const std::vector<sim::Kernel*>& kernels, bool quiet, con
         const double margin = 1e-9 * kernels[i]->law().period();
         if (!run_until(*kernels[i], std::max(job->time, kernels[i]->time()) + margin, interrupted, i)) return false;
       }
-  std::unique_ptr<render::GlContext> context = render::make_context();
+  std::unique_ptr<render::GlContext> context = render::make_context(scene_.render.backend);
   render::Renderer renderer(*context);
   if (!quiet) std::fprintf(stderr, "vibrobox: rendering with %s\n", context->description().c_str());
   std::string seeds;

@@ -165,8 +165,9 @@ void Movies::finish(bool quiet) {
 bool Movies::make(const std::atomic<bool>& interrupted, bool quiet, const std::function<bool()>& checkpoint_due,
                   const std::function<void()>& write_checkpoint) {
   if (movies_.empty()) return true;
-  auto context = render::make_context();
+  auto context = render::make_context(scene_.render.backend);
   render::Renderer renderer(*context);
+  if (!quiet) std::fprintf(stderr, "vibrobox: rendering with %s\n", context->description().c_str());
   Progress progress("movie", static_cast<double>(schedule_.size()), quiet);
   progress.update(static_cast<double>(done_));
   try {

@@ -97,8 +97,9 @@ render::Image data_thumb(const std::string& path, render::Renderer& renderer, co
 
 int make_thumbnails(const std::vector<std::string>& inputs, const ThumbOptions& o) {
   std::filesystem::create_directories(o.out_dir);
-  auto context = render::make_context();
+  auto context = render::make_context(o.backend);
   render::Renderer renderer(*context);
+  if (!o.quiet) std::fprintf(stderr, "vibrobox: rendering with %s\n", context->description().c_str());
   int failed = 0;
   const auto start = std::chrono::steady_clock::now();
   for (const auto& input : inputs) {

@@ -411,6 +411,7 @@ Scene read_scene(const toml::table& root, const std::string& file,
   Section& checkpoint = top.table("checkpoint");
   s.checkpoint.every = static_cast<uint64_t>(checkpoint.integer("every", 0, 0, int64_t{1} << 53));
   s.checkpoint.minutes = checkpoint.number("minutes", 10.0, {0.0, 1e6});
+  s.render.backend = backend_names().value(top.table("render").choice("backend", "auto", backend_names().names()));
   if (s.run.until_converged && !s.data.stats)
     top.table("run").fail("until_converged", "needs the statistics (data.stats = true)");
   if (!s.plots.empty() && !s.data.stats) top.table("data").fail("stats", "the scene's [[plot]]s need the statistics");

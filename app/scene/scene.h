@@ -52,6 +52,14 @@ struct CheckpointSettings {
   bool operator==(const CheckpointSettings&) const = default;
 };
 
+// Which OpenGL backend draws ([render]): how, not what (the pixels agree to the driver's rounding),
+// so, as [checkpoint], not part of the resolved scene.
+struct RenderSettings {
+  render::Backend backend = render::Backend::Auto;
+
+  bool operator==(const RenderSettings&) const = default;
+};
+
 struct DataSettings {
   bool trajectory = true;
   bool stats = true;
@@ -129,6 +137,7 @@ struct Scene {
   StatsSettings stats;           // the first cell's
   DataSettings data;
   CheckpointSettings checkpoint;
+  RenderSettings render;
   // What the scene allows but should know (e.g. snapshots locked to the drive), one located
   // message each: `check` and `run` print them; they never stop a run.
   std::vector<std::string> warnings;

@@ -36,4 +36,10 @@ const NameTable<render::CameraPreset>& camera_names() {
   return t;
 }
 
+const NameTable<render::Backend>& backend_names() {
+  static const NameTable<render::Backend> t(
+      {{render::Backend::Auto, "auto"}, {render::Backend::Egl, "egl"}, {render::Backend::Osmesa, "osmesa"}});
+  return t;
+}
+
 }  // namespace app

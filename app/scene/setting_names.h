@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "render/camera.h"
+#include "render/gl_context.h"
 #include "render/renderer.h"
 
 namespace app {
@@ -48,5 +49,6 @@ const NameTable<MovieFrames>& movie_frames_names();     // "time", "stroboscopic
 const NameTable<Moment>& moment_names();                // "perigee", "apogee"
 const NameTable<render::ColorBy>& color_names();        // "vz", "speed", "uniform"
 const NameTable<render::CameraPreset>& camera_names();  // "front", "side", "oblique", "explicit"
+const NameTable<render::Backend>& backend_names();      // "auto", "egl", "osmesa"
 
 }  // namespace app

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <string>
 
 #include "render/overlay.h"
 #include "render/renderer.h"
@@ -18,7 +19,12 @@ using Eigen::Vector3d;
 render::GlContext& context() {
   static std::unique_ptr<render::GlContext> c = [] {
     unsetenv("DISPLAY");
-    return render::make_context();
+    // CTest runs these tests on each backend (render.osmesa, render.egl); alone, the default.
+    const char* b = std::getenv("VIBROBOX_TEST_BACKEND");
+    const std::string backend = b ? b : "auto";
+    return render::make_context(backend == "egl"      ? render::Backend::Egl
+                                : backend == "osmesa" ? render::Backend::Osmesa
+                                                      : render::Backend::Auto);
   }();
   return *c;
 }
@@ -246,3 +252,13 @@ TEST(Renderer, ColourModesAndExplicitCameras) {
 }
 
 }  // namespace
+
+// The context says which backend it is, and the one CTest asked for is the one that drew.
+TEST(Renderer, TheContextNamesItsBackend) {
+  const std::string d = context().description();
+  const char* b = std::getenv("VIBROBOX_TEST_BACKEND");
+  if (b && std::string(b) == "osmesa") EXPECT_EQ(d.rfind("OSMesa: OpenGL ", 0), 0u) << d;
+  else if (b && std::string(b) == "egl") EXPECT_EQ(d.rfind("EGL ", 0), 0u) << d;
+  else EXPECT_TRUE(d.rfind("EGL ", 0) == 0 || d.rfind("OSMesa: ", 0) == 0) << d;
+  EXPECT_NE(d.find("OpenGL "), std::string::npos) << d;
+}

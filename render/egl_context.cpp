@@ -1,0 +1,194 @@
+// The EGL backend: no display, no window, a core-profile context made current without a surface
+// (the renderer draws into framebuffer objects). libEGL is opened at run time, as libOSMesa is, so
+// that one binary runs where either exists; the few EGL names used are declared here, so that the
+// build needs no EGL headers. Two platforms: a GPU through EGL_EXT_platform_device (how NVIDIA and
+// other drivers render headless), and Mesa's EGL_MESA_platform_surfaceless (llvmpipe).
+#include <dlfcn.h>
+
+#include <cstdint>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "render/gl_context.h"
+
+namespace render {
+namespace {
+
+// EGL 1.5 types and constants (Khronos egl.h, eglext.h).
+using EGLDisplay = void*;
+using EGLConfig = void*;
+using EGLContext = void*;
+using EGLSurface = void*;
+using EGLDeviceEXT = void*;
+using EGLint = int32_t;
+using EGLBoolean = unsigned;
+using EGLenum = unsigned;
+constexpr EGLint kNone = 0x3038, kSurfaceType = 0x3033, kRenderableType = 0x3040, kOpenglBit = 0x0008,
+                 kDontCare = -1, kVendor = 0x3053, kExtensions = 0x3055, kMajor = 0x3098, kMinor = 0x30FB,
+                 kProfileMask = 0x30FD, kCoreProfileBit = 0x1;
+constexpr EGLenum kOpenglApi = 0x30A2, kPlatformDevice = 0x313F, kPlatformSurfaceless = 0x31DD;
+
+struct Egl {
+  void* lib = nullptr;
+  void* (*get_proc)(const char*) = nullptr;
+  EGLint (*get_error)() = nullptr;
+  const char* (*query_string)(EGLDisplay, EGLint) = nullptr;
+  EGLBoolean (*initialize)(EGLDisplay, EGLint*, EGLint*) = nullptr;
+  EGLBoolean (*terminate)(EGLDisplay) = nullptr;
+  EGLBoolean (*bind_api)(EGLenum) = nullptr;
+  EGLBoolean (*choose_config)(EGLDisplay, const EGLint*, EGLConfig*, EGLint, EGLint*) = nullptr;
+  EGLContext (*create_context)(EGLDisplay, EGLConfig, EGLContext, const EGLint*) = nullptr;
+  EGLBoolean (*destroy_context)(EGLDisplay, EGLContext) = nullptr;
+  EGLBoolean (*make_current)(EGLDisplay, EGLSurface, EGLSurface, EGLContext) = nullptr;
+  EGLDisplay (*platform_display)(EGLenum, void*, const EGLint*) = nullptr;
+  EGLBoolean (*query_devices)(EGLint, EGLDeviceEXT*, EGLint*) = nullptr;
+  const char* (*device_string)(EGLDeviceEXT, EGLint) = nullptr;
+};
+
+template <class F>
+void bind(void* lib, F& f, const char* name) {
+  f = reinterpret_cast<F>(dlsym(lib, name));
+}
+
+template <class F>
+void extension(const Egl& egl, F& f, const char* name) {
+  f = reinterpret_cast<F>(egl.get_proc(name));
+}
+
+// libEGL and its entry points, loaded once. Throws RenderError when it is missing.
+const Egl& egl() {
+  static const Egl e = [] {
+    Egl e;
+    const char* name = std::getenv("VIBROBOX_EGL_LIBRARY");  // another libEGL (README, "Rendering backends")
+    e.lib = dlopen(name && *name ? name : "libEGL.so.1", RTLD_NOW | RTLD_LOCAL);
+    if (!e.lib)
+      throw RenderError(std::string("EGL: cannot open ") + (name && *name ? name : "libEGL.so.1") +
+                        " (Debian: apt-get install libegl1 libegl-mesa0)");
+    bind(e.lib, e.get_proc, "eglGetProcAddress");
+    bind(e.lib, e.get_error, "eglGetError");
+    bind(e.lib, e.query_string, "eglQueryString");
+    bind(e.lib, e.initialize, "eglInitialize");
+    bind(e.lib, e.terminate, "eglTerminate");
+    bind(e.lib, e.bind_api, "eglBindAPI");
+    bind(e.lib, e.choose_config, "eglChooseConfig");
+    bind(e.lib, e.create_context, "eglCreateContext");
+    bind(e.lib, e.destroy_context, "eglDestroyContext");
+    bind(e.lib, e.make_current, "eglMakeCurrent");
+    if (!e.get_proc || !e.initialize || !e.create_context || !e.make_current || !e.choose_config)
+      throw RenderError("this libEGL lacks the EGL 1.4 entry points");
+    extension(e, e.platform_display, "eglGetPlatformDisplayEXT");
+    extension(e, e.query_devices, "eglQueryDevicesEXT");
+    extension(e, e.device_string, "eglQueryDeviceStringEXT");
+    if (!e.platform_display) throw RenderError("this libEGL has no EGL_EXT_platform_base");
+    return e;
+  }();
+  return e;
+}
+
+std::string hex(EGLint code) {
+  char buf[16];
+  std::snprintf(buf, sizeof buf, "0x%04x", static_cast<unsigned>(code));
+  return buf;
+}
+
+void* get_proc(const char* name) { return egl().get_proc(name); }
+
+// Whether a space-separated extension list names ext.
+bool has_word(const char* list, const std::string& ext) {
+  const std::string s = std::string(" ") + list + " ";
+  return s.find(" " + ext + " ") != std::string::npos;
+}
+
+class EglContext final : public GlContext {
+ public:
+  // Initialises the display and makes a 3.3 core context current on it, without a surface.
+  EglContext(EGLDisplay display, std::string platform) : display_(display), platform_(std::move(platform)) {
+    const Egl& e = egl();
+    EGLint major = 0, minor = 0;
+    if (!display_ || !e.initialize(display_, &major, &minor))
+      throw RenderError("EGL " + platform_ + ": no display (" + hex(e.get_error()) + ")");
+    if (!e.bind_api(kOpenglApi)) fail("binds no desktop OpenGL");
+    const EGLint config_attribs[] = {kSurfaceType, kDontCare, kRenderableType, kOpenglBit, kNone};
+    EGLConfig config = nullptr;
+    EGLint configs = 0;
+    if (!e.choose_config(display_, config_attribs, &config, 1, &configs) || configs < 1)
+      fail("has no OpenGL configuration");
+    const EGLint context_attribs[] = {kMajor, 3, kMinor, 3, kProfileMask, kCoreProfileBit, kNone};
+    context_ = e.create_context(display_, config, nullptr, context_attribs);
+    if (!context_) fail("could not create an OpenGL 3.3 core context");
+    if (!e.make_current(display_, nullptr, nullptr, context_)) fail("could not make its context current");
+    gl_.load(get_proc);
+    vendor_ = e.query_string(display_, kVendor) ? e.query_string(display_, kVendor) : "?";
+  }
+  ~EglContext() override {
+    const Egl& e = egl();
+    if (context_) {
+      e.make_current(display_, nullptr, nullptr, nullptr);
+      e.destroy_context(display_, context_);
+    }
+    if (display_) e.terminate(display_);
+  }
+  const GlFunctions& gl() const override { return gl_; }
+  std::string description() const override {
+    return "EGL " + platform_ + " (" + vendor_ + "): OpenGL " +
+           reinterpret_cast<const char*>(gl_.GetString(GL_VERSION)) + ", " +
+           reinterpret_cast<const char*>(gl_.GetString(GL_RENDERER));
+  }
+
+ private:
+  [[noreturn]] void fail(const std::string& what) {
+    const EGLint code = egl().get_error();
+    if (context_) egl().destroy_context(display_, context_);
+    egl().terminate(display_);
+    display_ = nullptr, context_ = nullptr;
+    throw RenderError("EGL " + platform_ + " " + what + " (" + hex(code) + ")");
+  }
+
+  EGLDisplay display_ = nullptr;
+  EGLContext context_ = nullptr;
+  std::string platform_, vendor_;
+  GlFunctions gl_;
+};
+
+// The EGL devices that are GPUs: every device but Mesa's software one (llvmpipe).
+std::vector<EGLDeviceEXT> gpu_devices() {
+  const Egl& e = egl();
+  if (!e.query_devices || !e.device_string)
+    throw RenderError("EGL device: this libEGL has no EGL_EXT_device_enumeration");
+  EGLDeviceEXT devices[32];
+  EGLint n = 0;
+  if (!e.query_devices(32, devices, &n)) throw RenderError("EGL device: the devices cannot be listed");
+  std::vector<EGLDeviceEXT> gpus;
+  for (EGLint i = 0; i < n; ++i) {
+    const char* ext = e.device_string(devices[i], kExtensions);
+    if (!ext || !has_word(ext, "EGL_MESA_device_software")) gpus.push_back(devices[i]);
+  }
+  return gpus;
+}
+
+}  // namespace
+
+std::unique_ptr<GlContext> make_egl_device_context() {
+  const std::vector<EGLDeviceEXT> gpus = gpu_devices();
+  if (gpus.empty()) throw RenderError("EGL device: no GPU (only Mesa's software device)");
+  std::string errors;
+  for (size_t i = 0; i < gpus.size(); ++i) {
+    try {
+      return std::make_unique<EglContext>(egl().platform_display(kPlatformDevice, gpus[i], nullptr),
+                                          "device " + std::to_string(i));
+    } catch (const RenderError& e) {
+      errors += std::string(errors.empty() ? "" : "; ") + e.what();
+    }
+  }
+  throw RenderError(errors);
+}
+
+std::unique_ptr<GlContext> make_egl_surfaceless_context() {
+  const char* ext = egl().query_string(nullptr, kExtensions);
+  if (!ext || !has_word(ext, "EGL_MESA_platform_surfaceless"))
+    throw RenderError("EGL surfaceless: this libEGL has no EGL_MESA_platform_surfaceless (Debian: libegl-mesa0)");
+  return std::make_unique<EglContext>(egl().platform_display(kPlatformSurfaceless, nullptr, nullptr), "surfaceless");
+}
+
+}  // namespace render

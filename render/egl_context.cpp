@@ -35,7 +35,6 @@ struct Egl {
   EGLint (*get_error)() = nullptr;
   const char* (*query_string)(EGLDisplay, EGLint) = nullptr;
   EGLBoolean (*initialize)(EGLDisplay, EGLint*, EGLint*) = nullptr;
-  EGLBoolean (*terminate)(EGLDisplay) = nullptr;
   EGLBoolean (*bind_api)(EGLenum) = nullptr;
   EGLBoolean (*choose_config)(EGLDisplay, const EGLint*, EGLConfig*, EGLint, EGLint*) = nullptr;
   EGLContext (*create_context)(EGLDisplay, EGLConfig, EGLContext, const EGLint*) = nullptr;
@@ -69,7 +68,6 @@ const Egl& egl() {
     bind(e.lib, e.get_error, "eglGetError");
     bind(e.lib, e.query_string, "eglQueryString");
     bind(e.lib, e.initialize, "eglInitialize");
-    bind(e.lib, e.terminate, "eglTerminate");
     bind(e.lib, e.bind_api, "eglBindAPI");
     bind(e.lib, e.choose_config, "eglChooseConfig");
     bind(e.lib, e.create_context, "eglCreateContext");
@@ -127,7 +125,9 @@ class EglContext final : public GlContext {
       e.make_current(display_, nullptr, nullptr, nullptr);
       e.destroy_context(display_, context_);
     }
-    if (display_) e.terminate(display_);
+    // The display stays initialised (as libOSMesa stays loaded): terminating it unloads Mesa's
+    // driver, which does not support being unloaded and loaded again, and hides its allocations
+    // from the leak checker. The next context on this platform initialises it again (counted).
   }
   const GlFunctions& gl() const override { return gl_; }
   std::string description() const override {
@@ -140,7 +140,6 @@ class EglContext final : public GlContext {
   [[noreturn]] void fail(const std::string& what) {
     const EGLint code = egl().get_error();
     if (context_) egl().destroy_context(display_, context_);
-    egl().terminate(display_);
     display_ = nullptr, context_ = nullptr;
     throw RenderError("EGL " + platform_ + " " + what + " (" + hex(code) + ")");
   }

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "app/products/figures.h"
+#include "app/scene/param_reader.h"
 #include "cli/commands.h"
 #include "io/output_file.h"
 #include "render/video.h"
@@ -51,7 +52,36 @@ int plot_animation(const PlotArgs& a, const std::vector<app::RunData>& runs) {
   return 0;
 }
 
+// The figure names, still and animated.
+std::vector<std::string> all_figures() {
+  std::vector<std::string> all = app::figure_names();
+  for (const auto& n : app::animated_figure_names()) all.push_back(n);
+  return all;
+}
+
+// A figure name not in the list is refused as a scene key is: the nearest name, and exit 2.
+void check_figure(const std::string& figure) {
+  const std::vector<std::string> all = all_figures();
+  if (std::find(all.begin(), all.end(), figure) != all.end()) return;
+  const auto hint = app::nearest(figure, all);
+  std::string list;
+  for (const auto& n : all) list += (list.empty() ? "" : ", ") + n;
+  throw app::SceneError("--figure " + figure + ": no such figure" + (hint ? " (did you mean " + *hint + "?)" : "") +
+                        "; the figures: " + list);
+}
+
+// A scene given where a data file belongs: say how to get the data file.
+void check_not_a_scene(const std::string& file) {
+  if (fs::path(file).extension() != ".toml") return;
+  const std::string name = fs::path(file).stem().string();
+  throw std::runtime_error(file + " is a scene, not a data file: run it first (vibrobox run " + file +
+                           "), then plot its data file (out/" + name + "/" + name + ".h5 unless the scene names "
+                           "itself otherwise or --out says)");
+}
+
 int plot(const PlotArgs& a) {
+  check_figure(a.figure);
+  for (const auto& f : a.files) check_not_a_scene(f);
   std::vector<app::RunData> runs;
   for (const auto& f : a.files) runs.push_back(app::read_run_data(f));
   const bool animated = is_animated(a.figure);
@@ -76,9 +106,9 @@ Command add_plot(CLI::App& root) {
   auto a = std::make_shared<PlotArgs>();
   CLI::App* c = root.add_subcommand("plot", "draw a figure from data files, without simulating");
   c->add_option("files", a->files, "data files (.h5)")->required();
-  std::vector<std::string> all = app::figure_names();
-  for (const auto& n : app::animated_figure_names()) all.push_back(n);
-  c->add_option("--figure", a->figure, "figure name")->required()->check(CLI::IsMember(all));
+  std::string names;
+  for (const auto& n : all_figures()) names += (names.empty() ? "" : ", ") + n;
+  c->add_option("--figure", a->figure, "figure: " + names)->required();
   c->add_option("--format", a->format, "png, pdf, svg; mp4 for the phase animations")
       ->check(CLI::IsMember({"png", "pdf", "svg", "mp4"}));
   c->add_option("--cycles", a->cycles, "mp4: drive cycles shown")->check(CLI::Range(1, 1000));

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <sstream>
 
 namespace app {
@@ -72,8 +73,22 @@ std::string Range::text() const {
          (hi_open ? ")" : "]");
 }
 
+namespace {
+
+// Words people write for our keys, which no edit distance finds.
+const std::map<std::string, std::string> kSynonyms = {
+    {"restitution", "e"},      {"coefficient_of_restitution", "e"}, {"wall_restitution", "e_wall"},
+    {"n", "N"},                {"balls", "N"},                      {"particles", "N"},
+    {"temperature", "T_init"}, {"T", "T_init"},                     {"law_name", "law"},
+    {"frequency", "period"},   {"alpha", "asymmetry"},              {"b", "amplitude"},
+    {"resolution", "size"},    {"colour", "color"},                 {"steps", "collisions"}};
+
+}  // namespace
+
 std::optional<std::string> nearest(const std::string& word,
                                    const std::vector<std::string>& candidates) {
+  if (auto it = kSynonyms.find(word); it != kSynonyms.end())
+    if (std::find(candidates.begin(), candidates.end(), it->second) != candidates.end()) return it->second;
   std::optional<std::string> best;
   size_t best_d = std::max<size_t>(2, word.size() / 3) + 1;
   for (const auto& c : candidates) {
@@ -134,8 +149,11 @@ double Section::number(const std::string& key, double fallback, const Range& ran
 std::optional<int64_t> Section::optional_integer(const std::string& key, int64_t lo, int64_t hi) {
   const toml::node* n = lookup(key);
   if (!n) return std::nullopt;
-  if (!n->is_integer()) fail(key, "expected an integer, got " + type_name(*n));
-  const int64_t x = n->as_integer()->get();
+  // An integral number written as a float (N = 1e3, --set gas.N=1e3) is that integer.
+  const std::optional<double> real = n->is_floating_point() ? n->value<double>() : std::nullopt;
+  const bool integral = real && std::isfinite(*real) && std::trunc(*real) == *real && std::abs(*real) < 0x1p62;
+  if (!n->is_integer() && !integral) fail(key, "expected an integer, got " + type_name(*n));
+  const int64_t x = n->is_integer() ? n->as_integer()->get() : static_cast<int64_t>(*real);
   if (x < lo || x > hi)
     fail(key, "must be an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
   return x;

@@ -49,6 +49,28 @@ void assign(toml::table& t, const std::vector<std::string>& path, size_t from, c
   assign(*n->as_table(), path, from + 1, value, where);
 }
 
+// Removes the value at the dotted path, where it is set (KEY=none): its default applies again.
+void erase(toml::table& t, const std::vector<std::string>& path, size_t from) {
+  toml::node* n = t.get(path[from]);
+  if (!n) return;
+  if (from + 1 == path.size()) {
+    t.erase(path[from]);
+    return;
+  }
+  if (toml::array* a = n->as_array()) {
+    size_t k = 0;
+    try {
+      k = std::stoul(path[from + 1]);
+    } catch (const std::exception&) {
+      return;
+    }
+    if (k >= 1 && k <= a->size() && a->get(k - 1)->is_table() && from + 2 < path.size())
+      erase(*a->get(k - 1)->as_table(), path, from + 2);
+  } else if (n->is_table()) {
+    erase(*n->as_table(), path, from + 1);
+  }
+}
+
 void apply_override(toml::table& root, const std::string& assignment) {
   const std::string where = "--set " + assignment;
   const auto eq = assignment.find('=');
@@ -66,6 +88,15 @@ void apply_override(toml::table& root, const std::string& assignment) {
   std::istringstream parts(key);
   while (std::getline(parts, part, '.')) path.push_back(part);
   if (path.empty() || key.back() == '.') throw SceneError(where + ": empty key component in " + key);
+  // The bare word none unsets the key, in the scene's tables and in every cell's: its default
+  // applies (for an optional key such as run.until_converged: off). "none", quoted, is a string.
+  if (text == "none") {
+    erase(root, path, 0);
+    if (toml::array* cells = root.get("cell") ? root.get("cell")->as_array() : nullptr)
+      for (auto& c : *cells)
+        if (c.is_table()) erase(*c.as_table(), path, 0);
+    return;
+  }
   const toml::node& value = *parsed.get("v");
   // In a scene of several cells, gas.N (stats.bins) sets every cell: those that set it
   // themselves, and the scene's table for those that fall back on it.
@@ -389,7 +420,9 @@ Scene read_scene(const toml::table& root, const std::string& file,
   if (!std::regex_match(s.name, std::regex("[A-Za-z0-9._-]+")))
     top.fail("name", "use letters, digits, '.', '_' and '-' only (it names the output files)");
   // Quality first: it changes the defaults of the run length and of movies.
-  s.quality = top.table("run").choice("quality", "", {"", "draft", "paper"});
+  // Absent: neither preset (the paper's run length, the default look).
+  if (top.table("run").has("quality")) s.quality = top.table("run").choice("quality", "draft", {"draft", "paper"});
+  else s.quality.clear();
   read_cells(top, root, s);  // and each cell's statistics
   const auto images = top.tables("image");
   for (size_t i = 0; i < images.size(); ++i) {

@@ -50,6 +50,16 @@ class Cli(unittest.TestCase):
                                  if isinstance(f["h5md/creator"].attrs["version"], bytes)
                                  else f["h5md/creator"].attrs["version"], version)
 
+    def test_plot_names_the_figure_meant_and_says_to_run_a_scene(self):
+        r = vibrobox("plot", "x.h5", "--figure", "fig4")
+        self.assertEqual(r.returncode, 2, r.stderr)
+        self.assertEqual(len(r.stderr.strip().splitlines()), 1, r.stderr)
+        self.assertIn("--figure fig4: no such figure (did you mean fig4a?)", r.stderr)
+        scene = os.path.join(SOURCE, "scenes/default.toml")
+        r = vibrobox("plot", scene, "--figure", "fig4a")
+        self.assertEqual(r.returncode, 1, r.stderr)
+        self.assertIn("is a scene, not a data file: run it first (vibrobox run " + scene, r.stderr)
+
     def test_shipped_scenes_check(self):
         for path in glob.glob(os.path.join(SOURCE, "scenes/*.toml")):
             r = vibrobox("check", path)

@@ -303,3 +303,34 @@ TEST(Scene, EveryShippedSceneReadsBackFromItsResolvedTextAsTheSameValue) {
   }
   EXPECT_GE(n, 5);
 }
+
+// The command line's conveniences (issue 19): KEY=none unsets a key, in the scene's tables and in
+// every cell's; integral numbers are integers; synonyms are suggested; no empty allowed value.
+TEST(Scene, NoneUnsetsAKeyEverywhere) {
+  const std::string text = "[run]\nuntil_converged = 0.1\n[[cell]]\n[[cell]]\n[cell.run]\nuntil_converged = 0.2\n";
+  const app::Scene set = app::parse_scene(text, "x.toml");
+  ASSERT_TRUE(set.cells[1].run.until_converged.has_value());
+  const app::Scene unset = app::parse_scene(text, "x.toml", {"run.until_converged=none"});
+  for (const auto& c : unset.cells) EXPECT_FALSE(c.run.until_converged.has_value());
+  EXPECT_EQ(app::parse_scene("", "x.toml", {"gas.N=500", "gas.N=none"}).gas.n, 1200);  // the default again
+  EXPECT_EQ(app::parse_scene("", "x.toml", {"name=\"none\""}).name, "none");               // quoted: a string
+}
+
+TEST(Scene, IntegralNumbersAreIntegersAndSynonymsAreSuggested) {
+  EXPECT_EQ(app::parse_scene("", "x.toml", {"gas.N=1e3"}).gas.n, 1000);
+  EXPECT_EQ(app::parse_scene("[run]\ncollisions = 2.0e4\n", "x.toml").run.collisions, 20000u);
+  EXPECT_THROW(app::parse_scene("", "x.toml", {"gas.N=1000.5"}), app::SceneError);
+  const auto message = [](const std::vector<std::string>& o) {
+    try {
+      app::parse_scene("", "x.toml", o);
+    } catch (const app::SceneError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(message({"gas.restitution=0.9"}).find("did you mean gas.e?"), std::string::npos);
+  EXPECT_NE(message({"gas.temperature=2"}).find("did you mean gas.T_init?"), std::string::npos);
+  const std::string quality = message({"run.quality=best"});
+  EXPECT_NE(quality.find("\"draft\", \"paper\""), std::string::npos) << quality;
+  EXPECT_EQ(quality.find("\"\""), std::string::npos) << quality;
+}

@@ -110,10 +110,14 @@ Handle open_group(hid_t loc, const std::string& name) {
   return {check(H5Gopen2(loc, name.c_str(), H5P_DEFAULT), "open group " + name), H5Gclose};
 }
 
+// A variable-length UTF-8 string: h5py reads it as str, not bytes (the scene's TOML, versions, names).
 void write_attribute(hid_t loc, const std::string& name, const std::string& value) {
-  Handle type = string_type(value.size());
+  Handle type(check(H5Tcopy(H5T_C_S1), "copy string type"), H5Tclose);
+  check(H5Tset_size(type.id(), H5T_VARIABLE), "set string size");
+  check(H5Tset_cset(type.id(), H5T_CSET_UTF8), "set string charset");
   Handle space(check(H5Screate(H5S_SCALAR), "create scalar space"), H5Sclose);
-  write_attr_raw(loc, name, type.id(), space.id(), value.c_str());
+  const char* text = value.c_str();
+  write_attr_raw(loc, name, type.id(), space.id(), &text);
 }
 
 void write_attribute(hid_t loc, const std::string& name, double value) {
@@ -229,9 +233,20 @@ std::string read_string_attribute(hid_t loc, const std::string& name) {
   if (H5Aexists(loc, name.c_str()) <= 0) throw Error("HDF5: missing attribute " + name);
   Handle a(check(H5Aopen(loc, name.c_str(), H5P_DEFAULT), "open attribute " + name), H5Aclose);
   Handle type(check(H5Aget_type(a.id()), "get type of attribute " + name), H5Tclose);
-  if (H5Tget_class(type.id()) != H5T_STRING || H5Tis_variable_str(type.id()) > 0)
-    throw Error("HDF5: attribute " + name + " is not a fixed-length string");
-  const size_t size = H5Tget_size(type.id());
+  if (H5Tget_class(type.id()) != H5T_STRING) throw Error("HDF5: attribute " + name + " is not a string");
+  Handle space(check(H5Aget_space(a.id()), "get space of attribute " + name), H5Sclose);
+  if (H5Sget_simple_extent_npoints(space.id()) != 1) throw Error("HDF5: attribute " + name + " is not one string");
+  if (H5Tis_variable_str(type.id()) > 0) {  // this version's files
+    Handle mem(check(H5Tcopy(H5T_C_S1), "copy string type"), H5Tclose);
+    check(H5Tset_size(mem.id(), H5T_VARIABLE), "set string size");
+    check(H5Tset_cset(mem.id(), H5Tget_cset(type.id())), "set string charset");
+    char* text = nullptr;
+    check(H5Aread(a.id(), mem.id(), &text), "read attribute " + name);
+    std::string out = text ? text : "";
+    H5free_memory(text);
+    return out;
+  }
+  const size_t size = H5Tget_size(type.id());  // fixed length: files of earlier versions
   std::string out(size, '\0');
   check(H5Aread(a.id(), type.id(), out.data()), "read attribute " + name);
   out.resize(out.find('\0') == std::string::npos ? out.size() : out.find('\0'));

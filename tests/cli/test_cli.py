@@ -46,9 +46,11 @@ class Cli(unittest.TestCase):
             self.assertEqual(r.returncode, 0, r.stderr)
             import h5py
             with h5py.File(os.path.join(d, "default.h5"), "r") as f:
-                self.assertEqual(f["h5md/creator"].attrs["version"].decode()
-                                 if isinstance(f["h5md/creator"].attrs["version"], bytes)
-                                 else f["h5md/creator"].attrs["version"], version)
+                self.assertEqual(f["h5md/creator"].attrs["version"], version)
+                # The resolved scene comes back from h5py as str (variable-length UTF-8), whole.
+                scene = f["parameters"].attrs["scene"]
+                self.assertIsInstance(scene, str)
+                self.assertIn("name = 'default'", scene)
 
     def test_plot_names_the_figure_meant_and_says_to_run_a_scene(self):
         r = vibrobox("plot", "x.h5", "--figure", "fig4")

@@ -68,13 +68,13 @@ class H5mdLayout(unittest.TestCase):
     def test_h5md_header(self):
         with h5py.File(self.path, "r") as f:
             self.assertEqual(list(f["h5md"].attrs["version"]), [1, 1])
-            self.assertEqual(f["h5md/creator"].attrs["name"], b"vibrobox")
+            self.assertEqual(f["h5md/creator"].attrs["name"], "vibrobox")  # str: variable-length UTF-8
             self.assertIn("name", f["h5md/author"].attrs)
 
     def test_parameters_hold_the_resolved_scene(self):
         with h5py.File(self.path, "r") as f:
             p = f["parameters"].attrs
-            self.assertIn(b"law = 'biparabolic'", p["scene"])
+            self.assertIn("law = 'biparabolic'", p["scene"])
             self.assertEqual(p["gas.N"], 300)
             self.assertAlmostEqual(p["gas.e"], 0.9)
             self.assertAlmostEqual(p["V_e"], 1.0)
@@ -144,8 +144,8 @@ class H5mdLayout(unittest.TestCase):
                 sums = g["value"][4].sum(axis=1) * dv
                 seen = count + out > 0
                 np.testing.assert_allclose(sums[seen], (count / (count + out))[seen], rtol=1e-12)
-            self.assertEqual(s.attrs["sampling"], b"collisions")
-            self.assertEqual(s.attrs["frame"], b"lab")
+            self.assertEqual(s.attrs["sampling"], "collisions")
+            self.assertEqual(s.attrs["frame"], "lab")
             self.assertEqual(s.attrs["samples"], 30)
             self.assertAlmostEqual(s.attrs["V_e"], 1.0)
             self.assertIn("convergence", s.attrs)
@@ -172,7 +172,7 @@ class H5mdLayout(unittest.TestCase):
             lz = f["particles/all/box/edges/value"][0][2]
             bins = st["z"].shape[0]
             self.assertEqual(st.attrs["samples"], r.shape[0])
-            self.assertEqual(st.attrs["frame"], b"lab")
+            self.assertEqual(st.attrs["frame"], "lab")
             width = (lz - 1.0) / bins
             k = np.clip(np.floor((r[:, :, 2] - s[:, None] - 0.5) / width).astype(int), 0, bins - 1)
             vz, m = v[:, :, 2], r.shape[0]

@@ -4,6 +4,7 @@
 // build needs no EGL headers. Two platforms: a GPU through EGL_EXT_platform_device (how NVIDIA and
 // other drivers render headless), and Mesa's EGL_MESA_platform_surfaceless (llvmpipe).
 #include <dlfcn.h>
+#include <link.h>
 
 #include <cstdint>
 #include <cstdlib>
@@ -35,6 +36,7 @@ struct Egl {
   EGLint (*get_error)() = nullptr;
   const char* (*query_string)(EGLDisplay, EGLint) = nullptr;
   EGLBoolean (*initialize)(EGLDisplay, EGLint*, EGLint*) = nullptr;
+  EGLBoolean (*terminate)(EGLDisplay) = nullptr;
   EGLBoolean (*bind_api)(EGLenum) = nullptr;
   EGLBoolean (*choose_config)(EGLDisplay, const EGLint*, EGLConfig*, EGLint, EGLint*) = nullptr;
   EGLContext (*create_context)(EGLDisplay, EGLConfig, EGLContext, const EGLint*) = nullptr;
@@ -68,6 +70,7 @@ const Egl& egl() {
     bind(e.lib, e.get_error, "eglGetError");
     bind(e.lib, e.query_string, "eglQueryString");
     bind(e.lib, e.initialize, "eglInitialize");
+    bind(e.lib, e.terminate, "eglTerminate");
     bind(e.lib, e.bind_api, "eglBindAPI");
     bind(e.lib, e.choose_config, "eglChooseConfig");
     bind(e.lib, e.create_context, "eglCreateContext");
@@ -91,6 +94,18 @@ std::string hex(EGLint code) {
 }
 
 void* get_proc(const char* name) { return egl().get_proc(name); }
+
+// Keeps every library loaded so far loaded for good (RTLD_NODELETE): Mesa's driver, which EGL
+// loads for a display, is not made to be unloaded and loaded again, and memory it keeps until
+// exit would otherwise be reported by the leak checker from an unloaded, unnamed module.
+void pin_loaded_libraries() {
+  dl_iterate_phdr(
+      [](dl_phdr_info* info, size_t, void*) {
+        if (info->dlpi_name && *info->dlpi_name) dlopen(info->dlpi_name, RTLD_NOW | RTLD_NOLOAD | RTLD_NODELETE);
+        return 0;
+      },
+      nullptr);
+}
 
 // Whether a space-separated extension list names ext.
 bool has_word(const char* list, const std::string& ext) {
@@ -118,6 +133,7 @@ class EglContext final : public GlContext {
     if (!e.make_current(display_, nullptr, nullptr, context_)) fail("could not make its context current");
     gl_.load(get_proc);
     vendor_ = e.query_string(display_, kVendor) ? e.query_string(display_, kVendor) : "?";
+    pin_loaded_libraries();
   }
   ~EglContext() override {
     const Egl& e = egl();
@@ -125,9 +141,9 @@ class EglContext final : public GlContext {
       e.make_current(display_, nullptr, nullptr, nullptr);
       e.destroy_context(display_, context_);
     }
-    // The display stays initialised (as libOSMesa stays loaded): terminating it unloads Mesa's
-    // driver, which does not support being unloaded and loaded again, and hides its allocations
-    // from the leak checker. The next context on this platform initialises it again (counted).
+    // Terminated: the driver's threads (llvmpipe's) end here, not in a race with the exit. Its
+    // library stays loaded (pinned); the next context initialises the display again.
+    if (display_) e.terminate(display_);
   }
   const GlFunctions& gl() const override { return gl_; }
   std::string description() const override {
@@ -140,6 +156,7 @@ class EglContext final : public GlContext {
   [[noreturn]] void fail(const std::string& what) {
     const EGLint code = egl().get_error();
     if (context_) egl().destroy_context(display_, context_);
+    egl().terminate(display_);
     display_ = nullptr, context_ = nullptr;
     throw RenderError("EGL " + platform_ + " " + what + " (" + hex(code) + ")");
   }

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -24,7 +25,34 @@ struct PlotArgs {
   std::string figure, format = "png", out_dir;
   int cycles = 4, fps = 12;
   bool force = false;
+  // The figure's style as given; absent: the preset's (a page; a slide for the movies).
+  std::string style, width, height;
+  std::optional<double> font, dpi;
+  bool no_title = false;
 };
+
+// A --width or --height: a positive length with its unit.
+std::optional<double> length_option(const std::string& option, const std::string& text) {
+  if (text.empty()) return std::nullopt;
+  const auto v = app::parse_length(text);
+  if (!v || *v > 100 * 72)
+    throw app::SceneError(option + " " + text + ": expected " + app::length_units() + ", at most 100in");
+  return v;
+}
+
+app::FigureStyle figure_style(const PlotArgs& a, bool animated) {
+  app::FigureStyle s;
+  s.preset = animated ? app::FigurePreset::Slide : app::FigurePreset::Page;
+  if (!a.style.empty()) s.preset = app::figure_preset_names().value(a.style);
+  s.width = length_option("--width", a.width);
+  s.height = length_option("--height", a.height);
+  s.font = a.font;
+  if (a.dpi && a.format != "png" && a.format != "mp4")
+    throw app::SceneError("--dpi applies to --format png and mp4 only, not to " + a.format);
+  s.dpi = a.dpi;
+  s.title = !a.no_title;
+  return s;
+}
 
 bool is_animated(const std::string& figure) {
   const auto& names = app::animated_figure_names();
@@ -41,9 +69,13 @@ fs::path out_dir(const PlotArgs& a) {
 // The phase animation, its cycle repeated --cycles times.
 int plot_animation(const PlotArgs& a, const std::vector<app::RunData>& runs) {
   if (runs.size() != 1) throw std::runtime_error("figure " + a.figure + " takes 1 data file");
-  const auto frames = app::make_animation(a.figure, runs[0]);
+  const auto frames = app::make_animation(a.figure, runs[0], figure_style(a, true));
+  const int w = frames[0].pixel_width(), h = frames[0].pixel_height();
+  if (w % 2 || h % 2)
+    throw app::SceneError("--format mp4: the frames are " + std::to_string(w) + " x " + std::to_string(h) +
+                          " pixels; H.264 needs an even width and height (change --width, --height or --dpi)");
   io::OutputFile file(out_dir(a) / (a.figure + ".mp4"), a.force);
-  render::VideoEncoder video(file.temp_path().string(), {frames[0].width, frames[0].height, a.fps, 20, "veryfast"});
+  render::VideoEncoder video(file.temp_path().string(), {w, h, a.fps, 20, "veryfast"});
   for (int c = 0; c < a.cycles; ++c)
     for (const auto& f : frames) video.add(render::rasterize(f));
   video.finish();
@@ -91,7 +123,7 @@ int plot(const PlotArgs& a) {
                                             app::animated_figure_names()[0] + ", " +
                                             app::animated_figure_names()[1] + ")");
   if (animated) return plot_animation(a, runs);
-  const render::Figure fig = app::make_figure(a.figure, runs);  // refuses unfit inputs first
+  const render::Figure fig = app::make_figure(a.figure, runs, figure_style(a, false));  // refuses unfit inputs first
   app::warn_if_empty(fig, a.figure);
   io::OutputFile file(out_dir(a) / (a.figure + "." + a.format), a.force);
   render::save_figure(fig, file.temp_path().string(), a.format);
@@ -115,6 +147,14 @@ Command add_plot(CLI::App& root) {
   c->add_option("--fps", a->fps, "mp4: frames per second")->check(CLI::Range(1, 120));
   c->add_option("--out", a->out_dir, "output folder (default: the first file's)");
   c->add_flag("--force", a->force, "overwrite an existing figure");
+  c->add_option("--style", a->style, "size and type for: column (3.4 in, 8 pt), page (7 in, 10 pt; the default), "
+                                     "slide (10 in x 5.6 in, 16 pt; the default of the movies)")
+      ->check(CLI::IsMember(app::figure_preset_names().names()));
+  c->add_option("--width", a->width, "the figure's width, e.g. 3.4in, 8.6cm, 86mm, 245pt (default: the style's)");
+  c->add_option("--height", a->height, "the figure's height (default: from the style's aspect)");
+  c->add_option("--font-size", a->font, "text size in points (default: the style's)")->check(CLI::Range(4.0, 72.0));
+  c->add_option("--dpi", a->dpi, "png, mp4: pixels per inch (default: 300; 192 for slides)")->check(CLI::Range(30.0, 1200.0));
+  c->add_flag("--no-title", a->no_title, "no titles over the panels (for a caption instead)");
   return {c, [a] { return plot(*a); }};
 }
 

@@ -21,7 +21,9 @@ find_package(PNG REQUIRED)
 
 add_library(vibrobox_render STATIC
   camera.cpp
+  markup.cpp
   plot.cpp
+  plot_layout.cpp
   ticks.cpp
   colormap.cpp
   egl_context.cpp

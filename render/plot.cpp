@@ -8,248 +8,197 @@
 #include <cmath>
 
 #include "render/cairo_handle.h"
+#include "render/markup.h"
+#include "render/plot_layout.h"
 #include "render/render_error.h"
 #include "vibrobox/version.h"
 
 namespace render {
 namespace {
 
-double scale_of(const Figure& f) {
-  return std::min(f.width / double(f.cols) / 900.0, f.height / double(f.rows) / 600.0);
-}
-
-// Text with _x, _{...}, ^x, ^{...} for sub- and superscripts. align: 0 left, 0.5 centre, 1 right.
-double markup_width(cairo_t* cr, const std::string& s, double size);
-void draw_markup(cairo_t* cr, const std::string& s, double x, double y, double size, double align,
-                 bool measure_only = false, double* width = nullptr) {
-  double pen = 0;
-  size_t i = 0;
-  auto run = [&](const std::string& piece, double sz, double rise) {
-    cairo_set_font_size(cr, sz);
-    cairo_text_extents_t e;
-    cairo_text_extents(cr, piece.c_str(), &e);
-    if (!measure_only) {
-      cairo_move_to(cr, x + pen, y - rise);
-      cairo_show_text(cr, piece.c_str());
-    }
-    pen += e.x_advance;
-  };
-  if (!measure_only && align != 0.0) x -= align * markup_width(cr, s, size);
-  std::string plain;
-  while (i < s.size()) {
-    const char c = s[i];
-    if ((c == '_' || c == '^') && i + 1 < s.size()) {
-      if (!plain.empty()) run(plain, size, 0), plain.clear();
-      std::string piece;
-      if (s[i + 1] == '{') {
-        const size_t end = s.find('}', i + 2);
-        piece = s.substr(i + 2, end == std::string::npos ? std::string::npos : end - i - 2);
-        i = end == std::string::npos ? s.size() : end + 1;
-      } else {
-        // One character (UTF-8 aware).
-        size_t len = 1;
-        while (i + 1 + len < s.size() && (static_cast<unsigned char>(s[i + 1 + len]) & 0xC0) == 0x80) ++len;
-        piece = s.substr(i + 1, len);
-        i += 1 + len;
-      }
-      run(piece, size * 0.7, c == '^' ? size * 0.42 : -size * 0.22);
-      continue;
-    }
-    plain += c;
-    ++i;
-  }
-  if (!plain.empty()) run(plain, size, 0);
-  cairo_set_font_size(cr, size);
-  if (width) *width = pen;
-}
-
-double markup_width(cairo_t* cr, const std::string& s, double size) {
-  double w = 0;
-  draw_markup(cr, s, 0, 0, size, 0, true, &w);
-  return w;
-}
-
-bool usable(double v, bool log) { return std::isfinite(v) && (!log || v > 0.0); }
-
-// Data range of a panel along one axis (including error bars on y).
-std::pair<double, double> data_range(const Panel& p, bool y_axis) {
-  const bool log = y_axis ? p.y.log : p.x.log;
-  double lo = INFINITY, hi = -INFINITY;
-  for (const Series& s : p.series)
-    for (size_t k = 0; k < s.x.size() && k < s.y.size(); ++k) {
-      if (!usable(s.x[k], p.x.log) || !usable(s.y[k], p.y.log)) continue;
-      const double v = y_axis ? s.y[k] : s.x[k];
-      double a = v, b = v;
-      if (y_axis && k < s.err.size() && std::isfinite(s.err[k])) {
-        a = v - s.err[k], b = v + s.err[k];
-        if (log && a <= 0) a = v;
-      }
-      lo = std::min(lo, a), hi = std::max(hi, b);
-    }
-  return {lo, hi};
-}
-
-Ticks axis_ticks(const Axis& a, std::pair<double, double> range) {
-  double lo = a.lo.value_or(range.first), hi = a.hi.value_or(range.second);
-  // No data: a default range, kept around a bound that was given.
-  if (!std::isfinite(lo) && !std::isfinite(hi)) lo = a.log ? 0.1 : 0.0, hi = 1.0;
-  else if (!std::isfinite(hi)) hi = a.log ? lo * 1e4 : lo + 1.0;
-  else if (!std::isfinite(lo)) lo = a.log ? hi * 1e-4 : hi - 1.0;
-  Ticks t = a.log ? log_ticks(lo, hi) : linear_ticks(lo, hi);
-  if (a.lo) t.lo = *a.lo;
-  if (a.hi) t.hi = *a.hi;
-  return t;
-}
-
-void set_dash(cairo_t* cr, const Series& s) {
-  if (s.dash.empty()) {
-    cairo_set_dash(cr, nullptr, 0, 0);
-    return;
-  }
+void set_dash(cairo_t* cr, const std::vector<double>& dash, double width) {
   std::vector<double> d;
-  for (double v : s.dash) d.push_back(v * s.width);
-  cairo_set_dash(cr, d.data(), static_cast<int>(d.size()), 0);
+  for (double v : dash) d.push_back(v * width);
+  cairo_set_dash(cr, d.empty() ? nullptr : d.data(), static_cast<int>(d.size()), 0);
 }
 
-void draw_axes(cairo_t* cr, const PlotArea& a, const Panel& p, double sc) {
-  const double font = 13 * sc, tick = 6 * sc, minor = 3.5 * sc;
+bool in_range(double v, const Ticks& t) {
+  return v >= std::min(t.lo, t.hi) - 1e-9 && v <= std::max(t.lo, t.hi) + 1e-9;
+}
+
+// The frame, the ticks inside it (major and minor) and the tick labels outside.
+void draw_ticks(cairo_t* cr, const PlotArea& a, double F) {
+  const double tick = 0.45 * F, minor = 0.27 * F;
   cairo_set_source_rgb(cr, 0, 0, 0);
-  cairo_set_line_width(cr, 1.0 * sc);
+  cairo_set_line_width(cr, 0.07 * F);
   cairo_set_dash(cr, nullptr, 0, 0);
   cairo_rectangle(cr, a.x0, a.y0, a.x1 - a.x0, a.y1 - a.y0);
   cairo_stroke(cr);
-  auto in = [](double v, double lo, double hi) { return v >= std::min(lo, hi) - 1e-9 && v <= std::max(lo, hi) + 1e-9; };
   for (size_t k = 0; k < a.xt.major.size(); ++k) {
-    const double v = a.xt.major[k];
-    if (!in(v, a.xt.lo, a.xt.hi)) continue;
-    const double x = a.map_x(v);
+    if (!in_range(a.xt.major[k], a.xt)) continue;
+    const double x = a.map_x(a.xt.major[k]);
     cairo_move_to(cr, x, a.y1), cairo_line_to(cr, x, a.y1 - tick);
     cairo_move_to(cr, x, a.y0), cairo_line_to(cr, x, a.y0 + tick);
-    draw_markup(cr, a.xt.labels[k], x, a.y1 + font * 1.3, font, 0.5);
+    draw_markup(cr, a.xt.labels[k], x, a.y1 + 1.2 * F, F, 0.5);
   }
   for (double v : a.xt.minor)
-    if (in(v, a.xt.lo, a.xt.hi)) {
-      const double x = a.map_x(v);
-      cairo_move_to(cr, x, a.y1), cairo_line_to(cr, x, a.y1 - minor);
-    }
+    if (in_range(v, a.xt)) cairo_move_to(cr, a.map_x(v), a.y1), cairo_line_to(cr, a.map_x(v), a.y1 - minor);
   for (size_t k = 0; k < a.yt.major.size(); ++k) {
-    const double v = a.yt.major[k];
-    if (!in(v, a.yt.lo, a.yt.hi)) continue;
-    const double y = a.map_y(v);
+    if (!in_range(a.yt.major[k], a.yt)) continue;
+    const double y = a.map_y(a.yt.major[k]);
     cairo_move_to(cr, a.x0, y), cairo_line_to(cr, a.x0 + tick, y);
     cairo_move_to(cr, a.x1, y), cairo_line_to(cr, a.x1 - tick, y);
-    draw_markup(cr, a.yt.labels[k], a.x0 - font * 0.5, y + font * 0.35, font, 1.0);
+    draw_markup(cr, a.yt.labels[k], a.x0 - 0.45 * F, y + 0.35 * F, F, 1.0);
   }
   for (double v : a.yt.minor)
-    if (in(v, a.yt.lo, a.yt.hi)) {
-      const double y = a.map_y(v);
-      cairo_move_to(cr, a.x0, y), cairo_line_to(cr, a.x0 + minor, y);
-    }
+    if (in_range(v, a.yt)) cairo_move_to(cr, a.x0, a.map_y(v)), cairo_line_to(cr, a.x0 + minor, a.map_y(v));
   cairo_stroke(cr);
-  // Axis labels and title.
-  draw_markup(cr, p.x.label, (a.x0 + a.x1) / 2, a.y1 + font * 2.9, font * 1.1, 0.5);
-  cairo_save(cr);
-  cairo_translate(cr, a.x0 - font * 4.2, (a.y0 + a.y1) / 2);
-  cairo_rotate(cr, -M_PI / 2);
-  draw_markup(cr, p.y.label, 0, 0, font * 1.1, 0.5);
-  cairo_restore(cr);
-  if (!p.title.empty()) draw_markup(cr, p.title, (a.x0 + a.x1) / 2, a.y0 - font * 0.7, font * 1.1, 0.5);
 }
 
-void draw_series(cairo_t* cr, const PlotArea& a, const Panel& p, const Series& s, double sc) {
-  cairo_set_source_rgb(cr, s.color[0], s.color[1], s.color[2]);
-  // Error bands or bars first, under the line.
-  if (!s.err.empty()) {
-    if (s.band) {
-      cairo_set_source_rgba(cr, s.color[0], s.color[1], s.color[2], 0.22);
-      std::vector<std::pair<double, double>> lower, upper;
-      for (size_t k = 0; k < s.x.size(); ++k) {
-        if (!usable(s.x[k], p.x.log) || !usable(s.y[k], p.y.log) || !std::isfinite(s.err[k])) continue;
-        const double lo = p.y.log ? std::max(s.y[k] - s.err[k], s.y[k] * 1e-3) : s.y[k] - s.err[k];
-        lower.emplace_back(a.map_x(s.x[k]), a.map_y(lo));
-        upper.emplace_back(a.map_x(s.x[k]), a.map_y(s.y[k] + s.err[k]));
-      }
-      if (!lower.empty()) {
-        cairo_move_to(cr, upper[0].first, upper[0].second);
-        for (auto& q : upper) cairo_line_to(cr, q.first, q.second);
-        for (auto it = lower.rbegin(); it != lower.rend(); ++it) cairo_line_to(cr, it->first, it->second);
-        cairo_close_path(cr);
-        cairo_fill(cr);
-      }
-    } else {
-      cairo_set_line_width(cr, 1.0 * sc);
-      cairo_set_dash(cr, nullptr, 0, 0);
-      for (size_t k = 0; k < s.x.size(); ++k) {
-        if (!usable(s.x[k], p.x.log) || !usable(s.y[k], p.y.log) || !std::isfinite(s.err[k])) continue;
-        const double x = a.map_x(s.x[k]);
-        const double lo = p.y.log ? std::max(s.y[k] - s.err[k], s.y[k] * 1e-3) : s.y[k] - s.err[k];
-        cairo_move_to(cr, x, a.map_y(lo));
-        cairo_line_to(cr, x, a.map_y(s.y[k] + s.err[k]));
-      }
-      cairo_stroke(cr);
-    }
-    cairo_set_source_rgb(cr, s.color[0], s.color[1], s.color[2]);
+// The font size at which s fits in `room` (at most F, at least 60% of it).
+double fitting_size(cairo_t* cr, const std::string& s, double F, double room) {
+  const double w = markup_width(cr, s, F);
+  return w <= room ? F : std::max(0.6 * F, F * room / w);
+}
+
+// The axis labels (x below, y rotated on the left) and the title above, each shrunk to its room.
+void draw_labels(cairo_t* cr, const Figure& f, const PanelLayout& l, const Panel& p, double left) {
+  const PlotArea& a = l.area;
+  const double F = f.font, cell_w = f.width / f.cols;
+  cairo_set_source_rgb(cr, 0, 0, 0);
+  draw_markup(cr, p.x.label, (a.x0 + a.x1) / 2, a.y1 + 2.7 * F, fitting_size(cr, p.x.label, F, a.x1 - a.x0), 0.5);
+  cairo_save(cr);
+  cairo_translate(cr, left + 0.35 * F + 0.85 * F, (a.y0 + a.y1) / 2);
+  cairo_rotate(cr, -M_PI / 2);
+  draw_markup(cr, p.y.label, 0, 0, fitting_size(cr, p.y.label, F, a.y1 - a.y0 + 2 * F), 0.5);
+  cairo_restore(cr);
+  if (!f.titles || p.title.empty()) return;
+  // Centred on the plot area where it fits there, else on the panel's cell.
+  const double size = fitting_size(cr, p.title, F, cell_w - 0.4 * F);
+  const double half = markup_width(cr, p.title, size) / 2;
+  const double x = std::clamp((a.x0 + a.x1) / 2, left + 0.2 * F + half, left + cell_w - 0.2 * F - half);
+  draw_markup(cr, p.title, x, a.y0 - 0.55 * F, size, 0.5);
+}
+
+// The figure's own legend, in rows under the panels.
+void draw_figure_legend(cairo_t* cr, const Figure& f) {
+  const FigureLegend l = layout_legend(f);
+  const double F = f.font, font = 0.9 * F, swatch = 2.2 * F, lw = F / 10;
+  for (size_t k = 0; k < f.legend.size(); ++k) {
+    const LegendEntry& e = f.legend[k];
+    const auto [x, y] = l.at[k];
+    cairo_set_source_rgb(cr, e.color[0], e.color[1], e.color[2]);
+    cairo_set_line_width(cr, e.width * lw);
+    set_dash(cr, e.dash, e.width * lw);
+    cairo_move_to(cr, x, y - 0.33 * font), cairo_line_to(cr, x + swatch, y - 0.33 * font);
+    cairo_stroke(cr);
+    cairo_set_dash(cr, nullptr, 0, 0);
+    cairo_set_source_rgb(cr, 0, 0, 0);
+    draw_markup(cr, e.label, x + swatch + 0.3 * F, y, font, 0.0);
   }
-  // The line, broken where a point cannot be drawn (NaN, or <= 0 on a log axis).
-  cairo_set_line_width(cr, s.width * sc);
-  set_dash(cr, s);
-  bool pen_down = false;
-  for (size_t k = 0; k < s.x.size() && k < s.y.size(); ++k) {
-    if (!usable(s.x[k], p.x.log) || !usable(s.y[k], p.y.log)) {
-      pen_down = false;
-      continue;
-    }
-    const double x = a.map_x(s.x[k]), y = a.map_y(s.y[k]);
-    if (pen_down) cairo_line_to(cr, x, y); else cairo_move_to(cr, x, y);
-    pen_down = true;
+}
+
+// The series' error band (shaded) or bars, under its line.
+void draw_errors(cairo_t* cr, const PlotArea& a, const Panel& p, const Series& s, double lw) {
+  std::vector<std::pair<double, double>> lower, upper;
+  for (size_t k = 0; k < s.x.size() && k < s.err.size(); ++k) {
+    if (!usable(s.x[k], p.x.log) || !usable(s.y[k], p.y.log) || !std::isfinite(s.err[k])) continue;
+    // On a log axis the lower edge stops at a thousandth of the value.
+    const double lo = p.y.log ? std::max(s.y[k] - s.err[k], s.y[k] * 1e-3) : s.y[k] - s.err[k];
+    lower.emplace_back(a.map_x(s.x[k]), a.map_y(lo));
+    upper.emplace_back(a.map_x(s.x[k]), a.map_y(s.y[k] + s.err[k]));
+  }
+  if (lower.empty()) return;
+  if (s.band) {
+    cairo_set_source_rgba(cr, s.color[0], s.color[1], s.color[2], 0.18);
+    cairo_move_to(cr, upper[0].first, upper[0].second);
+    for (auto& q : upper) cairo_line_to(cr, q.first, q.second);
+    for (auto it = lower.rbegin(); it != lower.rend(); ++it) cairo_line_to(cr, it->first, it->second);
+    cairo_close_path(cr);
+    cairo_fill(cr);
+    return;
+  }
+  cairo_set_source_rgb(cr, s.color[0], s.color[1], s.color[2]);
+  cairo_set_line_width(cr, 0.6 * lw);
+  cairo_set_dash(cr, nullptr, 0, 0);
+  for (size_t k = 0; k < lower.size(); ++k)
+    cairo_move_to(cr, lower[k].first, lower[k].second), cairo_line_to(cr, upper[k].first, upper[k].second);
+  cairo_stroke(cr);
+}
+
+// The line, broken where a point cannot be drawn (NaN, or <= 0 on a log axis).
+void draw_line(cairo_t* cr, const PlotArea& a, const Panel& p, const Series& s, double lw) {
+  cairo_set_source_rgb(cr, s.color[0], s.color[1], s.color[2]);
+  cairo_set_line_width(cr, s.width * lw);
+  set_dash(cr, s.dash, s.width * lw);
+  for (const auto& line : series_polylines(a, p, s)) {
+    cairo_move_to(cr, line[0].first, line[0].second);
+    for (const auto& [x, y] : line) cairo_line_to(cr, x, y);
   }
   cairo_stroke(cr);
   cairo_set_dash(cr, nullptr, 0, 0);
 }
 
-void draw_legend(cairo_t* cr, const PlotArea& a, const Panel& p, double sc) {
-  std::vector<const Series*> labelled;
-  for (const Series& s : p.series) if (!s.label.empty()) labelled.push_back(&s);
-  if (labelled.empty() || !p.legend) return;
-  const double font = 11.5 * sc, line = font * 1.35, swatch = 22 * sc;
-  double w = 0;
-  for (const Series* s : labelled) w = std::max(w, markup_width(cr, s->label, font));
-  const double bw = w + swatch + font * 1.6, bh = line * labelled.size() + font * 0.6;
-  const double bx = p.legend_outside ? a.x1 + font * 0.8 : a.x1 - bw - font * 0.6, by = a.y0 + font * 0.6;
-  cairo_set_source_rgba(cr, 1, 1, 1, 0.85);
-  cairo_rectangle(cr, bx, by, bw, bh);
+void draw_legend(cairo_t* cr, const PanelLayout& l, double F) {
+  if (!l.legend) return;
+  const Rect& r = *l.legend;
+  const double font = 0.9 * F, line = 1.3 * font, swatch = 2.2 * F, lw = F / 10;
+  cairo_set_source_rgba(cr, 1, 1, 1, 0.9);
+  cairo_rectangle(cr, r.x0, r.y0, r.x1 - r.x0, r.y1 - r.y0);
   cairo_fill_preserve(cr);
   cairo_set_source_rgb(cr, 0.6, 0.6, 0.6);
-  cairo_set_line_width(cr, 0.8 * sc);
+  cairo_set_line_width(cr, 0.06 * F);
   cairo_stroke(cr);
-  for (size_t k = 0; k < labelled.size(); ++k) {
-    const Series& s = *labelled[k];
-    const double y = by + font * 0.3 + line * (k + 0.5);
-    cairo_set_source_rgb(cr, s.color[0], s.color[1], s.color[2]);
-    cairo_set_line_width(cr, s.width * sc);
-    set_dash(cr, s);
-    cairo_move_to(cr, bx + font * 0.5, y);
-    cairo_line_to(cr, bx + font * 0.5 + swatch, y);
+  const int cols = l.legend_columns;
+  const double col_w = (r.x1 - r.x0) / cols;
+  for (size_t k = 0; k < l.entries.size(); ++k) {
+    const LegendEntry& e = l.entries[k];
+    const double x = r.x0 + (k % cols) * col_w, y = r.y0 + 0.275 * F + line * (k / cols + 0.5);
+    cairo_set_source_rgb(cr, e.color[0], e.color[1], e.color[2]);
+    cairo_set_line_width(cr, e.width * lw);
+    set_dash(cr, e.dash, e.width * lw);
+    cairo_move_to(cr, x + 0.5 * F, y), cairo_line_to(cr, x + 0.5 * F + swatch, y);
     cairo_stroke(cr);
     cairo_set_dash(cr, nullptr, 0, 0);
     cairo_set_source_rgb(cr, 0, 0, 0);
-    draw_markup(cr, s.label, bx + font + swatch, y + font * 0.35, font, 0.0);
+    draw_markup(cr, e.label, x + 0.8 * F + swatch, y + 0.33 * font, font, 0.0);
   }
+}
+
+void draw_panel(cairo_t* cr, const Figure& f, int i, const PanelLayout& l) {
+  const Panel& p = f.panels[i];
+  const PlotArea& a = l.area;
+  const double lw = f.font / 10;
+  cairo_save(cr);
+  cairo_rectangle(cr, a.x0, a.y0, a.x1 - a.x0, a.y1 - a.y0);
+  cairo_clip(cr);
+  for (const Series& s : p.series) draw_errors(cr, a, p, s, lw);  // every band under every line
+  for (const Series& s : p.series) draw_line(cr, a, p, s, lw);
+  cairo_restore(cr);
+  draw_ticks(cr, a, f.font);
+  draw_labels(cr, f, l, p, (i % f.cols) * f.width / f.cols);
+  draw_legend(cr, l, f.font);
+  const std::string note = !p.note.empty() ? p.note : (has_data(p) ? "" : "no data");
+  if (!note.empty()) {
+    cairo_set_source_rgb(cr, 0.55, 0.1, 0.1);
+    draw_markup(cr, note, (a.x0 + a.x1) / 2, (a.y0 + a.y1) / 2, 1.3 * f.font, 0.5);
+  }
+}
+
+// The figure drawn on an image surface of its pixel size, checked.
+CairoSurface draw_image(const Figure& f) {
+  CairoSurface surface = CairoSurface::image(CAIRO_FORMAT_RGB24, f.pixel_width(), f.pixel_height());
+  CairoContext cr(surface);
+  cairo_scale(cr.get(), f.dpi / 72.0, f.dpi / 72.0);
+  draw_figure(cr.get(), f);
+  cr.check("drawing the figure");
+  return surface;
 }
 
 }  // namespace
 
-double PlotArea::map_x(double x) const {
-  const double f = xlog ? (std::log10(x) - std::log10(xt.lo)) / (std::log10(xt.hi) - std::log10(xt.lo))
-                        : (x - xt.lo) / (xt.hi - xt.lo);
-  return x0 + f * (x1 - x0);
-}
-
-double PlotArea::map_y(double y) const {
-  const double f = ylog ? (std::log10(y) - std::log10(yt.lo)) / (std::log10(yt.hi) - std::log10(yt.lo))
-                        : (y - yt.lo) / (yt.hi - yt.lo);
-  return y1 - f * (y1 - y0);
-}
+int Figure::pixel_width() const { return static_cast<int>(std::lround(width * dpi / 72.0)); }
+int Figure::pixel_height() const { return static_cast<int>(std::lround(height * dpi / 72.0)); }
 
 bool has_data(const Panel& p) {
   for (const Series& s : p.series)
@@ -258,65 +207,28 @@ bool has_data(const Panel& p) {
   return false;
 }
 
-PlotArea plot_area(const Figure& f, int i) {
-  const Panel& p = f.panels[i];
-  const double sc = scale_of(f);
-  const double cw = double(f.width) / f.cols, ch = double(f.height) / f.rows;
-  const double cx = (i % f.cols) * cw, cy = (i / f.cols) * ch;
-  PlotArea a;
-  a.x0 = cx + 78 * sc, a.x1 = cx + cw - (p.legend_outside ? 0.28 * cw : 18 * sc);
-  a.y0 = cy + (p.title.empty() ? 16 : 34) * sc, a.y1 = cy + ch - 58 * sc;
-  a.xlog = p.x.log, a.ylog = p.y.log;
-  a.xt = axis_ticks(p.x, data_range(p, false));
-  a.yt = axis_ticks(p.y, data_range(p, true));
-  return a;
-}
-
 void draw_figure(cairo_t* cr, const Figure& f) {
-  const double sc = scale_of(f);
+  const std::vector<PanelLayout> layout = layout_figure(f);
   cairo_set_source_rgb(cr, 1, 1, 1);
   cairo_paint(cr);
   cairo_select_font_face(cr, "DejaVu Sans", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
   cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
   cairo_set_line_cap(cr, CAIRO_LINE_CAP_BUTT);
-  for (int i = 0; i < static_cast<int>(f.panels.size()); ++i) {
-    const Panel& p = f.panels[i];
-    const PlotArea a = plot_area(f, i);
-    cairo_save(cr);
-    cairo_rectangle(cr, a.x0, a.y0, a.x1 - a.x0, a.y1 - a.y0);
-    cairo_clip(cr);
-    for (const Series& s : p.series) draw_series(cr, a, p, s, sc);
-    cairo_restore(cr);
-    draw_axes(cr, a, p, sc);
-    draw_legend(cr, a, p, sc);
-    const std::string note = !p.note.empty() ? p.note : (has_data(p) ? "" : "no data");
-    if (!note.empty()) {
-      cairo_set_source_rgb(cr, 0.55, 0.1, 0.1);
-      draw_markup(cr, note, (a.x0 + a.x1) / 2, (a.y0 + a.y1) / 2, 18 * sc, 0.5);
-    }
-  }
-}
-
-// The figure drawn on an image surface of its size, checked.
-CairoSurface draw_image(const Figure& f) {
-  CairoSurface surface = CairoSurface::image(CAIRO_FORMAT_RGB24, f.width, f.height);
-  CairoContext cr(surface);
-  draw_figure(cr.get(), f);
-  cr.check("drawing the figure");
-  return surface;
+  for (int i = 0; i < static_cast<int>(f.panels.size()); ++i) draw_panel(cr, f, i, layout[i]);
+  draw_figure_legend(cr, f);
 }
 
 Image rasterize(const Figure& f) {
   const CairoSurface surface = draw_image(f);
   Image img;
-  img.width = f.width, img.height = f.height;
-  img.rgba.resize(static_cast<size_t>(f.width) * f.height * 4);
+  img.width = f.pixel_width(), img.height = f.pixel_height();
+  img.rgba.resize(static_cast<size_t>(img.width) * img.height * 4);
   const unsigned char* data = surface.data();
   const int stride = surface.stride();
-  for (int y = 0; y < f.height; ++y) {
+  for (int y = 0; y < img.height; ++y) {
     const uint32_t* row = reinterpret_cast<const uint32_t*>(data + static_cast<size_t>(y) * stride);
-    uint8_t* out = &img.rgba[static_cast<size_t>(y) * f.width * 4];
-    for (int x = 0; x < f.width; ++x) {
+    uint8_t* out = &img.rgba[static_cast<size_t>(y) * img.width * 4];
+    for (int x = 0; x < img.width; ++x) {
       const uint32_t px = row[x];
       out[4 * x] = (px >> 16) & 0xff, out[4 * x + 1] = (px >> 8) & 0xff, out[4 * x + 2] = px & 0xff;
       out[4 * x + 3] = 255;
@@ -328,7 +240,8 @@ Image rasterize(const Figure& f) {
 void save_figure(const Figure& f, const std::string& path, const std::string& format) {
   if (format == "png") {
     const CairoSurface surface = draw_image(f);
-    write_png_cairo(path, surface.data(), f.width, f.height, surface.stride(), {{"Software", vibrobox::kSoftware}}, 1);
+    write_png_cairo(path, surface.data(), f.pixel_width(), f.pixel_height(), surface.stride(),
+                    {{"Software", vibrobox::kSoftware}}, 1);
     return;
   }
   cairo_surface_t* s = nullptr;

@@ -1,6 +1,8 @@
 // Figures for papers: panels of curves on linear or log axes with ticks, labels (with sub- and
-// superscripts: "V_z", "T_{+}", "10^{3}"), legends, error bars or bands, dashes. One drawing
-// code (cairo) for three outputs: PNG (libpng, fast), PDF and SVG (vector).
+// superscripts: "V_z", "T_{+}", "10^{3}", see markup.h), legends, error bars or bands, dashes.
+// A figure has a physical size: its page in points (1/72 in), a font size in points and, for
+// PNG, a resolution. One drawing code (cairo) for three outputs: PNG (libpng), PDF and SVG
+// (vector, fonts embedded).
 #pragma once
 
 #include <optional>
@@ -18,10 +20,10 @@ namespace render {
 struct Series {
   std::vector<double> x, y, err;  // err: one per point, or empty
   Rgb color{0, 0, 0};
-  double width = 1.6;
-  std::vector<double> dash;  // empty: solid; lengths in line widths
-  std::string label;
-  bool band = false;  // errors as a shaded band instead of bars
+  double width = 1.6;             // in tenths of the font size (1.6: 1.6 pt at a 10 pt font)
+  std::vector<double> dash;       // empty: solid; lengths in line widths
+  std::string label;              // shown in the legend unless the panel lists its own entries
+  bool band = false;              // errors as a shaded band instead of bars
 };
 
 struct Axis {
@@ -30,31 +32,75 @@ struct Axis {
   std::optional<double> lo, hi;  // fixed range; otherwise from the data
 };
 
+// One line of a legend: a swatch (colour, dash) and its text.
+struct LegendEntry {
+  std::string label;
+  Rgb color{0, 0, 0};
+  double width = 1.6;
+  std::vector<double> dash;
+};
+
+// Where the legend goes. Auto: inside, in the first corner (or edge middle) no curve crosses,
+// else outside to the right. TopRight: there, whatever it covers (a movie's frames keep it still).
+enum class LegendPlace { Auto, Outside, TopRight };
+
 struct Panel {
   std::string title;
   Axis x, y;
   std::vector<Series> series;
   bool legend = true;
-  bool legend_outside = false;  // to the right of the plot area (for many curves)
-  std::string note;  // drawn in the middle, e.g. "no data"
+  LegendPlace legend_place = LegendPlace::Auto;
+  std::vector<LegendEntry> legend_entries;  // empty: one per labelled series
+  std::string note;                         // drawn in the middle, e.g. "no data"
 };
 
 struct Figure {
-  int width = 900, height = 600;  // pixels (PNG) or points (PDF, SVG)
+  double width = 504, height = 312;  // points: the page of a PDF or SVG (7 in x 4.33 in)
+  double font = 10;                  // points: ticks, axis labels and titles; legends at 90%
+  double dpi = 150;                  // PNG pixels per inch
+  bool titles = true;                // the panels' titles drawn
   int rows = 1, cols = 1;
-  std::vector<Panel> panels;  // row by row
+  std::vector<Panel> panels;         // row by row
+  // One legend for every panel (their curves share colours and line styles), in rows under the
+  // panels, across the figure's width.
+  std::vector<LegendEntry> legend;
+  int pixel_width() const;           // of the PNG: width * dpi / 72, rounded
+  int pixel_height() const;
 };
 
-// Where a panel's data land: the plot rectangle and the axis ranges.
+// A rectangle in points, y down.
+struct Rect {
+  double x0, y0, x1, y1;
+};
+
+// Where a panel's data land: the plot rectangle (points, y down) and the axis ranges.
 struct PlotArea {
-  double x0, y0, x1, y1;  // device units, y down
+  double x0, y0, x1, y1;
   Ticks xt, yt;
   bool xlog, ylog;
   double map_x(double x) const;
   double map_y(double y) const;
 };
 
+// A panel as drawn: its plot area and, when it has one, its legend's box and lines.
+struct PanelLayout {
+  PlotArea area;
+  std::optional<Rect> legend;
+  std::vector<LegendEntry> entries;
+  int legend_columns = 1;  // entry k in column k % columns, row k / columns
+};
+
+// The figure's legend under the panels: its band's height (0 without one), and each entry's
+// place (the left end of its swatch and its baseline).
+struct FigureLegend {
+  double height = 0;
+  std::vector<std::pair<double, double>> at;
+};
+
+std::vector<PanelLayout> layout_figure(const Figure& figure);
+FigureLegend layout_legend(const Figure& figure);
 PlotArea plot_area(const Figure& figure, int panel);
+// Draws in points (a PNG surface is scaled by dpi / 72 first).
 void draw_figure(cairo_t* cr, const Figure& figure);
 Image rasterize(const Figure& figure);
 // format: "png", "pdf" or "svg". Throws RenderError.
@@ -62,5 +108,7 @@ void save_figure(const Figure& figure, const std::string& path, const std::strin
 
 // Whether any series of the panel has a finite point to draw.
 bool has_data(const Panel& panel);
+// Whether a point can be drawn on this axis (finite, and > 0 on a log axis).
+bool usable(double v, bool log);
 
 }  // namespace render

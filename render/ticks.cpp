@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <string>
 
 namespace render {
 namespace {
@@ -22,7 +24,10 @@ std::string label(double x, double step) {
     std::snprintf(buf, sizeof buf, "%.3g", x);
   else
     std::snprintf(buf, sizeof buf, "%.*f", decimals, x);
-  return buf;
+  // A typeset minus sign (U+2212), not a hyphen.
+  std::string out = buf;
+  for (size_t at = out.find('-'); at != std::string::npos; at = out.find('-', at + 3)) out.replace(at, 1, "\u2212");
+  return out;
 }
 
 }  // namespace
@@ -71,7 +76,7 @@ Ticks log_ticks(double lo, double hi) {
       continue;
     }
     t.major.push_back(std::pow(10.0, k));
-    t.labels.push_back("10^{" + std::to_string(k) + "}");
+    t.labels.push_back("10^{" + std::string(k < 0 ? "\u2212" : "") + std::to_string(std::abs(k)) + "}");
   }
   if (every == 1)
     for (int k = k0; k < k1; ++k)

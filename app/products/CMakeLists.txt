@@ -1,6 +1,7 @@
 # What a user keeps: figures from stored statistics, images and movies of the cells, thumbnails,
 # the text summary of a data file.
 add_library(vibrobox_products STATIC
+  figure_panels.cpp
   figures.cpp
   images.cpp
   movies.cpp

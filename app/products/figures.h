@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "app/scene/figure_names.h"
+#include "app/scene/figure_style.h"
 #include "render/plot.h"
 #include "sim/drive.h"
 #include "io/stats_tables.h"
@@ -25,12 +26,15 @@ struct RunData {
 };
 
 // Throws std::runtime_error when the runs do not fit the figure (how many, what they hold).
-render::Figure make_figure(const std::string& name, const std::vector<RunData>& runs);
+// The figure at the style's size (default: a page, 7 in wide, 10 pt text).
+render::Figure make_figure(const std::string& name, const std::vector<RunData>& runs, const FigureStyle& style = {});
 
 // Animated figures over the drive phase, from /stats/phase (scenes with stats.phase_bins > 0):
 // "phase_pdf_vz" (log-linear p(Vz) at the Fig. 4a positions) and "phase_profiles" (n, T+, T-
 // along z). frame k of n shows phase bin k; the axes stay fixed over the movie.
-std::vector<render::Figure> make_animation(const std::string& name, const RunData& run);
+// style: the frames' size (a slide gives 1920 x 1080 pixels).
+std::vector<render::Figure> make_animation(const std::string& name, const RunData& run,
+                                           const FigureStyle& style = {FigurePreset::Slide});
 
 // Says on stderr which panels of a figure have nothing to draw (the figure says "no data" too).
 void warn_if_empty(const render::Figure& figure, const std::string& name);

@@ -247,7 +247,7 @@ void make_plots(const Scene& scene, const std::vector<std::filesystem::path>& da
     }
     for (const auto& [stem, inputs] : outputs) {
       io::OutputFile file(dir / (stem + "." + p.format), options.force);
-      const render::Figure fig = make_figure(p.figure, inputs);
+      const render::Figure fig = make_figure(p.figure, inputs, p.style);
       warn_if_empty(fig, stem);
       render::save_figure(fig, file.temp_path().string(), p.format);
       file.commit();

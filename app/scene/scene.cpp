@@ -399,6 +399,25 @@ void read_movie(Section& m, const Scene& s, int index, MovieSpec& out) {
   if (out.frame_count() < 1) m.fail("duration", "the movie has no frame at this fps");
 }
 
+// A length key ("3.4in"): absent, or a positive number with its unit.
+std::optional<double> read_length(Section& p, const std::string& key) {
+  if (!p.has(key)) return std::nullopt;
+  const std::string text = p.string(key, "");
+  const auto v = parse_length(text);
+  if (!v || *v > 100 * 72) p.fail(key, std::string("expected ") + length_units() + ", at most 100in");
+  return v;
+}
+
+void read_figure_style(Section& p, const std::string& format, FigureStyle& out) {
+  out.preset = figure_preset_names().value(p.choice("style", "page", figure_preset_names().names()));
+  out.width = read_length(p, "width");
+  out.height = read_length(p, "height");
+  out.font = p.optional_number("font_size", {4.0, 72.0});
+  if (format == "png") out.dpi = p.optional_number("dpi", {30.0, 1200.0});
+  else p.applies_not("dpi", "applies to format = \"png\" only");
+  out.title = p.boolean("title", true);
+}
+
 void read_plot(Section& p, PlotSpec& out, size_t cells) {
   out.figure = p.choice("figure", "fig4a", figure_names());
   out.format = p.choice("format", "png", {"png", "pdf", "svg"});
@@ -407,6 +426,7 @@ void read_plot(Section& p, PlotSpec& out, size_t cells) {
     p.fail("name", "use letters, digits, '.', '_' and '-' only");
   if (figure_inputs(out.figure) == 2 && cells != 2)
     p.fail("figure", "compares two runs: the scene needs two [[cell]]s");
+  read_figure_style(p, out.format, out.style);
 }
 Scene read_scene(const toml::table& root, const std::string& file,
                  const std::vector<std::string>& overrides) {
@@ -530,6 +550,17 @@ toml::table image_table(const ImageSpec& im) {
 toml::array size_array(const sim::Vec3& b) { return toml::array{b.x(), b.y(), b.z()}; }
 
 // A cell's binning, as a [[cell]]'s stats table or in the [stats] of a scene of one cell.
+// A [[plot]]: what it draws and, of its style, the preset and what the scene changed of it.
+toml::table plot_table(const PlotSpec& p) {
+  toml::table t{{"figure", p.figure}, {"format", p.format}, {"name", p.name},
+                {"style", figure_preset_names().name(p.style.preset)}, {"title", p.style.title}};
+  if (p.style.width) t.insert("width", length_text(*p.style.width));
+  if (p.style.height) t.insert("height", length_text(*p.style.height));
+  if (p.style.font) t.insert("font_size", *p.style.font);
+  if (p.style.dpi) t.insert("dpi", *p.style.dpi);
+  return t;
+}
+
 toml::table binning_table(const StatsSettings& st) {
   return toml::table{{"bins", st.bins},
                      {"pdf_z", numbers(st.pdf_z)},
@@ -590,7 +621,7 @@ std::string Scene::resolved_toml() const {
   }
   if (!plots.empty()) {
     toml::array a;
-    for (const auto& p : plots) a.push_back(toml::table{{"figure", p.figure}, {"format", p.format}, {"name", p.name}});
+    for (const auto& p : plots) a.push_back(plot_table(p));
     t.insert("plot", a);
   }
   std::ostringstream out;

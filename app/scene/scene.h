@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "app/scene/figure_style.h"
 #include "app/scene/setting_names.h"
 #include "render/camera.h"
 #include "sim/drive.h"
@@ -116,6 +117,7 @@ struct PlotSpec {
   std::string figure;
   std::string format = "png";
   std::string name;  // file stem, default the figure's name
+  FigureStyle style;  // style (a preset), width, height, font_size, dpi (PNG), title
 
   bool operator==(const PlotSpec&) const = default;
 };

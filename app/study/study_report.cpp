@@ -95,12 +95,12 @@ void summary_figures(const Sweep& sw, const std::vector<CaseResult>& res, const 
   const std::vector<double> dashes[] = {{}, {5, 3}, {1, 2.5}};
   for (const auto& [what, label] : {std::pair<std::string, std::string>{"T", "T_{+} / T_{−}"}, {"N", "N_{+} / N_{−}"}}) {
     render::Figure f;
-    f.width = 1300, f.height = 700;
+    apply_style({FigurePreset::Page}, f);
     render::Panel p;
     p.title = label + " next to the lower wall (z = 1.5)";
     p.x.label = sw.first_key.empty() ? "case" : sw.first_key;
     p.y.label = label;
-    p.legend_outside = true;
+    p.legend_place = render::LegendPlace::Outside;  // one line per group: many
     for (const auto& [group, idx] : groups) {
       std::vector<size_t> sorted = idx;
       std::sort(sorted.begin(), sorted.end(), [&](size_t a, size_t b) { return sw.cases[a].order_value < sw.cases[b].order_value; });

@@ -27,7 +27,7 @@ TEST(Ticks, LinearRangeSnapsOutward) {
   EXPECT_GE(t.hi, 5.3);
   EXPECT_DOUBLE_EQ(t.lo, -4.0);
   EXPECT_DOUBLE_EQ(t.hi, 6.0);
-  EXPECT_EQ(t.labels.front(), "-4");
+  EXPECT_EQ(t.labels.front(), "\u22124");
 }
 
 TEST(Ticks, TinyAndHugeRanges) {
@@ -59,7 +59,7 @@ TEST(Ticks, LogDecadesWithMinors) {
   EXPECT_DOUBLE_EQ(t.lo, 1e-4);
   EXPECT_DOUBLE_EQ(t.hi, 1.0);
   ASSERT_EQ(t.major.size(), 5u);
-  EXPECT_EQ(t.labels[0], "10^{-4}");
+  EXPECT_EQ(t.labels[0], "10^{\u22124}");  // a minus sign, not a hyphen
   EXPECT_EQ(t.labels.back(), "10^{0}");
   EXPECT_EQ(t.minor.size(), 4u * 8u);  // 2..9 in each decade
   // Many decades: labelled every few, no minor 2..9.
@@ -103,17 +103,20 @@ TEST(Plot, CurvesLandWhereTheirDataMap) {
   p.series = {a, b};
   p.legend = false;
   f.panels = {p};
+  f.width = 450, f.height = 300, f.dpi = 144;  // points; 2 pixels each
   const render::Image img = render::rasterize(f);
   EXPECT_EQ(img.width, 900);
   EXPECT_EQ(img.height, 600);
-  const render::PlotArea area = render::plot_area(f, 0);
+  const render::PlotArea area = render::plot_area(f, 0);  // in points
+  auto px_x = [&](double x) { return 2 * area.map_x(x); };
+  auto px_y = [&](double y) { return 2 * area.map_y(y); };
   for (double x : {-1.5, -0.7, 0.3, 1.1}) {
-    EXPECT_TRUE(has_colour_near(img, area.map_x(x), area.map_y(x * x), a.color)) << x;
-    EXPECT_TRUE(has_colour_near(img, area.map_x(x), area.map_y(4 - x * x), b.color)) << x;
+    EXPECT_TRUE(has_colour_near(img, px_x(x), px_y(x * x), a.color)) << x;
+    EXPECT_TRUE(has_colour_near(img, px_x(x), px_y(4 - x * x), b.color)) << x;
     // And not elsewhere: midway between the two curves is background.
     const double mid = 0.5 * (x * x + 4 - x * x);
     if (std::abs(x * x - 2) > 0.6) {
-      const uint8_t* px = img.pixel(int(area.map_x(x)), int(area.map_y(mid)));
+      const uint8_t* px = img.pixel(int(px_x(x)), int(px_y(mid)));
       EXPECT_GT(px[0] + px[1] + px[2], 3 * 240) << x;
     }
   }

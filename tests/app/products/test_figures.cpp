@@ -10,9 +10,11 @@
 #include <string>
 #include <memory>
 
+#include "app/products/figure_panels.h"
 #include "app/products/figures.h"
 #include "app/products/summary.h"
 #include "render/plot.h"
+#include "render/plot_layout.h"
 #include "sim/drive.h"
 #include "sim/kernel.h"
 #include "sim/stats.h"
@@ -78,7 +80,8 @@ double fraction_drawn(const render::Figure& f, const render::Image& img, const r
 
 TEST(Figures, Fig4aDrawsThePdfsOfTheEightPositionsInThePapersColours) {
   const app::RunData& r = paper_run();
-  const render::Figure f = app::make_figure("fig4a", {r});
+  render::Figure f = app::make_figure("fig4a", {r});
+  f.dpi = 72;  // a pixel per point: the plot area's coordinates are the image's
   ASSERT_EQ(f.panels.size(), 1u);
   const render::Panel& panel = f.panels[0];
   EXPECT_TRUE(panel.y.log);
@@ -111,8 +114,10 @@ TEST(Figures, Fig4aDrawsThePdfsOfTheEightPositionsInThePapersColours) {
 
 TEST(Figures, Fig4cDrawsTPlusAndTMinusOfEachWindow) {
   const app::RunData& r = paper_run();
-  const render::Figure f = app::make_figure("fig4c", {r});
+  render::Figure f = app::make_figure("fig4c", {r});
+  f.dpi = 72;
   const render::Panel& panel = f.panels.at(0);
+  const double v2 = r.meta.v_e * r.meta.v_e;  // T in units of m V_e^2
   ASSERT_EQ(panel.series.size(), 8u);
   for (int sign = 0; sign < 2; ++sign)
     for (int w = 0; w < 4; ++w) {
@@ -122,10 +127,12 @@ TEST(Figures, Fig4cDrawsTPlusAndTMinusOfEachWindow) {
       for (int c = 0; c < t.cols; ++c) {
         EXPECT_DOUBLE_EQ(s.x[c], r.stats.z_pair[c]);
         if (std::isfinite(t.at(w, c))) {
-          EXPECT_DOUBLE_EQ(s.y[c], t.at(w, c)) << sign << " " << w << " " << c;
+          EXPECT_DOUBLE_EQ(s.y[c], t.at(w, c) / v2) << sign << " " << w << " " << c;
+          EXPECT_DOUBLE_EQ(s.err[c], t.err(w, c) / v2) << sign << " " << w << " " << c;
         }
       }
       EXPECT_EQ(s.dash.empty(), w == 0);  // window 1 solid, the others dashed
+      EXPECT_TRUE(s.band);
     }
   // T+ (red) and T- (blue) curves of window 1 drawn where their points map.
   const render::Image img = render::rasterize(f);
@@ -185,6 +192,75 @@ TEST(Figures, APdfWithOverflowSaysSoInItsLegend) {
                 "pdfs: 33.3% of the balls at z = 2 have |vz| beyond 5", 0),
             0u)
       << app::pdf_overflow_line(run.stats);
+}
+
+}  // namespace
+
+namespace {
+
+// Every figure at every style: a legend inside a panel crosses none of its curves (outside the
+// plot area it cannot); the page is the style's; the axes say their units.
+TEST(Figures, LegendsCoverNoCurveAtEveryStyle) {
+  const app::RunData& r = paper_run();
+  for (const auto& name : app::figure_names()) {
+    const std::vector<app::RunData> runs(app::figure_inputs(name), r);
+    for (const auto preset : {app::FigurePreset::Column, app::FigurePreset::Page, app::FigurePreset::Slide}) {
+      const render::Figure f = app::make_figure(name, runs, {preset});
+      const auto layout = render::layout_figure(f);
+      for (size_t i = 0; i < f.panels.size(); ++i) {
+        const auto& l = layout[i];
+        if (!l.legend || l.legend->x0 >= l.area.x1 || l.legend->y0 >= l.area.y1) continue;  // outside
+        EXPECT_EQ(render::curves_crossing(l.area, f.panels[i], *l.legend, 0), 0)
+            << name << " " << app::figure_preset_names().name(preset) << " panel " << i;
+      }
+    }
+  }
+  const double widths[] = {3.4 * 72, 7.0 * 72, 10.0 * 72};
+  int k = 0;
+  for (const auto preset : {app::FigurePreset::Column, app::FigurePreset::Page, app::FigurePreset::Slide})
+    EXPECT_DOUBLE_EQ(app::make_figure("fig4a", {r}, {preset}).width, widths[k++]);
+  app::FigureStyle custom;
+  custom.width = 300, custom.height = 200, custom.font = 7, custom.title = false;
+  const render::Figure f = app::make_figure("fig4c", {r}, custom);
+  EXPECT_EQ(f.width, 300);
+  EXPECT_EQ(f.height, 200);
+  EXPECT_EQ(f.font, 7);
+  EXPECT_FALSE(f.titles);
+}
+
+TEST(Figures, ProfilesHaveUnitsAndErrorBandsAndFig6ItsFourWindows) {
+  const app::RunData& r = paper_run();
+  const render::Figure f6 = app::make_figure("fig6", {r, r});
+  ASSERT_EQ(f6.panels.size(), 6u);
+  // Row by row: N, N+, N- | T+, T- | P+, P-, each in 4 windows.
+  const size_t per_row[] = {12, 8, 8};
+  const char* units[] = {"balls per bin", "m V_e^{2}", "m V_e^{2} per bin"};
+  for (int i = 0; i < 6; ++i) {
+    const render::Panel& p = f6.panels[i];
+    EXPECT_EQ(p.series.size(), per_row[i / 2]) << i;
+    EXPECT_NE(p.y.label.find(units[i / 2]), std::string::npos) << p.y.label;
+    EXPECT_EQ(p.x.label, "z / D");
+    EXPECT_FALSE(p.legend);  // the figure's legend, under the panels
+    for (size_t s = 0; s < p.series.size(); ++s) EXPECT_EQ(p.series[s].dash, app::window_dash(static_cast<int>(s % 4)));
+  }
+  EXPECT_EQ(f6.legend.size(), 7u);  // N, +, -, windows 1-4
+  for (const char* name : {"fig4b", "fig4c", "fig6", "profiles"}) {
+    const render::Figure f = app::make_figure(name, std::vector<app::RunData>(app::figure_inputs(name), r));
+    for (const auto& p : f.panels)
+      for (const auto& s : p.series) {
+        EXPECT_TRUE(s.band) << name;
+        int finite = 0;
+        for (double e : s.err) finite += std::isfinite(e) && e > 0;
+        EXPECT_GT(finite, static_cast<int>(s.err.size()) / 2) << name << " " << s.label;
+      }
+  }
+  // T and P in units of m V_e^2: the same run with V_e twice as large has a quarter the T.
+  app::RunData fast = r;
+  fast.meta.v_e = 2.0;
+  const render::Panel slow_t = app::make_figure("fig4c", {r}).panels[0];
+  const render::Panel fast_t = app::make_figure("fig4c", {fast}).panels[0];
+  for (size_t c = 0; c < slow_t.series[0].y.size(); ++c)
+    if (std::isfinite(slow_t.series[0].y[c])) EXPECT_DOUBLE_EQ(fast_t.series[0].y[c], slow_t.series[0].y[c] / 4);
 }
 
 }  // namespace

@@ -1,0 +1,167 @@
+#include "app/products/figure_panels.h"
+
+#include <cmath>
+
+#include "app/scene/text.h"
+
+namespace app {
+namespace {
+
+const render::Rgb kColours[] = {{0.85f, 0.10f, 0.10f}, {0.10f, 0.25f, 0.85f}, {0.00f, 0.60f, 0.60f},
+                                {0.00f, 0.00f, 0.00f}, {0.55f, 0.55f, 0.55f}, {0.10f, 0.60f, 0.10f},
+                                {0.55f, 0.10f, 0.65f}, {0.85f, 0.70f, 0.00f}};
+const std::vector<double> kDashes[] = {{}, {5, 3}, {1, 2.5}, {6, 2.5, 1, 2.5}};
+
+// The pdf position of a run nearest to z; -1 if none within half a bin.
+int position_near(const sim::PdfTable& p, double z, double bin) {
+  int best = -1;
+  double d = bin / 2 + 1e-9;
+  for (size_t k = 0; k < p.z.size(); ++k)
+    if (std::abs(p.z[k] - z) <= d) d = std::abs(p.z[k] - z), best = static_cast<int>(k);
+  return best;
+}
+
+// One position's pdf of the whole run as a series; its legend says what lies beyond the range.
+render::Series pdf_series(const sim::PdfTable& p, int k, double ve, const std::string& name) {
+  render::Series s;
+  s.label = "z = " + name;
+  const double outside = p.overflow_fraction(p.rows - 1, k);
+  if (outside > 0) {
+    const double vmax = p.v.back() + (p.v[1] - p.v[0]) / 2;
+    s.label += " (" + fmt("%.2g", 100 * outside) + "% beyond ±" + fmt("%.3g", vmax / ve) + " V_e)";
+  }
+  for (int b = 0; b < p.bins; ++b) {
+    s.x.push_back(p.v[b] / ve);
+    s.y.push_back(p.at(p.rows - 1, k, b) * ve);
+  }
+  return s;
+}
+
+// Row `row` of a /stats pair table along z, divided by scale, with its errors.
+render::Series z_series(const RunData& r, const sim::Table& t, int row, double scale) {
+  render::Series s;
+  s.band = true;
+  for (int c = 0; c < t.cols; ++c) {
+    s.x.push_back(r.stats.z_pair[c]);
+    s.y.push_back(t.at(row, c) / scale);
+    s.err.push_back(t.error.empty() ? NAN : t.err(row, c) / scale);
+  }
+  return s;
+}
+
+}  // namespace
+
+const char* const kNumberLabel = "N, N_{±} (balls per bin)";
+const char* const kTemperatureLabel = "T_{±} / m V_e^{2}";
+const char* const kPressureLabel = "P_{±} / m V_e^{2} per bin";
+const char* const kZLabel = "z / D";
+
+const render::Rgb& paper_colour(int k) { return kColours[k % 8]; }
+const std::vector<double>& window_dash(int w) { return kDashes[w % 4]; }
+
+double speed_unit(const RunData& r) { return r.meta.v_e > 0 ? r.meta.v_e : 1.0; }
+
+std::vector<Quantity> number_quantities() { return {{"n", "N", 3}, {"N_plus", "N_{+}", 0}, {"N_minus", "N_{−}", 1}}; }
+std::vector<Quantity> temperature_quantities() { return {{"T_plus", "T_{+}", 0}, {"T_minus", "T_{−}", 1}}; }
+std::vector<Quantity> pressure_quantities() { return {{"P_plus", "P_{+}", 0}, {"P_minus", "P_{−}", 1}}; }
+
+render::Panel pdf_panel(const RunData& r, int component, const std::vector<double>& fractions,
+                        const std::vector<std::string>& names, bool log) {
+  const sim::PdfTable& p = r.stats.pdf[component];
+  const char* comp = component == 0 ? "z" : (component == 1 ? "x" : "y");
+  render::Panel panel;
+  panel.title = r.title;
+  panel.x.label = std::string("V_") + comp + " / V_e";
+  panel.y.label = std::string("V_e p(V_") + comp + " | z)";
+  panel.y.log = log;
+  const double bin = r.stats.z.size() > 1 ? r.stats.z[1] - r.stats.z[0] : 1.0;
+  for (size_t i = 0; i < fractions.size(); ++i) {
+    const int k = position_near(p, fractions[i] * r.height, bin);
+    if (k < 0) continue;
+    render::Series s = pdf_series(p, k, speed_unit(r), names[i]);
+    s.color = kColours[i % 8];
+    panel.series.push_back(std::move(s));
+  }
+  if (panel.series.empty()) panel.note = "no pdf at these z in this file";
+  if (log) panel.y.lo = 1e-4;
+  return panel;
+}
+
+render::Panel window_panel(const RunData& r, const std::vector<Quantity>& quantities, const std::string& ylabel,
+                           double scale) {
+  render::Panel panel;
+  panel.title = r.title;
+  panel.x.label = kZLabel;
+  panel.y.label = ylabel;
+  int windows = 0;
+  for (const Quantity& q : quantities) {
+    const sim::Table& t = r.stats.pairs.at(q.name);
+    windows = std::min(4, t.rows - 1);
+    for (int w = 0; w < windows; ++w) {
+      render::Series s = z_series(r, t, w, scale);
+      s.color = kColours[q.colour];
+      s.dash = kDashes[w];
+      s.width = 1.3;
+      s.label = q.label + " window " + std::to_string(w + 1);
+      panel.series.push_back(std::move(s));
+    }
+    panel.legend_entries.push_back({q.label, kColours[q.colour], 1.6, {}});
+  }
+  // The line styles once, in grey: which window is which.
+  for (int w = 0; w < windows; ++w)
+    panel.legend_entries.push_back({"window " + std::to_string(w + 1), {0.35f, 0.35f, 0.35f}, 1.3, kDashes[w]});
+  return panel;
+}
+
+render::Panel profile_panel(const RunData& r, const std::vector<Quantity>& quantities, const std::string& ylabel,
+                            double scale) {
+  render::Panel panel;
+  panel.title = r.title;
+  panel.x.label = kZLabel;
+  panel.y.label = ylabel;
+  for (const Quantity& q : quantities) {
+    const sim::Table& t = r.stats.pairs.at(q.name);
+    render::Series s = z_series(r, t, t.rows - 1, scale);
+    s.color = kColours[q.colour];
+    s.label = q.label;
+    panel.series.push_back(std::move(s));
+  }
+  return panel;
+}
+
+render::Panel drive_panel(const RunData& r) {
+  render::Panel panel;
+  panel.title = "drive laws (b = " + fmt("%g", r.drive.amplitude) + " D, T = " + fmt("%g", r.drive.period) + ")";
+  panel.x.label = "t / T";
+  panel.y.label = "s(t) / b";
+  panel.y.lo = -1.15, panel.y.hi = 1.15;
+  const double alpha = std::abs(r.drive.asymmetry - 0.5) > 1e-9 ? r.drive.asymmetry : 0.25;
+  struct Law {
+    sim::Law law;
+    double a;
+    const char* label;
+  };
+  const Law laws[] = {{sim::Law::Sawtooth, 0.5, "ST Sym"},
+                      {sim::Law::Sawtooth, alpha, "ST Nsym"},
+                      {sim::Law::Biparabolic, 0.5, "BP Sym"},
+                      {sim::Law::Biparabolic, alpha, "BP Nsym"},
+                      {sim::Law::Static, 0.5, "thermal (static walls)"}};
+  int colour = 0;
+  for (const Law& l : laws) {
+    sim::DriveParams d = r.drive;
+    d.law = l.law, d.asymmetry = l.a;
+    const auto w = sim::make_wall_law(d, r.height);
+    render::Series s;
+    s.color = kColours[colour++];
+    s.label = std::string(l.label) + (l.a != 0.5 ? " (α = " + fmt("%g", l.a) + ")" : "");
+    for (int k = 0; k <= 400; ++k) {
+      const double t = k / 400.0;
+      s.x.push_back(t);
+      s.y.push_back(w->offset(t * d.period) / (d.amplitude > 0 ? d.amplitude : 1.0));
+    }
+    panel.series.push_back(std::move(s));
+  }
+  return panel;
+}
+
+}  // namespace app

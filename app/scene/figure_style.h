@@ -1,0 +1,39 @@
+// A figure's size and type, as [[plot]] and `vibrobox plot` give them: a preset for the common
+// targets (a journal column, a page, a slide) and what the user changes of it (width, height,
+// font size, PNG resolution, titles). Lengths are physical: "3.4in", "8.6cm", "86mm", "245pt".
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "app/scene/setting_names.h"
+#include "render/plot.h"
+
+namespace app {
+
+enum class FigurePreset { Column, Page, Slide };
+const NameTable<FigurePreset>& figure_preset_names();  // "column", "page", "slide"
+
+struct FigureStyle {
+  FigurePreset preset = FigurePreset::Page;
+  std::optional<double> width, height;  // points, the whole figure; absent: the preset's
+  std::optional<double> font;           // points
+  std::optional<double> dpi;            // PNG only
+  bool title = true;
+
+  bool operator==(const FigureStyle&) const = default;
+};
+
+// "3.4in" -> 244.8 (points); nullopt when the text is not a positive number with a unit
+// (in, cm, mm, pt).
+std::optional<double> parse_length(const std::string& text);
+// Points as the shortest of in / pt that reads back exactly: 244.8 -> "3.4in".
+std::string length_text(double points);
+// The units parse_length takes, for messages.
+const char* length_units();
+
+// The figure's page, font, resolution and titles from the style, for its grid of panels: the
+// preset's width, each panel as tall as the preset's aspect makes it (at least 13 lines of text).
+void apply_style(const FigureStyle& style, render::Figure& figure);
+
+}  // namespace app

@@ -348,6 +348,8 @@ void SceneRun::log_choices() const {
   for (const std::string& w : scene_.warnings) log(quiet_, "vibrobox: warning: " + w);
   if (!scene_.data.trajectory && !scene_.data.stats)
     log(quiet_, "vibrobox: data.trajectory and data.stats are false: no data file");
+  else if (!scene_.data.trajectory && !(scene_.images.empty() && scene_.movies.empty()))
+    log(quiet_, "vibrobox: no trajectory stored: a scene of images or movies keeps none unless data.trajectory = true");
   else if (!scene_.data.trajectory)
     log(quiet_, "vibrobox: data.trajectory = false: positions and velocities not stored");
   if (!scene_.data.stats) log(quiet_, "vibrobox: data.stats = false: no statistics accumulated");

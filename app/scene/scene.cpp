@@ -459,7 +459,9 @@ Scene read_scene(const toml::table& root, const std::string& file,
     read_plot(*p, s.plots.back(), s.cells.size());
   }
   Section& data = top.table("data");
-  s.data.trajectory = data.boolean("trajectory", true);
+  // A scene that makes pictures keeps no trajectory unless it asks: movies and images are what
+  // it is for, and its snapshots would be the bulk of its files.
+  s.data.trajectory = data.boolean("trajectory", s.images.empty() && s.movies.empty());
   s.data.stats = data.boolean("stats", true);
   Section& checkpoint = top.table("checkpoint");
   s.checkpoint.every = static_cast<uint64_t>(checkpoint.integer("every", 0, 0, int64_t{1} << 53));

@@ -50,7 +50,7 @@ class Figures(unittest.TestCase):
             r = vibrobox("plot", self.data, "--figure", fig, "--out", self.tmp.name, "--force")
             self.assertEqual(r.returncode, 0, r.stderr)
             with Image.open(os.path.join(self.tmp.name, fig + ".png")) as im:
-                self.assertEqual(im.size, (900, 600))
+                self.assertEqual(im.size, (2100, 1302))  # a page: 7 in x 4.34 in at 300 dpi
                 # Not blank: curves in colour.
                 colours = im.convert("RGB").getcolors(1 << 20)
             self.assertGreater(len(colours), 50, fig)
@@ -86,7 +86,9 @@ class Figures(unittest.TestCase):
         r = vibrobox("plot", self.data, self.data, "--figure", "fig6", "--out", self.tmp.name, "--force")
         self.assertEqual(r.returncode, 0, r.stderr)
         with Image.open(os.path.join(self.tmp.name, "fig6.png")) as im:
-            self.assertEqual(im.size, (1400, 1500))
+            # A page wide; three rows of panels and the shared legend under them.
+            self.assertEqual(im.size[0], 2100)
+            self.assertTrue(1900 < im.size[1] < 2300, im.size)
         r = vibrobox("plot", self.data, "--figure", "fig6", "--out", self.tmp.name)
         self.assertEqual(r.returncode, 1)
         self.assertIn("takes 2 data files", r.stderr)
@@ -110,7 +112,7 @@ class PhaseAnimations(unittest.TestCase):
                 stream, duration = ffprobe(os.path.join(tmp, fig + ".mp4"))
                 self.assertEqual(int(stream["nb_read_frames"]), 24)  # 8 phase bins x 3 cycles
                 self.assertAlmostEqual(duration, 4.0, places=2)
-                self.assertEqual((stream["width"], stream["height"]), (900, 600))
+                self.assertEqual((stream["width"], stream["height"]), (1920, 1080))  # a slide
             # Without phase-resolved statistics: a clear refusal.
             r = vibrobox("run", os.path.join(SOURCE, "tests/data/minimal.toml"), "--out",
                          os.path.join(tmp, "flat"), "--quiet")
@@ -165,6 +167,24 @@ class Movies(unittest.TestCase):
             coloured = [p for p in pixels if max(p) - min(p) > 60]
             self.assertGreater(len(coloured), 50)
             self.assertEqual(sorted(os.listdir(tmp)), ["clip.mp4", "clip.toml", "f.png"])
+
+    def test_a_movie_scene_keeps_no_trajectory_unless_it_asks(self):
+        import h5py
+        scene = ('name = "clip"\n[gas]\nN = 100\n[run]\nwarmup = 1000\ncollisions = 2000\n'
+                 '[[movie]]\nduration = 0.5\nfps = 10\nsize = [320, 240]\n')
+        for extra, kept in [("", False), ("[data]\ntrajectory = true\n", True)]:
+            with tempfile.TemporaryDirectory() as tmp:
+                path = os.path.join(tmp, "clip.toml")
+                with open(path, "w") as f:
+                    f.write(scene + extra)
+                r = vibrobox("run", path, "--out", tmp)
+                self.assertEqual(r.returncode, 0, r.stderr)
+                with h5py.File(os.path.join(tmp, "clip.h5"), "r") as f:
+                    self.assertEqual("particles/all/position" in f, kept)
+                    self.assertIn("stats", f)  # the statistics stay: small, and what figures need
+                    self.assertEqual(bool(f["parameters"].attrs["data.trajectory"]), kept)
+                said = "no trajectory stored: a scene of images or movies keeps none unless data.trajectory = true"
+                self.assertEqual(said in r.stderr, not kept, r.stderr)
 
     def test_frames_move_and_each_is_the_still_of_its_moment(self):
         # Frame k is the gas at t0 + k dt (dt = time_per_second / fps): consecutive frames

@@ -21,6 +21,7 @@ find_package(PNG REQUIRED)
 
 add_library(vibrobox_render STATIC
   camera.cpp
+  framing.cpp
   markup.cpp
   plot.cpp
   plot_layout.cpp

@@ -51,7 +51,7 @@ Camera make_camera(const CameraSpec& spec, const Eigen::Vector3d& lo, const Eige
   const double radius = 0.5 * extent.norm(), aspect = double(width) / height;
   Eigen::Vector3d eye, target = centre, up(0, 0, 1);
   bool persp = spec.perspective;
-  if (spec.preset == CameraPreset::Front) {
+  if (spec.preset == CameraPreset::Front || spec.preset == CameraPreset::Auto) {
     eye = centre + Eigen::Vector3d(3.0 * radius, 0, 0);  // looking along -x: y right, z up
   } else if (spec.preset == CameraPreset::Side) {
     eye = centre + Eigen::Vector3d(3.0 * radius, 0, 0);  // looking along -x: z right, y down

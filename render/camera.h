@@ -8,11 +8,12 @@
 namespace render {
 
 // Front (along -x: y right, z up), side (along -x: z right, for wide frames), oblique (a 3/4 view
-// in perspective), or explicit (eye, target, up).
-enum class CameraPreset { Front, Side, Oblique, Explicit };
+// in perspective), explicit (eye, target, up), or auto: front or side, whichever draws the cells
+// larger in the frame (framing.h), so that a tall cell stands in a tall frame and lies in a wide one.
+enum class CameraPreset { Auto, Front, Side, Oblique, Explicit };
 
 struct CameraSpec {
-  CameraPreset preset = CameraPreset::Front;
+  CameraPreset preset = CameraPreset::Auto;
   bool perspective = false;      // the oblique preset is drawn in perspective unless asked
   Eigen::Vector3d eye{-80.0, 10.0, 30.0}, target{10.0, 10.0, 30.0}, up{0.0, 0.0, 1.0};
   double fov_deg = 30.0;     // vertical, perspective only

@@ -3,10 +3,12 @@
 #include <cairo.h>
 
 #include "render/cairo_handle.h"
+#include "render/markup.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 
 namespace render {
 namespace {
@@ -19,7 +21,7 @@ void swap_red_blue(Image& img, int y0, int y1) {
 }
 
 // Overlays are drawn in bands of rows: the labels' at the top, legend and text at the bottom.
-void draw_band(Image& img, const Picture& p, int y0, int y1, void (*draw)(cairo_t*, const Picture&)) {
+void draw_band(Image& img, const Picture& p, int y0, int y1, const std::function<void(cairo_t*, const Picture&)>& draw) {
   if (y1 <= y0) return;
   swap_red_blue(img, y0, y1);
   {
@@ -69,27 +71,31 @@ void arrow(cairo_t* cr, double x, double y, double length, double dx, double dy)
   cairo_fill(cr);
 }
 
-void labels(cairo_t* cr, const Picture& p) {
-  const double band = p.height * 0.08;
-  for (int i = 0; i < static_cast<int>(p.cells.size()); ++i) {
-    const CellView& c = p.cells[i];
-    const Renderer::Viewport vp = Renderer::cell_viewport(p, i);
-    const double cx = vp.x + vp.w / 2.0, cy = band * 0.62;
-    cairo_set_source_rgb(cr, 0.1, 0.1, 0.12);
-    set_font(cr, band * 0.42, true);
-    centred_text(cr, c.label, cx, cy + band * 0.14);
-    cairo_text_extents_t e;
-    cairo_text_extents(cr, c.label.c_str(), &e);
-    const int dir = c.wall_speed > 0 ? 1 : (c.wall_speed < 0 ? -1 : 0);
-    if (dir != 0) {
-      // The motion is along z: its direction on screen comes from the camera.
-      const Camera cam = Renderer::cell_camera(p, i);
-      const Eigen::Vector2d a = project(cam, Eigen::Vector3d(0, 0, 0), vp.w, vp.h);
-      const Eigen::Vector2d b = project(cam, Eigen::Vector3d(0, 0, 1), vp.w, vp.h);
-      const Eigen::Vector2d d = (b - a).normalized() * dir;
-      cairo_set_source_rgb(cr, 0.75, 0.2, 0.1);
-      arrow(cr, cx + e.width / 2 + band * 0.5, cy, band * 0.62, d.x(), d.y());
-    }
+// Cell i's label (bold) in the band above its viewport, with the arrow of the wall's motion, and
+// under it the cell's caption (law, e, phase) where it has one.
+void cell_label(cairo_t* cr, const Picture& p, const Framing& f, int i) {
+  const CellView& c = p.cells[i];
+  const Viewport& vp = f.viewports[i];
+  const double band = f.label_band, top = vp.y - band, cx = vp.x + vp.w / 2.0;
+  const bool caption = !c.caption.empty();
+  const double size = band * (caption ? 0.34 : 0.42), base = top + band * (caption ? 0.42 : 0.76);
+  cairo_set_source_rgb(cr, 0.1, 0.1, 0.12);
+  set_font(cr, size, true);
+  draw_markup(cr, c.label, cx, base, size, 0.5);
+  const double label_w = markup_width(cr, c.label, size);
+  if (caption) {
+    set_font(cr, band * 0.25, false);
+    draw_markup(cr, c.caption, cx, top + band * 0.84, band * 0.25, 0.5);
+  }
+  const int dir = c.wall_speed > 0 ? 1 : (c.wall_speed < 0 ? -1 : 0);
+  if (dir != 0) {
+    // The motion is along z: its direction on screen comes from the camera.
+    const Camera cam = Renderer::cell_camera(p, i);
+    const Eigen::Vector2d a = project(cam, Eigen::Vector3d(0, 0, 0), vp.w, vp.h);
+    const Eigen::Vector2d b = project(cam, Eigen::Vector3d(0, 0, 1), vp.w, vp.h);
+    const Eigen::Vector2d d = (b - a).normalized() * dir;
+    cairo_set_source_rgb(cr, 0.75, 0.2, 0.1);
+    arrow(cr, cx + label_w / 2 + band * 0.5, base - size * 0.35, band * (caption ? 0.5 : 0.62), d.x(), d.y());
   }
 }
 
@@ -106,9 +112,7 @@ struct LegendBox {
 double legend_left_margin(cairo_t* cr, const Picture& p) {
   const double band = bottom_scale(p);
   set_font(cr, band * 0.22, false);
-  cairo_text_extents_t e;
-  cairo_text_extents(cr, p.style.legend_title.c_str(), &e);
-  return e.width + band * 0.25;
+  return markup_width(cr, p.style.legend_title, band * 0.22) + band * 0.25;
 }
 
 // Centred when alone; else at the right edge, narrowed so that its title clears `left` (the end
@@ -146,27 +150,22 @@ void legend(cairo_t* cr, const Picture& p, const LegendBox& box) {
   for (int k = 0; k <= 4; ++k) {
     const double x = x0 + w * k / 4;
     std::snprintf(buf, sizeof buf, "%g", lo + (s.color_range - lo) * k / 4);
+    std::string tick = buf;
+    if (tick[0] == '-') tick.replace(0, 1, "\u2212");  // a minus sign, not a hyphen
     cairo_move_to(cr, x, y0 + h);
     cairo_line_to(cr, x, y0 + h + band * 0.06);
     cairo_stroke(cr);
-    centred_text(cr, buf, x, y0 + h + band * 0.28);
+    centred_text(cr, tick, x, y0 + h + band * 0.28);
   }
   set_font(cr, band * 0.22, false);
-  cairo_text_extents_t e;
-  cairo_text_extents(cr, s.legend_title.c_str(), &e);
-  cairo_move_to(cr, x0 - e.width - band * 0.25, y0 + h);
-  cairo_show_text(cr, s.legend_title.c_str());
+  draw_markup(cr, s.legend_title, x0 - band * 0.25, y0 + h, band * 0.22, 1.0);
 }
 
 // The width the lines of text take at a font size.
 double text_width(cairo_t* cr, const Picture& p, double size) {
   set_font(cr, size, false);
   double right = 0;
-  for (const auto& line : p.text) {
-    cairo_text_extents_t e;
-    cairo_text_extents(cr, line.c_str(), &e);
-    right = std::max(right, size * 0.6 + e.x_advance);
-  }
+  for (const auto& line : p.text) right = std::max(right, size * 0.6 + markup_width(cr, line, size));
   return right;
 }
 
@@ -193,8 +192,7 @@ void text_lines(cairo_t* cr, const Picture& p) {
   cairo_set_source_rgb(cr, 0.15, 0.15, 0.15);
   double y = p.height - size * (0.5 + 1.3 * (p.text.size() - 1));
   for (const auto& line : p.text) {
-    cairo_move_to(cr, size * 0.6, y);
-    cairo_show_text(cr, line.c_str());
+    draw_markup(cr, line, size * 0.6, y, size, 0.0);  // typeset: V_e, T_{+}
     y += size * 1.3;
   }
 }
@@ -264,9 +262,13 @@ BottomLayout bottom_layout(const Picture& p) {
 
 void draw_overlays(Image& img, const Picture& p) {
   if (p.cells.empty()) return;
-  const Renderer::Viewport vp = Renderer::cell_viewport(p, 0);
-  if (p.style.labels) draw_band(img, p, 0, vp.y, labels);
-  draw_band(img, p, vp.y + vp.h, p.height, bottom_band);
+  const Framing f = frame_cells(p);
+  if (p.style.labels)
+    for (int i = 0; i < static_cast<int>(p.cells.size()); ++i) {
+      const Viewport& vp = f.viewports[i];
+      draw_band(img, p, vp.y - f.label_band, vp.y, [&](cairo_t* cr, const Picture&) { cell_label(cr, p, f, i); });
+    }
+  draw_band(img, p, p.height - f.bottom_band, p.height, bottom_band);
 }
 
 }  // namespace render

@@ -132,22 +132,6 @@ void Renderer::ensure_targets(int width, int height, int samples) {
   gl.check("making the framebuffers");
 }
 
-Renderer::Viewport Renderer::cell_viewport(const Picture& p, int i) {
-  const int n = std::max<int>(1, static_cast<int>(p.cells.size()));
-  const int top = p.style.labels ? static_cast<int>(p.height * 0.08) : 0;
-  const bool legend = p.style.legend && p.style.color_by != ColorBy::Uniform;
-  const int bottom = legend || !p.text.empty() ? static_cast<int>(p.height * 0.10) : 0;
-  const int x0 = p.width * i / n, x1 = p.width * (i + 1) / n;
-  return {x0, top, x1 - x0, std::max(1, p.height - top - bottom)};
-}
-
-Camera Renderer::cell_camera(const Picture& p, int i) {
-  const CellView& c = p.cells[i];
-  const Viewport vp = cell_viewport(p, i);
-  return make_camera(p.camera, Eigen::Vector3d(0, 0, -c.reach),
-                     Eigen::Vector3d(c.box.x(), c.box.y(), c.box.z() + c.reach), vp.w, vp.h);
-}
-
 void Renderer::draw_cell(const Picture& p, int i) {
   const GlFunctions& gl = context_.gl();
   Gpu& g = *gpu_;

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "render/camera.h"
+#include "render/framing.h"
 #include "render/colormap.h"
 #include "render/gl_context.h"
 #include "render/image.h"
@@ -23,7 +24,8 @@ struct CellView {
   double wall_speed = 0.0;   // sign gives the arrow
   double reach = 0.0;        // the drive amplitude: the view frames [-reach, Lz + reach]
   std::span<const Eigen::Vector3d> positions, velocities;
-  std::string label;  // drawn above the cell
+  std::string label;    // drawn above the cell
+  std::string caption;  // under the label (law, e, phase) in a picture of several cells
 };
 
 // What a ball's colour says: its V_z (diverging map), its speed (sequential), or nothing.
@@ -65,9 +67,7 @@ class Renderer {
   Image render(const Picture& picture);
 
   // Pixel rectangle (x, y from the top-left, w, h) of cell i of n in a picture, and its camera.
-  struct Viewport {
-    int x, y, w, h;
-  };
+  using Viewport = render::Viewport;  // framing.h: where each cell goes, and at what scale
   static Viewport cell_viewport(const Picture& picture, int i);
   static Camera cell_camera(const Picture& picture, int i);
 

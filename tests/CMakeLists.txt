@@ -3,6 +3,7 @@ add_executable(vibrobox_tests
   render/test_plot.cpp
   render/test_plot_layout.cpp
   render/test_camera.cpp
+  render/test_framing.cpp
   render/test_renderer.cpp
   app/products/test_figures.cpp
   app/scene/test_scene.cpp

@@ -40,15 +40,23 @@ render::Picture picture_of(const Scene& scene, const ImageSpec& look,
     v.positions = c.r;
     v.velocities = c.v;
     v.label = scene.cells[i].label;
+    // Several cells: each says its own drive and phase above it.
+    if (look.overlay && cells.size() > 1)
+      v.caption = sim::law_name(scene.cells[i].drive.law) + "   e = " + fmt("%g", scene.cells[i].gas.e) +
+                  "   N = " + std::to_string(scene.cells[i].gas.n) + "   phase " + fmt("%.2f", c.phase);
     p.cells.push_back(v);
   }
   if (look.overlay && !cells.empty()) {
     const CellScene& c0 = scene.cells[0];
     const CellState& k0 = cells[0];
-    p.text.push_back("t = " + fmt("%.2f", k0.time) + "   phase " + fmt("%.2f", k0.phase) +
-                     (moment.empty() || moment[0] == 't' ? "" : " (" + moment + ")"));
-    p.text.push_back("e = " + fmt("%g", c0.gas.e) + "   " + sim::law_name(c0.drive.law) + "   V_e = " +
-                     fmt("%g", c0.drive.v_scale()));
+    const std::string when = moment.empty() || moment[0] == 't' ? "" : " (" + moment + ")";
+    if (cells.size() > 1) {
+      p.text.push_back("t = " + fmt("%.2f", k0.time) + when);
+    } else {
+      p.text.push_back("t = " + fmt("%.2f", k0.time) + "   phase " + fmt("%.2f", k0.phase) + when);
+      p.text.push_back("e = " + fmt("%g", c0.gas.e) + "   " + sim::law_name(c0.drive.law) + "   V_e = " +
+                       fmt("%g", c0.drive.v_scale()));
+    }
     // The phase indicator: the drive over one period, a dot at the present.
     const sim::WallLaw& law = kernels[0]->law();
     const double reach = law.reach() > 0 ? law.reach() : 1.0;

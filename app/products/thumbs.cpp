@@ -21,7 +21,7 @@ namespace {
 ImageSpec thumb_look(const ThumbOptions& o) {
   ImageSpec look;
   look.width = o.width, look.height = o.height;
-  look.camera.preset = render::CameraPreset::Side;
+  look.camera.preset = o.camera;  // auto: as images are framed, lying in a wide thumbnail
   look.labels = look.legend = look.overlay = false;
   return look;
 }
@@ -52,8 +52,7 @@ render::Image scene_thumb(const std::string& path, render::Renderer& renderer, c
   // The moment shown, as the images of a run say it (cell 1's).
   text.push_back({"time", fmt("%.17g", frames[0].time)});
   text.push_back({"phase", fmt("%.17g", frames[0].phase)});
-  ImageSpec look = thumb_look(o);
-  if (scene.cells.size() > 1) look.camera.preset = render::CameraPreset::Front;  // cells side by side, z up
+  const ImageSpec look = thumb_look(o);
   return renderer.render(picture_of(scene, look, ptrs, frames, moment_names().name(o.phase)));
 }
 

@@ -15,6 +15,7 @@ struct ThumbOptions {
   int width = 320, height = 180;
   std::filesystem::path out_dir = "out/thumbs";
   Moment phase = Moment::Perigee;  // for scenes
+  render::CameraPreset camera = render::CameraPreset::Auto;
   render::Backend backend = render::Backend::Auto;
   bool force = false, quiet = false;
 };

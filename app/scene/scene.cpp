@@ -342,8 +342,10 @@ void read_look(Section& im, const Scene& s, ImageSpec& out, int width, int heigh
       im.fail("size", "width and height must be in [16, 16384]");
   }
   im.mark("size");
-  out.camera.preset = camera_names().value(im.choice("camera", "front", camera_names().names()));
-  const bool flat = out.camera.preset == render::CameraPreset::Front || out.camera.preset == render::CameraPreset::Side;
+  // Auto: upright in a tall frame, lying in a wide one (render/framing.h), whichever is larger.
+  out.camera.preset = camera_names().value(im.choice("camera", "auto", camera_names().names()));
+  const bool flat = out.camera.preset == render::CameraPreset::Auto || out.camera.preset == render::CameraPreset::Front ||
+                    out.camera.preset == render::CameraPreset::Side;
   const std::string projection = im.choice("projection", flat ? "orthographic" : "perspective",
                                            {"orthographic", "perspective"});
   out.camera.perspective = projection == "perspective";

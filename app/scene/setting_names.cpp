@@ -29,7 +29,8 @@ const NameTable<render::ColorBy>& color_names() {
 }
 
 const NameTable<render::CameraPreset>& camera_names() {
-  static const NameTable<render::CameraPreset> t({{render::CameraPreset::Front, "front"},
+  static const NameTable<render::CameraPreset> t({{render::CameraPreset::Auto, "auto"},
+                                                  {render::CameraPreset::Front, "front"},
                                                   {render::CameraPreset::Side, "side"},
                                                   {render::CameraPreset::Oblique, "oblique"},
                                                   {render::CameraPreset::Explicit, "explicit"}});

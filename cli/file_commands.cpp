@@ -15,7 +15,7 @@ namespace {
 
 struct ThumbArgs {
   std::vector<std::string> inputs;
-  std::string size = "320x180", out_dir, phase = "perigee", backend = "auto";
+  std::string size = "320x180", out_dir, phase = "perigee", backend = "auto", camera = "auto", sheet;
   app::ThumbOptions options;
 };
 
@@ -34,6 +34,8 @@ int thumbs(const ThumbArgs& a) {
   parse_size(a.size, o);
   o.phase = app::moment_names().value(a.phase);
   o.backend = app::backend_names().value(a.backend);
+  o.camera = app::camera_names().value(a.camera);
+  o.sheet = a.sheet;
   if (!a.out_dir.empty()) o.out_dir = a.out_dir;
   return app::make_thumbnails(a.inputs, o);
 }
@@ -49,6 +51,9 @@ Command add_thumbs(CLI::App& root) {
   c->add_option("--phase", a->phase, "scenes: perigee or apogee")->check(CLI::IsMember(app::moment_names().names()));
   c->add_option("--backend", a->backend, "OpenGL: auto (a GPU through EGL, EGL surfaceless, OSMesa), egl, osmesa")
       ->check(CLI::IsMember(app::backend_names().names()));
+  c->add_option("--camera", a->camera, "auto (as images: lying in a wide thumbnail, standing in a tall one), front, side, oblique")
+      ->check(CLI::IsMember({"auto", "front", "side", "oblique"}));
+  c->add_option("--sheet", a->sheet, "also a contact sheet of them all with captions: FILE.png, and FILE.html beside it");
   c->add_flag("--force", a->options.force, "overwrite existing thumbnails");
   c->add_flag("--quiet", a->options.quiet, "no summary on stderr");
   return {c, [a] { return thumbs(*a); }};

@@ -27,6 +27,7 @@ add_library(vibrobox_render STATIC
   plot_layout.cpp
   ticks.cpp
   colormap.cpp
+  contact_sheet.cpp
   egl_context.cpp
   gl_context.cpp
   gl_functions.cpp

@@ -7,6 +7,7 @@ add_library(vibrobox_products STATIC
   movies.cpp
   picture.cpp
   summary.cpp
+  thumb_sheet.cpp
   thumbs.cpp
 )
 target_link_libraries(vibrobox_products PUBLIC vibrobox_control vibrobox_render vibrobox_io)

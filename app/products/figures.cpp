@@ -7,19 +7,13 @@
 #include <stdexcept>
 
 #include "app/products/figure_panels.h"
+#include "app/scene/drive_reader.h"
 #include "io/data_file.h"
 #include "app/scene/text.h"
 #include "io/hdf5.h"
 
 namespace app {
 namespace {
-
-std::string law_short(const sim::DriveParams& d) {
-  const bool sym = std::abs(d.asymmetry - 0.5) < 1e-9;
-  if (d.law == sim::Law::Sawtooth) return sym ? "ST Sym" : "ST Nsym";
-  if (d.law == sim::Law::Biparabolic) return sym ? "BP Sym" : "BP Nsym";
-  return sim::law_name(d.law);
-}
 
 const std::vector<double> kFig3 = {1.0 / 10, 3.0 / 10, 1.0 / 2, 7.0 / 10, 9.0 / 10};
 const std::vector<std::string> kFig3Names = {"L/10", "3L/10", "L/2", "7L/10", "9L/10"};
@@ -193,7 +187,7 @@ RunData read_run_data(const std::string& path) {
   const int n = static_cast<int>(h5::read_double_attribute(params.id(), "gas.N"));
   const double e = h5::read_double_attribute(params.id(), "gas.e");
   r.height = r.stats.z.empty() ? 60.0 : r.stats.z.back() + r.stats.z.front();  // bins are symmetric
-  r.title = law_short(r.drive) + ", N = " + std::to_string(n) + ", e = " + fmt("%g", e);
+  r.title = paper_drive_name(r.drive) + ", N = " + std::to_string(n) + ", e = " + fmt("%g", e);
   return r;
 }
 

@@ -9,6 +9,8 @@
 #include "io/data_file.h"
 #include "io/output_file.h"
 #include "app/products/picture.h"
+#include "app/products/thumb_sheet.h"
+#include "app/scene/drive_reader.h"
 #include "app/scene/kernel_setup.h"
 #include "render/renderer.h"
 #include "io/hdf5.h"
@@ -17,6 +19,28 @@
 namespace app {
 namespace {
 
+
+// "ST Sym, N = 1200, e = 0.8"; for several cells, each cell's drive.
+std::string cells_caption(const Scene& scene) {
+  const CellScene& c = scene.cells[0];
+  if (scene.cells.size() == 1)
+    return paper_drive_name(c.drive) + ", N = " + std::to_string(c.gas.n) + ", e = " + fmt("%g", c.gas.e);
+  std::string out = std::to_string(scene.cells.size()) + " cells:";
+  for (size_t i = 0; i < scene.cells.size(); ++i) {
+    const CellScene& ci = scene.cells[i];  // its label where it has one, else its drive
+    out += (i ? ", " : " ") + (ci.label.empty() ? paper_drive_name(ci.drive) : ci.label);
+  }
+  return out;
+}
+
+// The same from a data file's /parameters.
+std::string data_caption(hid_t params) {
+  sim::DriveParams d;
+  d.law = sim::law_from_name(h5::read_string_attribute(params, "drive.law"));
+  if (h5::has_attribute(params, "drive.asymmetry")) d.asymmetry = h5::read_double_attribute(params, "drive.asymmetry");
+  const int n = static_cast<int>(h5::read_double_attribute(params, "gas.N"));
+  return paper_drive_name(d) + ", N = " + std::to_string(n) + ", e = " + fmt("%g", h5::read_double_attribute(params, "gas.e"));
+}
 
 ImageSpec thumb_look(const ThumbOptions& o) {
   ImageSpec look;
@@ -28,7 +52,7 @@ ImageSpec thumb_look(const ThumbOptions& o) {
 
 // A scene: warm up every cell, run to the next asked phase, draw.
 render::Image scene_thumb(const std::string& path, render::Renderer& renderer, const ThumbOptions& o,
-                          render::TextChunks& text) {
+                          render::TextChunks& text, std::vector<std::string>& caption) {
   const Scene scene = load_scene(path);
   std::vector<sim::Kernel> kernels;
   std::vector<sim::Kernel*> ptrs;
@@ -52,14 +76,20 @@ render::Image scene_thumb(const std::string& path, render::Renderer& renderer, c
   // The moment shown, as the images of a run say it (cell 1's).
   text.push_back({"time", fmt("%.17g", frames[0].time)});
   text.push_back({"phase", fmt("%.17g", frames[0].phase)});
+  caption.push_back(cells_caption(scene));
+  caption.push_back(moment_names().name(o.phase) + ", t = " + fmt("%.4g", frames[0].time));
   const ImageSpec look = thumb_look(o);
   return renderer.render(picture_of(scene, look, ptrs, frames, moment_names().name(o.phase)));
 }
 
 // A data file: its last snapshot, drawn where the cell was then.
-render::Image data_thumb(const std::string& path, render::Renderer& renderer, const ThumbOptions& o) {
+render::Image data_thumb(const std::string& path, render::Renderer& renderer, const ThumbOptions& o,
+                         std::vector<std::string>& caption) {
   h5::Handle f = io::open_data_file(path);
   std::vector<hsize_t> shape;
+  if (!h5::exists(f.id(), "particles/all/position"))
+    throw std::runtime_error("no trajectory in this file (its scene had data.trajectory = false): nothing to draw; "
+                             "thumbnail the scene instead, or run it with data.trajectory = true");
   const auto r = h5::read_record(f.id(), "/particles/all/position/value", -1, &shape);
   if (shape.size() != 2 || shape[1] != 3) throw std::runtime_error("positions are not [N][3]");
   const auto v = h5::read_record(f.id(), "/particles/all/velocity/value", -1, &shape);
@@ -70,6 +100,11 @@ render::Image data_thumb(const std::string& path, render::Renderer& renderer, co
   for (double x : r)
     if (!std::isfinite(x)) throw std::runtime_error("positions hold NaN or infinite values");
   h5::Handle params = h5::open_group(f.id(), "parameters");
+  caption.push_back(data_caption(params.id()));
+  const auto times = h5::read_record(f.id(), "/particles/all/position/time", -1, nullptr);
+  const auto phase = h5::read_record(f.id(), "/observables/drive_phase/value", -1, nullptr);
+  caption.push_back("last snapshot, t = " + fmt("%.4g", times.empty() ? NAN : times[0]) +
+                    (phase.size() == 1 ? ", phase " + fmt("%.2f", phase[0]) : ""));
   double reach = 0.0;
   if (sim::moves(sim::law_from_name(h5::read_string_attribute(params.id(), "drive.law")))) reach = h5::read_double_attribute(params.id(), "drive.amplitude");
   std::vector<sim::Vec3> pos(r.size() / 3), vel(v.size() / 3);
@@ -99,29 +134,35 @@ int make_thumbnails(const std::vector<std::string>& inputs, const ThumbOptions& 
   auto context = render::make_context(o.backend);
   render::Renderer renderer(*context);
   if (!o.quiet) std::fprintf(stderr, "vibrobox: rendering with %s\n", context->description().c_str());
-  int failed = 0;
+  const std::vector<std::string> names = thumb_names(inputs);
+  std::vector<Thumb> done;
   const auto start = std::chrono::steady_clock::now();
-  for (const auto& input : inputs) {
-    const std::filesystem::path in(input);
+  for (size_t i = 0; i < inputs.size(); ++i) {
+    const std::string& input = inputs[i];
     try {
-      const auto target = o.out_dir / (in.stem().string() + ".png");
-      io::OutputFile file(target, o.force);
+      Thumb t{input, o.out_dir / names[i], {input}, {}};
+      io::OutputFile file(t.file, o.force);
       render::TextChunks text = {{"Software", vibrobox::kSoftware}, {"source", input}};
-      const render::Image img =
-          in.extension() == ".toml" ? scene_thumb(input, renderer, o, text) : data_thumb(input, renderer, o);
-      render::write_png(file.temp_path().string(), img, text, 1);
+      t.image = std::filesystem::path(input).extension() == ".toml" ? scene_thumb(input, renderer, o, text, t.caption)
+                                                                    : data_thumb(input, renderer, o, t.caption);
+      render::write_png(file.temp_path().string(), t.image, text, 1);
       file.commit();
+      done.push_back(std::move(t));
     } catch (const std::exception& e) {
-      ++failed;
       const std::string what = e.what();
       std::fprintf(stderr, "vibrobox thumbs: %s (skipped)\n",
                    (what.rfind(input, 0) == 0 ? what : input + ": " + what).c_str());
     }
   }
+  const size_t failed = inputs.size() - done.size();
+  if (!o.sheet.empty() && !done.empty()) {
+    write_sheet(done, o.sheet, o.force);
+    if (!o.quiet) std::fprintf(stderr, "vibrobox thumbs: contact sheet %s (and .html)\n", o.sheet.c_str());
+  }
   if (!o.quiet) {
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    std::fprintf(stderr, "vibrobox thumbs: %zu of %zu written to %s in %.2f s\n", inputs.size() - failed,
-                 inputs.size(), o.out_dir.c_str(), s);
+    std::fprintf(stderr, "vibrobox thumbs: %zu of %zu written to %s in %.2f s\n", done.size(), inputs.size(),
+                 o.out_dir.c_str(), s);
   }
   return failed ? 1 : 0;
 }

@@ -1,5 +1,7 @@
 #include "app/scene/drive_reader.h"
 
+#include <cmath>
+
 #include "app/scene/text.h"
 
 namespace app {
@@ -70,6 +72,13 @@ toml::table drive_table(const sim::DriveParams& d, const std::string& mode) {
 void add_wall_keys(toml::table& gas, const sim::GasParams& g, const sim::DriveParams& d) {
   if (d.law != sim::Law::Thermal) gas.insert("e_wall", d.e_wall);
   if (sim::moves(d.law)) gas.insert("wall_rest_speed", g.wall_rest_speed);
+}
+
+std::string paper_drive_name(const sim::DriveParams& d) {
+  const bool sym = std::abs(d.asymmetry - 0.5) < 1e-9;
+  if (d.law == sim::Law::Sawtooth) return sym ? "ST Sym" : "ST Nsym";
+  if (d.law == sim::Law::Biparabolic) return sym ? "BP Sym" : "BP Nsym";
+  return sim::law_name(d.law);
 }
 
 }  // namespace app

@@ -24,4 +24,7 @@ void read_wall_keys(Section& gas, Section& drive, sim::GasParams& g, sim::DriveP
 toml::table drive_table(const sim::DriveParams& d, const std::string& mode);
 void add_wall_keys(toml::table& gas, const sim::GasParams& g, const sim::DriveParams& d);
 
+// The paper's short name of a drive: "ST Sym", "ST Nsym", "BP Sym", "BP Nsym", else the law's name.
+std::string paper_drive_name(const sim::DriveParams& d);
+
 }  // namespace app

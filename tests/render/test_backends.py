@@ -5,6 +5,7 @@ and auto falls back past it.
 
 Run by CTest with Debian's /usr/bin/python3; VIBROBOX names the binary, SOURCE the source tree.
 """
+import glob
 import os
 import subprocess
 import tempfile
@@ -87,8 +88,9 @@ class Backends(unittest.TestCase):
         self.assertGreater(np.ptp(a), 100)  # a picture, not a blank
 
     def test_thumbnails_agree_to_one_level(self):
-        a = pixels(self.path("egl", "thumbs/backends.png"))
-        b = pixels(self.path("osmesa", "thumbs/backends.png"))
+        # Named from the scene's whole path: the one PNG of each folder.
+        a = pixels(glob.glob(self.path("egl", "thumbs/*backends.toml.png"))[0])
+        b = pixels(glob.glob(self.path("osmesa", "thumbs/*backends.toml.png"))[0])
         self.assertEqual(a.shape, (180, 320, 3))
         self.assertLessEqual(np.abs(a - b).max(), 1)
 

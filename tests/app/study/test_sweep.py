@@ -21,8 +21,8 @@ SOURCE = os.environ["SOURCE"]
 SMALL = os.path.join(SOURCE, "tests/data/sweep/small.toml")
 
 
-def vibrobox(*args):
-    return subprocess.run([VIBROBOX, *args], capture_output=True, text=True)
+def vibrobox(*args, cwd=None):
+    return subprocess.run([VIBROBOX, *args], capture_output=True, text=True, cwd=cwd)
 
 
 def datasets(path):
@@ -220,18 +220,64 @@ class Thumbs(unittest.TestCase):
             with open(junk, "w") as f:
                 f.write("not hdf5")
             out = os.path.join(tmp, "thumbs")
-            r = vibrobox("thumbs", os.path.join(tmp, "default.h5"), os.path.join(SOURCE, "scenes/fig1.toml"),
-                         junk, os.path.join(tmp, "missing.h5"), os.path.join(SOURCE, "tests/data/bad/e_zero.toml"),
-                         "--out", out, "--size", "160x90")
+            r = vibrobox("thumbs", "default.h5", os.path.join("..", os.path.basename(tmp), "default.h5"),
+                         os.path.join(SOURCE, "scenes/fig1.toml"), junk, os.path.join(tmp, "missing.h5"),
+                         os.path.join(SOURCE, "tests/data/bad/e_zero.toml"), "--out", out, "--size", "160x90",
+                         "--sheet", os.path.join(tmp, "sheet.png"), cwd=tmp)
             self.assertEqual(r.returncode, 1)
-            self.assertEqual(sorted(os.listdir(out)), ["default.png", "fig1.png"])
+            # Named from the whole path: the same file name in two folders does not collide.
+            fig1 = "-".join(p for p in os.path.normpath(os.path.join(SOURCE, "scenes/fig1.toml")).split(os.sep) if p)
+            up = "up-" + os.path.basename(tmp) + "-default.h5.png"
+            self.assertEqual(sorted(os.listdir(out)), sorted(["default.h5.png", up, fig1 + ".png"]))
             for name in ["junk.h5", "missing.h5", "e_zero.toml"]:
                 self.assertIn(name, r.stderr)
             from PIL import Image
-            with Image.open(os.path.join(out, "default.png")) as im:
+            with Image.open(os.path.join(out, "default.h5.png")) as im:
                 self.assertEqual(im.size, (160, 90))
+            # The contact sheet: every thumbnail drawn, with its caption; the HTML links each.
+            with Image.open(os.path.join(tmp, "sheet.png")) as im:
+                self.assertGreater(im.size[0], 3 * 160)
+                self.assertGreater(im.size[1], 90 + 3 * 12)
+            html = open(os.path.join(tmp, "sheet.html")).read()
+            for name in os.listdir(out):
+                self.assertIn('src="thumbs/' + name + '"', html)
+            self.assertIn("ST Sym, N = 1200, e = 0.8", html)  # default.h5's drive, N and e
+            self.assertIn("3 cells: N = ", html)               # fig1's cells by their labels
+            self.assertIn("perigee, t = ", html)
+            self.assertIn("last snapshot, t = ", html)
             r = vibrobox("thumbs", os.path.join(tmp, "default.h5"), "--out", out, "--size", "big")
             self.assertNotEqual(r.returncode, 0)
+            # Without a trajectory there is nothing to draw, and the message says which key keeps one.
+            r = vibrobox("run", os.path.join(SOURCE, "tests/data/minimal.toml"), "--out", os.path.join(tmp, "nt"),
+                         "--quiet", "--set", "data.trajectory=false")
+            self.assertEqual(r.returncode, 0, r.stderr)
+            r = vibrobox("thumbs", os.path.join(tmp, "nt", "default.h5"), "--out", out)
+            self.assertEqual(r.returncode, 1)
+            self.assertIn("data.trajectory = true", r.stderr)
+
+    def test_thumbnails_lie_as_images_of_their_size_do(self):
+        # The same orientation rule as images (camera = "auto"): the wide thumbnail lies, the tall
+        # one stands; the wide one's balls span most of its width.
+        from PIL import Image
+        scene = os.path.join(SOURCE, "tests/data/minimal.toml")
+        with tempfile.TemporaryDirectory() as tmp:
+            spans = {}
+            for size in ("320x180", "180x320"):
+                out = os.path.join(tmp, size)
+                r = vibrobox("thumbs", "minimal.toml", "--out", out, "--size", size, "--quiet",
+                             cwd=os.path.dirname(scene))
+                self.assertEqual(r.returncode, 0, r.stderr)
+                with Image.open(os.path.join(out, "minimal.toml.png")) as im:
+                    rgb = im.convert("RGB")
+                    w, h = rgb.size
+                    cols = [x for x in range(w) if any(max(rgb.getpixel((x, y))) - min(rgb.getpixel((x, y))) > 60
+                                                     for y in range(0, h, 2))]
+                    rows = [y for y in range(h) if any(max(rgb.getpixel((x, y))) - min(rgb.getpixel((x, y))) > 60
+                                                     for x in range(0, w, 2))]
+                    spans[size] = (cols[-1] - cols[0], rows[-1] - rows[0])
+            self.assertGreater(spans["320x180"][0], 0.8 * 320)  # lying: z across the width
+            self.assertGreater(spans["180x320"][1], 0.8 * 320)  # standing: z up the height
+            self.assertGreater(spans["180x320"][1], 2.5 * spans["180x320"][0])  # a 20 x 60 cell
 
     def test_scene_thumbnails_at_the_asked_phase(self):
         # --phase: the scene is simulated on to the next perigee or apogee after its warm-up.
@@ -242,7 +288,7 @@ class Thumbs(unittest.TestCase):
                 out = os.path.join(tmp, phase)
                 r = vibrobox("thumbs", scene, "--out", out, "--size", "160x90", "--phase", phase, "--quiet")
                 self.assertEqual(r.returncode, 0, r.stderr)
-                with Image.open(os.path.join(out, "minimal.png")) as im:
+                with Image.open(os.path.join(out, os.path.normpath(scene).strip(os.sep).replace(os.sep, "-") + ".png")) as im:
                     self.assertAlmostEqual(float(im.text["phase"]) % 1.0, expected, delta=1e-9)
                     self.assertAlmostEqual((float(im.text["time"]) / 4.0) % 1.0, expected, delta=1e-9)
 

@@ -34,7 +34,7 @@ gtest_discover_tests(vibrobox_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 # Tests written in Python run on Debian's interpreter, which has h5py and MDAnalysis.
 foreach(path cli/test_cli cli/test_extremes io/test_h5md cli/test_hostile app/run/test_outputs
              app/run/test_resume app/study/test_sweep render/test_backends
-             app/products/test_figure_files)
+             app/products/test_figure_files docs/test_docs)
   get_filename_component(file ${path} NAME)
   string(REPLACE "test_" "" name ${file})
   add_test(NAME python.${name}

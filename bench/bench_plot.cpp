@@ -42,19 +42,33 @@ void plot(std::ostream& out) {
   const app::RunData run = paper_case();
   const std::string path = (std::filesystem::temp_directory_path() / "vibrobox_bench_plot.png").string();
   const std::vector<std::string> set = {"fig3a", "fig3b", "fig3c", "fig4a", "fig4b", "fig4c"};
-  std::vector<double> one, all;
+  app::FigureStyle column;
+  column.preset = app::FigurePreset::Column;
+  std::vector<double> one, small, pdf, all;
+  const std::string pdf_path = path.substr(0, path.size() - 3) + "pdf";
+  // Milliseconds per figure of `figure` at `style` in `format`, over 10 figures.
+  auto per_figure = [&](const app::FigureStyle& style, const std::string& file, const char* format) {
+    const auto t0 = std::chrono::steady_clock::now();
+    for (int i = 0; i < 10; ++i) render::save_figure(app::make_figure("fig4a", {run}, style), file, format);
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count() / 10;
+  };
   for (int r = 0; r < 7; ++r) {
-    auto t0 = std::chrono::steady_clock::now();
-    for (int i = 0; i < 10; ++i) render::save_figure(app::make_figure("fig4a", {run}), path, "png");
-    one.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count() / 10);
-    t0 = std::chrono::steady_clock::now();
+    one.push_back(per_figure({}, path, "png"));
+    small.push_back(per_figure(column, path, "png"));
+    pdf.push_back(per_figure({}, pdf_path, "pdf"));
+    const auto t0 = std::chrono::steady_clock::now();
     for (const auto& f : set) render::save_figure(app::make_figure(f, {run}), path, "png");
     all.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
   }
   std::filesystem::remove(path);
-  char line[160];
-  std::snprintf(line, sizeof line, "plot.fig4a_png: %.3g ms/figure\nplot.case_set_png: %.3g ms/set (%zu figures)\n",
-                median(one), median(all), set.size());
+  std::filesystem::remove(pdf_path);
+  char line[400];
+  std::snprintf(line, sizeof line,
+                "plot.fig4a_png: %.3g ms/figure (page style, 2100x1302 px)\n"
+                "plot.fig4a_png_column: %.3g ms/figure (column style, 1020x765 px)\n"
+                "plot.fig4a_pdf: %.3g ms/figure (page style)\n"
+                "plot.case_set_png: %.3g ms/set (%zu figures, page style)\n",
+                median(one), median(small), median(pdf), median(all), set.size());
   out << line << std::flush;
 }
 

@@ -11,24 +11,6 @@
 namespace render {
 namespace {
 
-// Data range of a panel along one axis (including error bars on y).
-std::pair<double, double> data_range(const Panel& p, bool y_axis) {
-  const bool log = y_axis ? p.y.log : p.x.log;
-  double lo = INFINITY, hi = -INFINITY;
-  for (const Series& s : p.series)
-    for (size_t k = 0; k < s.x.size() && k < s.y.size(); ++k) {
-      if (!usable(s.x[k], p.x.log) || !usable(s.y[k], p.y.log)) continue;
-      const double v = y_axis ? s.y[k] : s.x[k];
-      double a = v, b = v;
-      if (y_axis && k < s.err.size() && std::isfinite(s.err[k])) {
-        a = v - s.err[k], b = v + s.err[k];
-        if (log && a <= 0) a = v;
-      }
-      lo = std::min(lo, a), hi = std::max(hi, b);
-    }
-  return {lo, hi};
-}
-
 Ticks axis_ticks(const Axis& a, std::pair<double, double> range, int target = 6) {
   double lo = a.lo.value_or(range.first), hi = a.hi.value_or(range.second);
   // No data: a default range, kept around a bound that was given.
@@ -153,6 +135,39 @@ PanelLayout layout_panel(cairo_t* cr, const Figure& f, int i, double legend_band
 }  // namespace
 
 bool usable(double v, bool log) { return std::isfinite(v) && (!log || v > 0.0); }
+
+std::pair<double, double> data_range(const Panel& p, bool y_axis) {
+  const bool log = y_axis ? p.y.log : p.x.log;
+  double lo = INFINITY, hi = -INFINITY;
+  for (const Series& s : p.series)
+    for (size_t k = 0; k < s.x.size() && k < s.y.size(); ++k) {
+      if (!usable(s.x[k], p.x.log) || !usable(s.y[k], p.y.log)) continue;
+      const double v = y_axis ? s.y[k] : s.x[k];
+      double a = v, b = v;
+      if (y_axis && k < s.err.size() && std::isfinite(s.err[k])) {
+        a = v - s.err[k], b = v + s.err[k];
+        if (log && a <= 0) a = v;
+      }
+      lo = std::min(lo, a), hi = std::max(hi, b);
+    }
+  return {lo, hi};
+}
+
+void share_axes(std::vector<Panel>& panels) {
+  for (const bool y : {false, true}) {
+    std::pair<double, double> all{INFINITY, -INFINITY};
+    for (const Panel& p : panels) {
+      const auto r = data_range(p, y);
+      all = {std::min(all.first, r.first), std::max(all.second, r.second)};
+    }
+    for (Panel& p : panels) {
+      Axis& a = y ? p.y : p.x;
+      // The union's ticks, snapped outward, kept where a panel fixed a bound.
+      const Ticks t = axis_ticks(a, all);
+      a.lo = a.lo.value_or(t.lo), a.hi = a.hi.value_or(t.hi);
+    }
+  }
+}
 
 bool segment_crosses(const Rect& r, double ax, double ay, double bx, double by) {
   // Clip the parameter range [t0, t1] of a + t (b - a) against each of the four edges.

@@ -8,6 +8,12 @@
 
 namespace render {
 
+// A panel's data range along x or y (y with its error bars): the drawable points only.
+std::pair<double, double> data_range(const Panel& p, bool y_axis);
+
+// One x range and one y range for all the panels (of a comparison): their data's union.
+void share_axes(std::vector<Panel>& panels);
+
 // Whether the segment (ax, ay)-(bx, by) passes through the rectangle (Liang-Barsky clipping).
 bool segment_crosses(const Rect& r, double ax, double ay, double bx, double by);
 

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "app/products/figure_panels.h"
+#include "render/plot_layout.h"
 #include "app/scene/drive_reader.h"
 #include "io/data_file.h"
 #include "app/scene/text.h"
@@ -76,6 +77,7 @@ render::Figure make_figure(const std::string& name, const std::vector<RunData>& 
   else if (name == "fig5") {
     f.cols = 2;
     for (const RunData& run : runs) f.panels.push_back(pdf_panel(run, 0, kFig4, kFig4Names, true));
+    render::share_axes(f.panels);  // compared on the same axes
     f.legend = pdf_legend(f.panels);
   } else if (name == "fig6") {
     // The paper's Fig. 6: each run a column, the 4 windows in every panel.

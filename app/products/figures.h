@@ -34,7 +34,7 @@ render::Figure make_figure(const std::string& name, const std::vector<RunData>& 
 // along z). frame k of n shows phase bin k; the axes stay fixed over the movie.
 // style: the frames' size (a slide gives 1920 x 1080 pixels).
 std::vector<render::Figure> make_animation(const std::string& name, const RunData& run,
-                                           const FigureStyle& style = {FigurePreset::Slide});
+                                           const FigureStyle& style = style_of(FigurePreset::Slide));
 
 // Says on stderr which panels of a figure have nothing to draw (the figure says "no data" too).
 void warn_if_empty(const render::Figure& figure, const std::string& name);

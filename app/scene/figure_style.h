@@ -24,6 +24,13 @@ struct FigureStyle {
   bool operator==(const FigureStyle&) const = default;
 };
 
+// The preset alone, as its style.
+inline FigureStyle style_of(FigurePreset preset) {
+  FigureStyle s;
+  s.preset = preset;
+  return s;
+}
+
 // "3.4in" -> 244.8 (points); nullopt when the text is not a positive number with a unit
 // (in, cm, mm, pt).
 std::optional<double> parse_length(const std::string& text);

@@ -95,7 +95,7 @@ void summary_figures(const Sweep& sw, const std::vector<CaseResult>& res, const 
   const std::vector<double> dashes[] = {{}, {5, 3}, {1, 2.5}};
   for (const auto& [what, label] : {std::pair<std::string, std::string>{"T", "T_{+} / T_{−}"}, {"N", "N_{+} / N_{−}"}}) {
     render::Figure f;
-    apply_style({FigurePreset::Page}, f);
+    apply_style(style_of(FigurePreset::Page), f);
     render::Panel p;
     p.title = label + " next to the lower wall (z = 1.5)";
     p.x.label = sw.first_key.empty() ? "case" : sw.first_key;

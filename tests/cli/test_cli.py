@@ -82,8 +82,10 @@ class Cli(unittest.TestCase):
                         "fig4b.png", "fig4c.png"],
             "fig1": ["fig1-apogee.png", "fig1-perigee.png"],
             "fig4": ["fig3b.png", "fig3c.png", "fig4.h5", "fig4a.pdf", "fig4a.png", "fig4b.png", "fig4c.png"],
-            "fig5": ["fig5-cell1.h5", "fig5-cell2.h5", "fig5.png", "fig6.png"],
+            "fig5": ["fig5-cell1.h5", "fig5-cell2.h5", "fig5.png", "fig6.png", "cells-perigee.png"],
             "movie": ["movie.h5", "movie.mp4"],
+            "talk": ["talk.h5", "talk.mp4"],
+            "dense": ["dense.h5", "profiles.pdf", "fig4c.pdf"],
         }
         shipped = sorted(glob.glob(os.path.join(SOURCE, "scenes/*.toml")))
         self.assertEqual(sorted(os.path.basename(p)[:-5] for p in shipped), sorted(list(expected) + ["paper-study"]))
@@ -99,6 +101,10 @@ class Cli(unittest.TestCase):
                     with h5py.File(h5, "r") as f:
                         a, run = f["parameters"].attrs, f["run"].attrs
                         warmup, collisions = int(a["run.warmup"]), int(a["run.collisions"])
+                        if "run.until_converged" in a:  # stopped once steady, before its cap
+                            self.assertTrue(f["stats"].attrs["steady"], h5)
+                            self.assertLess(run["collisions"], warmup + collisions, h5)
+                            continue
                         self.assertEqual(run["collisions"], warmup + collisions, h5)
                         self.assertGreater(run["wall_events"], 0, h5)
                         self.assertGreater(run["time"], 0, h5)

@@ -51,10 +51,15 @@ TEST(PlotLayout, LegendGoesWhereNoCurveCrossesItOrOutside) {
     EXPECT_EQ(l.entries.size(), 2u);
     EXPECT_EQ(render::curves_crossing(l.area, f.panels[0], *l.legend, 0), 0) << where;
     const bool inside = l.legend->x1 <= l.area.x1;
-    if (std::string(where) == "everywhere") EXPECT_FALSE(inside);
-    else EXPECT_TRUE(inside) << where;
-    if (std::string(where) == "rising") EXPECT_LT(l.legend->x1, (l.area.x0 + l.area.x1) / 2);  // top left
-    if (std::string(where) == "falling") EXPECT_GT(l.legend->x0, (l.area.x0 + l.area.x1) / 2);  // top right
+    const std::string w = where;
+    EXPECT_EQ(inside, w != "everywhere") << where;
+    const double middle = (l.area.x0 + l.area.x1) / 2;
+    if (w == "rising") {
+      EXPECT_LT(l.legend->x1, middle);  // top left
+    }
+    if (w == "falling") {
+      EXPECT_GT(l.legend->x0, middle);  // top right
+    }
   }
   // Fixed at the top right, it stays there whatever it covers.
   render::Figure f = figure_with_curves("rising");

@@ -477,7 +477,9 @@ def make_scene(seed, index):
     expect["pictures"] = [f"{im['name']}-{p}.png" for im in scene.get("image", []) for p in im.get("phases", [])]
     expect["pictures"] += [f"{im['name']}-t{'%g' % t}.png" for im in scene.get("image", []) for t in im.get("times", [])]
     expect["pictures"] += [f"{mv['name']}.mp4" for mv in scene.get("movie", [])]
-    expect["trajectory"] = scene.get("data", {}).get("trajectory", True)
+    # A scene that makes pictures keeps no trajectory unless it asks (scenes/README.md).
+    pictures = bool(scene.get("image")) or bool(scene.get("movie"))
+    expect["trajectory"] = scene.get("data", {}).get("trajectory", not pictures)
     expect["stats"] = scene.get("data", {}).get("stats", True)
     return scene, expect
 
@@ -539,7 +541,15 @@ def read_expect(path):
     with open(path) as f:
         for line in f:
             if line.startswith("# soak-expect: "):
-                return json.loads(line[len("# soak-expect: "):])
+                expect = json.loads(line[len("# soak-expect: "):])
+                # Written before scenes of pictures kept no trajectory by default: said again
+                # from the scene itself.
+                import tomllib
+                with open(path, "rb") as g:
+                    scene = tomllib.load(g)
+                pictures = bool(scene.get("image")) or bool(scene.get("movie"))
+                expect["trajectory"] = scene.get("data", {}).get("trajectory", not pictures)
+                return expect
     return None
 
 

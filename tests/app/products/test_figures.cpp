@@ -205,7 +205,7 @@ TEST(Figures, LegendsCoverNoCurveAtEveryStyle) {
   for (const auto& name : app::figure_names()) {
     const std::vector<app::RunData> runs(app::figure_inputs(name), r);
     for (const auto preset : {app::FigurePreset::Column, app::FigurePreset::Page, app::FigurePreset::Slide}) {
-      const render::Figure f = app::make_figure(name, runs, {preset});
+      const render::Figure f = app::make_figure(name, runs, app::style_of(preset));
       const auto layout = render::layout_figure(f);
       for (size_t i = 0; i < f.panels.size(); ++i) {
         const auto& l = layout[i];
@@ -218,7 +218,7 @@ TEST(Figures, LegendsCoverNoCurveAtEveryStyle) {
   const double widths[] = {3.4 * 72, 7.0 * 72, 10.0 * 72};
   int k = 0;
   for (const auto preset : {app::FigurePreset::Column, app::FigurePreset::Page, app::FigurePreset::Slide})
-    EXPECT_DOUBLE_EQ(app::make_figure("fig4a", {r}, {preset}).width, widths[k++]);
+    EXPECT_DOUBLE_EQ(app::make_figure("fig4a", {r}, app::style_of(preset)).width, widths[k++]);
   app::FigureStyle custom;
   custom.width = 300, custom.height = 200, custom.font = 7, custom.title = false;
   const render::Figure f = app::make_figure("fig4c", {r}, custom);
@@ -226,6 +226,13 @@ TEST(Figures, LegendsCoverNoCurveAtEveryStyle) {
   EXPECT_EQ(f.height, 200);
   EXPECT_EQ(f.font, 7);
   EXPECT_FALSE(f.titles);
+}
+
+// The same run said to have V_e = 2: its speeds in V_e are halved, its T and P quartered.
+app::RunData fast_run(const app::RunData& r) {
+  app::RunData fast = r;
+  fast.meta.v_e = 2.0;
+  return fast;
 }
 
 TEST(Figures, ProfilesHaveUnitsAndErrorBandsAndFig6ItsFourWindows) {
@@ -254,6 +261,15 @@ TEST(Figures, ProfilesHaveUnitsAndErrorBandsAndFig6ItsFourWindows) {
         EXPECT_GT(finite, static_cast<int>(s.err.size()) / 2) << name << " " << s.label;
       }
   }
+  // fig5 compares on one pair of axes, whatever the two runs' ranges.
+  const render::Figure f5 = app::make_figure("fig5", {r, fast_run(r)});
+  ASSERT_EQ(f5.panels.size(), 2u);
+  ASSERT_TRUE(f5.panels[0].x.lo && f5.panels[0].x.hi && f5.panels[0].y.lo && f5.panels[0].y.hi);
+  EXPECT_EQ(f5.panels[0].x.lo, f5.panels[1].x.lo);
+  EXPECT_EQ(f5.panels[0].x.hi, f5.panels[1].x.hi);
+  EXPECT_EQ(f5.panels[0].y.hi, f5.panels[1].y.hi);
+  EXPECT_LE(*f5.panels[0].x.lo, render::data_range(f5.panels[0], false).first);
+  EXPECT_GE(*f5.panels[1].x.hi, render::data_range(f5.panels[0], false).second);
   // T and P in units of m V_e^2: the same run with V_e twice as large has a quarter the T.
   app::RunData fast = r;
   fast.meta.v_e = 2.0;

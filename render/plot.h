@@ -41,8 +41,9 @@ struct LegendEntry {
 };
 
 // Where the legend goes. Auto: inside, in the first corner (or edge middle) no curve crosses,
-// else outside to the right. TopRight: there, whatever it covers (a movie's frames keep it still).
-enum class LegendPlace { Auto, Outside, TopRight };
+// else outside to the right (or under the panel). TopRight: there, whatever it covers. Slot: the
+// place legend_slot of legend_candidates (a movie's frames keep the one that suits them all).
+enum class LegendPlace { Auto, Outside, TopRight, Slot };
 
 struct Panel {
   std::string title;
@@ -50,6 +51,7 @@ struct Panel {
   std::vector<Series> series;
   bool legend = true;
   LegendPlace legend_place = LegendPlace::Auto;
+  int legend_slot = 0;                      // with LegendPlace::Slot
   std::vector<LegendEntry> legend_entries;  // empty: one per labelled series
   std::string note;                         // drawn in the middle, e.g. "no data"
 };

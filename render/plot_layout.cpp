@@ -112,6 +112,12 @@ PanelLayout layout_panel(cairo_t* cr, const Figure& f, int i, double legend_band
     out.legend = Rect{a.x1 - inset - w, a.y0 + inset, a.x1 - inset, a.y0 + inset + h};
     return out;
   }
+  if (p.legend_place == LegendPlace::Slot) {
+    const auto slots = legend_candidates(a, w, h, inset);
+    if (!slots.empty()) out.legend = slots[std::clamp<size_t>(p.legend_slot, 0, slots.size() - 1)];
+    else out.legend = Rect{a.x1 - inset - w, a.y0 + inset, a.x1 - inset, a.y0 + inset + h};
+    return out;
+  }
   if (p.legend_place == LegendPlace::Auto)
     for (const Rect& r : legend_candidates(a, w, h, inset))
       if (curves_crossing(a, p, r, pad) == 0) {
@@ -151,6 +157,25 @@ std::pair<double, double> data_range(const Panel& p, bool y_axis) {
       lo = std::min(lo, a), hi = std::max(hi, b);
     }
   return {lo, hi};
+}
+
+int quietest_legend_slot(const Figure& f, const std::vector<Panel>& frames) {
+  // One figure of all the frames' curves on the first frame's axes: the slot they cross least.
+  Figure all = f;
+  all.panels = {frames.at(0)};
+  for (size_t k = 1; k < frames.size(); ++k)
+    for (const Series& s : frames[k].series) all.panels[0].series.push_back(s);
+  all.panels[0].legend_place = LegendPlace::Slot;
+  const PanelLayout l = layout_figure(all)[0];
+  if (!l.legend) return 0;
+  const Rect& r = *l.legend;
+  const auto slots = legend_candidates(l.area, r.x1 - r.x0, r.y1 - r.y0, 0.45 * f.font);
+  int best = 0, fewest = -1;
+  for (size_t k = 0; k < slots.size(); ++k) {
+    const int n = curves_crossing(l.area, all.panels[0], slots[k], 0.25 * f.font);
+    if (fewest < 0 || n < fewest) best = static_cast<int>(k), fewest = n;
+  }
+  return best;
 }
 
 void share_axes(std::vector<Panel>& panels) {

@@ -11,6 +11,10 @@ namespace render {
 // A panel's data range along x or y (y with its error bars): the drawable points only.
 std::pair<double, double> data_range(const Panel& p, bool y_axis);
 
+// For frames of a movie (one panel each, fixed axes): the legend slot their curves, all together,
+// cross least, so that the legend stays still and covers as little as it can.
+int quietest_legend_slot(const Figure& figure, const std::vector<Panel>& frames);
+
 // One x range and one y range for all the panels (of a comparison): their data's union.
 void share_axes(std::vector<Panel>& panels);
 

@@ -123,7 +123,6 @@ render::Panel phase_pdf_panel(const RunData& r, int j) {
   p.y.lo = 1e-4, p.y.hi = 10.0;
   p.x.lo = -r.stats.phase_pdf_vz.v.back() / speed_unit(r);
   p.x.hi = -*p.x.lo;
-  p.legend_place = render::LegendPlace::TopRight;  // still over the movie, in the empty decade
   return p;
 }
 
@@ -158,12 +157,22 @@ std::vector<render::Figure> make_animation(const std::string& name, const RunDat
     throw std::runtime_error(r.path + ": no phase-resolved statistics (run the scene with stats.phase_bins > 0)");
   if (name != "phase_pdf_vz" && name != "phase_profiles")
     throw std::runtime_error("unknown animated figure '" + name + "'");
-  std::vector<render::Figure> frames;
+  std::vector<render::Panel> panels;
   for (int j = 0; j < k; ++j) {
-    render::Figure f;
-    f.panels.push_back(name == "phase_pdf_vz" ? phase_pdf_panel(r, j) : phase_profile_panel(r, j));
-    f.panels.back().title = r.title + ", phase " + fmt("%.3f", r.stats.phase[j]);
-    apply_style(style, f);
+    panels.push_back(name == "phase_pdf_vz" ? phase_pdf_panel(r, j) : phase_profile_panel(r, j));
+    panels.back().title = r.title + ", phase " + fmt("%.3f", r.stats.phase[j]);
+  }
+  render::Figure look;
+  apply_style(style, look);
+  if (name == "phase_pdf_vz") {
+    // The legend still over the movie, where the curves of all its frames cross it least.
+    const int slot = render::quietest_legend_slot(look, panels);
+    for (auto& p : panels) p.legend_place = render::LegendPlace::Slot, p.legend_slot = slot;
+  }
+  std::vector<render::Figure> frames;
+  for (auto& p : panels) {
+    render::Figure f = look;
+    f.panels = {std::move(p)};
     frames.push_back(std::move(f));
   }
   return frames;

@@ -68,6 +68,23 @@ TEST(PlotLayout, LegendGoesWhereNoCurveCrossesItOrOutside) {
   EXPECT_GT(render::curves_crossing(l.area, f.panels[0], *l.legend, 0), 0);
 }
 
+TEST(PlotLayout, AMoviesLegendStaysWhereItsFramesCrossItLeast) {
+  // Each frame alone leaves the top right free, but not all of them: the rising curve's frame
+  // fills it. The slot chosen for all is one that no frame's curve crosses.
+  const render::Figure falling = figure_with_curves("falling"), rising = figure_with_curves("rising");
+  std::vector<render::Panel> frames = {falling.panels[0], falling.panels[0], rising.panels[0]};
+  const int slot = render::quietest_legend_slot(falling, frames);
+  for (auto& p : frames) p.legend_place = render::LegendPlace::Slot, p.legend_slot = slot;
+  EXPECT_NE(slot, 0);  // not the top right
+  for (const auto& p : frames) {
+    render::Figure f = falling;
+    f.panels = {p};
+    const render::PanelLayout l = render::layout_figure(f)[0];
+    ASSERT_TRUE(l.legend);
+    EXPECT_EQ(render::curves_crossing(l.area, p, *l.legend, 0), 0);
+  }
+}
+
 TEST(PlotLayout, NarrowAxesGetFewerTicksAndThePageIsTheFiguresSize) {
   render::Figure wide = figure_with_curves("rising");
   wide.panels[0].legend = false;

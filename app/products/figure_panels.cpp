@@ -51,10 +51,24 @@ render::Series z_series(const RunData& r, const sim::Table& t, int row, double s
 
 }  // namespace
 
+const char* const kZLabel = "z / D";
+
+namespace {
+
+// An empty panel along z: the run's title, z / D across, ylabel up.
+render::Panel z_panel(const RunData& r, const std::string& ylabel) {
+  render::Panel panel;
+  panel.title = r.title;
+  panel.x.label = kZLabel;
+  panel.y.label = ylabel;
+  return panel;
+}
+
+}  // namespace
+
 const char* const kNumberLabel = "N, N_{±} (balls per bin)";
 const char* const kTemperatureLabel = "T_{±} / m V_e^{2}";
 const char* const kPressureLabel = "P_{±} / m V_e^{2} per bin";
-const char* const kZLabel = "z / D";
 
 const render::Rgb& paper_colour(int k) { return kColours[k % 8]; }
 const std::vector<double>& window_dash(int w) { return kDashes[w % 4]; }
@@ -89,10 +103,7 @@ render::Panel pdf_panel(const RunData& r, int component, const std::vector<doubl
 
 render::Panel window_panel(const RunData& r, const std::vector<Quantity>& quantities, const std::string& ylabel,
                            double scale) {
-  render::Panel panel;
-  panel.title = r.title;
-  panel.x.label = kZLabel;
-  panel.y.label = ylabel;
+  render::Panel panel = z_panel(r, ylabel);
   int windows = 0;
   for (const Quantity& q : quantities) {
     const sim::Table& t = r.stats.pairs.at(q.name);
@@ -115,10 +126,7 @@ render::Panel window_panel(const RunData& r, const std::vector<Quantity>& quanti
 
 render::Panel profile_panel(const RunData& r, const std::vector<Quantity>& quantities, const std::string& ylabel,
                             double scale) {
-  render::Panel panel;
-  panel.title = r.title;
-  panel.x.label = kZLabel;
-  panel.y.label = ylabel;
+  render::Panel panel = z_panel(r, ylabel);
   for (const Quantity& q : quantities) {
     const sim::Table& t = r.stats.pairs.at(q.name);
     render::Series s = z_series(r, t, t.rows - 1, scale);

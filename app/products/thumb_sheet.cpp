@@ -5,6 +5,7 @@
 #include <fstream>
 #include <map>
 
+#include "app/scene/text.h"
 #include "io/output_file.h"
 #include "render/contact_sheet.h"
 #include "vibrobox/version.h"
@@ -14,19 +15,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Text for HTML: the five characters that matter escaped.
-std::string escaped(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    if (c == '&') out += "&amp;";
-    else if (c == '<') out += "&lt;";
-    else if (c == '>') out += "&gt;";
-    else if (c == '"') out += "&quot;";
-    else if (c == '\'') out += "&#39;";
-    else out += c;
-  }
-  return out;
-}
+std::string escaped(const std::string& s) { return html_escaped(s); }
 
 // Plot markup as HTML: V_e -> V<sub>e</sub>, T_{+} -> T<sub>+</sub>, ^ likewise.
 std::string html_markup(const std::string& s) {

@@ -7,6 +7,7 @@
 #include <map>
 
 #include "app/products/figures.h"
+#include "app/scene/text.h"
 #include "io/output_file.h"
 #include "app/study/sweep.h"
 
@@ -26,17 +27,7 @@ std::string json(const std::string& s) {
   return out + "\"";
 }
 
-std::string html(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    if (c == '<') out += "&lt;";
-    else if (c == '>') out += "&gt;";
-    else if (c == '&') out += "&amp;";
-    else if (c == '"') out += "&quot;";
-    else out += c;
-  }
-  return out;
-}
+std::string html(const std::string& s) { return html_escaped(s); }
 
 std::string number(double x) {
   if (!std::isfinite(x)) return "null";

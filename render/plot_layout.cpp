@@ -125,10 +125,10 @@ PanelLayout layout_panel(cairo_t* cr, const Figure& f, int i, double legend_band
         return out;
       }
   // Outside, to the right: the plot area gives up the legend's width, unless that leaves it
-  // under half the cell (then the legend stays in the top right corner).
+  // under 65% of the cell (then it goes under the panel, or at worst the top right corner).
   const PlotArea inside = a;
   place_area(cr, f, p, cell, w + 0.6 * f.font, a);
-  if (a.x1 - a.x0 < 0.5 * (cell.x1 - cell.x0)) {
+  if (a.x1 - a.x0 < 0.65 * (cell.x1 - cell.x0)) {
     a = inside;
     place_below(f, cell, w, out);
     return out;

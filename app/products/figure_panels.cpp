@@ -1,5 +1,6 @@
 #include "app/products/figure_panels.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "app/scene/text.h"
@@ -35,6 +36,20 @@ render::Series pdf_series(const sim::PdfTable& p, int k, double ve, const std::s
     s.y.push_back(p.at(p.rows - 1, k, b) * ve);
   }
   return s;
+}
+
+// A linear pdf without its empty ends: the points beyond the last bins above a thousandth of its
+// peak are dropped, so that the axis spans the distribution, not the whole speed range.
+void trim_tails(render::Series& s) {
+  double peak = 0;
+  for (double y : s.y)
+    if (std::isfinite(y)) peak = std::max(peak, y);
+  size_t a = 0, b = s.y.size();
+  while (a < b && !(s.y[a] > 1e-3 * peak)) ++a;
+  while (b > a && !(s.y[b - 1] > 1e-3 * peak)) --b;
+  a = a > 0 ? a - 1 : a, b = b < s.y.size() ? b + 1 : b;  // one zero either side: the curve lands
+  s.x = std::vector<double>(s.x.begin() + a, s.x.begin() + b);
+  s.y = std::vector<double>(s.y.begin() + a, s.y.begin() + b);
 }
 
 // Row `row` of a /stats pair table along z, divided by scale, with its errors.
@@ -94,6 +109,7 @@ render::Panel pdf_panel(const RunData& r, int component, const std::vector<doubl
     if (k < 0) continue;
     render::Series s = pdf_series(p, k, speed_unit(r), names[i]);
     s.color = kColours[i % 8];
+    if (!log) trim_tails(s);
     panel.series.push_back(std::move(s));
   }
   if (panel.series.empty()) panel.note = "no pdf at these z in this file";

@@ -64,7 +64,7 @@ void plot(std::ostream& out) {
   std::filesystem::remove(pdf_path);
   char line[400];
   std::snprintf(line, sizeof line,
-                "plot.fig4a_png: %.3g ms/figure (page style, 2100x1302 px)\n"
+                "plot.fig4a_png: %.3g ms/figure (page style, 1400x868 px)\n"
                 "plot.fig4a_png_column: %.3g ms/figure (column style, 1020x765 px)\n"
                 "plot.fig4a_pdf: %.3g ms/figure (page style)\n"
                 "plot.case_set_png: %.3g ms/set (%zu figures, page style)\n",

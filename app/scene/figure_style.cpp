@@ -19,10 +19,10 @@ struct Preset {
 Preset preset_of(FigurePreset p) {
   switch (p) {
     case FigurePreset::Column: return {3.4 * 72, 0.75, 8, 300};
-    case FigurePreset::Page: return {7.0 * 72, 0.62, 10, 300};
+    case FigurePreset::Page: return {7.0 * 72, 0.62, 10, 200};
     case FigurePreset::Slide: return {10.0 * 72, 0.5625, 16, 192};
   }
-  return {7.0 * 72, 0.62, 10, 300};
+  return {7.0 * 72, 0.62, 10, 200};
 }
 
 }  // namespace

@@ -50,7 +50,7 @@ class Figures(unittest.TestCase):
             r = vibrobox("plot", self.data, "--figure", fig, "--out", self.tmp.name, "--force")
             self.assertEqual(r.returncode, 0, r.stderr)
             with Image.open(os.path.join(self.tmp.name, fig + ".png")) as im:
-                self.assertEqual(im.size, (2100, 1302))  # a page: 7 in x 4.34 in at 300 dpi
+                self.assertEqual(im.size, (1400, 868))  # a page: 7 in x 4.34 in at 200 dpi
                 # Not blank: curves in colour.
                 colours = im.convert("RGB").getcolors(1 << 20)
             self.assertGreater(len(colours), 50, fig)
@@ -87,8 +87,8 @@ class Figures(unittest.TestCase):
         self.assertEqual(r.returncode, 0, r.stderr)
         with Image.open(os.path.join(self.tmp.name, "fig6.png")) as im:
             # A page wide; three rows of panels and the shared legend under them.
-            self.assertEqual(im.size[0], 2100)
-            self.assertTrue(1900 < im.size[1] < 2300, im.size)
+            self.assertEqual(im.size[0], 1400)
+            self.assertTrue(1260 < im.size[1] < 1540, im.size)
         r = vibrobox("plot", self.data, "--figure", "fig6", "--out", self.tmp.name)
         self.assertEqual(r.returncode, 1)
         self.assertIn("takes 2 data files", r.stderr)

@@ -100,6 +100,12 @@ void H5mdWriter::add_series(const std::optional<hsize_t>& resume_rows) {
     clock = "/particles/all/position";
     add(clock, H5T_NATIVE_DOUBLE, {n, 3}, "");
     add("/particles/all/velocity", H5T_NATIVE_DOUBLE, {n, 3}, clock);
+    if (header_.rough) {
+      // Rough spheres: the angular velocity as the velocity is stored, and the orientation as a
+      // unit quaternion (w, x, y, z) rotating the ball's body frame into the lab's.
+      add("/particles/all/angular_velocity", H5T_NATIVE_DOUBLE, {n, 3}, clock);
+      add("/particles/all/orientation", H5T_NATIVE_DOUBLE, {n, 4}, clock);
+    }
   }
   add("/observables/wall_offset", H5T_NATIVE_DOUBLE, {}, header_.trajectory ? clock : "");
   add("/particles/all/box/edges", H5T_NATIVE_DOUBLE, {3}, clock);
@@ -121,6 +127,18 @@ void H5mdWriter::write(const Frame& frame) {
     pos.step->append(&step);
     pos.time->append(&frame.time);
     next().value->append(frame.velocities.data());
+    if (header_.rough) {
+      if (frame.angular_velocities.size() != frame.positions.size())
+        throw std::logic_error("a rough gas's frame without its angular velocities");
+      next().value->append(frame.angular_velocities.data());
+      quaternions_.resize(4 * frame.orientations.size());
+      for (size_t i = 0; i < frame.orientations.size(); ++i) {
+        const auto& q = frame.orientations[i];
+        quaternions_[4 * i] = q.w(), quaternions_[4 * i + 1] = q.x(), quaternions_[4 * i + 2] = q.y(),
+                         quaternions_[4 * i + 3] = q.z();
+      }
+      next().value->append(quaternions_.data());
+    }
   }
   TimeSeries& offset = next();
   offset.value->append(&frame.wall_offset);
@@ -143,8 +161,15 @@ void H5mdWriter::copy_frames(const std::string& path, uint64_t frames) {
   const h5::RecordReader time(f, clock + "/time"), offset(f, "/observables/wall_offset/value"),
       phase(f, "/observables/drive_phase/value"), collisions(f, "/observables/collisions/value"),
       wall_events(f, "/observables/wall_events/value");
-  std::unique_ptr<h5::RecordReader> position, velocity;
-  std::vector<Vec3> r, v;
+  std::unique_ptr<h5::RecordReader> position, velocity, spin, orientation;
+  std::vector<Vec3> r, v, spins;
+  std::vector<double> q;
+  std::vector<Eigen::Quaterniond> turned;
+  if (traj && header_.rough) {
+    spin = std::make_unique<h5::RecordReader>(f, "/particles/all/angular_velocity/value");
+    orientation = std::make_unique<h5::RecordReader>(f, "/particles/all/orientation/value");
+    spins.resize(header_.n), q.resize(4 * header_.n), turned.resize(header_.n);
+  }
   if (traj) {
     position = std::make_unique<h5::RecordReader>(f, "/particles/all/position/value");
     velocity = std::make_unique<h5::RecordReader>(f, "/particles/all/velocity/value");
@@ -166,6 +191,12 @@ void H5mdWriter::copy_frames(const std::string& path, uint64_t frames) {
       position->read(i, H5T_NATIVE_DOUBLE, r.data());
       velocity->read(i, H5T_NATIVE_DOUBLE, v.data());
       frame.positions = r, frame.velocities = v;
+    }
+    if (spin) {
+      spin->read(i, H5T_NATIVE_DOUBLE, spins.data());
+      orientation->read(i, H5T_NATIVE_DOUBLE, q.data());
+      for (int k = 0; k < header_.n; ++k) turned[k] = Eigen::Quaterniond(q[4 * k], q[4 * k + 1], q[4 * k + 2], q[4 * k + 3]);
+      frame.angular_velocities = spins, frame.orientations = turned;
     }
     write(frame);
   }

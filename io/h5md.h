@@ -22,6 +22,7 @@ struct H5mdHeader {
   sim::Vec3 box{20.0, 20.0, 60.0};
   int n = 0;
   bool trajectory = true;  // positions and velocities; the observables are always written
+  bool rough = false;      // with the trajectory: angular velocities (and orientations) too
 };
 
 class H5mdWriter {
@@ -49,6 +50,7 @@ class H5mdWriter {
   void add_series(const std::optional<hsize_t>& resume_rows);
   h5::Handle file_;
   std::vector<std::unique_ptr<TimeSeries>> series_;
+  std::vector<double> quaternions_;  // one frame's orientations, w x y z per ball
   H5mdHeader header_;
   uint64_t frames_ = 0;
 };

@@ -19,6 +19,9 @@ struct Frame {
   uint64_t wall_events = 0;  // ball-wall events so far (side and z walls)
   std::span<const Vec3> positions;   // lab frame
   std::span<const Vec3> velocities;  // lab frame
+  // Rough gases only (empty for smooth ones): angular velocities and orientations.
+  std::span<const Vec3> angular_velocities;
+  std::span<const Eigen::Quaterniond> orientations;
 };
 
 // When a subscriber wants frames. Counting starts when it subscribes.

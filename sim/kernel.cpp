@@ -8,6 +8,7 @@
 #include <string>
 
 #include "sim/initial_state.h"
+#include "sim/thermal_wall.h"
 
 namespace sim {
 namespace {
@@ -42,6 +43,10 @@ Kernel::Kernel(const GasParams& gas, std::unique_ptr<WallLaw> law)
     : gas_(gas), law_(std::move(law)), rng_(gas.seed), grid_(make_grid(gas.box, law_->reach(), gas.n)) {
   if (gas.n < 1) throw std::invalid_argument("the gas needs at least one ball");
   if (!(gas.e > 0.0 && gas.e <= 1.0)) throw std::invalid_argument("restitution e must be in (0, 1]");
+  for (double beta : {gas.rough.beta, gas.rough.beta_wall, gas.rough.beta_side})
+    if (!(beta >= -1.0 && beta <= 1.0)) throw std::invalid_argument("tangential restitution beta must be in [-1, 1]");
+  if (!(gas.rough.q > 0.0 && gas.rough.q <= 1.0)) throw std::invalid_argument("inertia_q must be in (0, 1]");
+  thermal_ = dynamic_cast<const ThermalWalls*>(law_.get());
   // Local time starts within the first period; epoch_ holds the whole periods.
   const double period = law_->period();
   epoch_ = std::floor(gas.t_start / period) * period;
@@ -75,7 +80,30 @@ void Kernel::place_balls(const GasParams& gas) {
     b.v = Vec3(rng_.normal(), rng_.normal(), rng_.normal()) * sigma;
     b.count = 0;
   }
+  // Rough gases: angular velocities at the same temperature, each component of variance T / I
+  // (drawn after every translation, so that a smooth gas's numbers are unchanged).
+  if (gas.rough.any()) {
+    const double spin_sigma = std::sqrt(gas.t_init / gas.rough.inertia());
+    omega_.resize(gas.n);
+    for (Vec3& w : omega_) w = Vec3(rng_.normal(), rng_.normal(), rng_.normal()) * spin_sigma;
+    orient_.assign(gas.n, Eigen::Quaterniond::Identity());
+    orient_t_.assign(gas.n, now_);
+  }
   reset_events();
+}
+
+void Kernel::spin(std::span<const Vec3> w) {
+  if (!rough()) throw std::logic_error("spin: a smooth gas keeps no angular velocities");
+  if (w.size() != omega_.size()) throw std::invalid_argument("spin: need one angular velocity per ball");
+  for (int i = 0; i < size(); ++i) {
+    turn(i);
+    omega_[i] = w[i];
+  }
+}
+
+void Kernel::turn(int i) {
+  orient_[i] = spun(orient_[i], omega_[i], now_ - orient_t_[i]);
+  orient_t_[i] = now_;
 }
 
 void Kernel::reset_events() {
@@ -303,11 +331,19 @@ void Kernel::pair_collision(int i, int j) {
   ride_[i] = ride_[j] = 0;
   since_collision_ = 0;
   streak_collisions_ += streak_ > 0;
-  const Vec3 dv = (0.5 * (1.0 + e) * (a.v - b.v).dot(n)) * n;
   CollisionRecord record;
-  if (observer_) record = {i, j, a.v, b.v, a.v - dv, b.v + dv, n};
-  a.v -= dv;
-  b.v += dv;
+  if (rough()) {
+    // Rough: the contact points' relative velocity, normal and tangential (sim/rough.h).
+    turn(i), turn(j);
+    const Vec3 vi = a.v, vj = b.v;
+    rough_pair(a.v, b.v, omega_[i], omega_[j], n, e, gas_.rough.beta, gas_.rough.q);
+    if (observer_) record = {i, j, vi, vj, a.v, b.v, n};
+  } else {
+    const Vec3 dv = (0.5 * (1.0 + e) * (a.v - b.v).dot(n)) * n;
+    if (observer_) record = {i, j, a.v, b.v, a.v - dv, b.v + dv, n};
+    a.v -= dv;
+    b.v += dv;
+  }
   if (observer_) observer_(record);
   ++a.count;
   ++b.count;
@@ -330,6 +366,13 @@ void Kernel::wall_event(int i, const Candidate& c) {
   if (c.kind == Kind::SideWall) {
     const int axis = c.partner / 2;
     b.v[axis] = -b.v[axis];  // fixed specular side wall
+    if (rough() && gas_.rough.beta_side > -1.0) {
+      // Its normal into the gas: +axis on the low wall (partner even), -axis on the high one.
+      Vec3 n = Vec3::Zero();
+      n[axis] = c.partner % 2 == 0 ? 1.0 : -1.0;
+      turn(i);
+      rough_wall(b.v, omega_[i], n, gas_.rough.beta_side, gas_.rough.q);
+    }
   } else {
     const Side side = static_cast<Side>(c.partner);
     const int32_t sign = side == Side::Lower ? 1 : -1;
@@ -337,6 +380,7 @@ void Kernel::wall_event(int i, const Candidate& c) {
     ride = !flew && ride_[i] * sign > 0 ? ride_[i] : 0;  // a ride on this wall goes on
     check_inside(i, b.r, law_->offset(now_));
     law_->apply(b.v, now_, side, rng_);
+    if (rough()) spin_at_wall(i, side);
     streak_walls_ += streak_ > 0;
     // The resting-contact guard (moving walls only): leave at least at wall_rest_speed.
     if (law_->reach() > 0.0) {
@@ -357,6 +401,18 @@ void Kernel::wall_event(int i, const Candidate& c) {
   ++wall_events_;
   full_scan(i);
   push(i);
+}
+
+void Kernel::spin_at_wall(int i, Side side) {
+  turn(i);
+  if (thermal_) {
+    // A thermal wall re-emits the spin as the translation: each component N(0, T_w / I).
+    const double sigma = std::sqrt(thermal_->temperature(side) / gas_.rough.inertia());
+    omega_[i] = Vec3(rng_.normal(), rng_.normal(), rng_.normal()) * sigma;
+  } else if (gas_.rough.beta_wall > -1.0) {
+    rough_wall(balls_[i].v, omega_[i], Vec3(0, 0, side == Side::Lower ? 1.0 : -1.0), gas_.rough.beta_wall,
+               gas_.rough.q);
+  }
 }
 
 void Kernel::cross(int i) {
@@ -390,6 +446,11 @@ Frame Kernel::frame() {
     frame_v_[i] = balls_[i].v;
     check_inside(i, frame_r_[i], s);
   }
+  if (rough()) {
+    frame_w_ = omega_;
+    frame_q_.resize(n);
+    for (int i = 0; i < n; ++i) frame_q_[i] = spun(orient_[i], omega_[i], now_ - orient_t_[i]);
+  }
   Frame f;
   f.time = time();
   f.phase = law_->phase(now_);
@@ -399,6 +460,7 @@ Frame Kernel::frame() {
   f.wall_events = wall_events_;
   f.positions = frame_r_;
   f.velocities = frame_v_;
+  if (rough()) f.angular_velocities = frame_w_, f.orientations = frame_q_;
   return f;
 }
 
@@ -413,6 +475,7 @@ void Kernel::rebase(double t) {
     cross_t_[i] -= shift;
     last_collision_[i] -= shift;
   }
+  for (double& t : orient_t_) t -= shift;
   queue_.shift(shift);
   streak_start_ -= shift;
   for (auto& s : subs_) s.origin -= shift;
@@ -425,6 +488,12 @@ void Kernel::rebase(double t) {
 double Kernel::kinetic_energy() const {
   double e = 0.0;
   for (const Ball& b : balls_) e += 0.5 * b.v.squaredNorm();
+  return e;
+}
+
+double Kernel::rotational_energy() const {
+  double e = 0.0;
+  for (const Vec3& w : omega_) e += 0.5 * gas_.rough.inertia() * w.squaredNorm();
   return e;
 }
 

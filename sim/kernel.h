@@ -14,10 +14,13 @@
 #include "sim/event_queue.h"
 #include "sim/frame.h"
 #include "sim/rng.h"
+#include "sim/rough.h"
 #include "sim/stall.h"
 #include "sim/wall_law.h"
 
 namespace sim {
+
+class ThermalWalls;
 
 // Slack on the squared centre distance (in diameters²) of the always-on overlap check.
 inline constexpr double kOverlapTol = 1e-6;
@@ -40,6 +43,8 @@ struct GasParams {
   // wall (or collapsing onto it with e_wall < 1) would meet it again at once, forever; with it,
   // it rides the wall in hops of height v^2 / 2a. Counted in KernelCounters::wall_guard.
   double wall_rest_speed = 1e-3;
+  // Rough spheres (sim/rough.h): off with every beta at -1, and then no angular state is kept.
+  Roughness rough;
 
   bool operator==(const GasParams&) const = default;
 };
@@ -78,6 +83,11 @@ class Kernel {
   void observe_walls(std::function<void(int, Side, double, const Vec3&)> observer) {
     wall_observer_ = std::move(observer);
   }
+  // Rough gases: sets every ball's angular velocity (tests; throws std::logic_error for a smooth
+  // gas, which keeps none).
+  void spin(std::span<const Vec3> angular_velocities);
+  bool rough() const { return !omega_.empty(); }
+
   // Run until the rule stops it, counted from this call. Throws StallError (sim/stall.h), with
   // the state left at the event where it was seen, when the run can no longer make progress.
   RunEnd run(const StopRule& stop);
@@ -92,7 +102,8 @@ class Kernel {
 
   // The current state, every ball brought to the present.
   Frame frame();
-  double kinetic_energy() const;
+  double kinetic_energy() const;     // of translation
+  double rotational_energy() const;  // 1/2 I w^2 summed (0 for a smooth gas)
   Vec3 momentum() const;
   // Smallest centre distance over all pairs (cell lists), and whether every ball is inside.
   double min_pair_distance();
@@ -176,7 +187,16 @@ class Kernel {
   uint64_t next_collision_sample_ = UINT64_MAX;
   std::function<void(const CollisionRecord&)> observer_;
   std::function<void(int, Side, double, const Vec3&)> wall_observer_;
-  std::vector<Vec3> frame_r_, frame_v_;
+  std::vector<Vec3> frame_r_, frame_v_, frame_w_;
+  std::vector<Eigen::Quaterniond> frame_q_;
+  // Rough gases only (empty otherwise): angular velocities, and the orientation each ball had at
+  // the local time orient_t_ since when its angular velocity has not changed.
+  std::vector<Vec3> omega_;
+  std::vector<Eigen::Quaterniond> orient_;
+  std::vector<double> orient_t_;
+  void turn(int i);  // brings ball i's orientation to now (before its angular velocity changes)
+  void spin_at_wall(int i, Side side);  // a z wall's tangential rule, or a thermal wall's re-emission
+  const ThermalWalls* thermal_ = nullptr;  // the law, when it re-emits
 
   double now_ = 0.0;           // local time
   double epoch_ = 0.0;         // absolute time of local time 0

@@ -50,6 +50,15 @@ void Kernel::save(Checkpoint& c, const std::string& p) const {
   c.put(p + "cand_partner_count", partner_count), c.put(p + "cand_kind", kind);
   c.put(p + "cross_t", cross_t_), c.put(p + "cross_dir", dir);
   c.put(p + "last_collision", last_collision_);
+  if (rough()) {
+    // Rough gases: each ball's angular velocity, and its orientation at its stamp.
+    std::vector<double> w, q;
+    for (size_t i = 0; i < n; ++i) {
+      w.insert(w.end(), {omega_[i].x(), omega_[i].y(), omega_[i].z()});
+      q.insert(q.end(), {orient_[i].w(), orient_[i].x(), orient_[i].y(), orient_[i].z()});
+    }
+    c.put(p + "omega", w), c.put(p + "orientation", q), c.put(p + "orientation_t", orient_t_);
+  }
   grid_.save(c, p + "grid.");
   queue_.save(c, p + "queue.");
   // The subscribers' schedules (the callbacks are attached again by whoever resumes).
@@ -140,6 +149,16 @@ void Kernel::restore(const Checkpoint& c, const std::string& p) {
     cand_[i] = {cand_t[i], static_cast<int32_t>(partner[i]),
                 static_cast<uint32_t>(partner_count[i]), static_cast<Kind>(kind[i])};
     cross_dir_[i] = static_cast<int8_t>(dir[i]);
+  }
+  if (rough()) {
+    const auto &w = c.reals(p + "omega", 3 * n), &q = c.reals(p + "orientation", 4 * n);
+    orient_t_ = c.reals(p + "orientation_t", n);
+    for (size_t i = 0; i < n; ++i) {
+      omega_[i] = Vec3(w[3 * i], w[3 * i + 1], w[3 * i + 2]);
+      orient_[i] = Eigen::Quaterniond(q[4 * i], q[4 * i + 1], q[4 * i + 2], q[4 * i + 3]);
+      if (!omega_[i].allFinite() || !orient_[i].coeffs().allFinite() || !std::isfinite(orient_t_[i]))
+        throw std::runtime_error("checkpoint: ball " + std::to_string(i) + " has a spin that is not finite");
+    }
   }
   grid_.restore(c, p + "grid.");
   queue_.restore(c, p + "queue.");

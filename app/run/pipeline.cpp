@@ -106,7 +106,7 @@ void attach_outputs(CellRun& c, const Scene& scene, const std::filesystem::path&
   single.gas = c.spec.gas, single.drive = c.spec.drive, single.run = c.spec.run;
   single.multi_cell = false;
   c.header = {std::string(vibrobox::kVersion), scene.resolved_toml(), single.flattened(), c.spec.gas.box, c.spec.gas.n,
-              scene.data.trajectory};
+              scene.data.trajectory, c.spec.gas.rough.any()};
   c.kernel.subscribe(snapshot_rule(c.spec.run), [&c](const sim::Frame& f) {
     if (in_run(c, f)) c.writer->write(f);
   });

@@ -44,6 +44,17 @@ void read_drive(Section& d, double lz, sim::DriveParams& p, std::string& mode) {
   mode = d.choice("mode", "rigid", {"rigid"});
 }
 
+// Rough spheres (sim/rough.h): the tangential restitutions, and the moment of inertia when any
+// contact turns the balls.
+void read_rough_keys(Section& gas, const sim::DriveParams& d, sim::Roughness& r) {
+  r.beta = gas.number("beta", -1.0, {-1.0, 1.0});
+  r.beta_side = gas.number("beta_side", -1.0, {-1.0, 1.0});
+  if (d.law != sim::Law::Thermal) r.beta_wall = gas.number("beta_wall", -1.0, {-1.0, 1.0});
+  else gas.applies_not("beta_wall", "applies to walls that reflect, not to thermal walls (law = \"thermal\"), which re-emit the spin at their temperature");
+  if (r.any()) r.q = gas.number("inertia_q", 0.4, {0.0, 1.0, true, false});
+  else gas.applies_not("inertia_q", "applies to rough gases only (gas.beta, gas.beta_wall or gas.beta_side above -1)");
+}
+
 void read_wall_keys(Section& gas, Section& drive, sim::GasParams& g, sim::DriveParams& d) {
   const double ve = d.v_scale();
   if (d.law != sim::Law::Thermal) d.e_wall = gas.number("e_wall", 1.0, {0.0, 1.0, true, false});
@@ -59,6 +70,7 @@ void read_wall_keys(Section& gas, Section& drive, sim::GasParams& g, sim::DriveP
                                     "): a ball would settle on the wall in ever shorter bounces; the default is 1e-3 V_e");
   if (sim::moves(d.law) && d.amplitude == 0.0)
     drive.fail("amplitude", "must be > 0 for a moving wall (use law = \"static\" for fixed walls)");
+  read_rough_keys(gas, d, g.rough);
 }
 
 toml::table drive_table(const sim::DriveParams& d, const std::string& mode) {
@@ -72,6 +84,12 @@ toml::table drive_table(const sim::DriveParams& d, const std::string& mode) {
 void add_wall_keys(toml::table& gas, const sim::GasParams& g, const sim::DriveParams& d) {
   if (d.law != sim::Law::Thermal) gas.insert("e_wall", d.e_wall);
   if (sim::moves(d.law)) gas.insert("wall_rest_speed", g.wall_rest_speed);
+  // A smooth gas says nothing of roughness: its resolved scene (and a sweep case's hash) is as before.
+  if (g.rough.any()) {
+    gas.insert("beta", g.rough.beta), gas.insert("beta_side", g.rough.beta_side);
+    if (d.law != sim::Law::Thermal) gas.insert("beta_wall", g.rough.beta_wall);
+    gas.insert("inertia_q", g.rough.q);
+  }
 }
 
 std::string paper_drive_name(const sim::DriveParams& d) {

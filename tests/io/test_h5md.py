@@ -277,5 +277,56 @@ class H5mdLayout(unittest.TestCase):
                                                 fc["particles/all/position/value"][:]))
 
 
+class RoughSpheres(unittest.TestCase):
+    def test_a_rough_gas_stores_its_spins_and_a_smooth_one_nothing_new(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            smooth = run(tmp)
+            with h5py.File(smooth, "r") as f:
+                self.assertNotIn("angular_velocity", f["particles/all"])
+                self.assertNotIn("orientation", f["particles/all"])
+                self.assertNotIn("gas.beta", f["parameters"].attrs)
+                self.assertNotIn("beta", f["parameters"].attrs["scene"])
+            rough = os.path.join(tmp, "rough")
+            os.makedirs(rough)
+            path = run(rough, "--set", "gas.beta=0.5", "--set", "gas.beta_wall=0.2")
+            with h5py.File(path, "r") as f:
+                a = f["parameters"].attrs
+                self.assertEqual(a["gas.beta"], 0.5)
+                self.assertEqual(a["gas.beta_wall"], 0.2)
+                self.assertEqual(a["gas.beta_side"], -1.0)
+                self.assertAlmostEqual(a["gas.inertia_q"], 0.4)
+                v = f["particles/all/velocity/value"][()]
+                w = f["particles/all/angular_velocity/value"][()]
+                q = f["particles/all/orientation/value"][()]
+                self.assertEqual(w.shape, v.shape)
+                self.assertEqual(q.shape, v.shape[:2] + (4,))
+                np.testing.assert_allclose(np.linalg.norm(q, axis=2), 1.0, atol=1e-12)  # unit quaternions
+                self.assertTrue(np.all(np.isfinite(w)))
+                # Linked to the positions' clock, as the velocities are.
+                self.assertTrue(np.array_equal(f["particles/all/angular_velocity/time"][()],
+                                               f["particles/all/position/time"][()]))
+                # Spins change between snapshots, and turn the balls.
+                self.assertGreater(np.abs(w[-1] - w[0]).max(), 0.1)
+                self.assertGreater(np.abs(q[-1] - q[0]).max(), 0.1)
+
+    def test_rough_keys_are_checked(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            scene = os.path.join(tmp, "s.toml")
+            for body, message in [("[gas]\ninertia_q = 0.5\n", "applies to rough gases only"),
+                                  ("[gas]\nbeta = 1.5\n", "beta = 1.5"),
+                                  ("[gas]\nbeta = 0.5\nbeta_wall = 0.3\n[drive]\nlaw = \"thermal\"\n",
+                                   "re-emit the spin at their temperature"),
+                                  ("[gas]\nbeta = 0.5\ninertia_q = 0\n", "inertia_q")]:
+                with open(scene, "w") as f:
+                    f.write(body)
+                r = subprocess.run([VIBROBOX, "check", scene], capture_output=True, text=True)
+                self.assertEqual(r.returncode, 2, body)
+                self.assertIn(message, r.stderr, body)
+            with open(scene, "w") as f:
+                f.write("[gas]\nbeta = 0.5\ninertia_q = 0.6\n[drive]\nlaw = \"thermal\"\n")
+            r = subprocess.run([VIBROBOX, "check", scene], capture_output=True, text=True)
+            self.assertEqual(r.returncode, 0, r.stderr)
+
+
 if __name__ == "__main__":
     unittest.main()

@@ -65,8 +65,13 @@ TEST(Framing, EveryCellAtOneScaleInEqualViewports) {
       EXPECT_GE(v.y, f.label_band);
       EXPECT_LE(v.x + v.w, w);
       EXPECT_LE(v.y + v.h, h - f.bottom_band);
-      if (i > 0 && f.stacked) EXPECT_GE(v.y - f.label_band, f.viewports[i - 1].y + f.viewports[i - 1].h);
-      if (i > 0 && !f.stacked) EXPECT_GE(v.x, f.viewports[i - 1].x + f.viewports[i - 1].w);
+      if (i == 0) continue;
+      const render::Viewport& before = f.viewports[i - 1];
+      if (f.stacked) {
+        EXPECT_GE(v.y - f.label_band, before.y + before.h);
+      } else {
+        EXPECT_GE(v.x, before.x + before.w);
+      }
     }
   }
 }

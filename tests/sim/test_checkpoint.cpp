@@ -30,6 +30,11 @@ struct Recorded {
         bits.push_back(std::bit_cast<uint64_t>(f.positions[i][a]));
         bits.push_back(std::bit_cast<uint64_t>(f.velocities[i][a]));
       }
+    // Rough gases: the spins and orientations too.
+    for (size_t i = 0; i < f.angular_velocities.size(); ++i) {
+      for (int a = 0; a < 3; ++a) bits.push_back(std::bit_cast<uint64_t>(f.angular_velocities[i][a]));
+      for (int a = 0; a < 4; ++a) bits.push_back(std::bit_cast<uint64_t>(f.orientations[i].coeffs()[a]));
+    }
   }
 };
 
@@ -38,8 +43,9 @@ struct GasRun {
   sim::StatsAccumulator stats;
   Recorded frames;
 
+  // law: a law's name, or "rough-" and a law's name for a rough gas (every contact rough).
   GasRun(const std::string& law, double e)
-      : kernel(gas(e), sim::make_wall_law(drive(law), 60.0)), stats(config()) {
+      : kernel(gas(e, law.rfind("rough-", 0) == 0), sim::make_wall_law(drive(law), 60.0)), stats(config()) {
     // Subscribers of every kind, attached in the same order by both runs.
     kernel.subscribe(sim::SamplingRule::collisions(97),
                      [this](const sim::Frame& f) { frames.add(f); });
@@ -49,14 +55,15 @@ struct GasRun {
     kernel.subscribe(sim::SamplingRule::once_after(40.0),
                      [this](const sim::Frame& f) { frames.add(f); });
   }
-  static sim::GasParams gas(double e) {
+  static sim::GasParams gas(double e, bool rough = false) {
     sim::GasParams g;
     g.n = 301, g.e = e, g.seed = 5;  // odd: 3n normals leave a spare pending
+    if (rough) g.rough.beta = 0.4, g.rough.beta_wall = 0.1, g.rough.beta_side = -0.5;
     return g;
   }
   static sim::DriveParams drive(const std::string& law) {
     sim::DriveParams d;
-    d.law = sim::law_from_name(law), d.amplitude = 1.0, d.period = 2.0;
+    d.law = sim::law_from_name(law.rfind("rough-", 0) == 0 ? law.substr(6) : law), d.amplitude = 1.0, d.period = 2.0;
     return d;
   }
   static sim::StatsConfig config() {
@@ -87,6 +94,9 @@ class CheckpointResume : public ::testing::TestWithParam<std::string> {};
 TEST_P(CheckpointResume, ContinuesBitForBitThroughAnHdf5File) {
   const std::string law = GetParam();
   const double e = law == "static" ? 1.0 : 0.9;
+  if (law.rfind("rough-", 0) == 0) {
+    ASSERT_TRUE(GasRun(law, e).kernel.rough());
+  }
   GasRun a(law, e);
   a.kernel.run({30000});
   sim::Checkpoint saved;
@@ -128,7 +138,8 @@ TEST_P(CheckpointResume, ContinuesBitForBitThroughAnHdf5File) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Laws, CheckpointResume,
-                         ::testing::Values("static", "sawtooth", "biparabolic", "sine", "thermal"));
+                         ::testing::Values("static", "sawtooth", "biparabolic", "sine", "thermal", "rough-sawtooth",
+                                           "rough-thermal"));
 
 TEST(Checkpoint, RefusesAStateOfAnotherSizeOrWithLinksOutOfRange) {
   GasRun a("sawtooth", 0.9);

@@ -276,7 +276,9 @@ TEST(Figures, ProfilesHaveUnitsAndErrorBandsAndFig6ItsFourWindows) {
   const render::Panel slow_t = app::make_figure("fig4c", {r}).panels[0];
   const render::Panel fast_t = app::make_figure("fig4c", {fast}).panels[0];
   for (size_t c = 0; c < slow_t.series[0].y.size(); ++c)
-    if (std::isfinite(slow_t.series[0].y[c])) EXPECT_DOUBLE_EQ(fast_t.series[0].y[c], slow_t.series[0].y[c] / 4);
+    if (std::isfinite(slow_t.series[0].y[c])) {
+      EXPECT_DOUBLE_EQ(fast_t.series[0].y[c], slow_t.series[0].y[c] / 4);
+    }
 }
 
 }  // namespace

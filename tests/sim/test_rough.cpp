@@ -73,6 +73,64 @@ TEST(RoughRule, KeepsMomentaAndReversesTheContactVelocityByEAndBeta) {
   }
 }
 
+// A ball spinning freely comes back to its orientation after a whole turn, and is turned by the
+// angle |w| t about w in between; in the kernel, whose orientations are integrated in pieces
+// between events, a ball alone in a big box is where the one-piece formula says.
+TEST(RoughRule, OrientationTurnsExactlyWithTheAngularVelocity) {
+  const Vec3 w(0.3, -1.2, 0.7);
+  const double turn = 2 * M_PI / w.norm();
+  const Eigen::Quaterniond q0(Eigen::AngleAxisd(0.4, Vec3(1, 2, 3).normalized()));
+  EXPECT_LT(sim::spun(q0, w, turn).angularDistance(q0), 1e-12);
+  const Eigen::Quaterniond half = sim::spun(q0, w, turn / 2);
+  EXPECT_NEAR(half.angularDistance(q0), M_PI, 1e-9);
+  // The body axis along w does not move.
+  EXPECT_LT(((half * q0.inverse()) * w - w).norm(), 1e-12);
+  // A lone ball (no event but its walls', which leave w alone when smooth).
+  sim::GasParams gas;
+  gas.n = 1;
+  gas.rough.beta = 0.5;
+  gas.box = Vec3(200, 200, 200);
+  sim::DriveParams d;
+  d.law = sim::Law::Static;
+  sim::Kernel k(gas, sim::make_wall_law(d, 200.0));
+  k.spin(std::vector<Vec3>{w});
+  const Eigen::Quaterniond start = k.frame().orientations[0];
+  k.run({UINT64_MAX, 0.37 * turn});
+  k.run({UINT64_MAX, 0.63 * turn});
+  EXPECT_LT(k.frame().orientations[0].angularDistance(start), 1e-9);
+  EXPECT_EQ(k.frame().angular_velocities[0], w);
+}
+
+// Through a collision: each ball turns with its old spin up to the contact, then with its new one.
+TEST(RoughRule, OrientationFollowsTheSpinThroughACollision) {
+  sim::GasParams gas;
+  gas.n = 2;
+  gas.rough.beta = 0.8;
+  gas.box = Vec3(40, 40, 40);
+  sim::DriveParams d;
+  d.law = sim::Law::Static;
+  sim::Kernel k(gas, sim::make_wall_law(d, 40.0));
+  // Two balls 4 apart on x, off-centre in y, closing at speed 2.
+  const std::vector<Vec3> r = {Vec3(18, 20, 20), Vec3(22, 20.4, 20)}, v = {Vec3(1, 0, 0), Vec3(-1, 0, 0)};
+  const std::vector<Vec3> w = {Vec3(0, 0, 3), Vec3(1, -2, 0)};
+  k.place(r, v);
+  k.spin(w);
+  const double t0 = k.time();
+  const std::vector<Eigen::Quaterniond> q0(k.frame().orientations.begin(), k.frame().orientations.end());
+  double t_contact = -1;
+  k.observe_collisions([&](const sim::CollisionRecord&) { t_contact = k.time(); });
+  k.run({UINT64_MAX, 3.0});
+  ASSERT_GT(t_contact, t0);
+  ASSERT_EQ(k.collisions(), 1u);
+  const sim::Frame f = k.frame();
+  for (int i = 0; i < 2; ++i) {
+    EXPECT_NE(f.angular_velocities[i], w[i]);  // the collision changed it
+    const Eigen::Quaterniond expected =
+        sim::spun(sim::spun(q0[i], w[i], t_contact - t0), f.angular_velocities[i], f.time - t_contact);
+    EXPECT_LT(f.orientations[i].angularDistance(expected), 1e-9) << i;
+  }
+}
+
 // A gas in a closed box of fixed elastic, smooth walls.
 sim::Kernel closed_gas(int n, double box, double e, double beta, uint64_t seed) {
   sim::GasParams gas;

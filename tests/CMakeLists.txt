@@ -32,7 +32,16 @@ include(GoogleTest)
 # Each test bounded by CTest (the kernel guards are tested to finish, never timed).
 gtest_discover_tests(vibrobox_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
-# Tests written in Python run on Debian's interpreter, which has h5py and MDAnalysis.
+# Tests written in Python run on Debian's interpreter, which has h5py and MDAnalysis. Under the
+# sanitizers everything runs several times slower: the bound is wider, and VIBROBOX_SANITIZED
+# tells the tests (the shipped scenes' movies are then made short).
+if(VIBROBOX_SANITIZE)
+  set(python_timeout 900)
+  set(sanitized 1)
+else()
+  set(python_timeout 300)
+  set(sanitized 0)
+endif()
 foreach(path cli/test_cli cli/test_extremes io/test_h5md cli/test_hostile app/run/test_outputs
              app/run/test_resume app/study/test_sweep render/test_backends
              app/products/test_figure_files docs/test_docs)
@@ -40,8 +49,8 @@ foreach(path cli/test_cli cli/test_extremes io/test_h5md cli/test_hostile app/ru
   string(REPLACE "test_" "" name ${file})
   add_test(NAME python.${name}
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/${path}.py -v)
-  set_tests_properties(python.${name} PROPERTIES TIMEOUT 300
-    ENVIRONMENT "VIBROBOX=$<TARGET_FILE:vibrobox>;SOURCE=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1")
+  set_tests_properties(python.${name} PROPERTIES TIMEOUT ${python_timeout}
+    ENVIRONMENT "VIBROBOX=$<TARGET_FILE:vibrobox>;SOURCE=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1;VIBROBOX_SANITIZED=${sanitized}")
 endforeach()
 
 # The renderer's tests on each OpenGL backend (the discovered run above takes auto: EGL here).

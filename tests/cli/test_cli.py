@@ -10,6 +10,7 @@ import unittest
 
 VIBROBOX = os.environ["VIBROBOX"]
 SOURCE = os.environ["SOURCE"]
+SANITIZED = os.environ.get("VIBROBOX_SANITIZED") == "1"
 
 
 def vibrobox(*args, cwd=None, env_display=None):
@@ -94,8 +95,10 @@ class Cli(unittest.TestCase):
             name = os.path.basename(path)[:-5]
             if name == "paper-study":
                 continue  # a sweep file (the 144-case study is a benchmark, bench/RESULTS.md)
+            # Under the sanitizers (several times slower) the long movies are cut to a second.
+            short = ["--set", "movie.1.duration=1"] if SANITIZED and name in ("talk", "movie") else []
             with tempfile.TemporaryDirectory() as tmp:
-                r = vibrobox("run", path, "--out", tmp, "--quiet")
+                r = vibrobox("run", path, "--out", tmp, "--quiet", *short)
                 self.assertEqual(r.returncode, 0, path + r.stderr)
                 self.assertEqual(sorted(os.listdir(tmp)), sorted(f.format(name) for f in expected[name]), path)
                 for h5 in glob.glob(os.path.join(tmp, "*.h5")):

@@ -17,6 +17,7 @@ struct Case {
   const char* law;
   int n;
   double e;
+  double beta = -1.0;  // above -1: rough spheres (sim/rough.h)
 };
 
 double median(std::vector<double> x) {
@@ -29,6 +30,7 @@ double collisions_per_second(const Case& c, int repeats) {
   gas.n = c.n;
   gas.e = c.e;
   gas.seed = 7;
+  gas.rough.beta = c.beta;
   sim::DriveParams drive;
   drive.law = sim::law_from_name(c.law);
   std::vector<double> rates;
@@ -49,7 +51,8 @@ double collisions_per_second(const Case& c, int repeats) {
 void kernel(std::ostream& out) {
   const Case cases[] = {{"kernel.sawtooth_e0.8_N1200", "sawtooth", 1200, 0.8},
                         {"kernel.sawtooth_e0.8_N4500", "sawtooth", 4500, 0.8},
-                        {"kernel.static_e1_N4500", "static", 4500, 1.0}};
+                        {"kernel.static_e1_N4500", "static", 4500, 1.0},
+                        {"kernel.rough_sawtooth_e0.8_beta0.5_N4500", "sawtooth", 4500, 0.8, 0.5}};
   for (const Case& c : cases) {
     char line[128];
     std::snprintf(line, sizeof line, "%s: %.3g collisions/s\n", c.name, collisions_per_second(c, 5));

@@ -73,6 +73,20 @@ TEST(RoughRule, KeepsMomentaAndReversesTheContactVelocityByEAndBeta) {
   }
 }
 
+// A gas in a closed box of fixed elastic, smooth walls.
+sim::Kernel closed_gas(int n, double box, double e, double beta, uint64_t seed) {
+  sim::GasParams gas;
+  gas.n = n;
+  gas.box = Vec3(box, box, box);
+  gas.e = e;
+  gas.seed = seed;
+  gas.tc = 0.0;
+  gas.rough.beta = beta;
+  sim::DriveParams d;
+  d.law = sim::Law::Static;
+  return sim::Kernel(gas, sim::make_wall_law(d, box));
+}
+
 // A ball spinning freely comes back to its orientation after a whole turn, and is turned by the
 // angle |w| t about w in between; in the kernel, whose orientations are integrated in pieces
 // between events, a ball alone in a big box is where the one-piece formula says.
@@ -86,13 +100,7 @@ TEST(RoughRule, OrientationTurnsExactlyWithTheAngularVelocity) {
   // The body axis along w does not move.
   EXPECT_LT(((half * q0.inverse()) * w - w).norm(), 1e-12);
   // A lone ball (no event but its walls', which leave w alone when smooth).
-  sim::GasParams gas;
-  gas.n = 1;
-  gas.rough.beta = 0.5;
-  gas.box = Vec3(200, 200, 200);
-  sim::DriveParams d;
-  d.law = sim::Law::Static;
-  sim::Kernel k(gas, sim::make_wall_law(d, 200.0));
+  sim::Kernel k = closed_gas(1, 200.0, 1.0, 0.5, 1);
   k.spin(std::vector<Vec3>{w});
   const Eigen::Quaterniond start = k.frame().orientations[0];
   k.run({UINT64_MAX, 0.37 * turn});
@@ -103,13 +111,7 @@ TEST(RoughRule, OrientationTurnsExactlyWithTheAngularVelocity) {
 
 // Through a collision: each ball turns with its old spin up to the contact, then with its new one.
 TEST(RoughRule, OrientationFollowsTheSpinThroughACollision) {
-  sim::GasParams gas;
-  gas.n = 2;
-  gas.rough.beta = 0.8;
-  gas.box = Vec3(40, 40, 40);
-  sim::DriveParams d;
-  d.law = sim::Law::Static;
-  sim::Kernel k(gas, sim::make_wall_law(d, 40.0));
+  sim::Kernel k = closed_gas(2, 40.0, 1.0, 0.8, 1);
   // Two balls 4 apart on x, off-centre in y, closing at speed 2.
   const std::vector<Vec3> r = {Vec3(18, 20, 20), Vec3(22, 20.4, 20)}, v = {Vec3(1, 0, 0), Vec3(-1, 0, 0)};
   const std::vector<Vec3> w = {Vec3(0, 0, 3), Vec3(1, -2, 0)};
@@ -129,20 +131,6 @@ TEST(RoughRule, OrientationFollowsTheSpinThroughACollision) {
         sim::spun(sim::spun(q0[i], w[i], t_contact - t0), f.angular_velocities[i], f.time - t_contact);
     EXPECT_LT(f.orientations[i].angularDistance(expected), 1e-9) << i;
   }
-}
-
-// A gas in a closed box of fixed elastic, smooth walls.
-sim::Kernel closed_gas(int n, double box, double e, double beta, uint64_t seed) {
-  sim::GasParams gas;
-  gas.n = n;
-  gas.box = Vec3(box, box, box);
-  gas.e = e;
-  gas.seed = seed;
-  gas.tc = 0.0;
-  gas.rough.beta = beta;
-  sim::DriveParams d;
-  d.law = sim::Law::Static;
-  return sim::Kernel(gas, sim::make_wall_law(d, box));
 }
 
 double t_tr(const sim::Frame& f) {

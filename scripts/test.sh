@@ -20,4 +20,8 @@ cmake --build build-asan -j "$(nproc)"
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1"
 export LSAN_OPTIONS="suppressions=$PWD/tests/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+# llvmpipe without its rasterizer threads: LeakSanitizer stops every thread at exit to look for
+# leaks, and its tracer crashed (signal 11) on Mesa's threads ending at that moment, once in a
+# movie scene and once in `thumbs`, after all their output was written. Pictures are the same.
+export LP_NUM_THREADS=0
 (cd build-asan && ctest --output-on-failure -j "$(nproc)" --timeout 1200)

@@ -66,10 +66,19 @@ void write_one(const CellRun& c, const RunProgress& p, size_t index, const Check
   h5::Handle g = h5::open_group(f, "/checkpoint");
   // Written whole under a temporary name first: a failure (a full disk) leaves the previous
   // checkpoints as they were. Later ones are from a run resumed from an earlier one.
-  if (h5::exists(g.id(), kNext)) h5::delete_link(g.id(), kNext);
-  const std::vector<int64_t> before = serials(f);
-  for (int64_t s : before)
-    if (s >= p.serial) h5::delete_link(g.id(), group_name(s));
+  std::vector<int64_t> before = serials(f);
+  try {
+    if (h5::exists(g.id(), kNext)) h5::delete_link(g.id(), kNext);
+    for (int64_t s : before)
+      if (s >= p.serial) h5::delete_link(g.id(), group_name(s));
+  } catch (const h5::Error&) {
+    // A run killed while it wrote can leave a link to an object HDF5 never finished: it cannot
+    // be deleted. The checkpoints are then dropped with their group (this one is written next).
+    g.reset();
+    h5::delete_link(f, "checkpoint");
+    g = h5::create_group(f, "checkpoint");
+    before.clear();
+  }
   io::write_checkpoint(g.id(), kNext, cp);
   h5::move_link(g.id(), kNext, group_name(p.serial));
   // Keep this one and the one before.

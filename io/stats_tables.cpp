@@ -105,6 +105,7 @@ void write_stats(hid_t file, const StatsResult& r, const StatsMeta& meta) {
   const char* pdf_names[3] = {"pdf_vz", "pdf_vx", "pdf_vy"};
   for (int c = 0; c < 3; ++c)
     if (r.pdf[c].positions > 0) write_pdf(s, pdf_names[c], r.pdf[c]);
+  if (r.pdf_wx.positions > 0) write_pdf(s, "pdf_wx", r.pdf_wx);
   if (!r.phase.empty()) {
     h5::Handle ph = h5::create_group(s, "phase");
     h5::write_dataset(ph.id(), "phase", {r.phase.size()}, r.phase.data());
@@ -167,7 +168,11 @@ StatsResult read_stats(hid_t file, StatsMeta* meta) {
   check_axis(r.z, "z");
   check_axis(r.z_pair, "z_pair");
   if (r.z.size() < 2 || r.z_pair.size() + 1 != r.z.size()) throw h5::Error("HDF5: /stats/z and z_pair do not match");
-  for (const auto& name : profile_names()) {
+  // A rough gas's file also has the rotational profiles (all of them, or it is not one).
+  std::vector<std::string> names = profile_names();
+  if (h5::exists(s, "T_rot"))
+    names.insert(names.end(), sim::rough_profile_names().begin(), sim::rough_profile_names().end());
+  for (const auto& name : names) {
     r.profiles[name] = read_table(s, name);
     r.pairs[name] = read_table(s, name + "_pair");
     if (r.profiles[name].cols != static_cast<int>(r.z.size()))
@@ -176,10 +181,11 @@ StatsResult read_stats(hid_t file, StatsMeta* meta) {
   const char* pdf_names[3] = {"pdf_vz", "pdf_vx", "pdf_vy"};
   for (int c = 0; c < 3; ++c)
     if (h5::exists(s, pdf_names[c])) r.pdf[c] = read_pdf(s, pdf_names[c]);
+  if (h5::exists(s, "pdf_wx")) r.pdf_wx = read_pdf(s, "pdf_wx");
   if (h5::exists(s, "phase")) {
     h5::Handle ph = h5::open_group(s, "phase");
     r.phase = h5::read_doubles(ph.id(), "phase", nullptr);
-    for (const auto& name : profile_names()) {
+    for (const auto& name : names) {
       r.phase_profiles[name] = read_table(ph.id(), name);
       if (r.phase_profiles[name].rows != static_cast<int>(r.phase.size()))
         throw h5::Error("HDF5: /stats/phase/" + name + " does not match /stats/phase/phase");

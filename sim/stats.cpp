@@ -29,6 +29,8 @@ void normalise(PdfTable& p, double dv) {
 }
 
 constexpr uint32_t kOverflow = 3;  // added to the component of a packed entry outside the range
+// Rough gases' omega_x entries: their own component, and one for its overflow.
+constexpr uint32_t kWx = 6, kWxOverflow = 7;
 
 }  // namespace
 
@@ -46,6 +48,18 @@ double profile_value(const std::string& name, const double* s, int stride, doubl
   const double x2 = at(7), y2 = at(8);
   auto ratio = [](double a, double b) { return b > 0.0 ? a / b : kNaN; };
   if (m <= 0.0) return kNaN;
+  if (name.starts_with("Trot_") || name.starts_with("T_rot") || name == "R") {
+    // The rotational sums (a rough accumulator's only): I w_x^2, I w_y^2, I w_z^2, I w^2 up, down.
+    const double wx2 = at(9), wy2 = at(10), wz2 = at(11), wp2 = at(12), wm2 = at(13);
+    if (name == "Trot_x") return ratio(wx2, n);
+    if (name == "Trot_y") return ratio(wy2, n);
+    if (name == "Trot_z") return ratio(wz2, n);
+    if (name == "T_rot") return ratio(wx2 + wy2 + wz2, 3.0 * n);
+    if (name == "T_rot_plus") return ratio(wp2, 3.0 * np);
+    if (name == "T_rot_minus") return ratio(wm2, 3.0 * nm);
+    if (name == "R") return ratio(wx2 + wy2 + wz2, x2 + y2 + pp + pm);
+  }
+  if (name == "T_tr") return ratio(x2 + y2 + pp + pm, 3.0 * n);
   if (name == "n") return n / m;
   if (name == "N_plus") return np / m;
   if (name == "N_minus") return nm / m;
@@ -65,9 +79,16 @@ double profile_value(const std::string& name, const double* s, int stride, doubl
 
 StatsAccumulator::StatsAccumulator(StatsConfig config) : config_(std::move(config)) {
   if (config_.bins < 2) throw std::invalid_argument("stats need at least 2 bins");
+  if (!(config_.inertia >= 0.0)) throw std::invalid_argument("stats: the moment of inertia is negative");
+  if (rough()) {
+    sums_ = kRoughSums;
+    // omega_x over [-w, w], w = vmax / sqrt(I): the span vmax covers for the velocities, at the
+    // same temperature (equipartition: I <w_x^2> = <v_x^2>).
+    wx_scale_ = config_.pdf_bins * std::sqrt(config_.inertia) / (2.0 * config_.pdf_vmax);
+  }
   for (double z : config_.pdf_z) pdf_bin_.push_back(bin_of(z));
   if (config_.phase_bins > 0) {
-    phase_sums_.assign(config_.phase_bins, Sums(kSums * config_.bins, 0.0));
+    phase_sums_.assign(config_.phase_bins, Sums(sums_ * config_.bins, 0.0));
     phase_pdf_.assign(static_cast<size_t>(config_.phase_bins) * pdf_bin_.size() * config_.pdf_bins, 0.0);
     phase_overflow_.assign(static_cast<size_t>(config_.phase_bins) * pdf_bin_.size() * 2, 0.0);
     phase_samples_.assign(config_.phase_bins, 0);
@@ -98,6 +119,16 @@ void StatsAccumulator::accumulate(const Frame& f, Sums& sums, std::vector<uint32
     }
     s[kX2 * bins] += v.x() * v.x();
     s[kY2 * bins] += v.y() * v.y();
+    if (sums_ == kRoughSums) {
+      // Rotational energies I w_a^2 (m = 1), and I w^2 split by the sign of vz as P+- is.
+      const Vec3& w = f.angular_velocities[i];
+      const double I = config_.inertia;
+      s[kWx2 * bins] += I * w.x() * w.x();
+      s[kWy2 * bins] += I * w.y() * w.y();
+      s[kWz2 * bins] += I * w.z() * w.z();
+      if (vz > 0.0) s[kWp2 * bins] += I * w.squaredNorm();
+      else if (vz < 0.0) s[kWm2 * bins] += I * w.squaredNorm();
+    }
     for (int p = 0; p < npos; ++p) {
       if (pdf_bin_[p] != k) continue;
       const double comp[3] = {vz, v.x(), v.y()};
@@ -114,14 +145,28 @@ void StatsAccumulator::accumulate(const Frame& f, Sums& sums, std::vector<uint32
         if (entries) entries->push_back(pack(c, p, b));
         if (counts) (*counts)[static_cast<size_t>(p) * nb + b] += 1.0;
       }
+      if (entries && sums_ == kRoughSums) {
+        // omega_x over [-w, w], w = vmax / sqrt(I).
+        const double x = std::floor(f.angular_velocities[i].x() * wx_scale_ + 0.5 * nb);
+        entries->push_back(x < 0.0 || x >= nb ? pack(kWxOverflow, p, x < 0.0 ? 0 : 1)
+                                              : pack(kWx, p, static_cast<int>(x)));
+      }
     }
   }
 }
 
+std::vector<std::string> StatsAccumulator::names() const {
+  std::vector<std::string> out = profile_names();
+  if (rough()) out.insert(out.end(), rough_profile_names().begin(), rough_profile_names().end());
+  return out;
+}
+
 void StatsAccumulator::add(const Frame& f) {
+  if (rough() && f.angular_velocities.size() != f.positions.size())
+    throw std::invalid_argument("stats of a rough gas need the frames' angular velocities");
   times_.push_back(f.time);
   collisions_.push_back(f.collisions);
-  snapshot_sums_.emplace_back(kSums * config_.bins, 0.0);
+  snapshot_sums_.emplace_back(sums_ * config_.bins, 0.0);
   snapshot_pdf_.emplace_back();
   accumulate(f, snapshot_sums_.back(), pdf_bin_.empty() ? nullptr : &snapshot_pdf_.back(), nullptr,
              nullptr);
@@ -165,27 +210,27 @@ void StatsAccumulator::fill_profiles(StatsResult& out, int r, int a, int b) cons
   const int bins = config_.bins, w = config_.windows;
   // The row's snapshots cut into blocks of equal count for the errors.
   const int nblocks = std::min(b - a, r < w ? config_.blocks : config_.blocks * w);
-  std::vector<Sums> block(nblocks, Sums(kSums * bins, 0.0));
+  std::vector<Sums> block(nblocks, Sums(sums_ * bins, 0.0));
   std::vector<double> block_m(nblocks, 0.0);
-  Sums total(kSums * bins, 0.0);
+  Sums total(sums_ * bins, 0.0);
   for (int s = a; s < b; ++s) {
     const int k = static_cast<int>(static_cast<int64_t>(s - a) * nblocks / (b - a));
-    for (int q = 0; q < kSums * bins; ++q) block[k][q] += snapshot_sums_[s][q];
+    for (int q = 0; q < sums_ * bins; ++q) block[k][q] += snapshot_sums_[s][q];
     block_m[k] += 1.0;
   }
   for (int k = 0; k < nblocks; ++k)
-    for (int q = 0; q < kSums * bins; ++q) total[q] += block[k][q];
+    for (int q = 0; q < sums_ * bins; ++q) total[q] += block[k][q];
   // Pair sums: bins i and i + 1 together, over twice the snapshots (an average of the two).
   auto pair_sums = [&](const Sums& s) {
-    Sums p(kSums * (bins - 1));
-    for (int q = 0; q < kSums; ++q)
+    Sums p(sums_ * (bins - 1));
+    for (int q = 0; q < sums_; ++q)
       for (int i = 0; i + 1 < bins; ++i) p[q * (bins - 1) + i] = s[q * bins + i] + s[q * bins + i + 1];
     return p;
   };
   std::vector<Sums> block_pair;
   for (const auto& s : block) block_pair.push_back(pair_sums(s));
   const Sums total_pair = pair_sums(total);
-  for (const auto& name : profile_names()) {
+  for (const auto& name : names()) {
     for (const bool pair : {false, true}) {
       const int cols = pair ? bins - 1 : bins, factor = pair ? 2 : 1;
       Table& t = pair ? out.pairs[name] : out.profiles[name];
@@ -206,25 +251,35 @@ void StatsAccumulator::fill_profiles(StatsResult& out, int r, int a, int b) cons
 void StatsAccumulator::fill_pdfs(StatsResult& out, const std::vector<int>& first) const {
   const int rows = config_.windows + 1, npos = static_cast<int>(pdf_bin_.size()), nb = config_.pdf_bins;
   const double dv = 2.0 * config_.pdf_vmax / nb;
-  for (PdfTable& p : out.pdf) {
+  // Each table's axes and zeroed counts; omega_x's axis spans [-w, w], w = vmax / sqrt(I).
+  auto shape = [&](PdfTable& p, double vmax) {
     p.rows = rows, p.positions = npos, p.bins = nb;
     for (int k : pdf_bin_) p.z.push_back(out.z[k]);
-    for (int b = 0; b < nb; ++b) p.v.push_back(-config_.pdf_vmax + (b + 0.5) * dv);
+    for (int b = 0; b < nb; ++b) p.v.push_back(-vmax + (b + 0.5) * 2.0 * vmax / nb);
     p.count.assign(static_cast<size_t>(rows) * npos * nb, 0.0);
     p.overflow.assign(static_cast<size_t>(rows) * npos * 2, 0.0);
-  }
+  };
+  for (PdfTable& p : out.pdf) shape(p, config_.pdf_vmax);
+  if (rough()) shape(out.pdf_wx, config_.pdf_vmax / std::sqrt(config_.inertia));
   for (int r = 0; r < rows; ++r) {
     const auto [a, b] = row_span(first, r);
     for (int s = a; s < b; ++s)
       for (uint32_t e : snapshot_pdf_[s]) {
-        const int c = e >> 28, pos = (e >> 16) & 0xfff, bin = e & 0xffff;
-        if (c >= static_cast<int>(kOverflow))
-          out.pdf[c - kOverflow].overflow[(static_cast<size_t>(r) * npos + pos) * 2 + bin] += 1.0;
+        const uint32_t c = e >> 28;
+        const int pos = (e >> 16) & 0xfff, bin = e & 0xffff;
+        const size_t at = static_cast<size_t>(r) * npos + pos;
+        if (c == kWx)
+          out.pdf_wx.count[at * nb + bin] += 1.0;
+        else if (c == kWxOverflow)
+          out.pdf_wx.overflow[at * 2 + bin] += 1.0;
+        else if (c >= kOverflow)
+          out.pdf[c - kOverflow].overflow[at * 2 + bin] += 1.0;
         else
-          out.pdf[c].count[(static_cast<size_t>(r) * npos + pos) * nb + bin] += 1.0;
+          out.pdf[c].count[at * nb + bin] += 1.0;
       }
   }
   for (auto& p : out.pdf) normalise(p, dv);
+  if (rough()) normalise(out.pdf_wx, out.pdf_wx.v[1] - out.pdf_wx.v[0]);
 }
 
 double StatsAccumulator::collisions_per_ball(int64_t m) const {
@@ -352,7 +407,7 @@ void StatsAccumulator::fill_phase(StatsResult& out) const {
   const int kp = config_.phase_bins, bins = config_.bins;
   for (int k = 0; k < kp; ++k) out.phase.push_back((k + 0.5) / kp);
   if (kp == 0) return;
-  for (const auto& name : profile_names()) {
+  for (const auto& name : names()) {
     Table t{kp, bins, std::vector<double>(kp * bins, kNaN), std::vector<double>(kp * bins, kNaN)};
     for (int k = 0; k < kp; ++k)
       for (int c = 0; c < bins; ++c)
@@ -377,7 +432,7 @@ StatsResult StatsAccumulator::result() const {
   const std::vector<int> first = window_starts(times_.size());
   if (!times_.empty())
     for (int j = 0; j <= w; ++j) out.window_edges.push_back(times_.front() + (times_.back() - times_.front()) * j / w);
-  for (const auto& name : profile_names()) {
+  for (const auto& name : names()) {
     out.profiles[name] = {rows, bins, std::vector<double>(rows * bins, kNaN), std::vector<double>(rows * bins, kNaN)};
     out.pairs[name] = {rows, bins - 1, std::vector<double>(rows * (bins - 1), kNaN),
                        std::vector<double>(rows * (bins - 1), kNaN)};
@@ -395,7 +450,7 @@ StatsResult StatsAccumulator::result() const {
 }
 
 void StatsAccumulator::save(Checkpoint& c, const std::string& p) const {
-  const size_t width = static_cast<size_t>(kSums) * config_.bins;
+  const size_t width = static_cast<size_t>(sums_) * config_.bins;
   std::vector<double> sums;
   sums.reserve(snapshot_sums_.size() * width);
   for (const Sums& s : snapshot_sums_) sums.insert(sums.end(), s.begin(), s.end());
@@ -419,7 +474,7 @@ void StatsAccumulator::save(Checkpoint& c, const std::string& p) const {
 }
 
 void StatsAccumulator::restore(const Checkpoint& c, const std::string& p) {
-  const size_t width = static_cast<size_t>(kSums) * config_.bins;
+  const size_t width = static_cast<size_t>(sums_) * config_.bins;
   times_ = c.reals(p + "times");
   const size_t m = times_.size();
   const auto& collisions = c.ints(p + "collisions", m);
@@ -440,8 +495,10 @@ void StatsAccumulator::restore(const Checkpoint& c, const std::string& p) {
       throw std::runtime_error("checkpoint: pdf entries out of order");
     for (int64_t e = starts[k]; e < end; ++e) {
       const uint32_t x = static_cast<uint32_t>(entries[e]);
-      const bool outside = (x >> 28) >= kOverflow;  // an overflow: bin 0 (below) or 1 (above)
-      if (entries[e] < 0 || (x >> 28) > kOverflow + 2 || ((x >> 16) & 0xfff) >= pdf_bin_.size() ||
+      // An overflow: bin 0 (below) or 1 (above); omega_x's entries only in a rough gas's.
+      const uint32_t c = x >> 28;
+      const bool outside = c == kWxOverflow || (c >= kOverflow && c < kWx);
+      if (entries[e] < 0 || c > (rough() ? kWxOverflow : kOverflow + 2) || ((x >> 16) & 0xfff) >= pdf_bin_.size() ||
           static_cast<int>(x & 0xffff) >= (outside ? 2 : config_.pdf_bins))
         throw std::runtime_error("checkpoint: a pdf entry is out of range");
       snapshot_pdf_[k].push_back(x);

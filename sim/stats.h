@@ -29,6 +29,10 @@ struct StatsConfig {
   int blocks = 10;             // blocks per window for the errors
   int phase_bins = 0;          // 0: no phase-resolved statistics
   ConvergenceCriteria convergence;  // what the steady verdict asks for
+  // Rough gases: the moment of inertia I / (m D^2) (sim/rough.h); 0 for a smooth gas, which has
+  // no rotational statistics. With I > 0 the frames carry angular velocities, and the profiles
+  // add the rotational temperatures (rough_profile_names) and the pdfs that of omega_x.
+  double inertia = 0.0;
 };
 
 // The profile names, as in the data file.
@@ -36,6 +40,16 @@ inline const std::vector<std::string>& profile_names() {
   static const std::vector<std::string> names = {
       "n", "N_plus", "N_minus", "F_plus", "F_minus", "P_plus", "P_minus",
       "T_plus", "T_minus", "Vz_mean", "Tx", "Ty", "Tz", "flux"};
+  return names;
+}
+
+// Rough gases add these (PHYSICS.md's units, m = 1): the rotational temperature per axis,
+// Trot_a = <I w_a^2>, its mean over the axes T_rot and over the balls moving up (T_rot_plus) or
+// down (T_rot_minus) only, the translational temperature T_tr = (Tx + Ty + Tz) / 3, and their
+// ratio R = T_rot / T_tr.
+inline const std::vector<std::string>& rough_profile_names() {
+  static const std::vector<std::string> names = {
+      "Trot_x", "Trot_y", "Trot_z", "T_rot", "T_rot_plus", "T_rot_minus", "T_tr", "R"};
   return names;
 }
 
@@ -67,6 +81,7 @@ struct StatsResult {
   std::vector<double> window_edges;  // windows + 1 absolute times
   std::map<std::string, Table> profiles, pairs;  // rows: the windows, then the whole run
   std::array<PdfTable, 3> pdf;                   // vz, vx, vy
+  PdfTable pdf_wx;  // rough gases: omega_x (in V_e / D as the velocities are in V_e) at pdf_z
   uint64_t samples = 0;
   double convergence = 0.0;      // the convergence number of the whole run (sim/convergence.h)
   SteadyVerdict verdict;         // steady or not, and what it was judged on
@@ -86,6 +101,9 @@ class StatsAccumulator {
   void add_phase(const Frame& frame);  // a snapshot for the phase-resolved statistics
   StatsResult result() const;
   uint64_t samples() const { return times_.size(); }
+  bool rough() const { return config_.inertia > 0.0; }
+  // The profiles this accumulator fills: profile_names(), and rough_profile_names() if rough.
+  std::vector<std::string> names() const;
   // The first `samples` snapshots judged (windows of equal time over them), and the verdict of
   // the whole run: result().verdict, without the rest of the result.
   ConvergenceCheck check(int64_t samples, const ConvergenceCriteria& criteria) const;
@@ -100,8 +118,11 @@ class StatsAccumulator {
 
  private:
   // Per-bin sums of one or many snapshots.
-  enum Sum { kN, kNp, kNm, kFp, kFm, kPp, kPm, kX2, kY2, kSums };
-  using Sums = std::vector<double>;  // kSums * bins
+  // A smooth gas keeps kSums of them; a rough one also the rotational energies I w_a^2 per axis
+  // and I w^2 of the balls moving up and down: kRoughSums.
+  enum Sum { kN, kNp, kNm, kFp, kFm, kPp, kPm, kX2, kY2, kSums,
+             kWx2 = kSums, kWy2, kWz2, kWp2, kWm2, kRoughSums };
+  using Sums = std::vector<double>;  // sums_ * bins
 
   int bin_of(double z_cell) const;
   void accumulate(const Frame& f, Sums& sums, std::vector<uint32_t>* pdf_entries,
@@ -123,6 +144,8 @@ class StatsAccumulator {
   void fill_phase(StatsResult& out) const;
 
   StatsConfig config_;
+  int sums_ = kSums;          // sums per bin: kSums, or kRoughSums for a rough gas
+  double wx_scale_ = 0.0;     // rough: omega_x range [-w, w] with w = pdf_vmax / sqrt(I)
   std::vector<int> pdf_bin_;  // raw bin of each pdf position
   std::vector<double> times_;
   std::vector<uint64_t> collisions_;  // ball-ball collisions so far, at each snapshot
@@ -135,7 +158,8 @@ class StatsAccumulator {
   std::vector<uint64_t> phase_samples_;
 };
 
-// Quantity `name` at one bin from summed sums over m snapshots (NaN where undefined).
+// Quantity `name` at one bin from summed sums over m snapshots (NaN where undefined). The rough
+// profiles read the rotational sums, which only a rough accumulator keeps.
 double profile_value(const std::string& name, const double* sums, int stride, double m);
 
 }  // namespace sim

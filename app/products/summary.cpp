@@ -65,6 +65,8 @@ void print_stats_summary(const std::string& path, std::ostream& out) {
   const auto& tp = r.profiles.at("T_plus");
   const auto& tm = r.profiles.at("T_minus");
   const int rows = np.rows;
+  // A rough gas's file: the rotational temperature, its split and its ratio to T_tr as well.
+  const bool rough = r.profiles.count("T_rot") > 0;
   for (int w = 0; w < rows; ++w) {
     const bool whole = w == rows - 1;
     if (whole)
@@ -81,8 +83,25 @@ void print_stats_summary(const std::string& path, std::ostream& out) {
                     r.z[c], fmt(np.at(w, c)).c_str(), fmt(nm.at(w, c)).c_str(),
                     fmt(tp.at(w, c)).c_str(), fmt(tm.at(w, c)).c_str());
       out << line;
+      if (!rough) continue;
+      const auto& p = r.profiles;
+      std::snprintf(line, sizeof line,
+                    "  %-10s           T_rot %s  T_rot+ %s  T_rot- %s  T_tr %s  R %s\n", "", fmt(p.at("T_rot").at(w, c)).c_str(),
+                    fmt(p.at("T_rot_plus").at(w, c)).c_str(), fmt(p.at("T_rot_minus").at(w, c)).c_str(),
+                    fmt(p.at("T_tr").at(w, c)).c_str(), fmt(p.at("R").at(w, c)).c_str());
+      out << line;
+      if (whole) {
+        std::snprintf(line, sizeof line, "  %-10s           Trot_x %s  Trot_y %s  Trot_z %s\n", "",
+                      fmt(p.at("Trot_x").at(w, c)).c_str(), fmt(p.at("Trot_y").at(w, c)).c_str(),
+                      fmt(p.at("Trot_z").at(w, c)).c_str());
+        out << line;
+      }
     }
   }
+  if (rough)
+    out << "rotation: T_rot = <I w^2> / 3 per ball (m = 1, I = q m (D/2)^2), T_rot+- over the balls "
+           "moving up / down, R = T_rot / T_tr (in /stats: Trot_x, Trot_y, Trot_z, T_rot, "
+           "T_rot_plus, T_rot_minus, T_tr, R, pdf_wx)\n";
   // The verdict the file holds (the same one the run's log and a sweep's manifest give).
   if (!r.verdict_known) {
     std::snprintf(line, sizeof line,

@@ -15,6 +15,8 @@ sim::StatsConfig stats_config(const CellScene& cell) {
   c.cell_frame = st.frame == VelocityFrame::Cell;
   c.blocks = st.blocks;
   c.phase_bins = st.phase_bins;
+  // A rough gas's statistics add its rotational temperatures.
+  if (cell.gas.rough.any()) c.inertia = cell.gas.rough.inertia();
   // The steady verdict's threshold: the cell's run.until_converged, so that a run that stopped
   // converged is called steady by every reader of its file.
   if (cell.run.until_converged) c.convergence.threshold = *cell.run.until_converged;

@@ -286,6 +286,8 @@ class RoughSpheres(unittest.TestCase):
                 self.assertNotIn("orientation", f["particles/all"])
                 self.assertNotIn("gas.beta", f["parameters"].attrs)
                 self.assertNotIn("beta", f["parameters"].attrs["scene"])
+                self.assertNotIn("T_rot", f["stats"])
+                self.assertNotIn("pdf_wx", f["stats"])
             rough = os.path.join(tmp, "rough")
             os.makedirs(rough)
             path = run(rough, "--set", "gas.beta=0.5", "--set", "gas.beta_wall=0.2")
@@ -308,6 +310,26 @@ class RoughSpheres(unittest.TestCase):
                 # Spins change between snapshots, and turn the balls.
                 self.assertGreater(np.abs(w[-1] - w[0]).max(), 0.1)
                 self.assertGreater(np.abs(q[-1] - q[0]).max(), 0.1)
+                # The rotational statistics beside the translational ones: T_rot the mean of the
+                # axes, T_tr that of Tx, Ty, Tz, R their ratio, and omega_x's pdfs.
+                st = f["stats"]
+                for name in ("Trot_x", "Trot_y", "Trot_z", "T_rot", "T_rot_plus", "T_rot_minus",
+                             "T_tr", "R", "T_rot_pair", "R_err"):
+                    self.assertEqual(st[name].shape[1], st["n"].shape[1] - name.endswith("_pair"), name)
+                t_rot = (st["Trot_x"][()] + st["Trot_y"][()] + st["Trot_z"][()]) / 3
+                np.testing.assert_allclose(st["T_rot"][()], t_rot, rtol=1e-12)
+                np.testing.assert_allclose(st["T_tr"][()], (st["Tx"][()] + st["Ty"][()] + st["Tz"][()]) / 3, rtol=1e-12)
+                np.testing.assert_allclose(st["R"][()], st["T_rot"][()] / st["T_tr"][()], rtol=1e-12)
+                self.assertGreater(np.nanmax(st["T_rot"][()]), 0.0)
+                wx = st["pdf_wx"]
+                self.assertEqual(wx["value"].shape, st["pdf_vx"]["value"].shape)
+                dw = wx["v"][1] - wx["v"][0]
+                total = wx["count"][()].sum(axis=2) + wx["overflow"][()].sum(axis=2)
+                np.testing.assert_allclose(wx["value"][()].sum(axis=2) * dw,
+                                           wx["count"][()].sum(axis=2) / total, rtol=1e-12)
+            summary = subprocess.run([VIBROBOX, "stats", path], check=True, capture_output=True, text=True).stdout
+            self.assertIn("T_rot", summary)
+            self.assertIn("R ", summary)
 
     def test_rough_keys_are_checked(self):
         with tempfile.TemporaryDirectory() as tmp:

@@ -13,6 +13,7 @@
 #include "sim/drive.h"
 #include "sim/kernel.h"
 #include "sim/rough.h"
+#include "sim/stats.h"
 #include "tests/test_seed.h"
 
 namespace {
@@ -171,6 +172,50 @@ TEST(RoughGas, PerfectlyRoughElasticGasKeepsItsEnergyAndReachesEquipartition) {
   ASSERT_EQ(frames, 50);
   EXPECT_NEAR(sum / frames, 1.0, 5 * 0.0073);
   EXPECT_NEAR(k.kinetic_energy() + k.rotational_energy(), e0, 1e-9 * e0);
+}
+
+TEST(RoughGas, StatisticsOfAnEquilibriumGasShowEquipartitionInEveryBinAndAGaussianSpin) {
+  // A perfectly rough elastic gas at equilibrium: R = T_rot / T_tr = 1 in every bin, each
+  // axis' rotational temperature equal to the translational one, and omega_x Gaussian with
+  // variance T / I (I = 0.1).
+  sim::Kernel k = closed_gas(500, 30.0, 1.0, 1.0, test::seed(14));
+  k.run({100000});  // 400 collisions per ball: equipartition reached (the test above)
+  sim::StatsConfig c;
+  c.height = 30.0;
+  c.bins = 5;
+  c.pdf_z = {15.0};
+  c.pdf_bins = 40;
+  c.pdf_vmax = 5.0 * std::sqrt(2 * k.kinetic_energy() / (3 * 500));
+  c.windows = 4;
+  c.blocks = 10;
+  c.inertia = 0.1;
+  sim::StatsAccumulator acc(c);
+  k.subscribe(sim::SamplingRule::collisions(1000), [&](const sim::Frame& f) { acc.add(f); });
+  k.run({400000});  // 400 snapshots, 2 collisions per ball apart
+  const sim::StatsResult r = acc.result();
+  const int whole = 4;
+  for (int b = 0; b < 5; ++b) {
+    const sim::Table& R = r.profiles.at("R");
+    // 5 block errors, and the block error's own uncertainty (10% at 40 blocks) beside it.
+    EXPECT_NEAR(R.at(whole, b), 1.0, 5 * 1.1 * R.err(whole, b)) << "bin " << b;
+    EXPECT_LT(R.err(whole, b), 0.03) << "bin " << b;
+    for (const char* axis : {"x", "y", "z"}) {
+      const sim::Table& t = r.profiles.at(std::string("Trot_") + axis);
+      const double tr = r.profiles.at("T_tr").at(whole, b);
+      EXPECT_NEAR(t.at(whole, b) / tr, 1.0, 5 * 1.1 * std::hypot(t.err(whole, b) / t.at(whole, b), 0.01))
+          << "bin " << b << " axis " << axis;
+    }
+  }
+  // The pdf's second moment is T_rot,x / I at its position (bin 2), the Gaussian's.
+  const sim::PdfTable& p = r.pdf_wx;
+  double m0 = 0, m2 = 0;
+  for (int b = 0; b < p.bins; ++b) m0 += p.counts(whole, 0, b), m2 += p.counts(whole, 0, b) * p.v[b] * p.v[b];
+  const double variance = r.profiles.at("Trot_x").at(whole, 2) / 0.1;
+  // Binning adds dw^2 / 12; the ball count's relative error sqrt(2 / n_eff) with n_eff at least
+  // 100 balls x 40 independent blocks.
+  const double dw = p.v[1] - p.v[0];
+  EXPECT_NEAR(m2 / m0, variance + dw * dw / 12, 5 * std::sqrt(2.0 / 4000) * variance);
+  EXPECT_LT(p.overflow_fraction(whole, 0), 1e-4);
 }
 
 TEST(RoughGas, PartlyRoughElasticGasDissipatesAndASmoothGasKeepsNoSpin) {

@@ -185,6 +185,59 @@ TEST(Stats, BallsOutsideTheSpeedRangeAreCountedAsOverflow) {
   EXPECT_THROW(sim::StatsAccumulator(c).restore(saved, "s."), std::runtime_error);
 }
 
+TEST(Stats, RoughGasAddsRotationalTemperaturesTheirSplitAndTheOmegaPdf) {
+  sim::StatsConfig c = small_config();
+  c.inertia = 0.1;  // I = q m (D/2)^2 with q = 2/5
+  sim::StatsAccumulator acc(c);
+  // Bin 0: A up (vz = 2) spinning at (1, 2, 3), B down (vz = -1) at (0, 0, 1); bin 1: C; bin 4
+  // (the second pdf position): D spinning at omega_x = -7, beyond the omega_x range
+  // w = vmax / sqrt(I) = 6.32.
+  Snapshot s{{Vec3(1, 1, 0.7), Vec3(1, 1, 1.4), Vec3(1, 1, 2.0), Vec3(1, 1, 5.2)},
+             {Vec3(1, 0, 2), Vec3(0, 3, -1), Vec3(0, 0, 0.5), Vec3(0, 0, 0)}};
+  const std::vector<Vec3> w = {Vec3(1, 2, 3), Vec3(0, 0, 1), Vec3(2, 0, 0), Vec3(-7, 0, 0)};
+  for (int k = 0; k < 4; ++k) {
+    sim::Frame f = s.frame(k);
+    f.angular_velocities = w;
+    acc.add(f);
+  }
+  EXPECT_TRUE(acc.rough());
+  const sim::StatsResult r = acc.result();
+  auto at = [&](const char* name, int col) { return r.profiles.at(name).at(2, col); };
+  EXPECT_DOUBLE_EQ(at("Trot_x", 0), 0.1 * 1.0 / 2);
+  EXPECT_DOUBLE_EQ(at("Trot_y", 0), 0.1 * 4.0 / 2);
+  EXPECT_DOUBLE_EQ(at("Trot_z", 0), 0.1 * 10.0 / 2);
+  EXPECT_DOUBLE_EQ(at("T_rot", 0), 0.1 * 15.0 / 6);
+  EXPECT_DOUBLE_EQ(at("T_rot_plus", 0), 0.1 * 14.0 / 3);  // A alone moves up
+  EXPECT_DOUBLE_EQ(at("T_rot_minus", 0), 0.1 * 1.0 / 3);
+  EXPECT_DOUBLE_EQ(at("T_tr", 0), 15.0 / 6);               // (1 + 4 + 9 + 1) / (3 x 2)
+  EXPECT_DOUBLE_EQ(at("R", 0), 0.1);
+  EXPECT_DOUBLE_EQ(at("Trot_x", 1), 0.4);
+  EXPECT_TRUE(std::isnan(at("T_rot_plus", 1)) == false);   // C moves up
+  EXPECT_TRUE(std::isnan(at("T_rot_minus", 1)));            // and none down
+  EXPECT_DOUBLE_EQ(r.pairs.at("T_rot").at(2, 0), 0.1 * (15.0 + 4.0) / 9);
+  // omega_x's pdf: 4 bins over [-6.32, 6.32); A and B at 1 and 0 in bin 2, D below the range.
+  const sim::PdfTable& p = r.pdf_wx;
+  ASSERT_EQ(p.positions, 2);
+  const double dw = 2 * 2.0 / std::sqrt(0.1) / 4;
+  EXPECT_NEAR(p.v[0], -1.5 * dw, 1e-12);
+  EXPECT_DOUBLE_EQ(p.counts(2, 0, 2), 8.0);
+  EXPECT_NEAR(p.at(2, 0, 2), 1.0 / dw, 1e-12);
+  EXPECT_DOUBLE_EQ(p.outside(2, 1, 0), 4.0);
+  // Through a checkpoint, the same; a smooth gas's accumulator has none of it.
+  sim::Checkpoint saved;
+  acc.save(saved, "s.");
+  sim::StatsAccumulator back(c);
+  back.restore(saved, "s.");
+  EXPECT_EQ(back.result().profiles.at("T_rot_plus").at(2, 0), at("T_rot_plus", 0));
+  EXPECT_EQ(back.result().profiles.at("R").at(2, 1), at("R", 1));
+  EXPECT_EQ(back.result().pdf_wx.count, p.count);
+  sim::StatsAccumulator smooth(small_config());
+  smooth.add(s.frame(0));
+  EXPECT_EQ(smooth.result().profiles.count("T_rot"), 0u);
+  EXPECT_EQ(smooth.result().pdf_wx.positions, 0);
+  EXPECT_THROW(acc.add(s.frame(5)), std::invalid_argument);  // a rough gas's frame lacks its spins
+}
+
 TEST(Stats, CellFrameSubtractsTheWallSpeedAndBinsInTheCellFrame) {
   sim::StatsConfig c = small_config();
   c.cell_frame = true;

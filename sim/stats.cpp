@@ -83,8 +83,11 @@ StatsAccumulator::StatsAccumulator(StatsConfig config) : config_(std::move(confi
   if (rough()) {
     sums_ = kRoughSums;
     // omega_x over [-w, w], w = vmax / sqrt(I): the span vmax covers for the velocities, at the
-    // same temperature (equipartition: I <w_x^2> = <v_x^2>).
-    wx_scale_ = config_.pdf_bins * std::sqrt(config_.inertia) / (2.0 * config_.pdf_vmax);
+    // same temperature (equipartition: I <w_x^2> = <v_x^2>); in bins as wide (per D) as the
+    // velocities' (spins are colder than the fastest balls: the pdf has their resolution).
+    wx_bins_ = std::clamp(static_cast<int>(std::lround(config_.pdf_bins / std::sqrt(config_.inertia))),
+                          config_.pdf_bins, 65535);
+    wx_scale_ = wx_bins_ * std::sqrt(config_.inertia) / (2.0 * config_.pdf_vmax);
   }
   for (double z : config_.pdf_z) pdf_bin_.push_back(bin_of(z));
   if (config_.phase_bins > 0) {
@@ -147,8 +150,8 @@ void StatsAccumulator::accumulate(const Frame& f, Sums& sums, std::vector<uint32
       }
       if (entries && sums_ == kRoughSums) {
         // omega_x over [-w, w], w = vmax / sqrt(I).
-        const double x = std::floor(f.angular_velocities[i].x() * wx_scale_ + 0.5 * nb);
-        entries->push_back(x < 0.0 || x >= nb ? pack(kWxOverflow, p, x < 0.0 ? 0 : 1)
+        const double x = std::floor(f.angular_velocities[i].x() * wx_scale_ + 0.5 * wx_bins_);
+        entries->push_back(x < 0.0 || x >= wx_bins_ ? pack(kWxOverflow, p, x < 0.0 ? 0 : 1)
                                               : pack(kWx, p, static_cast<int>(x)));
       }
     }
@@ -252,15 +255,15 @@ void StatsAccumulator::fill_pdfs(StatsResult& out, const std::vector<int>& first
   const int rows = config_.windows + 1, npos = static_cast<int>(pdf_bin_.size()), nb = config_.pdf_bins;
   const double dv = 2.0 * config_.pdf_vmax / nb;
   // Each table's axes and zeroed counts; omega_x's axis spans [-w, w], w = vmax / sqrt(I).
-  auto shape = [&](PdfTable& p, double vmax) {
+  auto shape = [&](PdfTable& p, double vmax, int nb) {
     p.rows = rows, p.positions = npos, p.bins = nb;
     for (int k : pdf_bin_) p.z.push_back(out.z[k]);
     for (int b = 0; b < nb; ++b) p.v.push_back(-vmax + (b + 0.5) * 2.0 * vmax / nb);
     p.count.assign(static_cast<size_t>(rows) * npos * nb, 0.0);
     p.overflow.assign(static_cast<size_t>(rows) * npos * 2, 0.0);
   };
-  for (PdfTable& p : out.pdf) shape(p, config_.pdf_vmax);
-  if (rough()) shape(out.pdf_wx, config_.pdf_vmax / std::sqrt(config_.inertia));
+  for (PdfTable& p : out.pdf) shape(p, config_.pdf_vmax, nb);
+  if (rough()) shape(out.pdf_wx, config_.pdf_vmax / std::sqrt(config_.inertia), wx_bins_);
   for (int r = 0; r < rows; ++r) {
     const auto [a, b] = row_span(first, r);
     for (int s = a; s < b; ++s)
@@ -269,7 +272,7 @@ void StatsAccumulator::fill_pdfs(StatsResult& out, const std::vector<int>& first
         const int pos = (e >> 16) & 0xfff, bin = e & 0xffff;
         const size_t at = static_cast<size_t>(r) * npos + pos;
         if (c == kWx)
-          out.pdf_wx.count[at * nb + bin] += 1.0;
+          out.pdf_wx.count[at * wx_bins_ + bin] += 1.0;
         else if (c == kWxOverflow)
           out.pdf_wx.overflow[at * 2 + bin] += 1.0;
         else if (c >= kOverflow)
@@ -499,7 +502,7 @@ void StatsAccumulator::restore(const Checkpoint& c, const std::string& p) {
       const uint32_t c = x >> 28;
       const bool outside = c == kWxOverflow || (c >= kOverflow && c < kWx);
       if (entries[e] < 0 || c > (rough() ? kWxOverflow : kOverflow + 2) || ((x >> 16) & 0xfff) >= pdf_bin_.size() ||
-          static_cast<int>(x & 0xffff) >= (outside ? 2 : config_.pdf_bins))
+          static_cast<int>(x & 0xffff) >= (outside ? 2 : c == kWx ? wx_bins_ : config_.pdf_bins))
         throw std::runtime_error("checkpoint: a pdf entry is out of range");
       snapshot_pdf_[k].push_back(x);
     }

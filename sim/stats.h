@@ -81,7 +81,9 @@ struct StatsResult {
   std::vector<double> window_edges;  // windows + 1 absolute times
   std::map<std::string, Table> profiles, pairs;  // rows: the windows, then the whole run
   std::array<PdfTable, 3> pdf;                   // vz, vx, vy
-  PdfTable pdf_wx;  // rough gases: omega_x (in V_e / D as the velocities are in V_e) at pdf_z
+  // Rough gases: omega_x at pdf_z, over [-w, w] with w = pdf_vmax / sqrt(I) (the span of the
+  // velocities at equal temperature), in bins of the velocities' width.
+  PdfTable pdf_wx;
   uint64_t samples = 0;
   double convergence = 0.0;      // the convergence number of the whole run (sim/convergence.h)
   SteadyVerdict verdict;         // steady or not, and what it was judged on
@@ -145,7 +147,10 @@ class StatsAccumulator {
 
   StatsConfig config_;
   int sums_ = kSums;          // sums per bin: kSums, or kRoughSums for a rough gas
-  double wx_scale_ = 0.0;     // rough: omega_x range [-w, w] with w = pdf_vmax / sqrt(I)
+  // Rough: omega_x in wx_bins_ bins over [-w, w], w = pdf_vmax / sqrt(I) (bins of the
+  // velocities' width); wx_scale_ = wx_bins_ / 2w.
+  int wx_bins_ = 0;
+  double wx_scale_ = 0.0;
   std::vector<int> pdf_bin_;  // raw bin of each pdf position
   std::vector<double> times_;
   std::vector<uint64_t> collisions_;  // ball-ball collisions so far, at each snapshot

@@ -23,13 +23,14 @@ int position_near(const sim::PdfTable& p, double z, double bin) {
 }
 
 // One position's pdf of the whole run as a series; its legend says what lies beyond the range.
-render::Series pdf_series(const sim::PdfTable& p, int k, double ve, const std::string& name) {
+render::Series pdf_series(const sim::PdfTable& p, int k, double ve, const std::string& name,
+                          const char* unit = "V_e") {
   render::Series s;
   s.label = "z = " + name;
   const double outside = p.overflow_fraction(p.rows - 1, k);
   if (outside > 0) {
     const double vmax = p.v.back() + (p.v[1] - p.v[0]) / 2;
-    s.label += " (" + fmt("%.2g", 100 * outside) + "% beyond ±" + fmt("%.3g", vmax / ve) + " V_e)";
+    s.label += " (" + fmt("%.2g", 100 * outside) + "% beyond ±" + fmt("%.3g", vmax / ve) + " " + unit + ")";
   }
   for (int b = 0; b < p.bins; ++b) {
     s.x.push_back(p.v[b] / ve);
@@ -40,13 +41,13 @@ render::Series pdf_series(const sim::PdfTable& p, int k, double ve, const std::s
 
 // A linear pdf without its empty ends: the points beyond the last bins above a thousandth of its
 // peak are dropped, so that the axis spans the distribution, not the whole speed range.
-void trim_tails(render::Series& s) {
+void trim_tails(render::Series& s, double fraction = 1e-3) {
   double peak = 0;
   for (double y : s.y)
     if (std::isfinite(y)) peak = std::max(peak, y);
   size_t a = 0, b = s.y.size();
-  while (a < b && !(s.y[a] > 1e-3 * peak)) ++a;
-  while (b > a && !(s.y[b - 1] > 1e-3 * peak)) --b;
+  while (a < b && !(s.y[a] > fraction * peak)) ++a;
+  while (b > a && !(s.y[b - 1] > fraction * peak)) --b;
   a = a > 0 ? a - 1 : a, b = b < s.y.size() ? b + 1 : b;  // one zero either side: the curve lands
   s.x = std::vector<double>(s.x.begin() + a, s.x.begin() + b);
   s.y = std::vector<double>(s.y.begin() + a, s.y.begin() + b);
@@ -114,6 +115,55 @@ render::Panel pdf_panel(const RunData& r, int component, const std::vector<doubl
   }
   if (panel.series.empty()) panel.note = "no pdf at these z in this file";
   if (log) panel.y.lo = 1e-4;
+  return panel;
+}
+
+render::Panel spin_pdf_panel(const RunData& r, const std::vector<double>& fractions,
+                             const std::vector<std::string>& names) {
+  const sim::PdfTable& p = r.stats.pdf_wx;
+  render::Panel panel;
+  panel.title = r.title;
+  panel.x.label = "ω_x D / V_e";
+  panel.y.label = "(V_e / D) p(ω_x | z)";
+  panel.y.log = true;
+  panel.y.lo = 1e-4;
+  const double ve = speed_unit(r), bin = r.stats.z.size() > 1 ? r.stats.z[1] - r.stats.z[0] : 1.0;
+  int centre = -1;
+  for (size_t i = 0; i < fractions.size(); ++i) {
+    const int k = position_near(p, fractions[i] * r.height, bin);
+    if (k < 0) continue;
+    render::Series s = pdf_series(p, k, ve, names[i], "V_e / D");
+    s.color = kColours[i % 8];
+    trim_tails(s, 0.0);  // the range spans the fastest balls' spin: drawn where there is any
+    panel.series.push_back(std::move(s));
+    if (fractions[i] == 0.5) centre = k;
+  }
+  if (panel.series.empty()) panel.note = "no omega_x pdf at these z in this file";
+  // Symmetric about no spin, over the spins drawn.
+  double reach = 0;
+  for (const auto& s : panel.series)
+    for (double x : s.x) reach = std::max(reach, std::abs(x));
+  if (reach > 0) panel.x.lo = -reach, panel.x.hi = reach;
+  if (centre < 0 || p.rows < 1) return panel;
+  // The Gaussian of the centre's variance (its second moment less the bins' dw^2 / 12): how far
+  // the spins are from a Maxwellian.
+  const int row = p.rows - 1;
+  double m0 = 0, m2 = 0;
+  for (int b = 0; b < p.bins; ++b) m0 += p.counts(row, centre, b), m2 += p.counts(row, centre, b) * p.v[b] * p.v[b];
+  const double dw = p.v[1] - p.v[0], var = m0 > 0 ? m2 / m0 - dw * dw / 12 : 0.0;
+  if (!(var > 0)) return panel;
+  render::Series g;
+  g.label = "Gaussian, the variance at z = L/2";
+  g.color = kColours[3];
+  g.dash = kDashes[1];
+  g.width = 1.0;
+  for (int b = 0; b < p.bins; ++b) {
+    const double w = p.v[b], y = std::exp(-w * w / (2 * var)) / std::sqrt(2 * M_PI * var);
+    g.x.push_back(w / ve);
+    g.y.push_back(y * ve);
+  }
+  trim_tails(g, 1e-5);
+  panel.series.push_back(std::move(g));
   return panel;
 }
 

@@ -25,6 +25,10 @@ struct Quantity {
 // p(V | z) at the given positions (fractions of L), whole run; component 0: z, 1: x, 2: y.
 render::Panel pdf_panel(const RunData& r, int component, const std::vector<double>& fractions,
                         const std::vector<std::string>& names, bool log);
+// p(omega_x | z) of a rough gas at the given positions, whole run, log-linear, in V_e / D; with
+// the Gaussian of the variance at L/2 dashed.
+render::Panel spin_pdf_panel(const RunData& r, const std::vector<double>& fractions,
+                             const std::vector<std::string>& names);
 // The quantities along z for each of the 4 windows: colour by quantity, line style by window,
 // each with its window's error band. scale: divides the values (V_e^2 for T and P).
 render::Panel window_panel(const RunData& r, const std::vector<Quantity>& quantities, const std::string& ylabel,

@@ -85,6 +85,27 @@ render::Figure make_figure(const std::string& name, const std::vector<RunData>& 
     for (int row = 0; row < 3; ++row)
       for (const RunData& run : runs) f.panels.push_back(zrow_panel(run, row, true));
     f.legend = zrow_legend(true);
+  } else if (name == "rotation" || name == "pdf_wx") {
+    if (!r.stats.profiles.count("T_rot"))
+      throw std::runtime_error(r.path + ": figure " + name +
+                               " draws a rough gas's spins, and this file is of a smooth gas "
+                               "(gas.beta = -1)");
+    if (name == "pdf_wx") {
+      f.panels.push_back(spin_pdf_panel(r, kFig3, kFig3Names));
+    } else {
+      // T_tr and T_rot, and their ratio R, along z in each window; the axes and the split by the
+      // sign of vz over the whole run.
+      f.rows = 3;
+      f.panels.push_back(window_panel(r, {{"T_tr", "T_{tr}", 3}, {"T_rot", "T_{rot}", 0}}, "T / m V_e^{2}", v2));
+      f.panels.push_back(window_panel(r, {{"R", "R", 5}}, "R = T_{rot} / T_{tr}", 1.0));
+      f.panels.push_back(profile_panel(r,
+                                       {{"Trot_x", "T_{rot,x}", 2},
+                                        {"Trot_y", "T_{rot,y}", 7},
+                                        {"Trot_z", "T_{rot,z}", 6},
+                                        {"T_rot_plus", "T_{rot,+}", 0},
+                                        {"T_rot_minus", "T_{rot,−}", 1}},
+                                       "T_{rot} / m V_e^{2}", v2));
+    }
   } else if (name == "profiles") {
     // One run's N, N+-, T+-, P+- along z over the whole run, stacked.
     f.rows = 3;
@@ -199,6 +220,9 @@ RunData read_run_data(const std::string& path) {
   const double e = h5::read_double_attribute(params.id(), "gas.e");
   r.height = r.stats.z.empty() ? 60.0 : r.stats.z.back() + r.stats.z.front();  // bins are symmetric
   r.title = paper_drive_name(r.drive) + ", N = " + std::to_string(n) + ", e = " + fmt("%g", e);
+  // A rough gas's title names its tangential restitution.
+  if (h5::has_attribute(params.id(), "gas.beta"))
+    r.title += ", β = " + fmt("%g", h5::read_double_attribute(params.id(), "gas.beta"));
   return r;
 }
 

@@ -7,10 +7,12 @@
 
 namespace app {
 
-// fig3a, fig3b, fig3c, fig4a, fig4b, fig4c, fig5, fig6, profiles.
+// fig3a, fig3b, fig3c, fig4a, fig4b, fig4c, fig5, fig6, profiles, rotation, pdf_wx.
 const std::vector<std::string>& figure_names();
 // How many runs (data files) the figure takes: 2 for the comparisons fig5 and fig6, else 1.
 int figure_inputs(const std::string& name);
+// Whether the figure draws a rough gas's spins (rotation, pdf_wx): smooth runs have none.
+bool figure_needs_rough(const std::string& name);
 // Animated over the drive phase (MP4 only): phase_pdf_vz, phase_profiles.
 const std::vector<std::string>& animated_figure_names();
 

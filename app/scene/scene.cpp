@@ -420,7 +420,7 @@ void read_figure_style(Section& p, const std::string& format, FigureStyle& out) 
   out.title = p.boolean("title", true);
 }
 
-void read_plot(Section& p, PlotSpec& out, size_t cells) {
+void read_plot(Section& p, PlotSpec& out, size_t cells, bool rough) {
   out.figure = p.choice("figure", "fig4a", figure_names());
   out.format = p.choice("format", "png", {"png", "pdf", "svg"});
   out.name = p.string("name", out.figure);
@@ -428,6 +428,9 @@ void read_plot(Section& p, PlotSpec& out, size_t cells) {
     p.fail("name", "use letters, digits, '.', '_' and '-' only");
   if (figure_inputs(out.figure) == 2 && cells != 2)
     p.fail("figure", "compares two runs: the scene needs two [[cell]]s");
+  if (figure_needs_rough(out.figure) && !rough)
+    p.fail("figure", "draws the spins of a rough gas: every cell needs gas.beta (or beta_wall, "
+                     "beta_side) above -1");
   read_figure_style(p, out.format, out.style);
 }
 Scene read_scene(const toml::table& root, const std::string& file,
@@ -458,7 +461,8 @@ Scene read_scene(const toml::table& root, const std::string& file,
   }
   for (Section* p : top.tables("plot")) {
     s.plots.emplace_back();
-    read_plot(*p, s.plots.back(), s.cells.size());
+    read_plot(*p, s.plots.back(), s.cells.size(),
+              std::all_of(s.cells.begin(), s.cells.end(), [](const CellScene& c) { return c.gas.rough.any(); }));
   }
   Section& data = top.table("data");
   // A scene that makes pictures keeps no trajectory unless it asks: movies and images are what

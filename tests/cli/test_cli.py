@@ -87,7 +87,7 @@ class Cli(unittest.TestCase):
             "movie": ["movie.h5", "movie.mp4"],
             "talk": ["talk.h5", "talk.mp4"],
             "dense": ["dense.h5", "profiles.pdf", "fig4c.pdf"],
-            "rough": ["rough.h5", "fig4a.png", "fig4c.png"],
+            "rough": ["rough.h5", "fig4a.png", "fig4c.png", "rotation.png", "pdf_wx.png"],
         }
         shipped = sorted(glob.glob(os.path.join(SOURCE, "scenes/*.toml")))
         self.assertEqual(sorted(os.path.basename(p)[:-5] for p in shipped), sorted(list(expected) + ["paper-study"]))

@@ -322,8 +322,12 @@ class RoughSpheres(unittest.TestCase):
                 np.testing.assert_allclose(st["R"][()], st["T_rot"][()] / st["T_tr"][()], rtol=1e-12)
                 self.assertGreater(np.nanmax(st["T_rot"][()]), 0.0)
                 wx = st["pdf_wx"]
-                self.assertEqual(wx["value"].shape, st["pdf_vx"]["value"].shape)
-                dw = wx["v"][1] - wx["v"][0]
+                self.assertEqual(wx["value"].shape[:2], st["pdf_vx"]["value"].shape[:2])
+                # Over the velocities' span at equal temperature, in bins as wide as theirs.
+                dv, dw = st["pdf_vx"]["v"][1] - st["pdf_vx"]["v"][0], wx["v"][1] - wx["v"][0]
+                inertia = 0.4 / 4
+                self.assertAlmostEqual(wx["v"][-1] + dw / 2, (st["pdf_vx"]["v"][-1] + dv / 2) / inertia ** 0.5)
+                self.assertLess(abs(dw / dv - 1), 0.01)
                 total = wx["count"][()].sum(axis=2) + wx["overflow"][()].sum(axis=2)
                 np.testing.assert_allclose(wx["value"][()].sum(axis=2) * dw,
                                            wx["count"][()].sum(axis=2) / total, rtol=1e-12)
@@ -338,7 +342,9 @@ class RoughSpheres(unittest.TestCase):
                                   ("[gas]\nbeta = 1.5\n", "beta = 1.5"),
                                   ("[gas]\nbeta = 0.5\nbeta_wall = 0.3\n[drive]\nlaw = \"thermal\"\n",
                                    "re-emit the spin at their temperature"),
-                                  ("[gas]\nbeta = 0.5\ninertia_q = 0\n", "inertia_q")]:
+                                  ("[gas]\nbeta = 0.5\ninertia_q = 0\n", "inertia_q"),
+                                  ("[[plot]]\nfigure = \"rotation\"\n", "draws the spins of a rough gas"),
+                                  ("[[plot]]\nfigure = \"pdf_wx\"\n", "draws the spins of a rough gas")]:
                 with open(scene, "w") as f:
                     f.write(body)
                 r = subprocess.run([VIBROBOX, "check", scene], capture_output=True, text=True)

@@ -215,13 +215,16 @@ TEST(Stats, RoughGasAddsRotationalTemperaturesTheirSplitAndTheOmegaPdf) {
   EXPECT_TRUE(std::isnan(at("T_rot_plus", 1)) == false);   // C moves up
   EXPECT_TRUE(std::isnan(at("T_rot_minus", 1)));            // and none down
   EXPECT_DOUBLE_EQ(r.pairs.at("T_rot").at(2, 0), 0.1 * (15.0 + 4.0) / 9);
-  // omega_x's pdf: 4 bins over [-6.32, 6.32); A and B at 1 and 0 in bin 2, D below the range.
+  // omega_x's pdf over [-6.32, 6.32) in bins as wide as the velocities' (1): 13 of 0.973; A at
+  // omega_x = 1 in bin 7, B at 0 in bin 6, D below the range.
   const sim::PdfTable& p = r.pdf_wx;
   ASSERT_EQ(p.positions, 2);
-  const double dw = 2 * 2.0 / std::sqrt(0.1) / 4;
-  EXPECT_NEAR(p.v[0], -1.5 * dw, 1e-12);
-  EXPECT_DOUBLE_EQ(p.counts(2, 0, 2), 8.0);
-  EXPECT_NEAR(p.at(2, 0, 2), 1.0 / dw, 1e-12);
+  ASSERT_EQ(p.bins, 13);
+  const double dw = 2 * 2.0 / std::sqrt(0.1) / 13;
+  EXPECT_NEAR(p.v[0], -6 * dw, 1e-12);
+  EXPECT_DOUBLE_EQ(p.counts(2, 0, 7), 4.0);
+  EXPECT_DOUBLE_EQ(p.counts(2, 0, 6), 4.0);
+  EXPECT_NEAR(p.at(2, 0, 7), 0.5 / dw, 1e-12);
   EXPECT_DOUBLE_EQ(p.outside(2, 1, 0), 4.0);
   // Through a checkpoint, the same; a smooth gas's accumulator has none of it.
   sim::Checkpoint saved;

@@ -24,16 +24,21 @@ namespace {
 const std::vector<double> kFig4 = {1.0 / 30, 1.0 / 10, 1.0 / 6, 7.0 / 30, 3.0 / 10, 11.0 / 30, 13.0 / 30, 0.5};
 
 // ST Sym, N = 1200, e = 0.8: the paper's case, short, with pdfs at the Fig. 4a positions.
-app::RunData make_run(bool pdfs) {
+app::RunData make_run(bool pdfs, bool rough = false) {
   sim::GasParams gas;
   gas.seed = 3;
   gas.e = 0.8;
+  if (rough) gas.rough.beta = 0.5;
   sim::DriveParams drive;
   sim::Kernel k(gas, sim::make_wall_law(drive, 60.0));
   k.run({24000});
   sim::StatsConfig c;
   if (pdfs)
     for (double f : kFig4) c.pdf_z.push_back(f * 60.0);
+  if (rough) {
+    c.inertia = gas.rough.inertia();
+    for (double f : {0.1, 0.3, 0.7, 0.9}) c.pdf_z.push_back(f * 60.0);  // fig3's, for pdf_wx
+  }
   sim::StatsAccumulator acc(c);
   k.subscribe(sim::SamplingRule::collisions(120), [&](const sim::Frame& f) { acc.add(f); });
   k.run({60000});
@@ -47,6 +52,12 @@ app::RunData make_run(bool pdfs) {
 
 const app::RunData& paper_run() {
   static const app::RunData r = make_run(true);
+  return r;
+}
+
+// The same case with rough balls (beta = 0.5, solid spheres).
+const app::RunData& rough_run() {
+  static const app::RunData r = make_run(true, true);
   return r;
 }
 
@@ -201,8 +212,8 @@ namespace {
 // Every figure at every style: a legend inside a panel crosses none of its curves (outside the
 // plot area it cannot); the page is the style's; the axes say their units.
 TEST(Figures, LegendsCoverNoCurveAtEveryStyle) {
-  const app::RunData& r = paper_run();
   for (const auto& name : app::figure_names()) {
+    const app::RunData& r = app::figure_needs_rough(name) ? rough_run() : paper_run();
     const std::vector<app::RunData> runs(app::figure_inputs(name), r);
     for (const auto preset : {app::FigurePreset::Column, app::FigurePreset::Page, app::FigurePreset::Slide}) {
       const render::Figure f = app::make_figure(name, runs, app::style_of(preset));
@@ -215,6 +226,7 @@ TEST(Figures, LegendsCoverNoCurveAtEveryStyle) {
       }
     }
   }
+  const app::RunData& r = paper_run();
   const double widths[] = {3.4 * 72, 7.0 * 72, 10.0 * 72};
   int k = 0;
   for (const auto preset : {app::FigurePreset::Column, app::FigurePreset::Page, app::FigurePreset::Slide})
@@ -279,6 +291,81 @@ TEST(Figures, ProfilesHaveUnitsAndErrorBandsAndFig6ItsFourWindows) {
     if (std::isfinite(slow_t.series[0].y[c])) {
       EXPECT_DOUBLE_EQ(fast_t.series[0].y[c], slow_t.series[0].y[c] / 4);
     }
+}
+
+}  // namespace
+
+namespace {
+
+TEST(Figures, RotationDrawsTtrTrotAndTheirRatioInEachWindowAndTheAxesOverTheRun) {
+  const app::RunData& r = rough_run();
+  const double v2 = r.meta.v_e * r.meta.v_e;
+  const render::Figure f = app::make_figure("rotation", {r});
+  ASSERT_EQ(f.panels.size(), 3u);
+  // Panel 1: T_tr, then T_rot, 4 windows each, in m V_e^2; panel 2: R, unscaled; panel 3: the
+  // axes and the split, whole run.
+  ASSERT_EQ(f.panels[0].series.size(), 8u);
+  ASSERT_EQ(f.panels[1].series.size(), 4u);
+  ASSERT_EQ(f.panels[2].series.size(), 5u);
+  const char* first[] = {"T_tr", "T_rot"};
+  for (int q = 0; q < 2; ++q)
+    for (int w = 0; w < 4; ++w) {
+      const render::Series& s = f.panels[0].series[q * 4 + w];
+      const sim::Table& t = r.stats.pairs.at(first[q]);
+      for (int c = 0; c < t.cols; ++c)
+        if (std::isfinite(t.at(w, c))) EXPECT_DOUBLE_EQ(s.y[c], t.at(w, c) / v2) << first[q] << " " << w << " " << c;
+    }
+  const sim::Table& R = r.stats.pairs.at("R");
+  for (int w = 0; w < 4; ++w)
+    for (int c = 0; c < R.cols; ++c)
+      if (std::isfinite(R.at(w, c))) EXPECT_DOUBLE_EQ(f.panels[1].series[w].y[c], R.at(w, c));
+  const char* last[] = {"Trot_x", "Trot_y", "Trot_z", "T_rot_plus", "T_rot_minus"};
+  for (int q = 0; q < 5; ++q) {
+    const sim::Table& t = r.stats.pairs.at(last[q]);
+    const int c = t.cols / 2;
+    EXPECT_DOUBLE_EQ(f.panels[2].series[q].y[c], t.at(t.rows - 1, c) / v2) << last[q];
+  }
+  // A driven rough gas spins less than it moves (smooth walls feed translation only): R < 1.
+  for (int c = 0; c < R.cols; ++c)
+    if (std::isfinite(R.at(4, c))) EXPECT_LT(R.at(4, c), 1.0) << c;
+  // A smooth gas's file is refused, by name.
+  try {
+    app::make_figure("rotation", {paper_run()});
+    ADD_FAILURE() << "a smooth run drew the rotation figure";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("smooth gas"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(app::make_figure("pdf_wx", {paper_run()}), std::runtime_error);
+}
+
+TEST(Figures, PdfWxDrawsTheSpinPdfsAtFig3sPositionsAndTheCentresGaussian) {
+  const app::RunData& r = rough_run();
+  const render::Figure f = app::make_figure("pdf_wx", {r});
+  const render::Panel& panel = f.panels.at(0);
+  ASSERT_EQ(panel.series.size(), 6u);  // L/10, 3L/10, L/2, 7L/10, 9L/10 and the Gaussian
+  EXPECT_TRUE(panel.y.log);
+  EXPECT_NE(panel.x.label.find("ω_x"), std::string::npos);
+  const sim::PdfTable& p = r.stats.pdf_wx;
+  const double ve = r.meta.v_e;
+  // L/2 is position 7 (kFig4's last): its curve is the table's row of the whole run, in V_e / D.
+  const render::Series& centre = panel.series[2];
+  int matched = 0;
+  for (size_t i = 0; i < centre.x.size(); ++i)
+    for (int b = 0; b < p.bins; ++b)
+      if (std::abs(p.v[b] / ve - centre.x[i]) < 1e-12) {
+        EXPECT_DOUBLE_EQ(centre.y[i], p.at(p.rows - 1, 7, b) * ve);
+        ++matched;
+      }
+  EXPECT_EQ(matched, static_cast<int>(centre.x.size()));
+  // The Gaussian's peak: 1 / sqrt(2 pi var), var = <w_x^2> at L/2 = Trot_x / I there, to the
+  // statistics of a short run (5%).
+  const render::Series& g = panel.series.back();
+  double peak = 0;
+  for (double y : g.y) peak = std::max(peak, y);
+  const int bin = static_cast<int>(r.stats.z.size()) / 2;
+  const double var = r.stats.profiles.at("Trot_x").at(4, bin) / 0.1;
+  EXPECT_NEAR(peak / ve, 1.0 / std::sqrt(2 * M_PI * var), 0.05 / std::sqrt(2 * M_PI * var));
+  EXPECT_DOUBLE_EQ(*panel.x.lo, -*panel.x.hi);
 }
 
 }  // namespace

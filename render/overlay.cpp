@@ -134,7 +134,8 @@ void legend(cairo_t* cr, const Picture& p, const LegendBox& box) {
   cairo_pattern_t* grad = cairo_pattern_create_linear(x0, 0, x0 + w, 0);
   for (int k = 0; k <= 16; ++k) {
     const double t = k / 16.0;
-    const Rgb c = s.color_by == ColorBy::Vz ? diverging(2 * t - 1) : sequential(t);
+    const bool signed_map = s.color_by == ColorBy::Vz || s.color_by == ColorBy::SpinX;
+    const Rgb c = signed_map ? diverging(2 * t - 1) : sequential(t);
     cairo_pattern_add_color_stop_rgb(grad, t, c[0], c[1], c[2]);
   }
   cairo_rectangle(cr, x0, y0, w, h);
@@ -146,7 +147,7 @@ void legend(cairo_t* cr, const Picture& p, const LegendBox& box) {
   cairo_stroke(cr);
   set_font(cr, band * 0.2, false);
   char buf[32];
-  const double lo = s.color_by == ColorBy::Vz ? -s.color_range : 0.0;
+  const double lo = s.color_by == ColorBy::Vz || s.color_by == ColorBy::SpinX ? -s.color_range : 0.0;
   for (int k = 0; k <= 4; ++k) {
     const double x = x0 + w * k / 4;
     std::snprintf(buf, sizeof buf, "%g", lo + (s.color_range - lo) * k / 4);

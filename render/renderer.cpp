@@ -37,11 +37,17 @@ void set_camera(const GlFunctions& gl, GLuint program, const Camera& cam) {
   gl.UniformMatrix4fv(uniform(gl, program, "projection"), 1, GL_FALSE, projection.data());
 }
 
-Rgb ball_color(const Style& style, const Eigen::Vector3d& v) {
+// A ball's colour from its velocity v and, for the spin maps, its angular velocity w.
+Rgb ball_color(const Style& style, const Eigen::Vector3d& v, const Eigen::Vector3d* w) {
   if (style.color_by == ColorBy::Vz) return diverging(v.z() / style.color_range);
   if (style.color_by == ColorBy::Speed) return sequential(v.norm() / style.color_range);
+  if (style.color_by == ColorBy::Spin && w) return sequential(w->norm() / style.color_range);
+  if (style.color_by == ColorBy::SpinX && w) return diverging(w->x() / style.color_range);
   return style.uniform;
 }
+
+// Floats per ball in the instance buffer: centre, colour, orientation (x, y, z, w).
+constexpr int kInstanceFloats = 10;
 
 // The 12 edges of the cell where it is now.
 void cell_edges(const CellView& c, std::vector<float>& out) {
@@ -64,7 +70,7 @@ Renderer::Renderer(GlContext& context) : context_(context), gpu_(std::make_uniqu
   const GlFunctions& gl = context_.gl();
   gpu_->sphere = build_program(gl, shaders::sphere_vert, shaders::sphere_frag, "sphere");
   gpu_->line = build_program(gl, shaders::line_vert, shaders::line_frag, "line");
-  // The impostor quad, then one (centre, colour) record per ball.
+  // The impostor quad, then one (centre, colour, orientation) record per ball.
   const float quad[] = {-1, -1, 1, -1, -1, 1, 1, 1};
   gl.GenVertexArrays(1, &gpu_->sphere_vao);
   gl.BindVertexArray(gpu_->sphere_vao);
@@ -75,10 +81,10 @@ Renderer::Renderer(GlContext& context) : context_(context), gpu_(std::make_uniqu
   gl.VertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 0, nullptr);
   gl.GenBuffers(1, &gpu_->instances);
   gl.BindBuffer(GL_ARRAY_BUFFER, gpu_->instances);
-  for (GLuint a : {1u, 2u}) {
+  for (GLuint a : {1u, 2u, 3u}) {
     gl.EnableVertexAttribArray(a);
-    gl.VertexAttribPointer(a, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float),
-                           reinterpret_cast<void*>(a == 1 ? 0 : 3 * sizeof(float)));
+    gl.VertexAttribPointer(a, a == 3 ? 4 : 3, GL_FLOAT, GL_FALSE, kInstanceFloats * sizeof(float),
+                           reinterpret_cast<void*>((a - 1) * 3 * sizeof(float)));
     gl.VertexAttribDivisor(a, 1);
   }
   gl.GenVertexArrays(1, &gpu_->line_vao);
@@ -164,18 +170,24 @@ void Renderer::draw_cell(const Picture& p, int i) {
       return g.depth_key[a] < g.depth_key[b] || (g.depth_key[a] == g.depth_key[b] && a < b);
     });
   }
-  g.instance_data.resize(6 * n);
+  g.instance_data.resize(kInstanceFloats * n);
+  const bool marked = p.style.marking && c.orientations.size() == n;
   for (size_t m = 0; m < n; ++m) {
     const size_t k = g.order[m];
-    const Rgb col = k < c.velocities.size() ? ball_color(p.style, c.velocities[k]) : p.style.uniform;
-    float* d = &g.instance_data[6 * m];
+    const Eigen::Vector3d* w = k < c.angular_velocities.size() ? &c.angular_velocities[k] : nullptr;
+    const Rgb col = k < c.velocities.size() ? ball_color(p.style, c.velocities[k], w) : p.style.uniform;
+    float* d = &g.instance_data[kInstanceFloats * m];
     for (int a = 0; a < 3; ++a) d[a] = static_cast<float>(c.positions[k][a]), d[3 + a] = col[a];
+    const Eigen::Quaterniond q = marked ? c.orientations[k] : Eigen::Quaterniond::Identity();
+    d[6] = static_cast<float>(q.x()), d[7] = static_cast<float>(q.y());
+    d[8] = static_cast<float>(q.z()), d[9] = static_cast<float>(q.w());
   }
   gl.UseProgram(g.sphere);
   set_camera(gl, g.sphere, cam);
   gl.Uniform1f(uniform(gl, g.sphere, "radius"), kRadius);
   gl.Uniform1i(uniform(gl, g.sphere, "ortho"), cam.ortho ? 1 : 0);
   gl.Uniform1i(uniform(gl, g.sphere, "lighting"), p.style.lighting ? 1 : 0);
+  gl.Uniform1i(uniform(gl, g.sphere, "marking"), marked ? 1 : 0);
   gl.Uniform1f(uniform(gl, g.sphere, "pixel_size"), static_cast<float>(cam.pixel_size));
   gl.BindVertexArray(g.sphere_vao);
   gl.BindBuffer(GL_ARRAY_BUFFER, g.instances);

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <memory>
 #include <span>
 #include <string>
@@ -24,12 +25,17 @@ struct CellView {
   double wall_speed = 0.0;   // sign gives the arrow
   double reach = 0.0;        // the drive amplitude: the view frames [-reach, Lz + reach]
   std::span<const Eigen::Vector3d> positions, velocities;
+  // Rough gases: each ball's angular velocity (colour by spin) and orientation (a unit
+  // quaternion, body to world: the marking painted on the ball turns with it). Empty: none.
+  std::span<const Eigen::Vector3d> angular_velocities;
+  std::span<const Eigen::Quaterniond> orientations;
   std::string label;    // drawn above the cell
   std::string caption;  // under the label (law, e, phase) in a picture of several cells
 };
 
-// What a ball's colour says: its V_z (diverging map), its speed (sequential), or nothing.
-enum class ColorBy { Vz, Speed, Uniform };
+// What a ball's colour says: its V_z (diverging map), its speed (sequential), its spin |w|
+// (sequential) or w_x (diverging; rough gases), or nothing.
+enum class ColorBy { Vz, Speed, Uniform, Spin, SpinX };
 
 struct Style {
   ColorBy color_by = ColorBy::Vz;
@@ -39,6 +45,9 @@ struct Style {
   bool lighting = true;
   bool labels = true;   // cell labels and motion arrows
   bool legend = true;   // colour legend (not for "uniform")
+  // Balls with an orientation carry a marking that turns with them: a dark band on the body's
+  // equator (z = 0) with a light dot at its +x, and a light dot at its +z pole.
+  bool marking = true;
   std::string legend_title = "V_z / V_e";
 };
 

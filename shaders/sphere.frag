@@ -6,15 +6,33 @@
 in vec3 v_point;
 flat in vec3 v_center;
 flat in vec3 v_color;
+flat in mat3 v_body;
 
 uniform mat4 projection;
 uniform float radius;
 uniform int ortho;
 uniform int lighting;
+uniform int marking;       // 1: paint the band and dots of the ball's body frame
 uniform float pixel_size;  // view units per pixel (ortho), or per pixel per unit depth
 
 layout(depth_greater) out float gl_FragDepth;
 out vec4 frag_color;
+
+// How much of a fragment lies inside the region f > 0 (f smooth), antialiased over a pixel.
+float inside(float f) { return clamp(0.5 + f / max(fwidth(f), 1e-6), 0.0, 1.0); }
+
+// The marking on a ball of colour c at body-frame normal b, in an ink that stands out of c (dark
+// on light balls, light on dark ones): a band on the equator |b.z| < 0.16 with a dot of the
+// other shade on it at +x, and a dot at the +z pole, so that a turn about any axis shows.
+vec3 marked(vec3 c, vec3 b) {
+  bool light_ball = dot(c, vec3(0.30, 0.59, 0.11)) > 0.42;
+  vec3 ink = light_ball ? 0.22 * c : mix(c, vec3(1.0), 0.85);
+  vec3 other = light_ball ? vec3(0.97) : 0.15 * c;
+  c = mix(c, ink, inside(0.16 - abs(b.z)));
+  c = mix(c, ink, inside(b.z - 0.93));
+  c = mix(c, other, inside(b.x - 0.96));
+  return c;
+}
 
 void main() {
   vec3 o = ortho == 1 ? vec3(v_point.xy, 0.0) : vec3(0.0);
@@ -33,12 +51,14 @@ void main() {
   vec4 clip = projection * vec4(hit, 1.0);
   gl_FragDepth = 0.5 * (clip.z / clip.w) + 0.5;
   vec3 c = v_color;
+  if (marking == 1) c = marked(c, transpose(v_body) * n);
+  vec3 base = c;
   if (lighting == 1) {
     vec3 l = normalize(vec3(-0.45, 0.55, 0.70));
     vec3 h = normalize(l - d);
     float diffuse = max(dot(n, l), 0.0);
     float specular = pow(max(dot(n, h), 0.0), 48.0);
-    c = v_color * (0.32 + 0.68 * diffuse) + vec3(0.28 * specular);
+    c = base * (0.32 + 0.68 * diffuse) + vec3(0.28 * specular);
   }
   frag_color = vec4(c, coverage);
 }

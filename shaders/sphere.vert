@@ -1,9 +1,10 @@
 #version 330 core
 // Ray-cast sphere impostor: one quad per ball, tangent to the sphere on the side facing the eye
 // and one radius wide, so it covers the silhouette and every hit lies behind it.
-layout(location = 0) in vec2 corner;   // (-1,-1) .. (1,1)
-layout(location = 1) in vec3 center;   // world
+layout(location = 0) in vec2 corner;       // (-1,-1) .. (1,1)
+layout(location = 1) in vec3 center;       // world
 layout(location = 2) in vec3 color;
+layout(location = 3) in vec4 orientation;  // unit quaternion (x, y, z, w), body to world
 
 uniform mat4 view;
 uniform mat4 projection;
@@ -13,6 +14,15 @@ uniform int ortho;
 out vec3 v_point;    // view-space point on the quad
 flat out vec3 v_center;
 flat out vec3 v_color;
+flat out mat3 v_body;  // body to view: the marking's frame
+
+// The rotation matrix of a unit quaternion (columns: the body axes in world coordinates).
+mat3 rotation(vec4 q) {
+  float x = q.x, y = q.y, z = q.z, w = q.w;
+  return mat3(1.0 - 2.0 * (y * y + z * z), 2.0 * (x * y + w * z), 2.0 * (x * z - w * y),
+              2.0 * (x * y - w * z), 1.0 - 2.0 * (x * x + z * z), 2.0 * (y * z + w * x),
+              2.0 * (x * z + w * y), 2.0 * (y * z - w * x), 1.0 - 2.0 * (x * x + y * y));
+}
 
 void main() {
   vec3 c = (view * vec4(center, 1.0)).xyz;
@@ -25,5 +35,6 @@ void main() {
   v_point = p;
   v_center = c;
   v_color = color;
+  v_body = mat3(view) * rotation(orientation);
   gl_Position = projection * vec4(p, 1.0);
 }

@@ -53,6 +53,8 @@ ImageJobs::ImageJobs(const Scene& scene, const std::vector<sim::Kernel*>& kernel
                                 c->direction = state.direction;
                                 c->r.assign(f.positions.begin(), f.positions.end());
                                 c->v.assign(f.velocities.begin(), f.velocities.end());
+                                c->w.assign(f.angular_velocities.begin(), f.angular_velocities.end());
+                                c->q.assign(f.orientations.begin(), f.orientations.end());
                               });
       }
       jobs_.push_back(std::move(job));
@@ -70,6 +72,11 @@ void ImageJobs::save(sim::Checkpoint& c, size_t cell) const {
     c.put(p + "state", std::vector<double>{k.time, k.phase, k.offset, k.direction});
     c.put(p + "r", std::span<const double>(k.r.empty() ? nullptr : k.r[0].data(), 3 * k.r.size()));
     c.put(p + "v", std::span<const double>(k.v.empty() ? nullptr : k.v[0].data(), 3 * k.v.size()));
+    if (!scene_.cells[cell].gas.rough.any()) continue;  // a smooth gas's checkpoint as it was
+    c.put(p + "w", std::span<const double>(k.w.empty() ? nullptr : k.w[0].data(), 3 * k.w.size()));
+    std::vector<double> q;
+    for (const auto& o : k.q) q.insert(q.end(), {o.w(), o.x(), o.y(), o.z()});
+    c.put(p + "q", q);
   }
 }
 
@@ -87,6 +94,17 @@ void ImageJobs::restore(const sim::Checkpoint& c, size_t cell) {
     for (size_t i = 0; i < n / 3; ++i) {
       k.r[i] = sim::Vec3(r[3 * i], r[3 * i + 1], r[3 * i + 2]);
       k.v[i] = sim::Vec3(v[3 * i], v[3 * i + 1], v[3 * i + 2]);
+    }
+    k.w.clear(), k.q.clear();
+    if (!scene_.cells[cell].gas.rough.any()) continue;
+    const auto& w = c.reals(p + "w", n);
+    const auto& q = c.reals(p + "q", n / 3 * 4);
+    for (size_t i = 0; i < n / 3; ++i) {
+      k.w.emplace_back(w[3 * i], w[3 * i + 1], w[3 * i + 2]);
+      const Eigen::Quaterniond o(q[4 * i], q[4 * i + 1], q[4 * i + 2], q[4 * i + 3]);
+      if (!std::isfinite(o.norm()) || std::abs(o.norm() - 1.0) > 1e-6)
+        throw std::runtime_error("checkpoint: an image's orientation is not a unit quaternion");
+      k.q.push_back(o);
     }
   }
 }
@@ -113,7 +131,7 @@ bool ImageJobs::finish(const std::vector<sim::Kernel*>& kernels, bool quiet, con
     for (size_t i = 0; i < kernels.size(); ++i) {
       const Capture& c = job->cells[i];
       if (!c.taken) throw std::runtime_error("image " + spec.name + ": no frame at t = " + fmt("%g", job->time));
-      cells.push_back({c.r, c.v, c.time, c.phase, c.offset, c.direction});
+      cells.push_back({c.r, c.v, c.time, c.phase, c.offset, c.direction, c.w, c.q});
     }
     const render::Picture p = picture_of(scene_, spec, kernels, cells, job->moment);
     // The moment drawn, per cell: absolute time, drive phase, lab z of the lower wall.

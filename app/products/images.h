@@ -34,6 +34,8 @@ class ImageJobs {
     bool taken = false;
     double time = 0, phase = 0, offset = 0, direction = 0;
     std::vector<sim::Vec3> r, v;
+    std::vector<sim::Vec3> w;                // rough gases: angular velocities
+    std::vector<Eigen::Quaterniond> q;       // and orientations
   };
   struct Job {
     const ImageSpec* spec;

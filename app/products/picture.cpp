@@ -11,6 +11,7 @@ CellState state_of(const sim::Frame& f, const sim::WallLaw& law) {
   CellState c;
   c.r = f.positions, c.v = f.velocities;
   c.time = f.time, c.phase = f.phase, c.offset = f.wall_offset;
+  c.w = f.angular_velocities, c.q = f.orientations;
   // The drive's phase is that of the absolute time: look a little ahead along it.
   const double T = law.period();
   const double local = f.time - std::floor(f.time / T) * T;
@@ -29,7 +30,12 @@ render::Picture picture_of(const Scene& scene, const ImageSpec& look,
   p.style.lighting = look.lighting;
   p.style.labels = look.labels;
   p.style.legend = look.legend;
-  p.style.legend_title = look.color == render::ColorBy::Vz ? "V_z" : "|V|";
+  const render::ColorBy by = look.color;
+  p.style.legend_title = by == render::ColorBy::Vz      ? "V_z"
+                         : by == render::ColorBy::Spin  ? "|ω| D"
+                         : by == render::ColorBy::SpinX ? "ω_x D"
+                                                        : "|V|";
+  p.style.marking = look.marking.value_or(false);
   for (size_t i = 0; i < cells.size(); ++i) {
     const CellState& c = cells[i];
     render::CellView v;
@@ -39,6 +45,8 @@ render::Picture picture_of(const Scene& scene, const ImageSpec& look,
     v.reach = kernels[i]->law().reach();
     v.positions = c.r;
     v.velocities = c.v;
+    v.angular_velocities = c.w;
+    v.orientations = c.q;
     v.label = scene.cells[i].label;
     // Several cells: each says its own drive and phase above it.
     if (look.overlay && cells.size() > 1)

@@ -17,6 +17,9 @@ struct CellState {
   std::span<const sim::Vec3> r, v;
   double time = 0, phase = 0, offset = 0;
   double direction = 0;  // where the cell is about to move: > 0 up
+  // Rough gases: angular velocities and orientations (empty for smooth ones).
+  std::span<const sim::Vec3> w;
+  std::span<const Eigen::Quaterniond> q;
 };
 
 CellState state_of(const sim::Frame& f, const sim::WallLaw& law);

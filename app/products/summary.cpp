@@ -17,6 +17,39 @@ std::string fmt(double x) {
   return buf;
 }
 
+// A rough gas's line under a bin's: T_rot, its split, T_tr and R; and the axes for the whole run.
+void print_rotation(const sim::StatsResult& r, int w, int c, bool whole, std::ostream& out) {
+  const auto& p = r.profiles;
+  auto at = [&](const char* name) { return fmt(p.at(name).at(w, c)); };
+  char line[256];
+  std::snprintf(line, sizeof line, "  %-10s           T_rot %s  T_rot+ %s  T_rot- %s  T_tr %s  R %s\n", "",
+                at("T_rot").c_str(), at("T_rot_plus").c_str(), at("T_rot_minus").c_str(), at("T_tr").c_str(),
+                at("R").c_str());
+  out << line;
+  if (!whole) return;
+  std::snprintf(line, sizeof line, "  %-10s           Trot_x %s  Trot_y %s  Trot_z %s\n", "", at("Trot_x").c_str(),
+                at("Trot_y").c_str(), at("Trot_z").c_str());
+  out << line;
+}
+
+// The verdict the file holds (the same one the run's log and a sweep's manifest give).
+void print_verdict(const sim::StatsResult& r, int windows, std::ostream& out) {
+  char line[512];
+  if (!r.verdict_known) {
+    std::snprintf(line, sizeof line,
+                  "convergence: %.3g (last two windows only: a file of an older vibrobox)\n"
+                  "steady: unknown (the file holds no verdict; run it again to get one)\n",
+                  r.convergence);
+    out << line;
+  } else {
+    std::snprintf(line, sizeof line,
+                  "convergence: %.3g (the largest, over n, T+ and T-, of the RMS over bins of the "
+                  "%d windows' scatter and trend against their errors)\n",
+                  r.convergence, windows);
+    out << line << sim::describe(r.verdict, r.criteria) << "\n";
+  }
+}
+
 }  // namespace
 
 std::string pdf_overflow_line(const sim::StatsResult& r) {
@@ -83,39 +116,14 @@ void print_stats_summary(const std::string& path, std::ostream& out) {
                     r.z[c], fmt(np.at(w, c)).c_str(), fmt(nm.at(w, c)).c_str(),
                     fmt(tp.at(w, c)).c_str(), fmt(tm.at(w, c)).c_str());
       out << line;
-      if (!rough) continue;
-      const auto& p = r.profiles;
-      std::snprintf(line, sizeof line,
-                    "  %-10s           T_rot %s  T_rot+ %s  T_rot- %s  T_tr %s  R %s\n", "", fmt(p.at("T_rot").at(w, c)).c_str(),
-                    fmt(p.at("T_rot_plus").at(w, c)).c_str(), fmt(p.at("T_rot_minus").at(w, c)).c_str(),
-                    fmt(p.at("T_tr").at(w, c)).c_str(), fmt(p.at("R").at(w, c)).c_str());
-      out << line;
-      if (whole) {
-        std::snprintf(line, sizeof line, "  %-10s           Trot_x %s  Trot_y %s  Trot_z %s\n", "",
-                      fmt(p.at("Trot_x").at(w, c)).c_str(), fmt(p.at("Trot_y").at(w, c)).c_str(),
-                      fmt(p.at("Trot_z").at(w, c)).c_str());
-        out << line;
-      }
+      if (rough) print_rotation(r, w, c, whole, out);
     }
   }
   if (rough)
     out << "rotation: T_rot = <I w^2> / 3 per ball (m = 1, I = q m (D/2)^2), T_rot+- over the balls "
            "moving up / down, R = T_rot / T_tr (in /stats: Trot_x, Trot_y, Trot_z, T_rot, "
            "T_rot_plus, T_rot_minus, T_tr, R, pdf_wx)\n";
-  // The verdict the file holds (the same one the run's log and a sweep's manifest give).
-  if (!r.verdict_known) {
-    std::snprintf(line, sizeof line,
-                  "convergence: %.3g (last two windows only: a file of an older vibrobox)\n"
-                  "steady: unknown (the file holds no verdict; run it again to get one)\n",
-                  r.convergence);
-    out << line;
-  } else {
-    std::snprintf(line, sizeof line,
-                  "convergence: %.3g (the largest, over n, T+ and T-, of the RMS over bins of the "
-                  "%d windows' scatter and trend against their errors)\n",
-                  r.convergence, rows - 1);
-    out << line << sim::describe(r.verdict, r.criteria) << "\n";
-  }
+  print_verdict(r, rows - 1, out);
   if (const std::string overflow = pdf_overflow_line(r); !overflow.empty()) out << overflow << "\n";
 }
 

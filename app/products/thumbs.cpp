@@ -78,7 +78,10 @@ render::Image scene_thumb(const std::string& path, render::Renderer& renderer, c
   text.push_back({"phase", fmt("%.17g", frames[0].phase)});
   caption.push_back(cells_caption(scene));
   caption.push_back(moment_names().name(o.phase) + ", t = " + fmt("%.4g", frames[0].time));
-  const ImageSpec look = thumb_look(o);
+  ImageSpec look = thumb_look(o);
+  // Rough balls carry their marking, as in the scene's own pictures.
+  for (const auto& c : scene.cells)
+    if (c.gas.rough.any()) look.marking = true;
   return renderer.render(picture_of(scene, look, ptrs, frames, moment_names().name(o.phase)));
 }
 
@@ -112,6 +115,18 @@ render::Image data_thumb(const std::string& path, render::Renderer& renderer, co
     pos[i] = sim::Vec3(r[3 * i], r[3 * i + 1], r[3 * i + 2]);
     vel[i] = sim::Vec3(v[3 * i], v[3 * i + 1], v[3 * i + 2]);
   }
+  // A rough gas's file: the orientations too (w x y z), for the marking.
+  std::vector<Eigen::Quaterniond> orient;
+  if (h5::exists(f.id(), "particles/all/orientation")) {
+    const auto q = h5::read_record(f.id(), "/particles/all/orientation/value", -1, &shape);
+    if (shape.size() != 2 || shape[1] != 4 || q.size() / 4 != pos.size())
+      throw std::runtime_error("orientations are not [N][4]");
+    for (size_t i = 0; i < pos.size(); ++i) {
+      const Eigen::Quaterniond o(q[4 * i], q[4 * i + 1], q[4 * i + 2], q[4 * i + 3]);
+      if (!(std::abs(o.norm() - 1.0) < 1e-6)) throw std::runtime_error("an orientation is not a unit quaternion");
+      orient.push_back(o);
+    }
+  }
   const ImageSpec look = thumb_look(o);
   render::Picture p;
   p.width = look.width, p.height = look.height;
@@ -123,6 +138,7 @@ render::Image data_thumb(const std::string& path, render::Renderer& renderer, co
   c.reach = reach;
   c.positions = pos;
   c.velocities = vel;
+  c.orientations = orient;
   p.cells.push_back(c);
   return renderer.render(p);
 }

@@ -366,9 +366,20 @@ void read_look(Section& im, const Scene& s, ImageSpec& out, int width, int heigh
   if (out.camera.perspective) out.camera.fov_deg = im.number("fov", 30.0, {1.0, 170.0});
   else im.applies_not("fov", "applies to projection = \"perspective\" only, not to an orthographic view");
   out.color = color_names().value(im.choice("color", "vz", color_names().names()));
+  // The spins: every cell's for the spin colours, any cell's for the marking.
+  const auto rough = [](const CellScene& c) { return c.gas.rough.any(); };
+  const bool all_rough = std::all_of(s.cells.begin(), s.cells.end(), rough);
+  const bool any_rough = std::any_of(s.cells.begin(), s.cells.end(), rough);
+  const bool spin = out.color == render::ColorBy::Spin || out.color == render::ColorBy::SpinX;
+  if (spin && !all_rough)
+    im.fail("color", "colours balls by their spin, which only rough gases have: every cell needs "
+                     "gas.beta (or beta_wall, beta_side) above -1");
+  // Speeds in V_e, spins in V_e / D (D = 1).
   out.color_range = 2.0 * s.drive.v_scale();
   if (out.color != render::ColorBy::Uniform) out.color_range = im.number("color_range", out.color_range, {0.0, kInf, true});
-  else im.applies_not("color_range", "applies to color = \"vz\" or \"speed\", not to color = \"uniform\"");
+  else im.applies_not("color_range", "applies to color = \"vz\", \"speed\", \"spin\" or \"spin_x\", not to color = \"uniform\"");
+  if (any_rough) out.marking = im.boolean("marking", true);
+  else im.applies_not("marking", "applies to rough gases only (gas.beta above -1): smooth balls do not turn");
   out.samples = static_cast<int>(im.integer("samples", 1, 1, 16));
   out.lighting = im.boolean("lighting", true);
   out.labels = im.boolean("labels", true);
@@ -545,6 +556,7 @@ toml::table image_table(const ImageSpec& im) {
   if (!im.times.empty()) t.insert("times", numbers(im.times));
   if (im.camera.perspective) t.insert("fov", im.camera.fov_deg);
   if (im.color != render::ColorBy::Uniform) t.insert("color_range", im.color_range);
+  if (im.marking) t.insert("marking", *im.marking);
   if (im.camera.preset == render::CameraPreset::Explicit) {
     const auto& c = im.camera;
     t.insert("eye", toml::array{c.eye.x(), c.eye.y(), c.eye.z()});

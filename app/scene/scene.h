@@ -91,6 +91,8 @@ struct ImageSpec {
   double color_range = 2.0;
   int samples = 1;  // 1: analytic edge antialiasing; 2-4: multisampling
   bool lighting = true, labels = true, legend = true, overlay = true;
+  // Rough gases only (none for smooth ones): whether the balls carry their turning marking.
+  std::optional<bool> marking;
 
   bool operator==(const ImageSpec&) const = default;
 };

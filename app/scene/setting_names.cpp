@@ -24,7 +24,8 @@ const NameTable<Moment>& moment_names() {
 
 const NameTable<render::ColorBy>& color_names() {
   static const NameTable<render::ColorBy> t(
-      {{render::ColorBy::Vz, "vz"}, {render::ColorBy::Speed, "speed"}, {render::ColorBy::Uniform, "uniform"}});
+      {{render::ColorBy::Vz, "vz"}, {render::ColorBy::Speed, "speed"}, {render::ColorBy::Uniform, "uniform"},
+       {render::ColorBy::Spin, "spin"}, {render::ColorBy::SpinX, "spin_x"}});
   return t;
 }
 

@@ -87,7 +87,7 @@ class Cli(unittest.TestCase):
             "movie": ["movie.h5", "movie.mp4"],
             "talk": ["talk.h5", "talk.mp4"],
             "dense": ["dense.h5", "profiles.pdf", "fig4c.pdf"],
-            "rough": ["rough.h5", "fig4a.png", "fig4c.png", "rotation.png", "pdf_wx.png"],
+            "rough": ["rough.h5", "fig4a.png", "fig4c.png", "rotation.png", "pdf_wx.png", "rough.mp4"],
         }
         shipped = sorted(glob.glob(os.path.join(SOURCE, "scenes/*.toml")))
         self.assertEqual(sorted(os.path.basename(p)[:-5] for p in shipped), sorted(list(expected) + ["paper-study"]))
@@ -96,7 +96,7 @@ class Cli(unittest.TestCase):
             if name == "paper-study":
                 continue  # a sweep file (the 144-case study is a benchmark, bench/RESULTS.md)
             # Under the sanitizers (several times slower) the long movies are cut to a second.
-            short = ["--set", "movie.1.duration=1"] if SANITIZED and name in ("talk", "movie") else []
+            short = ["--set", "movie.1.duration=1"] if SANITIZED and name in ("talk", "movie", "rough") else []
             with tempfile.TemporaryDirectory() as tmp:
                 r = vibrobox("run", path, "--out", tmp, "--quiet", *short)
                 self.assertEqual(r.returncode, 0, path + r.stderr)

@@ -344,7 +344,10 @@ class RoughSpheres(unittest.TestCase):
                                    "re-emit the spin at their temperature"),
                                   ("[gas]\nbeta = 0.5\ninertia_q = 0\n", "inertia_q"),
                                   ("[[plot]]\nfigure = \"rotation\"\n", "draws the spins of a rough gas"),
-                                  ("[[plot]]\nfigure = \"pdf_wx\"\n", "draws the spins of a rough gas")]:
+                                  ("[[plot]]\nfigure = \"pdf_wx\"\n", "draws the spins of a rough gas"),
+                                  ("[[image]]\ncolor = \"spin\"\n", "colours balls by their spin"),
+                                  ("[[image]]\nmarking = false\n", "applies to rough gases only"),
+                                  ("[gas]\nbeta = 0.5\n[[image]]\nmarking = 1\n", "marking")]:
                 with open(scene, "w") as f:
                     f.write(body)
                 r = subprocess.run([VIBROBOX, "check", scene], capture_output=True, text=True)

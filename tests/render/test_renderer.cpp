@@ -3,6 +3,7 @@
 // gives the same PNG bytes; perigee and apogee differ where the cell moved. No DISPLAY needed.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -11,6 +12,8 @@
 
 #include "render/overlay.h"
 #include "render/renderer.h"
+#include "sim/drive.h"
+#include "sim/kernel.h"
 
 namespace {
 
@@ -249,6 +252,97 @@ TEST(Renderer, ColourModesAndExplicitCameras) {
   const int near = width_at_centre(renderer.render(p));
   EXPECT_GT(far, 3);
   EXPECT_NEAR(double(near) / far, 2.0, 0.25);
+}
+
+// A ball spinning about the line of sight at |w| = 2: its orientations at two frames 0.55 apart
+// (from the kernel, which integrates them) turn its marking's light dot (body +x, set 40 degrees
+// off the line of sight) about the ball's image centre by |w| dt = 1.1 rad, and each frame's dot
+// is where the orientation projects it.
+TEST(Renderer, TheMarkingTurnsWithTheBallByTheExpectedAngle) {
+  render::Renderer renderer(context());
+  const Vector3d centre(1, 1, 1);
+  HandScene s{{centre}, {Vector3d::Zero()}};
+  render::Picture p = s.picture(240, 240);
+  p.samples = 1;
+  p.style.background = {0, 0, 0};
+  p.cells[0].box = Vector3d(2, 2, 2);
+  p.camera.preset = render::CameraPreset::Front;
+  const render::Camera cam = render::Renderer::cell_camera(p, 0);
+  // Towards the eye (view-space +z) in world coordinates, and the dot's direction.
+  const Vector3d eye = cam.view.row(2).head<3>().cast<double>().normalized();
+  const Vector3d up = (Vector3d(0, 0, 1) - eye.z() * eye).normalized();
+  const double tilt = 50.0 * M_PI / 180;  // from the line of sight
+  const Vector3d dot_dir = std::cos(tilt) * eye + std::sin(tilt) * up;
+  const Eigen::Quaterniond q0 = Eigen::Quaterniond::FromTwoVectors(Vector3d::UnitX(), dot_dir);
+  // One ball in a big closed box, spun about the line of sight.
+  sim::GasParams gas;
+  gas.n = 1;
+  gas.box = Vector3d(200, 200, 200);
+  gas.rough.beta = 0.5;
+  sim::DriveParams drive;
+  drive.law = sim::Law::Static;
+  sim::Kernel k(gas, sim::make_wall_law(drive, 200.0));
+  k.spin(std::vector<Vector3d>{2.0 * eye});
+  auto dot_angle = [&](const Eigen::Quaterniond& q, double* expected) {
+    const std::vector<Eigen::Quaterniond> o = {q * q0};
+    p.cells[0].orientations = o;
+    const render::Image img = renderer.render(p);
+    const Eigen::Vector2d c = render::project(cam, centre, 240, 240);
+    const Eigen::Vector2d d = render::project(cam, centre + 0.5 * (q * dot_dir), 240, 240) - c;
+    *expected = std::atan2(d.y(), d.x());
+    double sx = 0, sy = 0, m = 0;
+    for (int y = 0; y < 240; ++y)
+      for (int x = 0; x < 240; ++x) {
+        const uint8_t* px = img.pixel(x, y);
+        if (px[0] > 215 && px[1] > 215 && px[2] > 215) sx += x + 0.5, sy += y + 0.5, m += 1;
+      }
+    EXPECT_GT(m, 10) << "no dot drawn";
+    return std::atan2(sy / m - c.y(), sx / m - c.x());
+  };
+  double e1 = 0, e2 = 0;
+  const Eigen::Quaterniond first = k.frame().orientations[0];
+  const double a1 = dot_angle(first, &e1);
+  k.run({UINT64_MAX, 0.55});
+  const double a2 = dot_angle(k.frame().orientations[0], &e2);
+  const double deg = M_PI / 180;
+  auto wrap = [](double a) { return std::remainder(a, 2 * M_PI); };
+  EXPECT_NEAR(wrap(a1 - e1), 0.0, 3 * deg);
+  EXPECT_NEAR(wrap(a2 - e2), 0.0, 3 * deg);
+  EXPECT_NEAR(std::abs(wrap(a2 - a1)), 1.1, 3 * deg);
+  // No marking asked: no dot.
+  p.style.marking = false;
+  double unused = 0;
+  const std::vector<Eigen::Quaterniond> o = {q0};
+  p.cells[0].orientations = o;
+  const render::Image plain = renderer.render(p);
+  int light = 0;
+  for (int y = 0; y < 240; ++y)
+    for (int x = 0; x < 240; ++x) light += plain.pixel(x, y)[2] > 215;
+  EXPECT_EQ(light, 0);
+  (void)unused;
+}
+
+// Spin colours: |w| on the sequential map, w_x on the diverging one.
+TEST(Renderer, SpinColoursFollowTheAngularVelocities) {
+  render::Renderer renderer(context());
+  HandScene s{{Vector3d(10, 4, 10), Vector3d(10, 16, 50)}, {Vector3d(0, 0, 2), Vector3d(0, 0, -1)}};
+  const std::vector<Vector3d> w = {Vector3d(1, 0, 0), Vector3d(-0.6, 0.8, 0)};
+  render::Picture p = s.picture(320, 480);
+  p.cells[0].angular_velocities = w;
+  p.style.color_range = 2.0;
+  const render::Camera cam = render::Renderer::cell_camera(p, 0);
+  auto centre_of = [&](const render::Image& img, int i) {
+    const Eigen::Vector2d q = render::project(cam, s.r[i], 320, 480);
+    return img.pixel(int(q.x()), int(q.y()));
+  };
+  p.style.color_by = render::ColorBy::Spin;
+  const render::Image spin = renderer.render(p);
+  EXPECT_TRUE(near_color(centre_of(spin, 0), render::sequential(0.5), 6));
+  EXPECT_TRUE(near_color(centre_of(spin, 1), render::sequential(0.5), 6));
+  p.style.color_by = render::ColorBy::SpinX;
+  const render::Image spin_x = renderer.render(p);
+  EXPECT_TRUE(near_color(centre_of(spin_x, 0), render::diverging(0.5), 6));
+  EXPECT_TRUE(near_color(centre_of(spin_x, 1), render::diverging(-0.3), 6));
 }
 
 }  // namespace

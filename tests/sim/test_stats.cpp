@@ -193,7 +193,7 @@ TEST(Stats, RoughGasAddsRotationalTemperaturesTheirSplitAndTheOmegaPdf) {
   // (the second pdf position): D spinning at omega_x = -7, beyond the omega_x range
   // w = vmax / sqrt(I) = 6.32.
   Snapshot s{{Vec3(1, 1, 0.7), Vec3(1, 1, 1.4), Vec3(1, 1, 2.0), Vec3(1, 1, 5.2)},
-             {Vec3(1, 0, 2), Vec3(0, 3, -1), Vec3(0, 0, 0.5), Vec3(0, 0, 0)}};
+             {Vec3(1, 0, 2), Vec3(0, 2, -1), Vec3(0, 0, 0.5), Vec3(0, 0, 0)}};
   const std::vector<Vec3> w = {Vec3(1, 2, 3), Vec3(0, 0, 1), Vec3(2, 0, 0), Vec3(-7, 0, 0)};
   for (int k = 0; k < 4; ++k) {
     sim::Frame f = s.frame(k);
@@ -209,8 +209,8 @@ TEST(Stats, RoughGasAddsRotationalTemperaturesTheirSplitAndTheOmegaPdf) {
   EXPECT_DOUBLE_EQ(at("T_rot", 0), 0.1 * 15.0 / 6);
   EXPECT_DOUBLE_EQ(at("T_rot_plus", 0), 0.1 * 14.0 / 3);  // A alone moves up
   EXPECT_DOUBLE_EQ(at("T_rot_minus", 0), 0.1 * 1.0 / 3);
-  EXPECT_DOUBLE_EQ(at("T_tr", 0), 15.0 / 6);               // (1 + 4 + 9 + 1) / (3 x 2)
-  EXPECT_DOUBLE_EQ(at("R", 0), 0.1);
+  EXPECT_DOUBLE_EQ(at("T_tr", 0), 10.0 / 6);               // (1 + 4 + 4 + 1) / (3 x 2)
+  EXPECT_DOUBLE_EQ(at("R", 0), 0.15);                       // Tz = 2.5 differs from T_tr
   EXPECT_DOUBLE_EQ(at("Trot_x", 1), 0.4);
   EXPECT_TRUE(std::isnan(at("T_rot_plus", 1)) == false);   // C moves up
   EXPECT_TRUE(std::isnan(at("T_rot_minus", 1)));            // and none down

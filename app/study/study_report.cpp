@@ -39,6 +39,7 @@ std::string number(double x) {
 struct CaseResult {
   bool ok = false;
   double convergence = NAN, v_e = NAN, t_ratio = NAN, n_ratio = NAN;
+  double r_centre = NAN;  // rough gases: R = T_rot / T_tr at the centre pair of bins, whole run
   // The data file's steady verdict (sim/convergence.h): "true", "false", or "null" when unknown
   // (no data, or a file of an older vibrobox); what it was judged on.
   std::string steady = "null";
@@ -66,6 +67,8 @@ CaseResult read_case(const SweepCase& c, const CaseStatus& st, const fs::path& o
     const auto& nm = run.stats.pairs.at("N_minus");
     r.t_ratio = tp.at(tp.rows - 1, 0) / tm.at(tm.rows - 1, 0);
     r.n_ratio = np.at(np.rows - 1, 0) / nm.at(nm.rows - 1, 0);
+    if (const auto R = run.stats.pairs.find("R"); R != run.stats.pairs.end())
+      r.r_centre = R->second.at(R->second.rows - 1, R->second.cols / 2);
     r.ok = true;
   } catch (const std::exception&) {
     r.ok = false;
@@ -84,11 +87,15 @@ void summary_figures(const Sweep& sw, const std::vector<CaseResult>& res, const 
   const render::Rgb colours[] = {{0.85f, 0.1f, 0.1f}, {0.1f, 0.25f, 0.85f}, {0.0f, 0.6f, 0.6f}, {0, 0, 0},
                                  {0.55f, 0.55f, 0.55f}, {0.1f, 0.6f, 0.1f}, {0.55f, 0.1f, 0.65f}, {0.85f, 0.7f, 0.0f}};
   const std::vector<double> dashes[] = {{}, {5, 3}, {1, 2.5}};
-  for (const auto& [what, label] : {std::pair<std::string, std::string>{"T", "T_{+} / T_{−}"}, {"N", "N_{+} / N_{−}"}}) {
+  // R at the centre where any case is rough (a smooth case has no spin to draw).
+  const bool rough = std::any_of(res.begin(), res.end(), [](const CaseResult& r) { return std::isfinite(r.r_centre); });
+  std::vector<std::pair<std::string, std::string>> summaries = {{"T", "T_{+} / T_{−}"}, {"N", "N_{+} / N_{−}"}};
+  if (rough) summaries.push_back({"R", "R = T_{rot} / T_{tr}"});
+  for (const auto& [what, label] : summaries) {
     render::Figure f;
     apply_style(style_of(FigurePreset::Page), f);
     render::Panel p;
-    p.title = label + " next to the lower wall (z = 1.5)";
+    p.title = label + (what == "R" ? " at the centre (z = L/2)" : " next to the lower wall (z = 1.5)");
     p.x.label = sw.first_key.empty() ? "case" : sw.first_key;
     p.y.label = label;
     p.legend_place = render::LegendPlace::Outside;  // one line per group: many
@@ -102,9 +109,12 @@ void summary_figures(const Sweep& sw, const std::vector<CaseResult>& res, const 
       s.color = colours[first.table % 8];
       s.dash = dashes[first.variant % 3];
       for (size_t i : sorted) {
+        const double y = what == "T" ? res[i].t_ratio : what == "N" ? res[i].n_ratio : res[i].r_centre;
+        if (what == "R" && !std::isfinite(y)) continue;  // a smooth case
         s.x.push_back(sw.cases[i].order_value);
-        s.y.push_back(what == "T" ? res[i].t_ratio : res[i].n_ratio);
+        s.y.push_back(y);
       }
+      if (s.x.empty()) continue;
       p.series.push_back(std::move(s));
     }
     f.panels.push_back(std::move(p));
@@ -114,7 +124,9 @@ void summary_figures(const Sweep& sw, const std::vector<CaseResult>& res, const 
       file.commit();
     }
   }
-  if (!quiet) std::fprintf(stderr, "vibrobox sweep: wrote %s and %s\n", (out / "summary-T.png").c_str(), (out / "summary-N.png").c_str());
+  if (!quiet)
+    std::fprintf(stderr, "vibrobox sweep: wrote %s and %s%s\n", (out / "summary-T.png").c_str(),
+                 (out / "summary-N.png").c_str(), rough ? " and summary-R.png" : "");
 }
 
 void manifest(const Sweep& sw, const std::vector<CaseStatus>& st, const std::vector<CaseResult>& res, const fs::path& out) {
@@ -132,7 +144,8 @@ void manifest(const Sweep& sw, const std::vector<CaseStatus>& st, const std::vec
       m << "], \"convergence\": " << number(res[i].convergence) << ", \"steady\": " << res[i].steady
         << ", \"effective_samples\": " << number(res[i].effective_samples)
         << ", \"collisions_per_ball\": " << number(res[i].collisions_per_ball)
-        << ", \"V_e\": " << number(res[i].v_e) << ", \"files\": [";
+        << ", \"V_e\": " << number(res[i].v_e) << ", \"R_centre\": " << number(res[i].r_centre)
+        << ", \"files\": [";
       for (size_t k = 0; k < res[i].files.size(); ++k) m << (k ? ", " : "") << json(res[i].files[k]);
       m << "]}" << (i + 1 < sw.cases.size() ? "," : "") << "\n";
     }
@@ -158,6 +171,8 @@ void index_html(const Sweep& sw, const std::vector<CaseStatus>& st, const std::v
       << html(sw.file.filename().string()) << "</h1>\n<p>" << sw.cases.size() << " cases. Summary: "
       << "<a href=\"summary-T.png\"><img src=\"summary-T.png\" height=\"120\"></a> "
       << "<a href=\"summary-N.png\"><img src=\"summary-N.png\" height=\"120\"></a> "
+      << (std::any_of(res.begin(), res.end(), [](const CaseResult& r) { return std::isfinite(r.r_centre); })
+              ? "<a href=\"summary-R.png\"><img src=\"summary-R.png\" height=\"120\"></a> " : "")
       << "<a href=\"manifest.json\">manifest</a></p>\n";
     for (const auto& g : order) {
       std::vector<size_t> idx = groups[g];
@@ -176,7 +191,9 @@ void index_html(const Sweep& sw, const std::vector<CaseStatus>& st, const std::v
         h << "<figcaption>"
           << html(sw.first_key.empty() ? c.name : sw.first_key + " = " + c.order_key)
           << (res[i].steady == "false" ? " (not steady)" : "") << "<br>";
-        for (const std::string& f : study_figures()) {
+        std::vector<std::string> figures = study_figures();
+        figures.insert(figures.end(), study_rough_figures().begin(), study_rough_figures().end());
+        for (const std::string& f : figures) {
           const std::string rel = base + f + ".png";
           if (std::find(res[i].files.begin(), res[i].files.end(), rel) != res[i].files.end())
             h << "<a href=\"" << rel << "\">" << f << "</a> ";
@@ -200,6 +217,11 @@ void index_html(const Sweep& sw, const std::vector<CaseStatus>& st, const std::v
 
 const std::vector<std::string>& study_figures() {
   static const std::vector<std::string> names = {"fig3b", "fig3c", "fig4a", "fig4b", "fig4c", "profiles"};
+  return names;
+}
+
+const std::vector<std::string>& study_rough_figures() {
+  static const std::vector<std::string> names = {"rotation", "pdf_wx"};
   return names;
 }
 

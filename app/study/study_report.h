@@ -21,6 +21,8 @@ struct CaseStatus {
 
 // The figures every case of a study draws, as PNG and PDF; the contact sheet links the PNGs.
 const std::vector<std::string>& study_figures();
+// What a rough case adds to it: rotation and pdf_wx.
+const std::vector<std::string>& study_rough_figures();
 
 void write_study_report(const Sweep& sweep, const std::vector<CaseStatus>& status,
                         const std::filesystem::path& out, bool quiet);

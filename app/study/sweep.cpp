@@ -55,11 +55,14 @@ std::string slug_part(const std::string& key, const toml::node& v) {
   return out;
 }
 
-// The study's additions to every case: its figure set (PNG, then PDF) and a thumbnail.
-std::string case_outputs() {
+// The study's additions to every case: its figure set (PNG, then PDF), a rough gas's spin figures
+// too, and a thumbnail.
+std::string case_outputs(bool rough) {
   std::string out = "\n";
+  std::vector<std::string> figures = study_figures();
+  if (rough) figures.insert(figures.end(), study_rough_figures().begin(), study_rough_figures().end());
   for (const char* format : {"", "pdf"})
-    for (const std::string& f : study_figures())
+    for (const std::string& f : figures)
       out += "[[plot]]\nfigure = \"" + f + "\"\n" + (*format ? "format = \"" + std::string(format) + "\"\n" : "");
   return out + R"([[image]]
 name = "thumb"
@@ -217,7 +220,7 @@ void validate_cases(const SweepFile& f, std::vector<SweepCase>& cases) {
     std::vector<std::string> all = sc.overrides;
     all.push_back("name=\"" + sc.name + "\"");
     const Scene scene = parse_scene(f.base_text, f.base.string(), all);
-    sc.scene_toml = scene.resolved_toml() + case_outputs();
+    sc.scene_toml = scene.resolved_toml() + case_outputs(scene.cells[0].gas.rough.any());
     sc.hash = fnv1a(sc.scene_toml + kVersion);
   }
 }

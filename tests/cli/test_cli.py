@@ -90,11 +90,20 @@ class Cli(unittest.TestCase):
             "rough": ["rough.h5", "fig4a.png", "fig4c.png", "rotation.png", "pdf_wx.png", "rough.mp4"],
         }
         shipped = sorted(glob.glob(os.path.join(SOURCE, "scenes/*.toml")))
-        self.assertEqual(sorted(os.path.basename(p)[:-5] for p in shipped), sorted(list(expected) + ["paper-study"]))
+        self.assertEqual(sorted(os.path.basename(p)[:-5] for p in shipped), sorted(list(expected) + ["paper-study", "rough-study"]))
         for path in shipped:
             name = os.path.basename(path)[:-5]
             if name == "paper-study":
                 continue  # a sweep file (the 144-case study is a benchmark, bench/RESULTS.md)
+            if name == "rough-study":  # a sweep file of 10 short cases, run as a user would
+                if SANITIZED:
+                    continue  # tests/app/study's rough sweep covers it there
+                with tempfile.TemporaryDirectory() as tmp:
+                    r = vibrobox("sweep", path, "--out", tmp, "--quiet")
+                    self.assertEqual(r.returncode, 0, path + r.stderr)
+                    for f in ["summary-R.png", "cases/beta1.0_N1200/rotation.png", "index.html"]:
+                        self.assertTrue(os.path.exists(os.path.join(tmp, f)), f)
+                continue
             # Under the sanitizers (several times slower) the long movies are cut to a second.
             short = ["--set", "movie.1.duration=1"] if SANITIZED and name in ("talk", "movie", "rough") else []
             with tempfile.TemporaryDirectory() as tmp:
@@ -123,6 +132,9 @@ class Cli(unittest.TestCase):
         r = vibrobox("check", study)
         self.assertEqual(r.returncode, 0, r.stderr)
         self.assertIn("144 cases", r.stdout)
+        r = vibrobox("check", os.path.join(SOURCE, "scenes/rough-study.toml"))
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertIn("10 cases", r.stdout)
         r = vibrobox("run", study)
         self.assertEqual(r.returncode, 2)
         self.assertIn("use vibrobox sweep", r.stderr)

@@ -135,6 +135,35 @@ class Sweep(unittest.TestCase):
         self.assertEqual(os.path.getmtime(st), st_before)  # the ST cases were not touched
         self.assertNotEqual(os.path.getmtime(h5), before)  # the BP ones were re-run
 
+    def test_a_sweep_over_beta_draws_the_spins_of_its_rough_cases(self):
+        r = vibrobox("sweep", os.path.join(SOURCE, "tests/data/sweep/rough.toml"), "--out", self.out)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        with open(os.path.join(self.out, "manifest.json")) as f:
+            cases = {c["name"]: c for c in json.load(f)["cases"]}
+        self.assertEqual(sorted(cases), ["beta-1.0", "beta0.0", "beta1.0"])
+        for name, c in cases.items():
+            d = os.path.join(self.out, "cases", name)
+            rough = name != "beta-1.0"
+            for f in ["rotation.png", "pdf_wx.png", "rotation.pdf"]:
+                self.assertEqual(os.path.exists(os.path.join(d, f)), rough, (name, f))
+            # R at the centre from the case's own file, and none for the smooth one.
+            if rough:
+                with h5py.File(os.path.join(d, name + ".h5"), "r") as h:
+                    table = h["stats/R_pair"][()]
+                self.assertAlmostEqual(c["R_centre"], table[-1, table.shape[1] // 2], places=5)
+                self.assertGreater(c["R_centre"], 0.0)
+            else:
+                self.assertIsNone(c["R_centre"])
+        # More roughness, more spin.
+        self.assertLess(cases["beta0.0"]["R_centre"], cases["beta1.0"]["R_centre"])
+        self.assertTrue(os.path.exists(os.path.join(self.out, "summary-R.png")))
+        links = Links()
+        with open(os.path.join(self.out, "index.html")) as f:
+            links.feed(f.read())
+        self.assertIn("cases/beta1.0/rotation.png", links.links)
+        self.assertIn("summary-R.png", links.images)
+        self.assertNotIn("cases/beta-1.0/rotation.png", links.links)
+
     def test_jobs_change_no_bit(self):
         # One process at a time or two at once: every case's data file holds the same data.
         serial = os.path.join(self.tmp.name, "serial")

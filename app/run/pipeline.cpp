@@ -220,6 +220,12 @@ void finish_outputs(CellRun& c, const Scene& scene, bool quiet, bool checkpointe
     h5::write_attribute(g.id(), "time", c.kernel.time());
     h5::write_attribute(g.id(), "tc_elastic", static_cast<int64_t>(counts.tc_elastic));
     h5::write_attribute(g.id(), "wall_guard", static_cast<int64_t>(counts.wall_guard));
+    // A rough gas's file says its model (its keys are in /parameters) and where its energy ended.
+    if (c.kernel.rough()) {
+      h5::write_attribute(g.id(), "model", std::string("rough hard spheres (Walton; Luding et al. 1998)"));
+      h5::write_attribute(g.id(), "rotational_energy", c.kernel.rotational_energy());
+      h5::write_attribute(g.id(), "kinetic_energy", c.kernel.kinetic_energy());
+    }
     c.writer->close();
   }
   log(quiet, "vibrobox: " + std::to_string(c.kernel.collisions()) + " collisions, " +

@@ -287,12 +287,16 @@ class RoughSpheres(unittest.TestCase):
                 self.assertNotIn("gas.beta", f["parameters"].attrs)
                 self.assertNotIn("beta", f["parameters"].attrs["scene"])
                 self.assertNotIn("T_rot", f["stats"])
+                self.assertNotIn("model", f["run"].attrs)
                 self.assertNotIn("pdf_wx", f["stats"])
             rough = os.path.join(tmp, "rough")
             os.makedirs(rough)
             path = run(rough, "--set", "gas.beta=0.5", "--set", "gas.beta_wall=0.2")
             with h5py.File(path, "r") as f:
                 a = f["parameters"].attrs
+                self.assertIn("rough hard spheres", f["run"].attrs["model"])
+                self.assertGreater(f["run"].attrs["rotational_energy"], 0.0)
+                self.assertLess(f["run"].attrs["rotational_energy"], f["run"].attrs["kinetic_energy"])
                 self.assertEqual(a["gas.beta"], 0.5)
                 self.assertEqual(a["gas.beta_wall"], 0.2)
                 self.assertEqual(a["gas.beta_side"], -1.0)

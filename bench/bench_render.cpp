@@ -1,6 +1,7 @@
 // Milliseconds per rendered frame, readback and overlays included, analytic edge antialiasing, on
-// states taken from real runs: 1280x720 with N = 1200 and 1920x1080 with N = 4500; on each OpenGL
-// backend this machine has (EGL: a GPU, else surfaceless; OSMesa).
+// states taken from real runs: 1280x720 with N = 1200 and 1920x1080 with N = 4500, and a rough gas
+// (beta = 0.5) at 1080p with its marking, coloured by spin; on each OpenGL backend this machine has
+// (EGL: a GPU, else surfaceless; OSMesa).
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -26,23 +27,31 @@ void render_cases(std::ostream& out, render::GlContext& context, const char* bac
   struct Case {
     const char* name;
     int w, h, n;
+    bool rough = false;
   };
-  const Case cases[] = {{"render.720p_N1200", 1280, 720, 1200}, {"render.1080p_N4500", 1920, 1080, 4500}};
+  const Case cases[] = {{"render.720p_N1200", 1280, 720, 1200},
+                        {"render.1080p_N4500", 1920, 1080, 4500},
+                        {"render.1080p_N1200_rough", 1920, 1080, 1200, true}};
   render::Renderer renderer(context);
   for (const Case& c : cases) {
     sim::GasParams gas;
     gas.n = c.n;
     gas.e = 0.8;
+    if (c.rough) gas.rough.beta = 0.5;
     sim::DriveParams drive;
     sim::Kernel k(gas, sim::make_wall_law(drive, gas.box.z()));
     k.run({static_cast<uint64_t>(20 * c.n)});
     const sim::Frame f = k.frame();
     std::vector<Eigen::Vector3d> r(f.positions.begin(), f.positions.end());
     std::vector<Eigen::Vector3d> v(f.velocities.begin(), f.velocities.end());
+    std::vector<Eigen::Vector3d> w(f.angular_velocities.begin(), f.angular_velocities.end());
+    std::vector<Eigen::Quaterniond> q(f.orientations.begin(), f.orientations.end());
     render::Picture p;
     p.width = c.w, p.height = c.h, p.samples = 1;  // analytic edge antialiasing (the default)
     render::CellView cell;
     cell.positions = r, cell.velocities = v, cell.wall_offset = f.wall_offset, cell.reach = 1.0;
+    cell.angular_velocities = w, cell.orientations = q;  // empty for a smooth gas
+    if (c.rough) p.style.color_by = render::ColorBy::Spin;
     cell.label = "N = " + std::to_string(c.n);
     p.cells.push_back(cell);
     p.text = {"t = 0", "e = 0.8"};

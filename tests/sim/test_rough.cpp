@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <random>
 
 #include "sim/drive.h"
@@ -259,26 +260,45 @@ Cooling theory(double e, double beta, double q, Cooling c, double tau) {
   return c;
 }
 
+// The fixed ratio R* = T_rot / T_tr of homogeneous cooling: dR/dtau = 0, the positive root of
+// B R^2 + (C - A) R - B = 0.
+double fixed_ratio(double e, double beta, double q) {
+  const double eta = q * (1 + beta) / (2 * (1 + q));
+  const double A = (1 - e * e) / 4 + eta * (1 - eta), B = eta * eta / q, C = eta / q * (1 - eta / q);
+  return (A - C + std::sqrt((C - A) * (C - A) + 4 * B * B)) / (2 * B);
+}
+
 TEST(RoughGas, DiluteGasCoolsAsKineticTheorySays) {
   // N = 2000 in 50^3 (phi = 0.008), smooth elastic walls: only ball-ball collisions dissipate.
-  // Compared at tau = 1, 2, 4 collisions per ball (T_tr falls to about a third). A temperature
+  // Compared at tau = 1, 2, 4, 8, 16 collisions per ball (T_tr falls by up to 10). A temperature
   // from N balls has a relative error of sqrt(2 / (3 N)) = 1.8%; the bound is 4 of them, plus 2%
   // for what the theory leaves out (the velocity distribution's departure from a Maxwellian and
   // the correlations of a gas that is not infinitely dilute).
   const int n = 2000;
+  int at_fixed_point = 0;  // comparisons made at R*
   for (const auto& [e, beta] : {std::pair{0.9, 0.5}, {0.8, 0.0}, {0.95, -0.5}}) {
     sim::Kernel k = closed_gas(n, 50.0, e, beta, test::seed(13));
     const sim::Frame f0 = k.frame();
     const Cooling start{t_tr(f0), t_rot(f0, 0.1)};
-    for (double tau : {1.0, 2.0, 4.0}) {
+    for (double tau : {1.0, 2.0, 4.0, 8.0, 16.0}) {
       k.run({static_cast<uint64_t>(tau * n / 2) - k.collisions()});
       const sim::Frame f = k.frame();
       const Cooling expected = theory(e, beta, 0.4, start, tau);
       const double tol = 4 * std::sqrt(2.0 / (3 * n)) + 0.02;
       EXPECT_NEAR(t_tr(f) / expected.t_tr, 1.0, tol) << "e " << e << " beta " << beta << " tau " << tau;
       EXPECT_NEAR(t_rot(f, 0.1) / expected.t_rot, 1.0, tol) << "e " << e << " beta " << beta << " tau " << tau;
+      // The ratio R = T_rot / T_tr on its way from 1 to the fixed point R*, the root of
+      // B R^2 + (C - A) R - B = 0: a ratio of two temperatures, twice the variance.
+      const double r = t_rot(f, 0.1) / t_tr(f), r_theory = expected.t_rot / expected.t_tr;
+      EXPECT_NEAR(r / r_theory, 1.0, 4 * std::sqrt(4.0 / (3 * n)) + 0.02) << "e " << e << " beta " << beta << " tau " << tau;
+      // Where the theory has come within 2% of R* (beta = 0.5 by tau = 16; beta = 0 is 2.4% away
+      // then, beta = -0.5 relaxes 5 times slower), the gas is at R* too.
+      if (std::abs(r_theory / fixed_ratio(e, beta, 0.4) - 1.0) < 0.02 && ++at_fixed_point)
+        EXPECT_NEAR(r / fixed_ratio(e, beta, 0.4), 1.0, 4 * std::sqrt(4.0 / (3 * n)) + 0.02)
+            << "e " << e << " beta " << beta << " tau " << tau;
     }
   }
+  EXPECT_GE(at_fixed_point, 1);  // beta = 0.5 reaches R* by tau = 16
 }
 
 }  // namespace

@@ -10,7 +10,7 @@
 namespace render {
 
 struct Renderer::Gpu {
-  GLuint sphere = 0, line = 0;           // programs
+  GLuint sphere = 0, sphere_marked = 0, line = 0;  // programs (sphere_marked: MARKING defined)
   GLuint sphere_vao = 0, quad = 0, instances = 0;
   GLuint line_vao = 0, lines = 0;
   GLuint fbo_ms = 0, color_ms = 0, depth_ms = 0;  // multisampled target
@@ -49,6 +49,13 @@ Rgb ball_color(const Style& style, const Eigen::Vector3d& v, const Eigen::Vector
 // Floats per ball in the instance buffer: centre, colour, orientation (x, y, z, w).
 constexpr int kInstanceFloats = 10;
 
+// A shader's source with `#define name` after its #version line.
+std::string with_define(const char* source, const char* name) {
+  std::string s = source;
+  const size_t eol = s.find('\n');
+  return s.insert(eol == std::string::npos ? s.size() : eol + 1, std::string("#define ") + name + "\n");
+}
+
 // The 12 edges of the cell where it is now.
 void cell_edges(const CellView& c, std::vector<float>& out) {
   const double z0 = c.wall_offset, z1 = c.wall_offset + c.box.z();
@@ -69,6 +76,8 @@ void cell_edges(const CellView& c, std::vector<float>& out) {
 Renderer::Renderer(GlContext& context) : context_(context), gpu_(std::make_unique<Gpu>()) {
   const GlFunctions& gl = context_.gl();
   gpu_->sphere = build_program(gl, shaders::sphere_vert, shaders::sphere_frag, "sphere");
+  gpu_->sphere_marked = build_program(gl, with_define(shaders::sphere_vert, "MARKING").c_str(),
+                                      with_define(shaders::sphere_frag, "MARKING").c_str(), "sphere (marked)");
   gpu_->line = build_program(gl, shaders::line_vert, shaders::line_frag, "line");
   // The impostor quad, then one (centre, colour, orientation) record per ball.
   const float quad[] = {-1, -1, 1, -1, -1, 1, 1, 1};
@@ -100,6 +109,7 @@ Renderer::Renderer(GlContext& context) : context_(context), gpu_(std::make_uniqu
 Renderer::~Renderer() {
   const GlFunctions& gl = context_.gl();
   gl.DeleteProgram(gpu_->sphere);
+  gl.DeleteProgram(gpu_->sphere_marked);
   gl.DeleteProgram(gpu_->line);
   GLuint buffers[] = {gpu_->quad, gpu_->instances, gpu_->lines};
   gl.DeleteBuffers(3, buffers);
@@ -182,13 +192,14 @@ void Renderer::draw_cell(const Picture& p, int i) {
     d[6] = static_cast<float>(q.x()), d[7] = static_cast<float>(q.y());
     d[8] = static_cast<float>(q.z()), d[9] = static_cast<float>(q.w());
   }
-  gl.UseProgram(g.sphere);
-  set_camera(gl, g.sphere, cam);
-  gl.Uniform1f(uniform(gl, g.sphere, "radius"), kRadius);
-  gl.Uniform1i(uniform(gl, g.sphere, "ortho"), cam.ortho ? 1 : 0);
-  gl.Uniform1i(uniform(gl, g.sphere, "lighting"), p.style.lighting ? 1 : 0);
-  gl.Uniform1i(uniform(gl, g.sphere, "marking"), marked ? 1 : 0);
-  gl.Uniform1f(uniform(gl, g.sphere, "pixel_size"), static_cast<float>(cam.pixel_size));
+  // Rough balls with their marking: the program that paints it; the others never pay for it.
+  const GLuint program = marked ? g.sphere_marked : g.sphere;
+  gl.UseProgram(program);
+  set_camera(gl, program, cam);
+  gl.Uniform1f(uniform(gl, program, "radius"), kRadius);
+  gl.Uniform1i(uniform(gl, program, "ortho"), cam.ortho ? 1 : 0);
+  gl.Uniform1i(uniform(gl, program, "lighting"), p.style.lighting ? 1 : 0);
+  gl.Uniform1f(uniform(gl, program, "pixel_size"), static_cast<float>(cam.pixel_size));
   gl.BindVertexArray(g.sphere_vao);
   gl.BindBuffer(GL_ARRAY_BUFFER, g.instances);
   gl.BufferData(GL_ARRAY_BUFFER, g.instance_data.size() * sizeof(float), g.instance_data.data(), GL_STREAM_DRAW);

@@ -6,18 +6,20 @@
 in vec3 v_point;
 flat in vec3 v_center;
 flat in vec3 v_color;
+#ifdef MARKING
 flat in mat3 v_body;
+#endif
 
 uniform mat4 projection;
 uniform float radius;
 uniform int ortho;
 uniform int lighting;
-uniform int marking;       // 1: paint the band and dots of the ball's body frame
 uniform float pixel_size;  // view units per pixel (ortho), or per pixel per unit depth
 
 layout(depth_greater) out float gl_FragDepth;
 out vec4 frag_color;
 
+#ifdef MARKING
 // How much of a fragment lies inside the region f > 0 (f smooth), antialiased over a pixel.
 float inside(float f) { return clamp(0.5 + f / max(fwidth(f), 1e-6), 0.0, 1.0); }
 
@@ -33,6 +35,7 @@ vec3 marked(vec3 c, vec3 b) {
   c = mix(c, other, inside(b.x - 0.96));
   return c;
 }
+#endif
 
 void main() {
   vec3 o = ortho == 1 ? vec3(v_point.xy, 0.0) : vec3(0.0);
@@ -51,7 +54,9 @@ void main() {
   vec4 clip = projection * vec4(hit, 1.0);
   gl_FragDepth = 0.5 * (clip.z / clip.w) + 0.5;
   vec3 c = v_color;
-  if (marking == 1) c = marked(c, transpose(v_body) * n);
+#ifdef MARKING
+  c = marked(c, transpose(v_body) * n);  // rough balls: the band and dots of their body frame
+#endif
   vec3 base = c;
   if (lighting == 1) {
     vec3 l = normalize(vec3(-0.45, 0.55, 0.70));

@@ -1,10 +1,13 @@
 #version 330 core
 // Ray-cast sphere impostor: one quad per ball, tangent to the sphere on the side facing the eye
-// and one radius wide, so it covers the silhouette and every hit lies behind it.
+// and one radius wide, so it covers the silhouette and every hit lies behind it. Compiled twice:
+// as it is, and with MARKING defined (rough balls: their body frame goes to the fragments).
 layout(location = 0) in vec2 corner;       // (-1,-1) .. (1,1)
 layout(location = 1) in vec3 center;       // world
 layout(location = 2) in vec3 color;
+#ifdef MARKING
 layout(location = 3) in vec4 orientation;  // unit quaternion (x, y, z, w), body to world
+#endif
 
 uniform mat4 view;
 uniform mat4 projection;
@@ -14,6 +17,7 @@ uniform int ortho;
 out vec3 v_point;    // view-space point on the quad
 flat out vec3 v_center;
 flat out vec3 v_color;
+#ifdef MARKING
 flat out mat3 v_body;  // body to view: the marking's frame
 
 // The rotation matrix of a unit quaternion (columns: the body axes in world coordinates).
@@ -23,6 +27,7 @@ mat3 rotation(vec4 q) {
               2.0 * (x * y - w * z), 1.0 - 2.0 * (x * x + z * z), 2.0 * (y * z + w * x),
               2.0 * (x * z + w * y), 2.0 * (y * z - w * x), 1.0 - 2.0 * (x * x + y * y));
 }
+#endif
 
 void main() {
   vec3 c = (view * vec4(center, 1.0)).xyz;
@@ -35,6 +40,8 @@ void main() {
   v_point = p;
   v_center = c;
   v_color = color;
+#ifdef MARKING
   v_body = mat3(view) * rotation(orientation);
+#endif
   gl_Position = projection * vec4(p, 1.0);
 }

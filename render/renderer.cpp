@@ -49,6 +49,9 @@ Rgb ball_color(const Style& style, const Eigen::Vector3d& v, const Eigen::Vector
 // Floats per ball in the instance buffer: centre, colour, orientation (x, y, z, w).
 constexpr int kInstanceFloats = 10;
 
+// The smallest ball, in pixels across, that gets its marking.
+constexpr double kMarkingPixels = 9.0;
+
 // A shader's source with `#define name` after its #version line.
 std::string with_define(const char* source, const char* name) {
   std::string s = source;
@@ -181,7 +184,10 @@ void Renderer::draw_cell(const Picture& p, int i) {
     });
   }
   g.instance_data.resize(kInstanceFloats * n);
-  const bool marked = p.style.marking && c.orientations.size() == n;
+  // The marking where it can be seen: balls at least kMarkingPixels wide (a thumbnail's 5-pixel
+  // balls would only turn grey with it); perspective views keep it.
+  const bool visible = !cam.ortho || 2.0 * kRadius / cam.pixel_size >= kMarkingPixels;
+  const bool marked = p.style.marking && c.orientations.size() == n && visible;
   for (size_t m = 0; m < n; ++m) {
     const size_t k = g.order[m];
     const Eigen::Vector3d* w = k < c.angular_velocities.size() ? &c.angular_velocities[k] : nullptr;

@@ -45,8 +45,9 @@ struct Style {
   bool lighting = true;
   bool labels = true;   // cell labels and motion arrows
   bool legend = true;   // colour legend (not for "uniform")
-  // Balls with an orientation carry a marking that turns with them: a dark band on the body's
-  // equator (z = 0) with a light dot at its +x, and a light dot at its +z pole.
+  // Balls with an orientation carry a marking that turns with them: a band on the body's equator
+  // (z = 0) with a dot of the other shade at its +x, and a dot at its +z pole; where the balls
+  // are at least 9 pixels across (orthographic views).
   bool marking = true;
   std::string legend_title = "V_z / V_e";
 };

@@ -320,6 +320,12 @@ TEST(Renderer, TheMarkingTurnsWithTheBallByTheExpectedAngle) {
     for (int x = 0; x < 240; ++x) light += plain.pixel(x, y)[2] > 215;
   EXPECT_EQ(light, 0);
   (void)unused;
+  // Asked, but on a ball 6 pixels across (a thumbnail's): none either, the same pixels as without.
+  p.style.marking = true;
+  p.width = p.height = 12;
+  const render::Image tiny = renderer.render(p);
+  p.cells[0].orientations = {};
+  EXPECT_EQ(tiny.rgba, renderer.render(p).rgba);
 }
 
 // Spin colours: |w| on the sequential map, w_x on the diverging one.

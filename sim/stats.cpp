@@ -258,7 +258,8 @@ void StatsAccumulator::fill_pdfs(StatsResult& out, const std::vector<int>& first
   auto shape = [&](PdfTable& p, double vmax, int nb) {
     p.rows = rows, p.positions = npos, p.bins = nb;
     for (int k : pdf_bin_) p.z.push_back(out.z[k]);
-    for (int b = 0; b < nb; ++b) p.v.push_back(-vmax + (b + 0.5) * 2.0 * vmax / nb);
+    const double width = 2.0 * vmax / nb;  // as the speeds' dv, so that their axis keeps its bits
+    for (int b = 0; b < nb; ++b) p.v.push_back(-vmax + (b + 0.5) * width);
     p.count.assign(static_cast<size_t>(rows) * npos * nb, 0.0);
     p.overflow.assign(static_cast<size_t>(rows) * npos * 2, 0.0);
   };

@@ -219,6 +219,7 @@ TEST(Stats, RoughGasAddsRotationalTemperaturesTheirSplitAndTheOmegaPdf) {
   // omega_x = 1 in bin 7, B at 0 in bin 6, D below the range.
   const sim::PdfTable& p = r.pdf_wx;
   ASSERT_EQ(p.positions, 2);
+  EXPECT_EQ(r.pdf[0].v[1], -2.0 + 1.5 * (2 * 2.0 / 4));  // the speeds' axis, to the bit as before
   ASSERT_EQ(p.bins, 13);
   const double dw = 2 * 2.0 / std::sqrt(0.1) / 13;
   EXPECT_NEAR(p.v[0], -6 * dw, 1e-12);

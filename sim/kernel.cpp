@@ -251,7 +251,7 @@ RunEnd Kernel::run(const StopRule& stop) {
 void Kernel::watch(int i, double t_event, bool needs_collisions) {
   // A Zeno cascade: kZenoEvents events in a row, each within stall_dt_ of the one before.
   if (t_event - now_ < stall_dt_) {
-    if (streak_ == 0) streak_start_ = now_, streak_collisions_ = streak_walls_ = 0;
+    if (streak_ == 0) streak_start_ = now_, streak_collisions_ = streak_walls_ = streak_sides_ = 0;
     if (++streak_ >= kZenoEvents) stalled(Stall::Kind::Zeno, i);
   } else {
     streak_ = 0;
@@ -267,7 +267,7 @@ void Kernel::stalled(Stall::Kind kind, int i, double hop) {
   s.total_collisions = collisions_;
   if (kind == Stall::Kind::Zeno) {
     s.events = streak_, s.span = now_ - streak_start_;
-    s.collisions = streak_collisions_, s.wall_hits = streak_walls_;
+    s.collisions = streak_collisions_, s.wall_hits = streak_walls_, s.side_hits = streak_sides_;
   } else if (kind == Stall::Kind::Ride) {
     s.events = kRideHops, s.period = law_->period(), s.hop = hop;
   } else {
@@ -366,6 +366,7 @@ void Kernel::wall_event(int i, const Candidate& c) {
   if (c.kind == Kind::SideWall) {
     const int axis = c.partner / 2;
     b.v[axis] = -b.v[axis];  // fixed specular side wall
+    streak_sides_ += streak_ > 0;
     if (rough() && gas_.rough.beta_side > -1.0) {
       // Its normal into the gas: +axis on the low wall (partner even), -axis on the high one.
       Vec3 n = Vec3::Zero();

@@ -207,7 +207,7 @@ class Kernel {
   // The watchdog (sim/stall.h): events closer in time than stall_dt_ in a row, from local time
   // streak_start_, and what they were; events since the last ball-ball collision.
   double stall_dt_ = 0.0;
-  uint64_t streak_ = 0, streak_collisions_ = 0, streak_walls_ = 0;
+  uint64_t streak_ = 0, streak_collisions_ = 0, streak_walls_ = 0, streak_sides_ = 0;
   double streak_start_ = 0.0;
   uint64_t since_collision_ = 0;
   std::vector<int32_t> ride_;  // per ball: its ride's hops (wall_event), + lower, - upper wall

@@ -35,10 +35,12 @@ std::string describe(const Stall& s) {
   if (s.wall >= 0) where += s.wall == 0 ? " at the lower wall" : " at the upper wall";
   if (s.partner >= 0) where += " with ball " + std::to_string(s.partner);
   const std::string what = s.collisions >= s.wall_hits ? "inelastic collapse: ball-ball collisions ever closer in time"
-                                                       : "a ball bouncing ever lower on a wall";
+                           : s.cornered() ? "a ball caught in a corner, bouncing between a z wall and a side wall"
+                                          : "a ball bouncing ever lower on a wall";
   return "Zeno cascade (" + what + "): " + std::to_string(s.events) + " events within " +
          format("%.3g", s.span) + " of simulated time (" + std::to_string(s.collisions) + " ball-ball, " +
-         std::to_string(s.wall_hits) + " wall), " + where + ", " + at;
+         std::to_string(s.wall_hits) + " wall" + (s.side_hits ? ", " + std::to_string(s.side_hits) + " side wall" : "") +
+         "), " + where + ", " + at;
 }
 
 }  // namespace sim

@@ -1,7 +1,8 @@
 // The kernel's watchdog: a run that can no longer make progress is stopped with a Stall, which
 // says what happened and where, instead of spinning forever. Two ways to stall:
 // - a Zeno cascade: events pile up in a vanishing span of simulated time (a ball bouncing ever
-//   lower on a wall, or a cluster collapsing inelastically), so the clock stops advancing;
+//   lower on a wall, a rough ball caught in a corner between a z wall and a side wall, or a
+//   cluster collapsing inelastically), so the clock stops advancing;
 // - no collisions: a run whose goal is a number of ball-ball collisions makes none for a long
 //   stretch of events (a single ball, a gas whose balls no longer meet, a gas at rest).
 // - a ride too fine to get through: a ball resting on an accelerating wall, kept hopping by the
@@ -39,6 +40,10 @@ struct Stall {
   uint64_t events = 0;       // events in the stall
   uint64_t collisions = 0;   // of which ball-ball collisions
   uint64_t wall_hits = 0;    // of which z-wall events
+  uint64_t side_hits = 0;    // of which side-wall events
+  // A ball caught between a z wall and a side wall: each bounce off one sends it back into the
+  // other (rough walls turn a bounce's tangential part into the other wall's normal one).
+  bool cornered() const { return side_hits * 4 >= wall_hits && wall_hits * 4 >= side_hits && wall_hits > collisions; }
   uint64_t total_collisions = 0;  // ball-ball collisions of the whole run so far
 };
 

@@ -34,6 +34,10 @@ std::string stall_message(const sim::StallError& e, const CellScene& cell, bool 
     hint = "gas.wall_rest_speed = " + fmt("%g", cell.gas.wall_rest_speed) +
            " is too small for the wall's acceleration (a ride takes about the change of the wall's speed over "
            "twice it in hops); a larger gas.wall_rest_speed (default 1e-3 V_e) makes the hops higher and fewer";
+  } else if (s.cornered() && cell.gas.rough.beta_side > -1.0) {
+    hint = "gas.beta_side = " + fmt("%g", cell.gas.rough.beta_side) +
+           ": a rough side wall turns the bounce off it into the z wall and back; smooth side walls "
+           "(gas.beta_side = -1, the default) end it";
   } else if (s.collisions >= s.wall_hits) {
     hint = "gas.tc = " + fmt("%g", cell.gas.tc) +
            ": the TC model (gas.tc > 0, default 1e-6) makes such collisions elastic and ends the collapse";

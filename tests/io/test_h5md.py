@@ -339,6 +339,18 @@ class RoughSpheres(unittest.TestCase):
             self.assertIn("T_rot", summary)
             self.assertIn("R ", summary)
 
+    def test_a_ball_caught_in_a_rough_corner_stops_the_run_naming_beta_side(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            scene = os.path.join(tmp, "s.toml")
+            with open(scene, "w") as f:
+                f.write("[gas]\nN = 2\ne = 0.8\nseed = 1\nbeta_wall = 1.0\nbeta_side = 1.0\n"
+                        "[drive]\nlaw = \"sawtooth\"\n[run]\ncollisions = 22000\n")
+            r = subprocess.run([VIBROBOX, "run", scene, "--out", tmp, "--quiet"], capture_output=True, text=True)
+            self.assertEqual(r.returncode, 1, r.stderr)
+            self.assertIn("caught in a corner", r.stderr)
+            self.assertIn("gas.beta_side = 1", r.stderr)
+            self.assertEqual(len(r.stderr.strip().splitlines()), 1, r.stderr)
+
     def test_rough_keys_are_checked(self):
         with tempfile.TemporaryDirectory() as tmp:
             scene = os.path.join(tmp, "s.toml")

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <string>
 #include <vector>
 
 #include "sim/drive.h"
@@ -53,6 +54,32 @@ TEST(Watchdog, ZenoCascadeOnAWallStopsWithTheBallAndTheWall) {
   EXPECT_LT(s.time, 4.0);  // within the first period, not at the end of the run
   EXPECT_TRUE(k.all_inside(1e-9));  // stopped between two events, the state valid
   EXPECT_NE(std::string(sim::StallError(s).what()).find("lower wall"), std::string::npos);
+}
+
+// Two rough balls in the saw-tooth cell with rough z and side walls (beta = 1): one gets caught in
+// a corner, each bounce off the side wall turned into the z wall and back, ever faster. The
+// watchdog says so (its z- and side-wall hits), so that the run's message can name
+// gas.beta_side; with smooth side walls the same gas runs through twice as long.
+TEST(Watchdog, ARoughBallCaughtInACornerStopsAndSaysSo) {
+  sim::GasParams gas;
+  gas.n = 2;
+  gas.e = 0.8;
+  gas.seed = 1;
+  gas.rough.beta_wall = 1.0;
+  gas.rough.beta_side = 1.0;
+  sim::DriveParams d;  // ST Sym
+  sim::Kernel k(gas, sim::make_wall_law(d, gas.box.z()));
+  const sim::Stall s = stall_of(k, {22000});
+  EXPECT_EQ(s.kind, sim::Stall::Kind::Zeno);
+  EXPECT_TRUE(s.cornered());
+  EXPECT_GT(s.side_hits, s.events / 4);
+  EXPECT_GT(s.wall_hits, s.events / 4);
+  EXPECT_TRUE(k.all_inside(1e-9));
+  EXPECT_NE(std::string(sim::StallError(s).what()).find("corner"), std::string::npos);
+  gas.rough.beta_side = -1.0;
+  sim::Kernel smooth_sides(gas, sim::make_wall_law(d, gas.box.z()));
+  EXPECT_NO_THROW(smooth_sides.run({UINT64_MAX, 2 * s.time}));  // past where the rough one stalled
+  EXPECT_GE(smooth_sides.time(), 2 * s.time);
 }
 
 // A ball at rest on a bi-parabolic wall at perigee, accelerating into it: the guard keeps it

@@ -101,10 +101,7 @@ void ImageJobs::restore(const sim::Checkpoint& c, size_t cell) {
     const auto& q = c.reals(p + "q", n / 3 * 4);
     for (size_t i = 0; i < n / 3; ++i) {
       k.w.emplace_back(w[3 * i], w[3 * i + 1], w[3 * i + 2]);
-      const Eigen::Quaterniond o(q[4 * i], q[4 * i + 1], q[4 * i + 2], q[4 * i + 3]);
-      if (!std::isfinite(o.norm()) || std::abs(o.norm() - 1.0) > 1e-6)
-        throw std::runtime_error("checkpoint: an image's orientation is not a unit quaternion");
-      k.q.push_back(o);
+      k.q.push_back(stored_orientation(&q[4 * i], "checkpoint: an image's orientation"));
     }
   }
 }

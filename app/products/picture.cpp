@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <stdexcept>
 
 #include "app/scene/text.h"
 
@@ -17,6 +18,12 @@ CellState state_of(const sim::Frame& f, const sim::WallLaw& law) {
   const double local = f.time - std::floor(f.time / T) * T;
   c.direction = law.offset(local + 0.01 * T) - f.wall_offset;
   return c;
+}
+
+Eigen::Quaterniond stored_orientation(const double* q, const std::string& what) {
+  const Eigen::Quaterniond o(q[0], q[1], q[2], q[3]);
+  if (!(std::abs(o.norm() - 1.0) < 1e-6)) throw std::runtime_error(what + " is not a unit quaternion");
+  return o;
 }
 
 render::Picture picture_of(const Scene& scene, const ImageSpec& look,

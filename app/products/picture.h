@@ -24,6 +24,10 @@ struct CellState {
 
 CellState state_of(const sim::Frame& f, const sim::WallLaw& law);
 
+// A stored orientation (w, x, y, z) as a quaternion; throws std::runtime_error, the message
+// starting with `what`, unless it is a unit one.
+Eigen::Quaterniond stored_orientation(const double* wxyz, const std::string& what);
+
 // moment: "perigee", "apogee", or "" (shown after the phase in the text).
 render::Picture picture_of(const Scene& scene, const ImageSpec& look,
                            const std::vector<sim::Kernel*>& kernels,

@@ -121,11 +121,7 @@ render::Image data_thumb(const std::string& path, render::Renderer& renderer, co
     const auto q = h5::read_record(f.id(), "/particles/all/orientation/value", -1, &shape);
     if (shape.size() != 2 || shape[1] != 4 || q.size() / 4 != pos.size())
       throw std::runtime_error("orientations are not [N][4]");
-    for (size_t i = 0; i < pos.size(); ++i) {
-      const Eigen::Quaterniond o(q[4 * i], q[4 * i + 1], q[4 * i + 2], q[4 * i + 3]);
-      if (!(std::abs(o.norm() - 1.0) < 1e-6)) throw std::runtime_error("an orientation is not a unit quaternion");
-      orient.push_back(o);
-    }
+    for (size_t i = 0; i < pos.size(); ++i) orient.push_back(stored_orientation(&q[4 * i], "an orientation"));
   }
   const ImageSpec look = thumb_look(o);
   render::Picture p;

@@ -47,6 +47,11 @@ struct CaseResult {
   std::vector<std::string> files;  // relative to the study folder
 };
 
+// Whether any case is a rough gas's (only those have an R).
+bool any_rough(const std::vector<CaseResult>& res) {
+  return std::any_of(res.begin(), res.end(), [](const CaseResult& r) { return std::isfinite(r.r_centre); });
+}
+
 CaseResult read_case(const SweepCase& c, const CaseStatus& st, const fs::path& out) {
   CaseResult r;
   if (st.state != "done" && st.state != "cached") return r;
@@ -88,7 +93,7 @@ void summary_figures(const Sweep& sw, const std::vector<CaseResult>& res, const 
                                  {0.55f, 0.55f, 0.55f}, {0.1f, 0.6f, 0.1f}, {0.55f, 0.1f, 0.65f}, {0.85f, 0.7f, 0.0f}};
   const std::vector<double> dashes[] = {{}, {5, 3}, {1, 2.5}};
   // R at the centre where any case is rough (a smooth case has no spin to draw).
-  const bool rough = std::any_of(res.begin(), res.end(), [](const CaseResult& r) { return std::isfinite(r.r_centre); });
+  const bool rough = any_rough(res);
   std::vector<std::pair<std::string, std::string>> summaries = {{"T", "T_{+} / T_{−}"}, {"N", "N_{+} / N_{−}"}};
   if (rough) summaries.push_back({"R", "R = T_{rot} / T_{tr}"});
   for (const auto& [what, label] : summaries) {
@@ -171,8 +176,7 @@ void index_html(const Sweep& sw, const std::vector<CaseStatus>& st, const std::v
       << html(sw.file.filename().string()) << "</h1>\n<p>" << sw.cases.size() << " cases. Summary: "
       << "<a href=\"summary-T.png\"><img src=\"summary-T.png\" height=\"120\"></a> "
       << "<a href=\"summary-N.png\"><img src=\"summary-N.png\" height=\"120\"></a> "
-      << (std::any_of(res.begin(), res.end(), [](const CaseResult& r) { return std::isfinite(r.r_centre); })
-              ? "<a href=\"summary-R.png\"><img src=\"summary-R.png\" height=\"120\"></a> " : "")
+      << (any_rough(res) ? "<a href=\"summary-R.png\"><img src=\"summary-R.png\" height=\"120\"></a> " : "")
       << "<a href=\"manifest.json\">manifest</a></p>\n";
     for (const auto& g : order) {
       std::vector<size_t> idx = groups[g];

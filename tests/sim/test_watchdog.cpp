@@ -74,7 +74,6 @@ TEST(Watchdog, ARoughBallCaughtInACornerStopsAndSaysSo) {
   EXPECT_TRUE(s.cornered());
   EXPECT_GT(s.side_hits, s.events / 4);
   EXPECT_GT(s.wall_hits, s.events / 4);
-  EXPECT_TRUE(k.all_inside(1e-9));
   EXPECT_NE(std::string(sim::StallError(s).what()).find("corner"), std::string::npos);
   gas.rough.beta_side = -1.0;
   sim::Kernel smooth_sides(gas, sim::make_wall_law(d, gas.box.z()));

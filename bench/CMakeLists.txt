@@ -1,4 +1,14 @@
 # Benchmarks behind `vibrobox bench`; they print figures and assert nothing.
+set(study_scenes ${PROJECT_SOURCE_DIR}/scenes/paper-study.toml ${PROJECT_SOURCE_DIR}/scenes/study-base.toml)
+set(study_header ${CMAKE_CURRENT_BINARY_DIR}/generated/study_scenes.h)
+add_custom_command(
+  OUTPUT ${study_header}
+  COMMAND ${CMAKE_COMMAND} "-DFILES=${study_scenes}" -DOUTPUT=${study_header}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_scenes.cmake
+  DEPENDS ${study_scenes} ${CMAKE_CURRENT_SOURCE_DIR}/embed_scenes.cmake
+  COMMENT "Embedding the paper's study"
+  VERBATIM)
+
 add_library(vibrobox_bench STATIC
   bench.cpp
   bench_checkpoint.cpp
@@ -6,6 +16,9 @@ add_library(vibrobox_bench STATIC
   bench_movie.cpp
   bench_plot.cpp
   bench_render.cpp
+  bench_study.cpp
   bench_tradeoff.cpp
+  ${study_header}
 )
-target_link_libraries(vibrobox_bench PUBLIC vibrobox_run)
+target_include_directories(vibrobox_bench PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_link_libraries(vibrobox_bench PUBLIC vibrobox_run vibrobox_study)

@@ -5,8 +5,10 @@
 namespace bench {
 
 const std::vector<Benchmark>& benchmarks() {
-  static const std::vector<Benchmark> all = {{"kernel", kernel}, {"render", render},         {"plot", plot},
-                                             {"movie", movie},   {"tradeoff", tradeoff}, {"checkpoint", checkpoint}};
+  static const std::vector<Benchmark> all = {{"kernel", kernel, true}, {"render", render},
+                                             {"plot", plot},           {"movie", movie},
+                                             {"tradeoff", tradeoff},   {"checkpoint", checkpoint},
+                                             {"study", study}};
   return all;
 }
 

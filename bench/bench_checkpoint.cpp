@@ -120,7 +120,7 @@ double ms_per_frame(sim::Kernel& k, bool crash_safe) {
 
 }  // namespace
 
-void checkpoint(std::ostream& out) {
+void checkpoint(std::ostream& out, const Options&) {
   sim::Kernel k = paper_kernel();
   k.run({12000});  // leave the initial transient
   sim::StatsConfig config;

@@ -1,5 +1,6 @@
-// Collisions per second of the kernel on the cases the issue names: the paper's ST Sym drive at
-// e = 0.8 for N = 1200 and 4500, and N = 4500 elastic between static walls.
+// Collisions per second of the kernel on the cases the issues name: the paper's ST Sym drive at
+// e = 0.8 for N = 1200 and 4500, N = 4500 elastic between static walls, a rough gas, and a large
+// cell (93 x 93 x 279, N = 450 000, the same packing fraction as N = 4500 in 20 x 20 x 60).
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -17,7 +18,9 @@ struct Case {
   const char* law;
   int n;
   double e;
-  double beta = -1.0;  // above -1: rough spheres (sim/rough.h)
+  double beta = -1.0;                  // above -1: rough spheres (sim/rough.h)
+  sim::Vec3 box{20.0, 20.0, 60.0};
+  int warmup_per_ball = 10, timed_per_ball = 200, repeats = 5;
 };
 
 double median(std::vector<double> x) {
@@ -25,8 +28,9 @@ double median(std::vector<double> x) {
   return x[x.size() / 2];
 }
 
-double collisions_per_second(const Case& c, int repeats) {
+double collisions_per_second(const Case& c) {
   sim::GasParams gas;
+  gas.box = c.box;
   gas.n = c.n;
   gas.e = c.e;
   gas.seed = 7;
@@ -34,10 +38,10 @@ double collisions_per_second(const Case& c, int repeats) {
   sim::DriveParams drive;
   drive.law = sim::law_from_name(c.law);
   std::vector<double> rates;
-  for (int r = 0; r < repeats; ++r) {
+  for (int r = 0; r < c.repeats; ++r) {
     sim::Kernel k(gas, sim::make_wall_law(drive, gas.box.z()));
-    k.run({static_cast<uint64_t>(10 * c.n)});  // leave the initial transient
-    const uint64_t count = 200ULL * c.n;
+    k.run({static_cast<uint64_t>(c.warmup_per_ball) * c.n});  // leave the initial transient
+    const uint64_t count = static_cast<uint64_t>(c.timed_per_ball) * c.n;
     const auto t0 = std::chrono::steady_clock::now();
     k.run({count});
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -48,14 +52,18 @@ double collisions_per_second(const Case& c, int repeats) {
 
 }  // namespace
 
-void kernel(std::ostream& out) {
-  const Case cases[] = {{"kernel.sawtooth_e0.8_N1200", "sawtooth", 1200, 0.8},
-                        {"kernel.sawtooth_e0.8_N4500", "sawtooth", 4500, 0.8},
-                        {"kernel.static_e1_N4500", "static", 4500, 1.0},
-                        {"kernel.rough_sawtooth_e0.8_beta0.5_N4500", "sawtooth", 4500, 0.8, 0.5}};
+void kernel(std::ostream& out, const Options& options) {
+  const Case cases[] = {
+      {"kernel.sawtooth_e0.8_N1200", "sawtooth", 1200, 0.8},
+      {"kernel.sawtooth_e0.8_N4500", "sawtooth", 4500, 0.8},
+      {"kernel.static_e1_N4500", "static", 4500, 1.0},
+      {"kernel.rough_sawtooth_e0.8_beta0.5_N4500", "sawtooth", 4500, 0.8, 0.5},
+      // 20 collisions per ball timed (9 M), after 2 per ball, 3 runs: about a minute each.
+      {"kernel.static_e1_N450000", "static", 450000, 1.0, -1.0, {93.0, 93.0, 279.0}, 2, 20, 3}};
   for (const Case& c : cases) {
+    if (std::string(c.name).find(options.only) == std::string::npos) continue;
     char line[128];
-    std::snprintf(line, sizeof line, "%s: %.3g collisions/s\n", c.name, collisions_per_second(c, 5));
+    std::snprintf(line, sizeof line, "%s: %.3g collisions/s\n", c.name, collisions_per_second(c));
     out << line << std::flush;
   }
 }

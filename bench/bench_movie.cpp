@@ -11,7 +11,7 @@
 
 namespace bench {
 
-void movie(std::ostream& out) {
+void movie(std::ostream& out, const Options&) {
   struct Case {
     const char* name;
     const char* quality;

@@ -38,7 +38,7 @@ app::RunData paper_case() {
 
 }  // namespace
 
-void plot(std::ostream& out) {
+void plot(std::ostream& out, const Options&) {
   const app::RunData run = paper_case();
   const std::string path = (std::filesystem::temp_directory_path() / "vibrobox_bench_plot.png").string();
   const std::vector<std::string> set = {"fig3a", "fig3b", "fig3c", "fig4a", "fig4b", "fig4c"};

@@ -71,7 +71,7 @@ void render_cases(std::ostream& out, render::GlContext& context, const char* bac
 
 }  // namespace
 
-void render(std::ostream& out) {
+void render(std::ostream& out, const Options&) {
   const std::pair<render::Backend, const char*> backends[] = {{render::Backend::Egl, "egl"},
                                                               {render::Backend::Osmesa, "osmesa"}};
   for (const auto& [backend, name] : backends) {

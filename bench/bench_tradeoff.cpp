@@ -272,7 +272,7 @@ void render_and_encode(std::ostream& out) {
 
 }  // namespace
 
-void tradeoff(std::ostream& out) {
+void tradeoff(std::ostream& out, const Options&) {
   sine_against_biparabola(out);
   sine_tolerance(out);
   run_length(out);

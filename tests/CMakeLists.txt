@@ -7,6 +7,7 @@ add_executable(vibrobox_tests
   render/test_renderer.cpp
   app/products/test_figures.cpp
   app/scene/test_scene.cpp
+  bench/test_bench_study.cpp
   sim/test_checkpoint.cpp
   sim/test_convergence.cpp
   sim/test_convergence_physics.cpp
@@ -26,7 +27,7 @@ add_executable(vibrobox_tests
   sim/test_wall_laws.cpp
   sim/test_wall_search.cpp
 )
-target_link_libraries(vibrobox_tests PRIVATE vibrobox_run vibrobox_study GTest::gtest_main)
+target_link_libraries(vibrobox_tests PRIVATE vibrobox_run vibrobox_study vibrobox_bench GTest::gtest_main)
 target_compile_definitions(vibrobox_tests PRIVATE VIBROBOX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 include(GoogleTest)
 # Each test bounded by CTest (the kernel guards are tested to finish, never timed).

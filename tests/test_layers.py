@@ -21,10 +21,10 @@ ALLOWED = {
     "app/products": {"sim", "render", "io", "app/scene", "app/control"},
     "app/run": {"sim", "render", "io", "app/scene", "app/control", "app/products"},
     "app/study": {"sim", "render", "io", "app/scene", "app/control", "app/products"},
-    "bench": {"sim", "render", "io", "app/scene", "app/control", "app/products", "app/run"},
+    "bench": {"sim", "render", "io", "app/scene", "app/control", "app/products", "app/run", "app/study"},
     "cli": {"sim", "render", "io", "app/scene", "app/control", "app/products", "app/run", "app/study", "bench"},
 }
-GENERATED = {"vibrobox/version.h", "shaders.h"}  # made by CMake, included by any layer
+GENERATED = {"vibrobox/version.h", "shaders.h", "study_scenes.h"}  # made by CMake, included by any layer
 
 
 def layer_of(path):

@@ -164,6 +164,12 @@ void read_run(Section& r, int64_t n, const sim::DriveParams& drive, const std::s
   const int64_t default_collisions = run.time ? 0 : (n > 1 ? per_ball * n : 0);
   if (n == 1 && !run.time) run.time = 1000.0 * period;
   run.collisions = r.integer("collisions", default_collisions, 0, INT64_MAX / 2);
+  // The same length per ball (a sweep over N at one length per ball): N times it, resolved.
+  if (const auto per = r.optional_integer("collisions_per_ball", 1, INT64_MAX / 2 / std::max<int64_t>(n, 1))) {
+    if (r.has("collisions")) r.fail("collisions_per_ball", "give run.collisions or run.collisions_per_ball, not both");
+    if (n == 1) r.fail("collisions_per_ball", "a single ball has no ball-ball collisions: use run.time");
+    run.collisions = *per * n;
+  }
   if (n == 1 && run.collisions > 0) r.fail("collisions", "a single ball has no ball-ball collisions: use run.time");
   if (run.collisions == 0 && !run.time) r.fail("collisions", "must be > 0 unless run.time is given");
   run.warmup = r.integer("warmup", 0, 0, INT64_MAX / 2);

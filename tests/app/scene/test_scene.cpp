@@ -83,6 +83,26 @@ TEST(Scene, QualityPresetsSetRunLengthAndMovieLook) {
   EXPECT_EQ(m.preset, "slow");
 }
 
+// run.collisions_per_ball: N times it, in each cell by its own N, the snapshots' default
+// following; not with run.collisions, not for a single ball.
+TEST(Scene, CollisionsPerBallScaleWithEachCellsN) {
+  const app::Scene s = app::parse_scene("[gas]\nN = 300\n[run]\ncollisions_per_ball = 1000\n", "c.toml");
+  EXPECT_EQ(s.run.collisions, 300000u);
+  EXPECT_EQ(s.run.snapshot_every, 30u);
+  const app::Scene swept = app::parse_scene("[run]\ncollisions_per_ball = 7\n", "s.toml", {"gas.N=4500"});
+  EXPECT_EQ(swept.run.collisions, 31500u);
+  const app::Scene cells = app::parse_scene(
+      "[run]\ncollisions_per_ball = 10\n[[cell]]\ngas.N = 200\n[[cell]]\ngas.N = 50\n", "m.toml");
+  EXPECT_EQ(cells.cells[0].run.collisions, 2000u);
+  EXPECT_EQ(cells.cells[1].run.collisions, 500u);
+  // The resolved scene says the length it ran: N times the key, which it does not repeat.
+  const app::Scene again = app::parse_scene(s.resolved_toml(), "again.toml");
+  EXPECT_EQ(again.run.collisions, 300000u);
+  EXPECT_THROW(app::parse_scene("[run]\ncollisions = 5\ncollisions_per_ball = 5\n", "b.toml"), app::SceneError);
+  EXPECT_THROW(app::parse_scene("[gas]\nN = 1\n[run]\ncollisions_per_ball = 5\n", "o.toml"), app::SceneError);
+  EXPECT_THROW(app::parse_scene("[run]\ncollisions_per_ball = 0\n", "z.toml"), app::SceneError);
+}
+
 TEST(Scene, OverridesTakeTomlValuesOrBareWords) {
   const app::Scene s = app::parse_scene("[gas]\nN = 100\n", "x.toml",
                                         {"gas.N=500", "drive.law=biparabolic", "gas.e=0.9",

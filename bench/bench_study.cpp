@@ -16,6 +16,7 @@
 #include "app/products/figures.h"
 #include "app/study/sweep.h"
 #include "bench/bench.h"
+#include "sim/convergence.h"
 #include "study_scenes.h"
 
 namespace bench {
@@ -43,7 +44,7 @@ void write_text(const fs::path& path, const std::string& text) {
   if (!out) throw std::runtime_error("bench study: cannot write " + path.string());
 }
 
-// Cases whose data file says steady; the others on stderr, with what they said.
+// Cases whose data file says steady; the others on stderr, with what their verdict found.
 int steady_cases(const app::Sweep& sweep, const fs::path& out) {
   int steady = 0;
   for (const app::SweepCase& c : sweep.cases) {
@@ -55,9 +56,7 @@ int steady_cases(const app::Sweep& sweep, const fs::path& out) {
         ++steady;
         continue;
       }
-      char buf[96];
-      std::snprintf(buf, sizeof buf, "convergence number %.3g", run.stats.convergence);
-      why = buf;
+      why = run.stats.verdict_known ? sim::describe(run.stats.verdict, run.stats.criteria) : "no verdict";
     }
     std::fprintf(stderr, "bench study: not steady: %s (%s)\n", c.name.c_str(), why.c_str());
   }

@@ -2,22 +2,25 @@
 
 #include <hdf5.h>
 
+#include <algorithm>
+#include <cstdint>
+
 #include "io/hdf5.h"
 
 namespace io {
 namespace {
 
 template <class T>
-void write_array(hid_t group, const std::string& key, const std::vector<T>& values, hid_t type) {
+void write_array(hid_t group, const std::string& key, const std::vector<T>& values, hid_t file_type, hid_t memory_type) {
   const hsize_t n = values.size();
   h5::Handle space(h5::check(H5Screate_simple(1, &n, nullptr), "create space for " + key),
                    H5Sclose);
-  h5::Handle set(h5::check(H5Dcreate2(group, key.c_str(), type, space.id(), H5P_DEFAULT,
+  h5::Handle set(h5::check(H5Dcreate2(group, key.c_str(), file_type, space.id(), H5P_DEFAULT,
                                       h5::untimed(H5P_DATASET_CREATE).id(), H5P_DEFAULT),
                            "create checkpoint dataset " + key),
                  H5Dclose);
   if (n > 0)
-    h5::check(H5Dwrite(set.id(), type, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()),
+    h5::check(H5Dwrite(set.id(), memory_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()),
               "write " + key);
 }
 
@@ -69,8 +72,13 @@ herr_t visit(hid_t group, const char* name, const H5L_info_t*, void* data) {
 
 void write_checkpoint(hid_t loc, const std::string& group, const sim::Checkpoint& c) {
   h5::Handle g = h5::create_group(loc, group);
-  for (const auto& [key, v] : c.real_arrays()) write_array(g.id(), key, v, H5T_NATIVE_DOUBLE);
-  for (const auto& [key, v] : c.int_arrays()) write_array(g.id(), key, v, H5T_NATIVE_INT64);
+  for (const auto& [key, v] : c.real_arrays()) write_array(g.id(), key, v, H5T_NATIVE_DOUBLE, H5T_NATIVE_DOUBLE);
+  // Integers stored in 32 bits where every value fits (the pdf entries: half the bytes); HDF5
+  // converts them back to 64 bits, exactly, as they are read.
+  for (const auto& [key, v] : c.int_arrays()) {
+    const bool narrow = std::all_of(v.begin(), v.end(), [](int64_t x) { return x >= INT32_MIN && x <= INT32_MAX; });
+    write_array(g.id(), key, v, narrow ? H5T_STD_I32LE : H5T_STD_I64LE, H5T_NATIVE_INT64);
+  }
 }
 
 sim::Checkpoint read_checkpoint(hid_t loc, const std::string& group) {

@@ -15,6 +15,9 @@ class Checkpoint {
  public:
   void put(const std::string& key, std::span<const double> values);
   void put(const std::string& key, std::span<const int64_t> values);
+  // Taken over, not copied (the statistics' histories run to hundreds of megabytes).
+  void put(const std::string& key, std::vector<double>&& values) { reals_[key] = std::move(values); }
+  void put(const std::string& key, std::vector<int64_t>&& values) { ints_[key] = std::move(values); }
   void put(const std::string& key, double value) { put(key, std::span<const double>(&value, 1)); }
   void put_int(const std::string& key, int64_t value) {
     put(key, std::span<const int64_t>(&value, 1));

@@ -28,6 +28,7 @@ class TournamentTree {
   void reset(int n);
   void update(int i, double key);
   int top() const { return node_[1].index; }
+  double top_key() const { return node_[1].key; }  // key(top())
   double key(int i) const { return node_[leaves_ + i].key; }
   void shift(double delta);
   int size() const { return n_; }

@@ -460,15 +460,19 @@ void StatsAccumulator::save(Checkpoint& c, const std::string& p) const {
   for (const Sums& s : snapshot_sums_) sums.insert(sums.end(), s.begin(), s.end());
   // The packed pdf entries of all snapshots, and where each snapshot's begin.
   std::vector<int64_t> entries, starts;
+  size_t total = 0;
+  for (const auto& e : snapshot_pdf_) total += e.size();
+  entries.reserve(total);
+  starts.reserve(snapshot_pdf_.size());
   for (const auto& e : snapshot_pdf_) {
     starts.push_back(static_cast<int64_t>(entries.size()));
     entries.insert(entries.end(), e.begin(), e.end());
   }
   c.put(p + "times", times_);
   c.put(p + "collisions", std::vector<int64_t>(collisions_.begin(), collisions_.end()));
-  c.put(p + "sums", sums);
-  c.put(p + "pdf_entries", entries);
-  c.put(p + "pdf_starts", starts);
+  c.put(p + "sums", std::move(sums));
+  c.put(p + "pdf_entries", std::move(entries));
+  c.put(p + "pdf_starts", std::move(starts));
   std::vector<double> phase;
   for (const Sums& s : phase_sums_) phase.insert(phase.end(), s.begin(), s.end());
   c.put(p + "phase_sums", phase);

@@ -3,6 +3,8 @@
 // cell (93 x 93 x 279, N = 450 000, the same packing fraction as N = 4500 in 20 x 20 x 60).
 #include <algorithm>
 #include <chrono>
+#include <iterator>
+#include <string>
 #include <cstdio>
 #include <vector>
 
@@ -60,8 +62,11 @@ void kernel(std::ostream& out, const Options& options) {
       {"kernel.rough_sawtooth_e0.8_beta0.5_N4500", "sawtooth", 4500, 0.8, 0.5},
       // 20 collisions per ball timed (9 M), after 2 per ball, 3 runs: about a minute each.
       {"kernel.static_e1_N450000", "static", 450000, 1.0, -1.0, {93.0, 93.0, 279.0}, 2, 20, 3}};
+  // --case: the case of that name (with or without "kernel."), else those whose name holds it.
+  auto exact = [&](const Case& c) { return c.name == options.only || c.name == "kernel." + options.only; };
+  const bool any_exact = std::any_of(std::begin(cases), std::end(cases), exact);
   for (const Case& c : cases) {
-    if (std::string(c.name).find(options.only) == std::string::npos) continue;
+    if (any_exact ? !exact(c) : std::string(c.name).find(options.only) == std::string::npos) continue;
     char line[128];
     std::snprintf(line, sizeof line, "%s: %.3g collisions/s\n", c.name, collisions_per_second(c));
     out << line << std::flush;

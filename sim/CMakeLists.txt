@@ -9,7 +9,6 @@ add_library(vibrobox_sim STATIC
   initial_state.cpp
   kernel.cpp
   kernel_checkpoint.cpp
-  kernel_order.cpp
   kernel_predict.cpp
   pdf_range.cpp
   piecewise_law.cpp

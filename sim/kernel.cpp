@@ -67,18 +67,12 @@ Kernel::Kernel(const GasParams& gas, std::unique_ptr<WallLaw> law)
     near_hi_[iz] = grid_.lower_edge(2, iz + 1) >= hi - reach - 1e-9;
   }
   place_balls(gas);
-  const uint64_t n = static_cast<uint64_t>(gas.n);
-  renumber_every_ = gas.renumber_every >= 0 ? static_cast<uint64_t>(gas.renumber_every)
-                                            : (gas.n >= kRenumberBalls ? n : 0);
-  next_renumber_ = renumber_every_ ? renumber_every_ : UINT64_MAX;
 }
 
 void Kernel::place_balls(const GasParams& gas) {
   const auto positions = random_positions(gas.box, law_->offset(now_), gas.n, rng_);
   const double sigma = std::sqrt(gas.t_init);
   balls_.resize(gas.n);
-  ball_.resize(gas.n);
-  for (int i = 0; i < gas.n; ++i) ball_[i] = i;
   for (int i = 0; i < gas.n; ++i) {
     Ball& b = balls_[i];
     b.r = positions[i];
@@ -103,7 +97,7 @@ void Kernel::spin(std::span<const Vec3> w) {
   if (w.size() != omega_.size()) throw std::invalid_argument("spin: need one angular velocity per ball");
   for (int i = 0; i < size(); ++i) {
     turn(i);
-    omega_[i] = w[ball_[i]];
+    omega_[i] = w[i];
   }
 }
 
@@ -132,8 +126,8 @@ void Kernel::place(std::span<const Vec3> positions, std::span<const Vec3> veloci
   if (positions.size() != balls_.size() || velocities.size() != balls_.size())
     throw std::invalid_argument("place: need one position and one velocity per ball");
   for (size_t i = 0; i < balls_.size(); ++i) {
-    balls_[i].r = positions[ball_[i]];
-    balls_[i].v = velocities[ball_[i]];
+    balls_[i].r = positions[i];
+    balls_[i].v = velocities[i];
     balls_[i].t = now_;
   }
   if (!all_inside(1e-12)) throw std::invalid_argument("place: a ball is outside the cell");
@@ -248,7 +242,6 @@ RunEnd Kernel::run(const StopRule& stop) {
     dispatch(i);
     ++events_;
     ++work;
-    if (collisions_ >= next_renumber_) renumber();
     if (now_ > rebase_after_) rebase(now_);
   }
   stop_time_ = kInf;
@@ -281,9 +274,9 @@ void Kernel::stalled(Stall::Kind kind, int i, double hop) {
     s.events = since_collision_;
   }
   if (i >= 0) {
-    s.ball = ball_[i];
+    s.ball = i;
     const Candidate& c = cand_[i];
-    if (c.t < cross_t_[i] && c.kind == Kind::Pair) s.partner = ball_[c.partner];
+    if (c.t < cross_t_[i] && c.kind == Kind::Pair) s.partner = c.partner;
     if (c.t < cross_t_[i] && c.kind == Kind::ZWall) s.wall = c.partner;
   }
   throw StallError(s);
@@ -324,8 +317,8 @@ void Kernel::pair_collision(int i, int j) {
   const Vec3 dr = a.r - b.r;
   const double d2 = dr.squaredNorm();
   if (d2 < 1.0 - kOverlapTol)
-    throw std::logic_error("overlap at collision: balls " + std::to_string(ball_[i]) + " and " +
-                           std::to_string(ball_[j]) + " at distance " + std::to_string(std::sqrt(d2)));
+    throw std::logic_error("overlap at collision: balls " + std::to_string(i) + " and " +
+                           std::to_string(j) + " at distance " + std::to_string(std::sqrt(d2)));
   // v1' = v1 - (1+e)/2 (g.n) n, v2' = v2 + (1+e)/2 (g.n) n.
   const Vec3 n = dr / std::sqrt(d2);
   // The TC model: elastic if either ball collided less than tc ago.
@@ -344,10 +337,10 @@ void Kernel::pair_collision(int i, int j) {
     turn(i), turn(j);
     const Vec3 vi = a.v, vj = b.v;
     rough_pair(a.v, b.v, omega_[i], omega_[j], n, e, gas_.rough.beta, gas_.rough.q);
-    if (observer_) record = {ball_[i], ball_[j], vi, vj, a.v, b.v, n};
+    if (observer_) record = {i, j, vi, vj, a.v, b.v, n};
   } else {
     const Vec3 dv = (0.5 * (1.0 + e) * (a.v - b.v).dot(n)) * n;
-    if (observer_) record = {ball_[i], ball_[j], a.v, b.v, a.v - dv, b.v + dv, n};
+    if (observer_) record = {i, j, a.v, b.v, a.v - dv, b.v + dv, n};
     a.v -= dv;
     b.v += dv;
   }
@@ -402,7 +395,7 @@ void Kernel::wall_event(int i, const Candidate& c) {
         if (ride * sign >= static_cast<int32_t>(kRideHops)) stalled(Stall::Kind::Ride, i, since);
       }
     }
-    if (wall_observer_) wall_observer_(ball_[i], side, time(), b.v);
+    if (wall_observer_) wall_observer_(i, side, time(), b.v);
   }
   ride_[i] = ride;
   ++b.count;
@@ -449,20 +442,15 @@ Frame Kernel::frame() {
   const double s = law_->offset(now_);
   frame_r_.resize(n);
   frame_v_.resize(n);
-  // In the balls' numbers, whatever their slots.
   for (int i = 0; i < n; ++i) {
-    const Vec3 r = position_now(i);
-    check_inside(i, r, s);
-    frame_r_[ball_[i]] = r;
-    frame_v_[ball_[i]] = balls_[i].v;
+    frame_r_[i] = position_now(i);
+    frame_v_[i] = balls_[i].v;
+    check_inside(i, frame_r_[i], s);
   }
   if (rough()) {
-    frame_w_.resize(n);
+    frame_w_ = omega_;
     frame_q_.resize(n);
-    for (int i = 0; i < n; ++i) {
-      frame_w_[ball_[i]] = omega_[i];
-      frame_q_[ball_[i]] = spun(orient_[i], omega_[i], now_ - orient_t_[i]);
-    }
+    for (int i = 0; i < n; ++i) frame_q_[i] = spun(orient_[i], omega_[i], now_ - orient_t_[i]);
   }
   Frame f;
   f.time = time();
@@ -537,7 +525,7 @@ void Kernel::check_inside(int i, const Vec3& r, double s) const {
   char text[200];
   std::snprintf(text, sizeof text,
                 "ball %d is outside the cell at t = %.17g: (%.17g, %.17g, %.17g), wall offset %.17g",
-                ball_[i], time(), r.x(), r.y(), r.z(), s);
+                i, time(), r.x(), r.y(), r.z(), s);
   throw std::logic_error(text);
 }
 

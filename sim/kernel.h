@@ -45,11 +45,6 @@ struct GasParams {
   double wall_rest_speed = 1e-3;
   // Rough spheres (sim/rough.h): off with every beta at -1, and then no angular state is kept.
   Roughness rough;
-  // Memory order: every this many ball-ball collisions the kernel stores the balls cell by cell
-  // (renumber()), so that a scan reads neighbours that sit together in memory. Results do not
-  // depend on it (outside the kernel a ball keeps its number); it only pays when the balls'
-  // records outgrow the caches. -1: the kernel's choice (kRenumberBalls); 0: never.
-  int64_t renumber_every = -1;
 
   bool operator==(const GasParams&) const = default;
 };
@@ -69,10 +64,6 @@ struct KernelCounters {
   uint64_t tc_elastic = 0;   // ball-ball collisions the TC model made elastic
   uint64_t wall_guard = 0;   // wall events where the resting-contact guard set the leaving speed
 };
-
-// The kernel's choice of GasParams::renumber_every: every N collisions from this many balls up
-// (their 64-byte records over 1 MiB, the development machine's L2), never below.
-inline constexpr int kRenumberBalls = 16384;
 
 class Kernel {
  public:
@@ -173,9 +164,7 @@ class Kernel {
   void emit(Subscription& s);
   void update_schedule();    // the next frame due by time, and by collisions, over all subscribers
   void validate_restored();  // throws std::runtime_error for a state the kernel cannot be in
-  void restore_slots(const Checkpoint& c, const std::string& prefix);
   void rebase(double t);  // shifts every local time so that t falls within the first period
-  void renumber();        // stores the balls cell by cell (GasParams::renumber_every)
   // Throws std::logic_error naming ball i if r is outside the cell, the wall offset being s.
   void check_inside(int i, const Vec3& r, double s) const;
   void watch(int i, double t_event, bool needs_collisions);  // the stall watchdog, before event i
@@ -191,9 +180,6 @@ class Kernel {
   std::vector<double> cross_t_;
   std::vector<double> last_collision_;  // per ball, local time (TC model)
   std::vector<int8_t> cross_dir_;  // axis * 2 + (dir > 0)
-  // Every per-ball array is indexed by the ball's slot; ball_[slot] is its number outside.
-  std::vector<int32_t> ball_;
-  uint64_t renumber_every_ = 0, next_renumber_ = UINT64_MAX;
   std::vector<uint8_t> near_lo_, near_hi_;  // per z index: the z wall can reach a ball there
   std::vector<Subscription> subs_;
   int next_sample_ = -1;  // subscriber with the earliest time-sampled frame, -1 if none

@@ -50,7 +50,6 @@ void Kernel::save(Checkpoint& c, const std::string& p) const {
   c.put(p + "cand_partner_count", partner_count), c.put(p + "cand_kind", kind);
   c.put(p + "cross_t", cross_t_), c.put(p + "cross_dir", dir);
   c.put(p + "last_collision", last_collision_);
-  c.put(p + "ball", std::vector<int64_t>(ball_.begin(), ball_.end()));  // each slot's ball
   if (rough()) {
     // Rough gases: each ball's angular velocity, and its orientation at its stamp.
     std::vector<double> w, q;
@@ -83,9 +82,9 @@ void Kernel::validate_restored() {
   for (size_t i = 0; i < balls_.size(); ++i) {
     const Ball& b = balls_[i];
     if (!b.r.allFinite() || !b.v.allFinite() || !std::isfinite(b.t) || b.t > now_)
-      bad("ball " + std::to_string(ball_[i]) + " has a position, velocity or time stamp that cannot be");
+      bad("ball " + std::to_string(i) + " has a position, velocity or time stamp that cannot be");
     if (std::isnan(cand_[i].t) || std::isnan(cross_t_[i]) || std::isnan(last_collision_[i]))
-      bad("ball " + std::to_string(ball_[i]) + " has an event time that is not a number");
+      bad("ball " + std::to_string(i) + " has an event time that is not a number");
   }
   for (const Subscription& s : subs_)
     if (!std::isfinite(s.origin) || !std::isfinite(s.step) || s.step < 0) bad("a frame schedule is not finite");
@@ -97,24 +96,7 @@ void Kernel::validate_restored() {
   for (int i = 0; i < n; ++i)
     for (int j = i + 1; j < n; ++j)
       if ((r[i] - r[j]).squaredNorm() < 1.0 - kOverlapTol)
-        bad("balls " + std::to_string(ball_[i]) + " and " + std::to_string(ball_[j]) + " overlap");
-}
-
-// Each slot's ball (checkpoints from before slots were kept hold none: then the identity), and
-// the next renumbering, due at the next multiple of renumber_every_.
-void Kernel::restore_slots(const Checkpoint& c, const std::string& p) {
-  const size_t n = balls_.size();
-  for (size_t i = 0; i < n; ++i) ball_[i] = static_cast<int32_t>(i);
-  if (c.has(p + "ball")) {
-    const auto& ball = c.ints(p + "ball", n);
-    std::vector<char> seen(n, 0);
-    for (size_t i = 0; i < n; ++i) {
-      if (ball[i] < 0 || ball[i] >= static_cast<int64_t>(n) || seen[ball[i]]++)
-        throw std::runtime_error("checkpoint: the balls' slots are not a permutation");
-      ball_[i] = static_cast<int32_t>(ball[i]);
-    }
-  }
-  next_renumber_ = renumber_every_ ? (collisions_ / renumber_every_ + 1) * renumber_every_ : UINT64_MAX;
+        bad("balls " + std::to_string(i) + " and " + std::to_string(j) + " overlap");
 }
 
 void Kernel::restore(const Checkpoint& c, const std::string& p) {
@@ -155,7 +137,6 @@ void Kernel::restore(const Checkpoint& c, const std::string& p) {
   const auto& dir = c.ints(p + "cross_dir", n);
   cross_t_ = c.reals(p + "cross_t", n);
   last_collision_ = c.reals(p + "last_collision", n);
-  restore_slots(c, p);
   for (size_t i = 0; i < n; ++i) {
     if (kind[i] < 0 || kind[i] > static_cast<int64_t>(Kind::ZWall) || partner[i] < -1 ||
         partner[i] >= static_cast<int64_t>(n) || dir[i] < -1 || dir[i] > 5)

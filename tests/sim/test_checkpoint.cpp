@@ -1,7 +1,6 @@
 // Checkpoints: a kernel (and its statistics) saved mid-run, written to HDF5, read back and
 // restored into a fresh kernel continues bit for bit: the same frames, the same counters, the
-// same statistics as the run that was never stopped. And the balls' slots in memory
-// (GasParams::renumber_every) change nothing a run gives out.
+// same statistics as the run that was never stopped.
 #include <limits>
 #include <cmath>
 #include <gtest/gtest.h>
@@ -39,19 +38,14 @@ struct Recorded {
   }
 };
 
-// "renumbered-" and the rest: the kernel moves its balls' slots every 997 collisions.
-bool renumbered(const std::string& law) { return law.rfind("renumbered-", 0) == 0; }
-std::string law_of(const std::string& law) { return renumbered(law) ? law.substr(11) : law; }
-
 struct GasRun {
   sim::Kernel kernel;
   sim::StatsAccumulator stats;
   Recorded frames;
 
   // law: a law's name, or "rough-" and a law's name for a rough gas (every contact rough).
-  GasRun(const std::string& law, double e, int64_t renumber_every = -1)
-      : kernel(gas(e, law.rfind("rough-", 0) == 0, renumber_every), sim::make_wall_law(drive(law), 60.0)),
-        stats(config()) {
+  GasRun(const std::string& law, double e)
+      : kernel(gas(e, law.rfind("rough-", 0) == 0), sim::make_wall_law(drive(law), 60.0)), stats(config()) {
     // Subscribers of every kind, attached in the same order by both runs.
     kernel.subscribe(sim::SamplingRule::collisions(97),
                      [this](const sim::Frame& f) { frames.add(f); });
@@ -61,10 +55,9 @@ struct GasRun {
     kernel.subscribe(sim::SamplingRule::once_after(40.0),
                      [this](const sim::Frame& f) { frames.add(f); });
   }
-  static sim::GasParams gas(double e, bool rough = false, int64_t renumber_every = -1) {
+  static sim::GasParams gas(double e, bool rough = false) {
     sim::GasParams g;
     g.n = 301, g.e = e, g.seed = 5;  // odd: 3n normals leave a spare pending
-    g.renumber_every = renumber_every;
     if (rough) g.rough.beta = 0.4, g.rough.beta_wall = 0.1, g.rough.beta_side = -0.5;
     return g;
   }
@@ -99,13 +92,12 @@ std::vector<uint64_t> bits_of(const sim::StatsResult& r) {
 class CheckpointResume : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(CheckpointResume, ContinuesBitForBitThroughAnHdf5File) {
-  const std::string law = law_of(GetParam());
-  const int64_t renumber = renumbered(GetParam()) ? 997 : -1;
+  const std::string law = GetParam();
   const double e = law == "static" ? 1.0 : 0.9;
   if (law.rfind("rough-", 0) == 0) {
     ASSERT_TRUE(GasRun(law, e).kernel.rough());
   }
-  GasRun a(law, e, renumber);
+  GasRun a(law, e);
   a.kernel.run({30000});
   sim::Checkpoint saved;
   a.kernel.save(saved, "kernel.");
@@ -128,7 +120,7 @@ TEST_P(CheckpointResume, ContinuesBitForBitThroughAnHdf5File) {
   std::filesystem::remove(path);
   EXPECT_TRUE(loaded == saved);
 
-  GasRun b(law, e, renumber);
+  GasRun b(law, e);
   b.kernel.restore(loaded, "kernel.");
   b.stats.restore(loaded, "stats.");
   b.kernel.run({60000});
@@ -147,39 +139,7 @@ TEST_P(CheckpointResume, ContinuesBitForBitThroughAnHdf5File) {
 
 INSTANTIATE_TEST_SUITE_P(Laws, CheckpointResume,
                          ::testing::Values("static", "sawtooth", "biparabolic", "sine", "thermal", "rough-sawtooth",
-                                           "rough-thermal", "renumbered-sawtooth", "renumbered-rough-thermal"));
-
-// The slots are the kernel's own: a gas whose balls move to new slots every 53 collisions gives
-// the frames, statistics and collision records (by ball number) of one that never moves them.
-TEST(KernelSlots, RenumberingChangesNothingARunGivesOut) {
-  for (const std::string law : {"sawtooth", "rough-thermal"}) {
-    std::vector<uint64_t> records[2];
-    GasRun runs[2] = {GasRun(law, 0.9, 0), GasRun(law, 0.9, 53)};
-    for (int k = 0; k < 2; ++k) {
-      // A pair whose two balls hold the same collision time may come out of the queue either
-      // way round: the record is kept lower ball first.
-      runs[k].kernel.observe_collisions([&records, k](const sim::CollisionRecord& c) {
-        const bool swap = c.i > c.j;
-        records[k].insert(records[k].end(), {static_cast<uint64_t>(swap ? c.j : c.i),
-                                             static_cast<uint64_t>(swap ? c.i : c.j)});
-        for (int a = 0; a < 3; ++a) records[k].push_back(std::bit_cast<uint64_t>((swap ? c.vj_after : c.vi_after)[a]));
-      });
-      runs[k].kernel.run({40000});
-    }
-    // The balls did move: slots and numbers differ for most of them.
-    sim::Checkpoint c;
-    runs[1].kernel.save(c, "k.");
-    const auto& ball = c.ints("k.ball", 301);
-    int moved = 0;
-    for (int i = 0; i < 301; ++i) moved += ball[i] != i;
-    EXPECT_GT(moved, 250) << law;
-    EXPECT_GT(runs[0].frames.bits.size(), 100000u);
-    EXPECT_TRUE(runs[0].frames.bits == runs[1].frames.bits) << law << ": frames differ";
-    EXPECT_TRUE(records[0] == records[1]) << law << ": collisions differ";
-    EXPECT_TRUE(bits_of(runs[0].stats.result()) == bits_of(runs[1].stats.result())) << law;
-    EXPECT_EQ(runs[0].kernel.counters().crossings, runs[1].kernel.counters().crossings) << law;
-  }
-}
+                                           "rough-thermal"));
 
 TEST(Checkpoint, RefusesAStateOfAnotherSizeOrWithLinksOutOfRange) {
   GasRun a("sawtooth", 0.9);

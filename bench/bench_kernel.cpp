@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <chrono>
 #include <iterator>
+#include <stdexcept>
 #include <string>
 #include <cstdio>
 #include <vector>
@@ -65,6 +66,10 @@ void kernel(std::ostream& out, const Options& options) {
   // --case: the case of that name (with or without "kernel."), else those whose name holds it.
   auto exact = [&](const Case& c) { return c.name == options.only || c.name == "kernel." + options.only; };
   const bool any_exact = std::any_of(std::begin(cases), std::end(cases), exact);
+  const bool any = std::any_of(std::begin(cases), std::end(cases), [&](const Case& c) {
+    return std::string(c.name).find(options.only) != std::string::npos;
+  });
+  if (!any) throw std::invalid_argument("--case " + options.only + ": no kernel case by that name");
   for (const Case& c : cases) {
     if (any_exact ? !exact(c) : std::string(c.name).find(options.only) == std::string::npos) continue;
     char line[128];

@@ -63,6 +63,16 @@ class Cli(unittest.TestCase):
         self.assertEqual(r.returncode, 1, r.stderr)
         self.assertIn("is a scene, not a data file: run it first (vibrobox run " + scene, r.stderr)
 
+    def test_bench_case_filter_is_the_kernels_and_names_a_case(self):
+        # (A filter that matched nothing would print nothing and pass: it is an error.)
+        r = vibrobox("bench", "kernel", "--case", "static_e9")
+        self.assertEqual(r.returncode, 1, r.stderr)
+        self.assertEqual(r.stdout, "")
+        self.assertIn("--case static_e9: no kernel case by that name", r.stderr)
+        r = vibrobox("bench", "plot", "--case", "fig4a")
+        self.assertEqual(r.returncode, 1, r.stderr)
+        self.assertIn("only `vibrobox bench kernel` takes --case", r.stderr)
+
     def test_shipped_scenes_check(self):
         for path in glob.glob(os.path.join(SOURCE, "scenes/*.toml")):
             r = vibrobox("check", path)

@@ -15,6 +15,7 @@
 #include "sim/drive.h"
 #include "io/checkpoint_file.h"
 #include "io/hdf5.h"
+#include <hdf5.h>
 #include "sim/kernel.h"
 #include "sim/stats.h"
 
@@ -182,6 +183,37 @@ TEST(Checkpoint, RefusesAStateTheKernelCannotBeIn) {
   // The untouched state is taken.
   GasRun b("sawtooth", 0.9);
   EXPECT_NO_THROW(b.kernel.restore(good, "k."));
+}
+
+// Integer arrays go into the file in 32 bits where every value fits, in 64 where one does not,
+// and come back as they were either way.
+TEST(Checkpoint, IntegersAreStoredNarrowWhereTheyFitAndComeBackExact) {
+  sim::Checkpoint c;
+  c.put("small", std::vector<int64_t>{0, -1, INT32_MAX, INT32_MIN, 7});
+  c.put("large", std::vector<int64_t>{1, int64_t{INT32_MAX} + 1, INT64_MIN, INT64_MAX});
+  c.put("none", std::vector<int64_t>{});
+  const std::string path = (std::filesystem::temp_directory_path() / "vibrobox-ckpt-ints.h5").string();
+  {
+    h5::Handle f = h5::create_file(path);
+    io::write_checkpoint(f.id(), "checkpoint", c);
+  }
+  auto stored_bytes = [&](const char* name) {
+    h5::Handle f = h5::open_file(path);
+    const hid_t set = H5Dopen2(f.id(), (std::string("checkpoint/") + name).c_str(), H5P_DEFAULT);
+    const hid_t type = H5Dget_type(set);
+    const size_t bytes = H5Tget_size(type);
+    H5Tclose(type), H5Dclose(set);
+    return bytes;
+  };
+  EXPECT_EQ(stored_bytes("small"), 4u);
+  EXPECT_EQ(stored_bytes("large"), 8u);
+  sim::Checkpoint back;
+  {
+    h5::Handle f = h5::open_file(path);
+    back = io::read_checkpoint(f.id(), "checkpoint");
+  }
+  std::filesystem::remove(path);
+  EXPECT_TRUE(back == c);
 }
 
 }  // namespace

@@ -32,7 +32,8 @@ class TournamentTree {
   double key(int i) const { return node_[leaves_ + i].key; }
   void shift(double delta);
   int size() const { return n_; }
-  // Every node as it is (ties were settled by the order of past updates), and back.
+  // Every node as it is, and back. (Ties go to the left child: the order is the key, then the
+  // index, whatever the order of past updates.)
   void save(Checkpoint& c, const std::string& prefix) const;
   void restore(const Checkpoint& c, const std::string& prefix);
 

@@ -33,6 +33,7 @@ add_library(vibrobox_version INTERFACE)
 target_include_directories(vibrobox_version INTERFACE ${PROJECT_BINARY_DIR}/generated)
 
 # The layers, each a library, each including only those listed before it (README, "The code").
+include(cmake/EmbedText.cmake)
 add_subdirectory(sim)
 add_subdirectory(render)
 add_subdirectory(io)

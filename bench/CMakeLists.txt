@@ -1,13 +1,7 @@
 # Benchmarks behind `vibrobox bench`; they print figures and assert nothing.
 set(study_scenes ${PROJECT_SOURCE_DIR}/scenes/paper-study.toml ${PROJECT_SOURCE_DIR}/scenes/study-base.toml)
 set(study_header ${CMAKE_CURRENT_BINARY_DIR}/generated/study_scenes.h)
-add_custom_command(
-  OUTPUT ${study_header}
-  COMMAND ${CMAKE_COMMAND} "-DFILES=${study_scenes}" -DOUTPUT=${study_header}
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_scenes.cmake
-  DEPENDS ${study_scenes} ${CMAKE_CURRENT_SOURCE_DIR}/embed_scenes.cmake
-  COMMENT "Embedding the paper's study"
-  VERBATIM)
+embed_text(${study_header} FILES ${study_scenes} NAMESPACE bench::scenes WHAT "the study of scenes/paper-study.toml")
 
 add_library(vibrobox_bench STATIC
   bench.cpp

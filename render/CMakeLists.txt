@@ -6,13 +6,7 @@ set(shader_files
   ${PROJECT_SOURCE_DIR}/shaders/line.frag
 )
 set(shader_header ${CMAKE_CURRENT_BINARY_DIR}/generated/render/shaders.h)
-add_custom_command(
-  OUTPUT ${shader_header}
-  COMMAND ${CMAKE_COMMAND} -DSHADER_DIR=${PROJECT_SOURCE_DIR}/shaders -DOUTPUT=${shader_header}
-          -P ${PROJECT_SOURCE_DIR}/shaders/embed.cmake
-  DEPENDS ${shader_files} ${PROJECT_SOURCE_DIR}/shaders/embed.cmake
-  COMMENT "Embedding the shaders"
-  VERBATIM)
+embed_text(${shader_header} FILES ${shader_files} NAMESPACE render::shaders WHAT "the shader sources of shaders/")
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)

@@ -14,6 +14,7 @@
 #include <string>
 
 #include "app/products/figures.h"
+#include "app/scene/scene.h"
 #include "app/study/sweep.h"
 #include "bench/bench.h"
 #include "sim/convergence.h"
@@ -77,10 +78,10 @@ void study(std::ostream& out, const Options& options) {
   constexpr int kPerBall = 1000;
   const TempDir dir;
   const app::Sweep sweep = app::load_sweep(write_study(dir.path, kPerBall).string());
-  uint64_t collisions = 0;
+  uint64_t collisions = 0;  // what the cases' resolved scenes ask for, every cell
   for (const app::SweepCase& c : sweep.cases)
-    for (const std::string& o : c.overrides)
-      if (o.rfind("gas.N=", 0) == 0) collisions += kPerBall * std::stoull(o.substr(6));
+    for (const app::CellScene& cell : app::parse_scene(c.scene_toml, c.name + ".toml").cells)
+      collisions += cell.run.collisions;
   const fs::path results = dir.path / "out";
   const auto t0 = std::chrono::steady_clock::now();
   const int rc = app::run_sweep(sweep, {results, 0, false}, options.self);

@@ -24,4 +24,12 @@ export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 # leaks, and its tracer crashed (signal 11) on Mesa's threads ending at that moment, once in a
 # movie scene and once in `thumbs`, after all their output was written. Pictures are the same.
 export LP_NUM_THREADS=0
-(cd build-asan && ctest --output-on-failure -j "$(nproc)" --timeout 1200)
+# It still did once more (2026-12-18, the movie scene of python.outputs, after every file was
+# written): when a test fails and the log holds the tracer's own fatal error (not a leak report,
+# which says "detected memory leaks"), the failed tests run once more; any other failure, or one
+# that fails again, fails the run.
+if ! (cd build-asan && ctest --output-on-failure -j "$(nproc)" --timeout 1200); then
+  grep -q "LeakSanitizer has encountered a fatal error" build-asan/Testing/Temporary/LastTest.log || exit 1
+  echo "== LeakSanitizer's tracer crashed at an exit (above): the failed tests once more =="
+  (cd build-asan && ctest --rerun-failed --output-on-failure --timeout 1200)
+fi

@@ -10,7 +10,7 @@ namespace bench {
 
 // What the command line passes on: a case filter (kernel), the program itself (study spawns it).
 struct Options {
-  std::string only;  // run only the cases whose name holds this (empty: all)
+  std::string only;  // the case of this name, else those whose name holds it (empty: all)
   std::string self;  // path of the vibrobox executable
 };
 

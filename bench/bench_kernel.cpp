@@ -3,10 +3,10 @@
 // cell (93 x 93 x 279, N = 450 000, the same packing fraction as N = 4500 in 20 x 20 x 60).
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <iterator>
 #include <stdexcept>
 #include <string>
-#include <cstdio>
 #include <vector>
 
 #include "bench/bench.h"
@@ -65,13 +65,12 @@ void kernel(std::ostream& out, const Options& options) {
       {"kernel.static_e1_N450000", "static", 450000, 1.0, -1.0, {93.0, 93.0, 279.0}, 2, 20, 3}};
   // --case: the case of that name (with or without "kernel."), else those whose name holds it.
   auto exact = [&](const Case& c) { return c.name == options.only || c.name == "kernel." + options.only; };
+  auto holds = [&](const Case& c) { return std::string(c.name).find(options.only) != std::string::npos; };
   const bool any_exact = std::any_of(std::begin(cases), std::end(cases), exact);
-  const bool any = std::any_of(std::begin(cases), std::end(cases), [&](const Case& c) {
-    return std::string(c.name).find(options.only) != std::string::npos;
-  });
-  if (!any) throw std::invalid_argument("--case " + options.only + ": no kernel case by that name");
+  if (!std::any_of(std::begin(cases), std::end(cases), holds))
+    throw std::invalid_argument("--case " + options.only + ": no kernel case by that name");
   for (const Case& c : cases) {
-    if (any_exact ? !exact(c) : std::string(c.name).find(options.only) == std::string::npos) continue;
+    if (!(any_exact ? exact(c) : holds(c))) continue;
     char line[128];
     std::snprintf(line, sizeof line, "%s: %.3g collisions/s\n", c.name, collisions_per_second(c));
     out << line << std::flush;

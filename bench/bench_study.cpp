@@ -16,6 +16,7 @@
 #include "app/products/figures.h"
 #include "app/scene/scene.h"
 #include "app/study/sweep.h"
+#include "app/study/sweep_case.h"
 #include "bench/bench.h"
 #include "sim/convergence.h"
 #include "study_scenes.h"
@@ -49,7 +50,7 @@ void write_text(const fs::path& path, const std::string& text) {
 int steady_cases(const app::Sweep& sweep, const fs::path& out) {
   int steady = 0;
   for (const app::SweepCase& c : sweep.cases) {
-    const fs::path data = out / "cases" / c.name / (c.name + ".h5");
+    const fs::path data = app::case_dir(out, c) / (c.name + ".h5");
     std::string why = "no data file";
     if (fs::exists(data)) {
       const app::RunData run = app::read_run_data(data.string());

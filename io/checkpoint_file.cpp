@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <utility>
 
 #include "io/hdf5.h"
 
@@ -46,12 +47,12 @@ void read_one(hid_t group, const char* name, Arrays* out) {
     if (n)
       h5::check(H5Dread(set.id(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()),
                 name);
-    out->out->put(name, std::span<const double>(v));
+    out->out->put(name, std::move(v));
   } else if (cls == H5T_INTEGER) {
     std::vector<int64_t> v(n);
     if (n)
       h5::check(H5Dread(set.id(), H5T_NATIVE_INT64, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()), name);
-    out->out->put(name, std::span<const int64_t>(v));
+    out->out->put(name, std::move(v));
   } else {
     throw h5::Error(std::string("HDF5: checkpoint dataset ") + name + " is not numeric");
   }

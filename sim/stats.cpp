@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <utility>
 
 namespace sim {
 namespace {
@@ -475,7 +476,7 @@ void StatsAccumulator::save(Checkpoint& c, const std::string& p) const {
   c.put(p + "pdf_starts", std::move(starts));
   std::vector<double> phase;
   for (const Sums& s : phase_sums_) phase.insert(phase.end(), s.begin(), s.end());
-  c.put(p + "phase_sums", phase);
+  c.put(p + "phase_sums", std::move(phase));
   c.put(p + "phase_pdf", phase_pdf_);
   c.put(p + "phase_pdf_overflow", phase_overflow_);
   c.put(p + "phase_samples", std::vector<int64_t>(phase_samples_.begin(), phase_samples_.end()));

@@ -1,5 +1,6 @@
 # The simulator: the event-driven kernel, the wall laws, the statistics. No GL, no codecs, no files.
 add_library(vibrobox_sim STATIC
+  autocorrelation.cpp
   biparabolic.cpp
   cell_grid.cpp
   convergence.cpp

@@ -12,80 +12,98 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-// One level of the blocking: mean, variance (over n) and lag-1 autocovariance (over n).
-struct Level {
-  int64_t n = 0;
-  double variance = 0.0, lag1 = 0.0;
-};
-
-Level measure(const std::vector<double>& x) {
-  Level l;
-  l.n = static_cast<int64_t>(x.size());
-  double mean = 0.0;
-  for (double v : x) mean += v;
-  mean /= static_cast<double>(l.n);
-  for (size_t j = 0; j < x.size(); ++j) {
-    const double d = x[j] - mean;
-    l.variance += d * d;
-    if (j + 1 < x.size()) l.lag1 += d * (x[j + 1] - mean);
-  }
-  l.variance /= static_cast<double>(l.n);
-  l.lag1 /= static_cast<double>(l.n);
-  return l;
+double mean_of(std::span<const double> x) {
+  double m = 0.0;
+  for (double v : x) m += v;
+  return m / static_cast<double>(x.size());
 }
 
-// Squared standard error of the mean from a level's block means (the unbiased variance over n).
-double error2(const Level& l) {
-  return l.variance / static_cast<double>(l.n - 1);
+// Variance over n (Sokal's normalisation, as the autocovariances').
+double variance_of(std::span<const double> x) {
+  const double m = mean_of(x);
+  double v = 0.0;
+  for (double y : x) v += (y - m) * (y - m);
+  return v / static_cast<double>(x.size());
+}
+
+// Rounded up to two significant digits: 3312 -> 3400.
+double round_up_2(double x) {
+  if (!(x > 0.0) || !std::isfinite(x)) return x;
+  const double unit = std::pow(10.0, std::floor(std::log10(x)) - 1.0);
+  return std::ceil(x / unit - 1e-9) * unit;
+}
+
+// An integer as a person writes it: 3400.
+std::string fmt_integer(double x) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.0f", x);
+  return b;
+}
+
+// A number as a person writes it: 0.8, 1.35, 3400, 1.2e+06.
+std::string num(double x) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.3g", x);
+  return b;
 }
 
 }  // namespace
 
-BlockedEstimate blocked_estimate(std::span<const double> series, int min_blocks) {
-  BlockedEstimate out;
-  const size_t n = series.size();
-  if (n == 0) return out;
-  out.mean = 0.0;
-  for (double v : series) out.mean += v;
-  out.mean /= static_cast<double>(n);
-  if (n < 2) return out;
-  // The levels: the series, then means of consecutive pairs (an odd last value dropped), down
-  // to two block means.
-  std::vector<Level> levels;
-  std::vector<double> x(series.begin(), series.end());
-  while (x.size() >= 2) {
-    levels.push_back(measure(x));
-    for (size_t j = 0; 2 * j + 1 < x.size(); ++j) x[j] = 0.5 * (x[2 * j] + x[2 * j + 1]);
-    x.resize(x.size() / 2);
+TermWindows term_windows(std::span<const double> raw, std::span<const double> residual,
+                         std::span<const int> starts, const ConvergenceCriteria& cr) {
+  TermWindows out;
+  const size_t w = starts.size() - 1;
+  std::vector<std::span<const double>> windows;
+  for (size_t j = 0; j < w; ++j)
+    windows.push_back(residual.subspan(starts[j], starts[j + 1] - starts[j]));
+  const IntegratedTime tau = integrated_time(windows, 6.0, cr.max_relative_error);
+  out.tau = tau.tau, out.uncertain = tau.uncertain;
+  std::vector<double> phase_part;
+  for (size_t j = 0; j < w; ++j) {
+    const auto a = static_cast<size_t>(starts[j]), len = windows[j].size();
+    // The phase part of the window: raw less residual.
+    phase_part.assign(len, 0.0);
+    for (size_t k = 0; k < len; ++k) phase_part[k] = raw[a + k] - residual[a + k];
+    const double n = static_cast<double>(len);
+    out.mean.push_back(mean_of(raw.subspan(a, len)));
+    out.error.push_back(
+        std::sqrt((variance_of(windows[j]) * 2.0 * tau.tau + variance_of(phase_part)) / n));
+    out.effective.push_back(tau.effective(static_cast<int64_t>(len)));
   }
-  const int d = static_cast<int>(levels.size());
-  // Independent block means make n rho^2 of each level a chi^2 of one degree of freedom:
-  // tail[k] = sum over the levels k..d-1, a chi^2 of d - k degrees.
-  std::vector<double> tail(d + 1, 0.0);
-  for (int k = d - 1; k >= 0; --k) {
-    const Level& l = levels[k];
-    const double rho = l.variance > 0.0 ? l.lag1 / l.variance : 0.0;
-    tail[k] = tail[k + 1] + static_cast<double>(l.n) * rho * rho;
-  }
-  // The error from the longest blocks that still number min_blocks (or the whole series, if
-  // shorter): long against any correlation time shorter than about 1/min_blocks of the series.
-  const int64_t enough = std::min<int64_t>(min_blocks, static_cast<int64_t>(n));
-  int chosen = 0;
-  while (chosen + 1 < d && levels[chosen + 1].n >= enough) ++chosen;
-  // Resolved: the block means look uncorrelated at 1% from blocks at least 4 times shorter than
-  // those on (the test has little power with few blocks: it must pass where they are many).
-  for (int k = 0; k + 2 <= chosen && !out.resolved; ++k)
-    out.resolved = tail[k] < chi2_upper_1pc(d - k);
-  out.resolved = out.resolved && static_cast<int64_t>(n) >= min_blocks;
-  const Level& l = levels[chosen];
-  out.error = std::sqrt(error2(l));
-  out.block = int64_t{1} << chosen;
-  out.blocks = l.n;
-  // Effective samples: the variance of one sample over the squared error of the mean.
-  const double one = error2(levels[0]) * static_cast<double>(n);
-  const double e2 = error2(l);
-  out.effective = e2 > 0.0 ? std::min(one / e2, static_cast<double>(n)) : static_cast<double>(n);
   return out;
+}
+
+void judge(const std::vector<std::vector<TermWindows>>& terms, const std::vector<std::string>& names,
+           const ConvergenceCriteria& cr, ConvergenceCheck& out) {
+  std::vector<std::vector<double>> per_window;
+  std::vector<double> taus;
+  int uncertain = 0, all = 0;
+  for (size_t q = 0; q < terms.size(); ++q) {
+    std::vector<double> scatter, trend;
+    for (const TermWindows& t : terms[q]) {
+      const size_t w = t.mean.size();
+      per_window.resize(std::max(per_window.size(), w));
+      for (size_t j = 0; j < w; ++j) per_window[j].push_back(t.effective[j]);
+      scatter.push_back(window_chi2(t.mean, t.error));
+      trend.push_back(window_trend(t.mean, t.error));
+      if (std::isfinite(scatter.back())) ++out.terms;
+      taus.push_back(t.tau);
+      uncertain += t.uncertain, ++all;
+    }
+    // The number: the largest of the quantities' RMS scatter and trend.
+    const int dof = terms[q].empty() ? 0 : static_cast<int>(terms[q].front().mean.size()) - 1;
+    for (const bool is_trend : {false, true}) {
+      const double r = is_trend ? rms_per_dof(trend, 1) : rms_per_dof(scatter, dof);
+      if (std::isfinite(r) && !(r <= out.number)) {
+        out.number = r;
+        out.worst = std::string(is_trend ? "trend of " : "scatter of ") + names[q];
+      }
+    }
+  }
+  out.effective_samples = effective_samples(per_window, cr.effective_quantile);
+  out.unresolved = all ? static_cast<double>(uncertain) / all : 0.0;
+  // The tau the effective samples come from: the (1 - p) quantile of the taus (samples / 2 tau).
+  out.tau_int = quantile(taus, 1.0 - cr.effective_quantile);
 }
 
 double chi2_upper_1pc(int k) {
@@ -176,21 +194,62 @@ std::vector<int64_t> check_lengths(int64_t samples, const ConvergenceCriteria& c
   return out;
 }
 
+double tau_in_collisions_per_ball(const ConvergenceCheck& w) {
+  return w.samples > 1 ? w.tau_int * w.collisions_per_ball / static_cast<double>(w.samples - 1) : kNaN;
+}
+
+double suggested_length(const SteadyVerdict& v, const ConvergenceCriteria& c) {
+  const ConvergenceCheck& w = v.whole;
+  if (v.steady || !(w.effective_samples > 0.0) || !(w.collisions_per_ball > 0.0)) return kNaN;
+  // The shortest check holds this fraction of the run; effective samples and collisions per
+  // ball grow as the run.
+  const double f = std::max(1.0 - (c.checks - 1) * c.check_spacing, 0.1);
+  const double for_samples = w.collisions_per_ball * c.min_effective_samples / (w.effective_samples * f);
+  const double for_collisions = c.min_collisions_per_ball / f;
+  return round_up_2(1.1 * std::max({for_samples, for_collisions, w.collisions_per_ball}));
+}
+
 std::string describe(const SteadyVerdict& v, const ConvergenceCriteria& c) {
   const ConvergenceCheck& w = v.whole;
   const std::string worst = w.worst.empty() ? "" : " (" + w.worst + ")";
-  char line[400];
-  std::snprintf(line, sizeof line,
-                "%s: convergence %.3g%s %s %.3g, %.0f effective samples per window (%s %.0f), %.1f "
-                "collisions per "
-                "ball (%s %.0f), held at %d of %d checks",
-                v.steady ? "steady" : "not steady", w.number, worst.c_str(),
-                std::isfinite(w.number) && w.number < c.threshold ? "<" : ">=", c.threshold,
-                w.effective_samples, w.effective_samples >= c.min_effective_samples ? ">=" : "<",
-                c.min_effective_samples, w.collisions_per_ball,
-                w.collisions_per_ball >= c.min_collisions_per_ball ? ">=" : "<",
-                c.min_collisions_per_ball, v.held, c.checks);
-  return line;
+  const bool number_ok = std::isfinite(w.number) && w.number < c.threshold;
+  const bool samples_ok = w.effective_samples >= c.min_effective_samples;
+  const bool collisions_ok = w.collisions_per_ball >= c.min_collisions_per_ball;
+  const std::string tau = std::isfinite(w.tau_int) ? "tau_int " + num(tau_in_collisions_per_ball(w)) +
+                                                         " collisions per ball, " + num(100.0 * w.unresolved) +
+                                                         "% of series uncertain"
+                                                   : "no series to measure";
+  const std::string number = std::isfinite(w.number) ? "convergence " + num(w.number) + worst
+                                                     : "no convergence number (no bin saw " + num(c.min_count) +
+                                                           " balls in every window)";
+  const std::string items[3] = {
+      number + (number_ok ? " < " : " >= ") + num(c.threshold),
+      num(w.effective_samples) + " effective samples per window " + (samples_ok ? ">= " : "< ") +
+          num(c.min_effective_samples) + " (" + tau + ")",
+      num(w.collisions_per_ball) + " collisions per ball " + (collisions_ok ? ">= " : "< ") +
+          num(c.min_collisions_per_ball)};
+  const bool ok[3] = {number_ok, samples_ok, collisions_ok};
+  const std::string held = "held at " + std::to_string(v.held) + " of " + std::to_string(c.checks) + " checks";
+  if (v.steady) return "steady: " + items[0] + ", " + items[1] + ", " + items[2] + ", " + held;
+  std::string failed, passed;
+  for (int k = 0; k < 3; ++k) {
+    std::string& to = ok[k] ? passed : failed;
+    to += (to.empty() ? "" : "; ") + items[k];
+  }
+  if (failed.empty()) failed = held + " (a shorter length of the run failed)";
+  std::string out = "not steady: failed: " + failed + (passed.empty() ? "" : "; passed: " + passed);
+  // What to do.
+  std::vector<std::string> next;
+  const double length = suggested_length(v, c);
+  if (std::isfinite(length) && length > w.collisions_per_ball)
+    next.push_back("about " + num(length) + " collisions per ball for " + num(c.min_effective_samples) +
+                   " effective samples per window: --set run.collisions_per_ball=" +
+                   fmt_integer(length) + ", or run.until_converged");
+  if (!number_ok && std::isfinite(w.number))
+    next.push_back("the windows disagree (" + w.worst + "): the gas was still changing, so warm it up longer "
+                   "(run.warmup) or run longer");
+  for (size_t k = 0; k < next.size(); ++k) out += (k ? "; " : ". Next: ") + next[k];
+  return out;
 }
 
 ConvergenceWatch::ConvergenceWatch(const StatsAccumulator& stats, ConvergenceCriteria criteria,

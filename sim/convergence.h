@@ -3,9 +3,10 @@
 //
 // A verdict that cannot pass on too little data: the window means of n, T+ and T- must agree
 // over all the windows (a chi^2 about their weighted mean, with errors that account for the
-// correlation of successive snapshots), each window must hold enough effectively independent
-// samples, the data must span enough collisions per ball, and all of it must hold at several
-// successive lengths of the run. The maths here are pure functions, each tested on hand-made
+// correlation of successive snapshots through each series' integrated autocorrelation time),
+// each window must hold enough effectively independent samples, the data must span enough
+// collisions per ball, and all of it must hold at several successive lengths of the run. A
+// verdict that fails says which checks failed and how long a run would pass. The maths here are pure functions, each tested on hand-made
 // inputs; StatsAccumulator::check (sim/stats.h) feeds them a run's snapshots.
 #pragma once
 
@@ -15,26 +16,11 @@
 #include <string>
 #include <vector>
 
+#include "sim/autocorrelation.h"
+
 namespace sim {
 
 class StatsAccumulator;
-
-// Mean and standard error of a correlated series by blocking (Flyvbjerg & Petersen, J. Chem.
-// Phys. 91, 461 (1989)): the series is halved again and again into means of consecutive pairs.
-// The error is that of the longest blocks that still number min_blocks, so it holds any
-// correlation shorter than about 1/min_blocks of the series; it is resolved when the block means
-// look uncorrelated from blocks at least 4 times shorter on, by the test of automated blocking
-// (M. Jonsson, Phys. Rev. E 98, 043304 (2018): the lag-1 autocorrelations of every level from
-// there up, n rho^2 summed as a chi^2, under its upper 1% point).
-struct BlockedEstimate {
-  double mean = std::numeric_limits<double>::quiet_NaN();
-  double error = std::numeric_limits<double>::quiet_NaN();  // of the mean, correlations included
-  double effective = 0.0;  // effectively independent samples: variance of one / error^2 (<= length)
-  int64_t block = 0;       // samples per block at the level the error comes from
-  int64_t blocks = 0;      // block means it comes from (min_blocks to 2 min_blocks - 1)
-  bool resolved = false;   // block means uncorrelated from a quarter of that length on
-};
-BlockedEstimate blocked_estimate(std::span<const double> series, int min_blocks);
 
 // Upper 1% point of chi^2 with k degrees of freedom (Wilson-Hilferty: within 1% for k >= 1).
 double chi2_upper_1pc(int k);
@@ -68,9 +54,24 @@ struct ConvergenceCriteria {
   int checks = 3;                       // the verdict holds at this many lengths of the run:
   double check_spacing = 0.1;           // all the snapshots, 10% fewer, 20% fewer
   double effective_quantile = 0.1;      // ... in 90% of the series (n, T+, T- of each bin)
-  int min_blocks = 16;                  // an error comes from at least this many block means
+  double max_relative_error = 0.2;      // a series' tau is uncertain when its error is over this
+  int phase_bins = 16;                  // the drive-phase part taken out before tau is measured
   double min_count = 30;  // a bin's term counts when every window saw this many balls there
 };
+
+// One term of the verdict (n, T+ or T- in one bin) over a run's windows: each window's mean and
+// error, from one tau_int pooled over the windows (sim/autocorrelation.h).
+struct TermWindows {
+  std::vector<double> mean, error, effective;  // per window; effective = its samples / (2 tau)
+  double tau = std::numeric_limits<double>::quiet_NaN();  // in samples
+  bool uncertain = true;
+};
+// From the term's values over the run (raw) and the same less their drive-phase part (residual),
+// with windows [starts[w], starts[w + 1]). A window's mean is raw's; its error^2 is the residual's
+// variance x 2 tau / samples, plus the phase part's variance / samples (what an uneven sampling of
+// the phases adds).
+TermWindows term_windows(std::span<const double> raw, std::span<const double> residual,
+                         std::span<const int> starts, const ConvergenceCriteria& criteria);
 
 // One length of the run, judged.
 struct ConvergenceCheck {
@@ -80,12 +81,20 @@ struct ConvergenceCheck {
   double number = std::numeric_limits<double>::quiet_NaN();
   std::string worst;  // which of them it is, e.g. "trend of T_plus"
   // Effectively independent samples per window (effective_samples(): the quantile over the
-  // series, the smallest window).
+  // series, the smallest window): each series' window length over 2 tau_int.
   double effective_samples = 0.0;
+  double unresolved = 0.0;  // the fraction of the series whose tau_int is uncertain
+  // tau_int (in snapshots) of the series at the quantile: the one effective_samples comes from.
+  double tau_int = std::numeric_limits<double>::quiet_NaN();
   double collisions_per_ball = 0.0;  // first to last snapshot
   int terms = 0;                     // (bin, quantity) terms in the number
   bool passes(const ConvergenceCriteria& c) const;
 };
+
+// A check's number, effective samples, unresolved fraction and tau from its terms: terms[q] are
+// quantity q's (names[q] names it in `worst`), every window of each holding min_count balls.
+void judge(const std::vector<std::vector<TermWindows>>& terms, const std::vector<std::string>& names,
+           const ConvergenceCriteria& criteria, ConvergenceCheck& out);
 
 // The lengths a verdict is checked at, longest first: samples, then criteria.check_spacing of
 // them fewer each time, criteria.checks in all (fewer when the run is too short to cut).
@@ -96,11 +105,27 @@ struct SteadyVerdict {
   ConvergenceCheck whole;
   int held = 0;  // successive checks that passed, from the whole run back
   bool steady = false;
+  // Not steady: the collisions per ball (after the warm-up) at which the effective samples and
+  // the collisions per ball of every check would pass, from the measured tau_int (effective
+  // samples grow as the run); NaN when steady or unknown.
+  double suggested_collisions_per_ball = std::numeric_limits<double>::quiet_NaN();
 };
 
-// One line saying what the verdict found against what it asks for, e.g. "steady: convergence
-// 1.12 < 1.5, 240 effective samples per window (>= 100), 312.0 collisions per ball (>= 50), held
-// at 3 of 3 checks" (the conditions of the whole run; the checks, of its shorter lengths too).
+// tau_int of a check in collisions per ball (snapshots are collisions_per_ball / (samples - 1)
+// apart); NaN where unknown.
+double tau_in_collisions_per_ball(const ConvergenceCheck& check);
+
+// That length: the whole run scaled so that its shortest check holds min_effective_samples and
+// min_collisions_per_ball, 10% over, rounded up to two significant digits; NaN when steady or
+// when the run has no effective samples to scale.
+double suggested_length(const SteadyVerdict& verdict, const ConvergenceCriteria& criteria);
+
+// One line saying what the verdict found. Steady: "steady: convergence 1.12 < 1.5, 240 effective
+// samples per window (>= 100; tau_int 0.52 collisions per ball, 3% of series uncertain), 312
+// collisions per ball (>= 50), held at 3 of 3 checks". Not steady: the failed checks first, each
+// with its value and limit, then those that passed, then what to do ("about 3400 collisions per
+// ball for 100 effective samples per window: --set run.collisions_per_ball=3400, or
+// run.until_converged"; a convergence number over the threshold: the gas was still changing).
 std::string describe(const SteadyVerdict& verdict, const ConvergenceCriteria& criteria);
 
 // Watches a run's statistics for run.until_converged: steady() after each chunk of the run says

@@ -169,6 +169,7 @@ void StatsAccumulator::add(const Frame& f) {
   if (rough() && f.angular_velocities.size() != f.positions.size())
     throw std::invalid_argument("stats of a rough gas need the frames' angular velocities");
   times_.push_back(f.time);
+  phases_.push_back(f.phase);
   collisions_.push_back(f.collisions);
   snapshot_sums_.emplace_back(sums_ * config_.bins, 0.0);
   snapshot_pdf_.emplace_back();
@@ -303,46 +304,54 @@ const char* const kTermNames[kTerms] = {"n", "T_plus", "T_minus"};
 constexpr int kCountOf[kTerms] = {0, 1, 2}, kPowerOf[kTerms] = {-1, 3, 4};
 }  // namespace
 
-std::vector<StatsAccumulator::TermEstimate> StatsAccumulator::term_estimates(
-    int a, int len, const ConvergenceCriteria& cr) const {
-  const int bins = config_.bins;
-  // The sums the terms use, bin by bin, each a contiguous series over the window's snapshots:
+std::vector<std::vector<TermWindows>> StatsAccumulator::term_windows_of(
+    int64_t m, const std::vector<int>& first, const ConvergenceCriteria& cr) const {
+  const int bins = config_.bins, w = config_.windows;
+  std::vector<std::vector<TermWindows>> out(kTerms);
+  // Bins a few at a time: the sums the terms use as contiguous series over the run's snapshots,
   // column[sum][bin][k].
-  constexpr int kUsed = 5;
+  constexpr int kUsed = 5, kChunk = 8;
   const int used[kUsed] = {kN, kNp, kNm, kPp, kPm};
-  std::vector<double> column(static_cast<size_t>(kUsed) * bins * len);
-  for (int k = 0; k < len; ++k)
-    for (int u = 0; u < kUsed; ++u) {
-      const double* in = snapshot_sums_[a + k].data() + used[u] * bins;
-      double* out = column.data() + static_cast<size_t>(u) * bins * len + k;
-      for (int c = 0; c < bins; ++c) out[static_cast<size_t>(c) * len] = in[c];
-    }
-  auto of = [&](int u, int c) { return column.data() + (static_cast<size_t>(u) * bins + c) * len; };
-  std::vector<TermEstimate> out(static_cast<size_t>(kTerms) * bins);
-  std::vector<double> series(len);
-  for (int t = 0; t < kTerms * bins; ++t) {
-    const int q = t / bins, c = t % bins;
-    const double* n = of(kCountOf[q], c);
-    // The balls counted in the bin over the window.
-    for (int k = 0; k < len; ++k) out[t].count += n[k];
-    if (out[t].count < cr.min_count) continue;
-    // n: the counts. T = sum P / sum N, a ratio: its linearised series (P_k - T N_k) / mean N
-    // has the error of T.
-    double ratio = 0.0;
-    if (q == 0) {
-      std::copy(n, n + len, series.begin());
-    } else {
-      const double* p = of(kPowerOf[q], c);
-      double power = 0.0;
-      for (int k = 0; k < len; ++k) power += p[k];
-      ratio = power / out[t].count;
-      const double per_snapshot = out[t].count / len;
-      for (int k = 0; k < len; ++k) series[k] = (p[k] - ratio * n[k]) / per_snapshot;
-    }
-    const BlockedEstimate e = blocked_estimate(series, cr.min_blocks);
-    out[t].mean = q == 0 ? e.mean : ratio;
-    out[t].error = e.error;
-    out[t].effective = e.resolved ? e.effective : 0.0;  // unresolved: none known to be independent
+  const auto len = static_cast<size_t>(m);
+  std::vector<double> column(static_cast<size_t>(kUsed) * kChunk * len), raw(len), residual(len);
+  const std::span<const double> phases(phases_.data(), len);
+  // The drive's phase part is taken out where the run holds enough snapshots per phase bin.
+  const int phase_bins = m >= 32 * cr.phase_bins ? cr.phase_bins : 1;
+  for (int c0 = 0; c0 < bins; c0 += kChunk) {
+    const int nc = std::min(kChunk, bins - c0);
+    for (size_t k = 0; k < len; ++k)
+      for (int u = 0; u < kUsed; ++u)
+        for (int c = 0; c < nc; ++c)
+          column[(static_cast<size_t>(u) * kChunk + c) * len + k] = snapshot_sums_[k][used[u] * bins + c0 + c];
+    auto of = [&](int u, int c) { return column.data() + (static_cast<size_t>(u) * kChunk + c) * len; };
+    for (int q = 0; q < kTerms; ++q)
+      for (int c = 0; c < nc; ++c) {
+        const double* n = of(kCountOf[q], c);
+        // A term counts where every window saw min_count balls in the bin.
+        bool counted = true;
+        std::vector<double> counts(w, 0.0);
+        for (int j = 0; j < w; ++j) {
+          for (int k = first[j]; k < first[j + 1]; ++k) counts[j] += n[k];
+          counted = counted && counts[j] >= cr.min_count;
+        }
+        if (!counted) continue;
+        // n: the counts. T = sum P / sum N over a window, a ratio: its linearised series
+        // (P_k - T N_k) / (mean N) has the error of T, and the window's mean is T.
+        if (q == 0) {
+          std::copy(n, n + len, raw.begin());
+        } else {
+          const double* p = of(kPowerOf[q], c);
+          for (int j = 0; j < w; ++j) {
+            double power = 0.0;
+            for (int k = first[j]; k < first[j + 1]; ++k) power += p[k];
+            const double t = power / counts[j], per_snapshot = counts[j] / (first[j + 1] - first[j]);
+            for (int k = first[j]; k < first[j + 1]; ++k) raw[k] = t + (p[k] - t * n[k]) / per_snapshot;
+          }
+        }
+        residual = raw;
+        remove_phase_mean(residual, phases, phase_bins);
+        out[q].push_back(term_windows(raw, residual, first, cr));
+      }
   }
   return out;
 }
@@ -353,42 +362,10 @@ ConvergenceCheck StatsAccumulator::check(int64_t m, const ConvergenceCriteria& c
   out.samples = m;
   if (m < 2) return out;
   out.collisions_per_ball = collisions_per_ball(m);
-  const int bins = config_.bins, w = config_.windows, terms = kTerms * bins;
   const std::vector<int> first = window_starts(static_cast<size_t>(m));
-  // Each window's estimates; a term counts where every window saw enough balls.
-  std::vector<std::vector<TermEstimate>> windows;
-  for (int win = 0; win < w; ++win) {
-    const int len = first[win + 1] - first[win];
-    if (len < 2) return out;  // a window too short to judge: no number
-    windows.push_back(term_estimates(first[win], len, cr));
-  }
-  // Per quantity, the scatter and the trend of each counted term's window means; per window,
-  // the effective samples of the counted terms' series.
-  std::vector<double> scatter[kTerms], trend[kTerms];
-  std::vector<std::vector<double>> per_window(w);
-  std::vector<double> x(w), e(w);
-  for (int t = 0; t < terms; ++t) {
-    bool counted = true;
-    for (int win = 0; win < w; ++win) counted = counted && windows[win][t].count >= cr.min_count;
-    if (!counted) continue;
-    for (int win = 0; win < w; ++win) {
-      x[win] = windows[win][t].mean, e[win] = windows[win][t].error;
-      per_window[win].push_back(windows[win][t].effective);
-    }
-    scatter[t / bins].push_back(window_chi2(x, e));
-    trend[t / bins].push_back(window_trend(x, e));
-    if (std::isfinite(scatter[t / bins].back())) ++out.terms;
-  }
-  // The number: the largest of the quantities' RMS scatter and trend.
-  for (int q = 0; q < kTerms; ++q)
-    for (const bool is_trend : {false, true}) {
-      const double r = is_trend ? rms_per_dof(trend[q], 1) : rms_per_dof(scatter[q], w - 1);
-      if (std::isfinite(r) && !(r <= out.number)) {
-        out.number = r;
-        out.worst = std::string(is_trend ? "trend of " : "scatter of ") + kTermNames[q];
-      }
-    }
-  out.effective_samples = effective_samples(per_window, cr.effective_quantile);
+  for (int j = 0; j < config_.windows; ++j)
+    if (first[j + 1] - first[j] < 2) return out;  // a window too short to judge: no number
+  judge(term_windows_of(m, first, cr), {kTermNames, kTermNames + kTerms}, cr, out);
   return out;
 }
 
@@ -404,6 +381,7 @@ SteadyVerdict StatsAccumulator::verdict(const ConvergenceCriteria& cr) const {
   }
   if (lengths.empty()) v.whole = check(static_cast<int64_t>(times_.size()), cr);
   v.steady = v.held >= cr.checks;
+  v.suggested_collisions_per_ball = suggested_length(v, cr);
   return v;
 }
 
@@ -470,6 +448,7 @@ void StatsAccumulator::save(Checkpoint& c, const std::string& p) const {
     entries.insert(entries.end(), e.begin(), e.end());
   }
   c.put(p + "times", times_);
+  c.put(p + "phases", phases_);
   c.put(p + "collisions", std::vector<int64_t>(collisions_.begin(), collisions_.end()));
   c.put(p + "sums", std::move(sums));
   c.put(p + "pdf_entries", std::move(entries));
@@ -486,6 +465,7 @@ void StatsAccumulator::restore(const Checkpoint& c, const std::string& p) {
   const size_t width = static_cast<size_t>(sums_) * config_.bins;
   times_ = c.reals(p + "times");
   const size_t m = times_.size();
+  phases_ = c.reals(p + "phases", m);
   const auto& collisions = c.ints(p + "collisions", m);
   if (std::any_of(collisions.begin(), collisions.end(), [](int64_t n) { return n < 0; }) ||
       !std::is_sorted(collisions.begin(), collisions.end()))
@@ -524,7 +504,7 @@ void StatsAccumulator::restore(const Checkpoint& c, const std::string& p) {
   auto finite = [](const std::vector<double>& x) {
     return std::all_of(x.begin(), x.end(), [](double v) { return std::isfinite(v); });
   };
-  if (!finite(times_) || !finite(sums) || !finite(phase) || !finite(phase_pdf_) ||
+  if (!finite(times_) || !finite(phases_) || !finite(sums) || !finite(phase) || !finite(phase_pdf_) ||
       !finite(phase_overflow_) ||
       std::any_of(samples.begin(), samples.end(), [](int64_t n) { return n < 0; }) ||
       !std::is_sorted(times_.begin(), times_.end()))

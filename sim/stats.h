@@ -130,16 +130,10 @@ class StatsAccumulator {
   void accumulate(const Frame& f, Sums& sums, std::vector<uint32_t>* pdf_entries,
                   std::vector<double>* pdf_counts, std::vector<double>* pdf_overflow) const;
   std::vector<int> window_starts(size_t samples) const;  // of the first `samples` snapshots
-  // One window's estimate of a term of the steady verdict (n, T+ or T- in a bin), from the
-  // series of its snapshots [first, first + len); NaN and no effective samples below min_count.
-  struct TermEstimate {
-    double count = 0.0;  // balls counted there over the window
-    double mean = std::numeric_limits<double>::quiet_NaN();
-    double error = std::numeric_limits<double>::quiet_NaN();
-    double effective = 0.0;  // 0 where the blocking did not resolve the correlation
-  };
-  std::vector<TermEstimate> term_estimates(int first, int len,
-                                           const ConvergenceCriteria& criteria) const;
+  // The terms of the steady verdict over the first m snapshots, windows starting at `first`:
+  // n, T+ and T- of each bin that saw min_count balls in every window (sim/convergence.h).
+  std::vector<std::vector<TermWindows>> term_windows_of(int64_t m, const std::vector<int>& first,
+                                                        const ConvergenceCriteria& criteria) const;
   std::pair<int, int> row_span(const std::vector<int>& first, int row) const;
   void fill_profiles(StatsResult& out, int row, int first, int last) const;
   void fill_pdfs(StatsResult& out, const std::vector<int>& first) const;
@@ -153,6 +147,7 @@ class StatsAccumulator {
   double wx_scale_ = 0.0;
   std::vector<int> pdf_bin_;  // raw bin of each pdf position
   std::vector<double> times_;
+  std::vector<double> phases_;  // the drive phase at each snapshot
   std::vector<uint64_t> collisions_;  // ball-ball collisions so far, at each snapshot
   std::vector<Sums> snapshot_sums_;
   // Packed (component, position, speed bin); component + 3 and bin 0 or 1 for an overflow.

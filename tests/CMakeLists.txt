@@ -8,6 +8,7 @@ add_executable(vibrobox_tests
   app/products/test_figures.cpp
   app/scene/test_scene.cpp
   bench/test_bench_study.cpp
+  sim/test_autocorrelation.cpp
   sim/test_checkpoint.cpp
   sim/test_convergence.cpp
   sim/test_convergence_physics.cpp

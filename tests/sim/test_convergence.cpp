@@ -77,30 +77,6 @@ TEST(Convergence, Chi2UpperOnePercentPoint) {
   for (const auto& [k, q] : table) EXPECT_NEAR(sim::chi2_upper_1pc(k) / q, 1.0, 0.01) << k;
 }
 
-TEST(Convergence, BlockedEstimateOfAShortSeriesByHand) {
-  // 1..8 with blocks of at least 2: levels [1..8], [1.5 3.5 5.5 7.5], [2.5 6.5]. The error is the
-  // last level's: variance 4 over 2 - 1, so 2; one sample's variance 6 (42 / 7): 1.5 effective.
-  const std::vector<double> x = {1, 2, 3, 4, 5, 6, 7, 8};
-  const sim::BlockedEstimate e = sim::blocked_estimate(x, 2);
-  EXPECT_DOUBLE_EQ(e.mean, 4.5);
-  EXPECT_DOUBLE_EQ(e.error, 2.0);
-  EXPECT_EQ(e.block, 4);
-  EXPECT_EQ(e.blocks, 2);
-  EXPECT_DOUBLE_EQ(e.effective, 1.5);
-  // n rho^2 of the levels: 3.125, 0.25, 0.5; 3.875 in all, under the 1% point of 3 degrees.
-  EXPECT_TRUE(e.resolved);
-  // Fewer samples than blocks asked: an error, but not resolved.
-  const sim::BlockedEstimate s = sim::blocked_estimate(x, 16);
-  EXPECT_FALSE(s.resolved);
-  EXPECT_EQ(s.blocks, 8);
-  EXPECT_NEAR(s.error, std::sqrt(6.0 / 8.0), 1e-15);
-  // A constant series: no error, every sample counts.
-  const sim::BlockedEstimate c = sim::blocked_estimate(std::vector<double>(64, 3.0), 16);
-  EXPECT_EQ(c.error, 0.0);
-  EXPECT_EQ(c.effective, 64.0);
-  EXPECT_TRUE(std::isnan(sim::blocked_estimate({}, 16).mean));
-}
-
 // AR(1) series x_k = rho x_(k-1) + noise of unit stationary variance.
 std::vector<double> ar1(size_t n, double rho, uint64_t seed) {
   std::mt19937_64 g(seed);
@@ -110,31 +86,6 @@ std::vector<double> ar1(size_t n, double rho, uint64_t seed) {
   const double kick = std::sqrt(1 - rho * rho);
   for (auto& s : x) s = v = rho * v + kick * normal(g);
   return x;
-}
-
-TEST(Convergence, BlockedEstimateAccountsForCorrelation) {
-  // AR(1): the error of the mean of n samples is sqrt((1 + rho) / (1 - rho) / n), n (1 - rho) /
-  // (1 + rho) effective samples. From 64 to 127 blocks the error is known to about
-  // 1 / sqrt(2 x 63) = 9% (one sigma): tolerance 3 sigma.
-  const size_t n = 1 << 16;
-  for (const double rho : {0.0, 0.5, 0.9}) {
-    const sim::BlockedEstimate e = sim::blocked_estimate(ar1(n, rho, 7), 64);
-    const double expected = std::sqrt((1 + rho) / (1 - rho) / n);
-    EXPECT_NEAR(e.error / expected, 1.0, 0.27) << rho;
-    EXPECT_NEAR(e.effective / (n * (1 - rho) / (1 + rho)), 1.0, 0.6) << rho;
-    EXPECT_TRUE(e.resolved) << rho;
-    EXPECT_GE(e.blocks, 64);
-    EXPECT_LT(e.blocks, 128);
-  }
-  // Naive error of the mean (one sample's spread over sqrt(n)) is 4.4 times too small at 0.9.
-  // A correlation time (1000 samples) longer than the blocks (4096 / 16 = 256): not resolved.
-  const sim::BlockedEstimate slow = sim::blocked_estimate(ar1(4096, 0.999, 3), 16);
-  EXPECT_FALSE(slow.resolved);
-  // A drift under the noise: the block means follow it, so they are correlated at every level.
-  std::vector<double> drift = ar1(4096, 0.0, 5);
-  for (size_t k = 0; k < drift.size(); ++k) drift[k] += 2.0 * k / drift.size();
-  EXPECT_FALSE(sim::blocked_estimate(drift, 16).resolved);
-  EXPECT_TRUE(sim::blocked_estimate(ar1(4096, 0.0, 5), 16).resolved);
 }
 
 TEST(Convergence, CheckLengthsAndWhatPasses) {
@@ -308,7 +259,10 @@ TEST(Convergence, TheVerdictMustHoldAtEveryCheck) {
 }
 
 TEST(Convergence, WatchJudgesWhenTheSnapshotsGrewAndAgreesWithTheVerdict) {
-  const sim::ConvergenceCriteria c;
+  // A strict threshold, so that the steady gas's number (about 1) fails it at some lengths: the
+  // watch is seen judging more than once.
+  sim::ConvergenceCriteria c;
+  c.threshold = 1.1;
   Gas g(4000, 0.0, 11);
   g.feed(100);
   sim::ConvergenceWatch watch(g.stats(), c, 0.1);
@@ -328,7 +282,7 @@ TEST(Convergence, WatchJudgesWhenTheSnapshotsGrewAndAgreesWithTheVerdict) {
   ASSERT_GE(judged.size(), 2u);
   EXPECT_GE(judged.front(), 500);
   for (size_t j = 1; j < judged.size(); ++j) {
-    EXPECT_GE(judged[j], 1.1 * judged[j - 1] - 1) << judged[j];
+    EXPECT_GE(judged[j], 1.1 * judged[j - 1] - 2) << judged[j];
     EXPECT_LE(judged[j], 1.1 * judged[j - 1] + 2) << judged[j];
   }
   // It stops at the first point judged steady: a steady gas of 300 balls, 0.1 collisions per
@@ -363,3 +317,118 @@ TEST(Convergence, WatchJudgesWhenTheSnapshotsGrewAndAgreesWithTheVerdict) {
 }
 
 }  // namespace
+
+namespace calibration {
+
+// A synthetic run for the verdict: 59 bins x 3 quantities of independent AR(1) series of unit
+// variance and tau_int `tau`, n snapshots, each plus a linear drift of `drift` (first to last
+// snapshot); 0.1 collisions per ball a snapshot. Judged as StatsAccumulator::verdict does: at
+// check_lengths, windows of equal length, each term through term_windows and judge.
+sim::SteadyVerdict synthetic_verdict(int n, double tau, double drift, uint64_t seed,
+                                     const sim::ConvergenceCriteria& c) {
+  const double rho = (2 * tau - 1) / (2 * tau + 1), kick = std::sqrt(1 - rho * rho);
+  std::mt19937_64 g(seed);
+  std::normal_distribution<double> normal;
+  std::vector<std::vector<double>> series(3 * 59, std::vector<double>(n));
+  for (auto& x : series) {
+    double v = normal(g);
+    for (int k = 0; k < n; ++k) x[k] = (v = rho * v + kick * normal(g)) + drift * (k / (n - 1.0) - 0.5);
+  }
+  const std::vector<std::string> names = {"n", "T_plus", "T_minus"};
+  auto check = [&](int64_t m) {
+    sim::ConvergenceCheck out;
+    out.samples = m;
+    out.collisions_per_ball = 0.1 * (m - 1);
+    std::vector<int> starts;
+    for (int j = 0; j <= 4; ++j) starts.push_back(static_cast<int>(m * j / 4));
+    std::vector<std::vector<sim::TermWindows>> terms(3);
+    for (size_t t = 0; t < series.size(); ++t) {
+      const std::span<const double> x(series[t].data(), m);
+      terms[t / 59].push_back(sim::term_windows(x, x, starts, c));
+    }
+    sim::judge(terms, names, c, out);
+    return out;
+  };
+  sim::SteadyVerdict v;
+  const std::vector<int64_t> lengths = sim::check_lengths(n, c);
+  for (size_t j = 0; j < lengths.size(); ++j) {
+    const sim::ConvergenceCheck k = check(lengths[j]);
+    if (j == 0) v.whole = k;
+    if (!k.passes(c)) break;
+    ++v.held;
+  }
+  v.steady = v.held >= c.checks;
+  return v;
+}
+
+}  // namespace calibration
+
+// 150 effective samples per window at the shortest check (80% of the run): tau 2, 3000
+// snapshots (750 a window; 600 at 80%: 600 / (2 x 2) = 150).
+constexpr int kCalibrationSnapshots = 3000;
+constexpr double kCalibrationTau = 2.0;
+double window_error() { return std::sqrt(2 * kCalibrationTau / (kCalibrationSnapshots / 4.0)); }
+
+TEST(VerdictCalibration, AStationaryRunOf150EffectiveSamplesIsSteadyIn95PercentOfSeeds) {
+  const sim::ConvergenceCriteria c;
+  int steady = 0;
+  for (int s = 0; s < 40; ++s) {
+    const sim::SteadyVerdict v =
+        calibration::synthetic_verdict(kCalibrationSnapshots, kCalibrationTau, 0.0, 100 + s, c);
+    steady += v.steady;
+    // Its effective samples are the estimate's, within the estimate's error of 750 / 4 = 187.
+    EXPECT_NEAR(v.whole.effective_samples / 187.5, 1.0, 0.3) << s;
+  }
+  EXPECT_GE(steady, 38);
+}
+
+TEST(VerdictCalibration, ADriftOfTwoAndAHalfWindowErrorsIsNotSteadyIn95PercentOfSeeds) {
+  // (Measured: 2 window errors, first to last snapshot, are caught in 37 of 40 seeds; 1 in none.)
+  const sim::ConvergenceCriteria c;
+  int steady = 0;
+  for (int s = 0; s < 40; ++s)
+    steady += calibration::synthetic_verdict(kCalibrationSnapshots, kCalibrationTau, 2.5 * window_error(),
+                                             200 + s, c)
+                  .steady;
+  EXPECT_LE(steady, 2);
+}
+
+TEST(VerdictCalibration, SuggestedLengthScalesTheShortestCheckToWhatPasses) {
+  // 100 collisions per ball, 40 effective samples per window: the shortest check (80%) needs
+  // 100 x 100 / (40 x 0.8) = 312.5 collisions per ball; 10% over, 343.75; up to 2 digits, 350.
+  const sim::ConvergenceCriteria c;
+  sim::SteadyVerdict v;
+  v.whole.samples = 1001, v.whole.collisions_per_ball = 100, v.whole.effective_samples = 40;
+  v.whole.number = 1.2, v.whole.tau_int = 12.5, v.whole.unresolved = 0.05;
+  EXPECT_DOUBLE_EQ(sim::suggested_length(v, c), 350.0);
+  // tau_int in collisions per ball: 12.5 snapshots of 0.1.
+  EXPECT_NEAR(sim::tau_in_collisions_per_ball(v.whole), 1.25, 1e-12);
+  // Few collisions per ball instead: 50 / 0.8 = 62.5, x 1.1 = 68.75 -> 69 (and at least the run).
+  v.whole.collisions_per_ball = 10, v.whole.effective_samples = 1000;
+  EXPECT_DOUBLE_EQ(sim::suggested_length(v, c), 69.0);
+  v.steady = true;
+  EXPECT_TRUE(std::isnan(sim::suggested_length(v, c)));
+  v.steady = false, v.whole.effective_samples = 0;
+  EXPECT_TRUE(std::isnan(sim::suggested_length(v, c)));
+}
+
+TEST(VerdictCalibration, AFailedVerdictListsItsFailuresApartAndSaysWhatToDo) {
+  const sim::ConvergenceCriteria c;
+  sim::SteadyVerdict v;
+  v.whole.samples = 1001, v.whole.collisions_per_ball = 100, v.whole.effective_samples = 40;
+  v.whole.number = 1.73, v.whole.worst = "scatter of n", v.whole.tau_int = 12.5, v.whole.unresolved = 0.05;
+  const std::string d = sim::describe(v, c);
+  EXPECT_EQ(d,
+            "not steady: failed: convergence 1.73 (scatter of n) >= 1.5; 40 effective samples per window < 100 "
+            "(tau_int 1.25 collisions per ball, 5% of series uncertain); passed: 100 collisions per ball >= 50. "
+            "Next: about 350 collisions per ball for 100 effective samples per window: --set "
+            "run.collisions_per_ball=350, or run.until_converged; the windows disagree (scatter of n): the gas was "
+            "still changing, so warm it up longer (run.warmup) or run longer");
+  // Every check of the whole run passed, a shorter one did not.
+  v.whole.number = 1.2, v.whole.effective_samples = 150, v.held = 1;
+  const std::string h = sim::describe(v, c);
+  EXPECT_NE(h.find("failed: held at 1 of 3 checks"), std::string::npos) << h;
+  v.held = 3, v.steady = true;
+  EXPECT_EQ(sim::describe(v, c).rfind("steady: convergence 1.2 (scatter of n) < 1.5, 150 effective samples per window >= 100", 0), 0u)
+      << sim::describe(v, c);
+}

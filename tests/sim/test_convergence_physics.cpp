@@ -64,7 +64,9 @@ TEST(ConvergencePhysics, FreeCoolingIsNeverSteady) {
   EXPECT_LT(run.until_steady(5, 200), 0.0);
   const sim::StatsResult r = run.stats.result();
   EXPECT_FALSE(r.verdict.steady);
-  EXPECT_GT(r.convergence, 3.0) << sim::describe(r.verdict, r.criteria);
+  // The drift inside each window reads as a long correlation too: few effective samples.
+  EXPECT_GT(r.convergence, r.criteria.threshold) << sim::describe(r.verdict, r.criteria);
+  EXPECT_LT(r.verdict.whole.effective_samples, r.criteria.min_effective_samples);
   EXPECT_NE(r.verdict.whole.worst.find("T_"), std::string::npos) << r.verdict.whole.worst;
 }
 

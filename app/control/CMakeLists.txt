@@ -2,6 +2,7 @@
 # messages naming the scene key; the log and progress lines on stderr.
 add_library(vibrobox_control STATIC
   progress.cpp
+  warmup.cpp
   run_control.cpp
 )
 target_link_libraries(vibrobox_control PUBLIC vibrobox_scene)

@@ -20,7 +20,7 @@ std::string stall_message(const sim::StallError& e, const CellScene& cell, bool 
   const sim::Stall& s = e.stall();
   std::string hint;
   if (s.kind == sim::Stall::Kind::NoCollisions) {
-    hint = warming_up ? "run.warmup = " + std::to_string(cell.run.warmup) +
+    hint = warming_up ? "run.warmup = " + (cell.run.warmup_auto ? std::string("\"auto\"") : std::to_string(cell.run.warmup)) +
                             " counts ball-ball collisions: set run.warmup = 0, or give the gas collisions"
                       : "run.collisions = " + std::to_string(cell.run.collisions) +
                             " cannot be reached: run on time instead (run.time, with run.collisions = 0)";

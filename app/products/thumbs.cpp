@@ -1,5 +1,7 @@
 #include "app/products/thumbs.h"
 
+#include "app/control/warmup.h"
+
 #include "app/scene/text.h"
 
 #include <chrono>
@@ -60,7 +62,7 @@ render::Image scene_thumb(const std::string& path, render::Renderer& renderer, c
   double t0 = 0;
   for (const CellScene& c : scene.cells) {
     kernels.push_back(make_kernel(c));
-    kernels.back().run({c.run.warmup});
+    warm_up_kernel(kernels.back(), c, [] { return false; }, [](uint64_t) {});
     t0 = std::max(t0, kernels.back().time());
   }
   const sim::WallLaw& law = kernels[0].law();

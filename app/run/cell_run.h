@@ -22,6 +22,7 @@ struct CellRun {
   std::unique_ptr<sim::StatsAccumulator> stats;
   uint64_t start_collisions = 0;  // where the run proper begins (after the warm-up)
   double start_time = 0.0;
+  bool warmup_capped = false;  // run.warmup = "auto" reached run.warmup_cap
   bool finished = false;  // its run proper is done
 };
 

@@ -23,6 +23,7 @@
 #include "app/run/resources.h"
 #include "app/run/resume.h"
 #include "app/control/run_control.h"
+#include "app/control/warmup.h"
 #include "app/products/summary.h"
 #include "app/scene/text.h"
 #include "io/h5md.h"
@@ -72,15 +73,22 @@ std::string cell_tag(const Scene& scene, size_t i) {
 }
 
 void warm_up(CellRun& c, const std::string& tag, bool quiet) {
-  const uint64_t target = c.spec.run.warmup;
-  if (target == 0) return;
-  Progress p("warm-up" + tag, static_cast<double>(target), quiet);
-  const uint64_t chunk = std::clamp<uint64_t>(target / 100, 1, kMaxChunk);
-  while (c.kernel.collisions() < target && !interrupted) {
-    c.kernel.run({std::min(chunk, target - c.kernel.collisions()), sim::kInf, kChunkWork});
-    p.update(static_cast<double>(c.kernel.collisions()));
-  }
+  const RunSettings& run = c.spec.run;
+  if (!run.warmup_auto && run.warmup == 0) return;
+  const double per_ball = static_cast<double>(c.kernel.size());
+  const double total = run.warmup_auto ? static_cast<double>(run.warmup_cap) * per_ball : static_cast<double>(run.warmup);
+  Progress p("warm-up" + tag, total, quiet);
+  const WarmupOutcome w = warm_up_kernel(
+      c.kernel, c.spec, [] { return interrupted.load(); }, [&](uint64_t done) { p.update(static_cast<double>(done)); });
   p.finish();
+  c.warmup_capped = w.capped;
+  if (!run.warmup_auto || interrupted) return;
+  const std::string length = std::to_string(w.collisions) + " collisions (" + fmt("%.3g", w.collisions / per_ball) +
+                             " per ball)";
+  log(quiet, w.capped ? "vibrobox: warm-up" + tag + ": stopped at its cap, " + length +
+                            ", before MSER-5 saw the start-up transient end (run.warmup_cap raises it; the verdict "
+                            "says whether the run is steady)"
+                      : "vibrobox: warm-up" + tag + ": " + length + ", the start-up transient over (MSER-5)");
 }
 
 // Whether a frame belongs to the run proper: a movie or an image may run the gas on past its end
@@ -218,6 +226,10 @@ void finish_outputs(CellRun& c, const Scene& scene, bool quiet, bool checkpointe
     h5::write_attribute(g.id(), "collisions", static_cast<int64_t>(c.kernel.collisions()));
     h5::write_attribute(g.id(), "wall_events", static_cast<int64_t>(c.kernel.wall_events()));
     h5::write_attribute(g.id(), "time", c.kernel.time());
+    // The warm-up: its collisions (the run proper starts after them) and how it was chosen.
+    h5::write_attribute(g.id(), "warmup_collisions", static_cast<int64_t>(c.start_collisions));
+    h5::write_attribute(g.id(), "warmup", std::string(c.spec.run.warmup_auto ? "auto" : "fixed"));
+    if (c.spec.run.warmup_auto) h5::write_attribute(g.id(), "warmup_capped", static_cast<int64_t>(c.warmup_capped));
     h5::write_attribute(g.id(), "tc_elastic", static_cast<int64_t>(counts.tc_elastic));
     h5::write_attribute(g.id(), "wall_guard", static_cast<int64_t>(counts.wall_guard));
     // A rough gas's file says its model (its keys are in /parameters) and where its energy ended.

@@ -21,6 +21,10 @@ struct RunSettings {
   uint64_t collisions = 0;         // ball-ball collisions after warm-up (0: none, run on time)
   std::optional<double> time;      // simulated time after warm-up, an alternative stop
   uint64_t warmup = 0;             // ball-ball collisions before anything is recorded
+  // run.warmup = "auto" (the default of a driven cell): warm up until the transient is over
+  // (app/control/warmup.h), at most warmup_cap collisions per ball; `warmup` is then unused.
+  bool warmup_auto = false;
+  uint64_t warmup_cap = 1000;
   uint64_t snapshot_every = 1;     // collisions between snapshots (sampling = "collisions")
   std::optional<double> snapshot_dt;  // time between snapshots (sampling = "time")
   Sampling sampling = Sampling::Collisions;

@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "io/data_file.h"
+#include "io/hdf5.h"
 #include "io/stats_tables.h"
 
 namespace app {
@@ -48,6 +49,21 @@ void print_verdict(const sim::StatsResult& r, int windows, std::ostream& out) {
                   r.convergence, windows);
     out << line << sim::describe(r.verdict, r.criteria) << "\n";
   }
+}
+
+// The warm-up /run records: its collisions, and whether "auto" found the transient's end.
+void print_warmup(hid_t file, std::ostream& out) {
+  if (!h5::exists(file, "run")) return;
+  h5::Handle g = h5::open_group(file, "run");
+  if (!h5::has_attribute(g.id(), "warmup_collisions")) return;  // a file of an older vibrobox
+  const auto collisions = static_cast<long long>(h5::read_double_attribute(g.id(), "warmup_collisions"));
+  const bool automatic = h5::read_string_attribute(g.id(), "warmup") == "auto";
+  const bool capped = automatic && h5::has_attribute(g.id(), "warmup_capped") &&
+                      h5::read_double_attribute(g.id(), "warmup_capped") != 0.0;
+  out << "warm-up: " << collisions << " collisions"
+      << (!automatic ? " (run.warmup)\n"
+          : capped   ? " (run.warmup = \"auto\": stopped at run.warmup_cap before the transient ended)\n"
+                     : " (run.warmup = \"auto\": the start-up transient over, by MSER-5)\n");
 }
 
 }  // namespace
@@ -123,6 +139,7 @@ void print_stats_summary(const std::string& path, std::ostream& out) {
     out << "rotation: T_rot = <I w^2> / 3 per ball (m = 1, I = q m (D/2)^2), T_rot+- over the balls "
            "moving up / down, R = T_rot / T_tr (in /stats: Trot_x, Trot_y, Trot_z, T_rot, "
            "T_rot_plus, T_rot_minus, T_tr, R, pdf_wx)\n";
+  print_warmup(file.id(), out);
   print_verdict(r, rows - 1, out);
   if (const std::string overflow = pdf_overflow_line(r); !overflow.empty()) out << overflow << "\n";
 }

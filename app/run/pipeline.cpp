@@ -201,7 +201,7 @@ void open_writer(CellRun& c, bool checkpointed, const sim::Checkpoint* resume_fr
   }
 }
 
-void finish_outputs(CellRun& c, const Scene& scene, bool quiet, bool checkpointed) {
+void finish_outputs(CellRun& c, const Scene& scene, const std::string& tag, bool quiet, bool checkpointed) {
   if (c.writer && checkpointed) {
     // The data file written anew from the partial one, without the checkpoints' leftovers: the
     // same bytes as a run without checkpoints. The partial file stays until it is in place.
@@ -214,7 +214,7 @@ void finish_outputs(CellRun& c, const Scene& scene, bool quiet, bool checkpointe
   if (c.stats) {
     const sim::StatsResult result = c.stats->result();
     io::write_stats(c.writer->file(), result, {c.spec.drive.v_scale(), sampling_names().name(c.spec.run.sampling), frame_names().name(scene.stats.frame)});
-    log(quiet, "vibrobox: statistics from " + std::to_string(result.samples) + " snapshots; " +
+    log(quiet, "vibrobox: statistics" + tag + " from " + std::to_string(result.samples) + " snapshots; " +
                    sim::describe(result.verdict, result.criteria));
     if (const std::string overflow = pdf_overflow_line(result); !overflow.empty())
       log(quiet, "vibrobox: " + overflow);
@@ -522,7 +522,7 @@ bool SceneRun::make_images() {
 // Every data file completed, then all put in place, then the partial files removed (a run killed
 // in between is finished by --resume: see finish_completed), then the figures.
 void SceneRun::put_in_place() {
-  for (auto& c : cells_) finish_outputs(*c, scene_, quiet_, checkpointed_);
+  for (size_t i = 0; i < cells_.size(); ++i) finish_outputs(*cells_[i], scene_, cell_tag(scene_, i), quiet_, checkpointed_);
   std::vector<std::filesystem::path> data_files;
   for (auto& c : cells_)
     if (c->data_file) {

@@ -91,6 +91,11 @@ void write_stats(hid_t file, const StatsResult& r, const StatsMeta& meta) {
   h5::write_attribute(s, "steady", static_cast<int64_t>(v.steady ? 1 : 0));
   h5::write_attribute(s, "convergence_from", v.whole.worst);
   h5::write_attribute(s, "effective_samples", v.whole.effective_samples);
+  h5::write_attribute(s, "effective_unresolved", v.whole.unresolved);
+  h5::write_attribute(s, "tau_int", v.whole.tau_int);  // snapshots
+  h5::write_attribute(s, "tau_int_collisions_per_ball", tau_in_collisions_per_ball(v.whole));
+  if (!v.steady)
+    h5::write_attribute(s, "steady_suggested_collisions_per_ball", v.suggested_collisions_per_ball);
   h5::write_attribute(s, "collisions_per_ball", v.whole.collisions_per_ball);
   h5::write_attribute(s, "steady_checks_held", static_cast<int64_t>(v.held));
   h5::write_attribute(s, "steady_threshold", c.threshold);
@@ -141,6 +146,13 @@ StatsResult read_stats(hid_t file, StatsMeta* meta) {
       v.whole.worst = h5::read_string_attribute(s, "convergence_from");
     v.whole.samples = static_cast<int64_t>(r.samples);
     v.whole.effective_samples = h5::read_double_attribute(s, "effective_samples");
+    // Files of vibrobox 0.x before the tau_int estimate have none of these: unknown.
+    auto optional = [&](const char* name) {
+      return h5::has_attribute(s, name) ? h5::read_double_attribute(s, name) : NAN;
+    };
+    v.whole.unresolved = optional("effective_unresolved");
+    v.whole.tau_int = optional("tau_int");
+    v.suggested_collisions_per_ball = optional("steady_suggested_collisions_per_ball");
     v.whole.collisions_per_ball = h5::read_double_attribute(s, "collisions_per_ball");
     // Counts from a file: whole numbers in a range, before they become integers.
     auto count = [&](const char* name) {

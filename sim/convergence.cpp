@@ -253,11 +253,12 @@ std::string describe(const SteadyVerdict& v, const ConvergenceCriteria& c) {
 }
 
 ConvergenceWatch::ConvergenceWatch(const StatsAccumulator& stats, ConvergenceCriteria criteria,
-                                   double growth)
+                                   double growth, int64_t skip_until)
     : stats_(stats),
       criteria_(criteria),
       growth_(growth),
-      previous_(static_cast<int64_t>(stats.samples())) {}
+      previous_(static_cast<int64_t>(stats.samples())),
+      skip_until_(skip_until) {}
 
 bool ConvergenceWatch::steady() {
   const auto m = static_cast<int64_t>(stats_.samples());
@@ -276,7 +277,12 @@ bool ConvergenceWatch::steady() {
   if (stats_.collisions_per_ball(shortest) < criteria_.min_collisions_per_ball) return false;
   if (static_cast<double>(shortest) / stats_.config().windows < criteria_.min_effective_samples)
     return false;
+  if (m < skip_until_) return false;
   last_ = stats_.verdict(criteria_);
+  // Too short by the estimate: the next verdict at 90% of the suggested length, in snapshots.
+  const double cpb = last_.whole.collisions_per_ball, suggested = last_.suggested_collisions_per_ball;
+  if (!last_.steady && std::isfinite(suggested) && cpb > 0.0 && suggested > cpb)
+    skip_until_ = static_cast<int64_t>(std::floor(0.9 * static_cast<double>(m) * suggested / cpb));
   return last_.steady;
 }
 

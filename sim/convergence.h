@@ -132,21 +132,27 @@ std::string describe(const SteadyVerdict& verdict, const ConvergenceCriteria& cr
 // whether to stop. The verdict costs a pass over every snapshot, so it is judged only once the
 // snapshots have grown by `growth` since the last time it was (the run stops at most that much
 // later than it could have), and not at all while the shortest check has too few collisions per
-// ball or snapshots. Construct it when the run, or the resumed part of it, begins: it takes the
-// snapshots so far as those of the chunk before, so a resumed run stops where the uninterrupted
-// one did (checkpoints fall between chunks).
+// ball or snapshots. A verdict that fails for too few effective samples or collisions per ball
+// sets how far the run must grow before the next (at 90% of its suggested length: the run grows
+// to what its measured tau_int says it needs, without a verdict at every 10% on the way).
+// Construct it when the run, or the resumed part of it, begins, with the `skip_until` a
+// checkpoint kept: it takes the snapshots so far as those of the chunk before, so a resumed run
+// stops where the uninterrupted one did (checkpoints fall between chunks).
 class ConvergenceWatch {
  public:
   ConvergenceWatch(const StatsAccumulator& stats, ConvergenceCriteria criteria,
-                   double growth = 0.1);
+                   double growth = 0.1, int64_t skip_until = 0);
   bool steady();
   const SteadyVerdict& last() const { return last_; }
+  // Snapshots below which no verdict is judged (0: none); for checkpoints.
+  int64_t skip_until() const { return skip_until_; }
 
  private:
   const StatsAccumulator& stats_;
   ConvergenceCriteria criteria_;
   double growth_;
   int64_t previous_;  // snapshots at the chunk before
+  int64_t skip_until_;
   SteadyVerdict last_;
 };
 

@@ -43,13 +43,14 @@ double centre_fraction(const sim::Frame& f, double height) {
   return static_cast<double>(in) / static_cast<double>(std::max<size_t>(f.positions.size(), 1));
 }
 
-// Runs `collisions` more collisions in chunks of bounded work; false when interrupted.
-bool run_collisions(sim::Kernel& k, uint64_t collisions, const std::function<bool()>& interrupted,
+// Runs `collisions` more collisions in chunks of at most `chunk` collisions and bounded work;
+// false when interrupted.
+bool run_collisions(sim::Kernel& k, uint64_t collisions, uint64_t chunk, const std::function<bool()>& interrupted,
                     const std::function<void(uint64_t)>& after_chunk, uint64_t start) {
   const uint64_t target = k.collisions() + collisions;
   while (k.collisions() < target) {
     if (interrupted()) return false;
-    k.run({target - k.collisions(), sim::kInf, kChunkWork});
+    k.run({std::min(chunk, target - k.collisions()), sim::kInf, kChunkWork});
     after_chunk(k.collisions() - start);
   }
   return true;
@@ -62,7 +63,9 @@ WarmupOutcome warm_up_kernel(sim::Kernel& k, const CellScene& cell, const std::f
   WarmupOutcome out;
   const uint64_t start = k.collisions();
   if (!cell.run.warmup_auto) {
-    run_collisions(k, cell.run.warmup, interrupted, after_chunk, start);
+    // A hundredth at a time (progress, and a stop within a chunk), at most 2^20 collisions.
+    const uint64_t chunk = std::clamp<uint64_t>(cell.run.warmup / 100, 1, uint64_t{1} << 20);
+    run_collisions(k, cell.run.warmup, chunk, interrupted, after_chunk, start);
     out.collisions = k.collisions() - start;
     return out;
   }
@@ -72,7 +75,8 @@ WarmupOutcome warm_up_kernel(sim::Kernel& k, const CellScene& cell, const std::f
   std::vector<double> energy, centre;
   size_t next_look = min_samples;
   while (k.collisions() - start < cap) {
-    if (!run_collisions(k, std::min(every, cap - (k.collisions() - start)), interrupted, after_chunk, start)) break;
+    const uint64_t step = std::min(every, cap - (k.collisions() - start));
+    if (!run_collisions(k, step, step, interrupted, after_chunk, start)) break;
     const sim::Frame f = k.frame();
     energy.push_back(k.kinetic_energy() / static_cast<double>(n));
     centre.push_back(centre_fraction(f, cell.gas.box.z()));

@@ -23,6 +23,7 @@ struct CellRun {
   uint64_t start_collisions = 0;  // where the run proper begins (after the warm-up)
   double start_time = 0.0;
   bool warmup_capped = false;  // run.warmup = "auto" reached run.warmup_cap
+  int64_t watch_skip = 0;      // run.until_converged: no verdict below this many snapshots
   bool finished = false;  // its run proper is done
 };
 

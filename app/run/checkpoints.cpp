@@ -59,6 +59,7 @@ void write_one(const CellRun& c, const RunProgress& p, size_t index, const Check
   cp.put_int("cell.start_collisions", static_cast<int64_t>(c.start_collisions));
   cp.put("cell.start_time", c.start_time);
   cp.put_int("cell.warmup_capped", c.warmup_capped ? 1 : 0);
+  cp.put_int("cell.watch_skip", c.watch_skip);
   cp.put_int("cell.frames", static_cast<int64_t>(c.writer->frames()));
   c.kernel.save(cp, "kernel.");
   if (c.stats) c.stats->save(cp, "stats.");
@@ -200,6 +201,7 @@ void restore_cell(CellRun& cell, const sim::Checkpoint& c) {
   cell.start_collisions = static_cast<uint64_t>(c.integer("cell.start_collisions"));
   cell.start_time = c.real("cell.start_time");
   cell.warmup_capped = c.integer("cell.warmup_capped") != 0;
+  cell.watch_skip = c.integer("cell.watch_skip");
 }
 
 }  // namespace app

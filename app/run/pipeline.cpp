@@ -148,7 +148,7 @@ bool run_cell(CellRun& c, const std::string& tag, bool quiet, const std::functio
   const double dt_chunk = run.time ? *run.time / 200 : sim::kInf;
   bool converged = false, time_up = false;
   std::optional<sim::ConvergenceWatch> watch;
-  if (run.until_converged && c.stats) watch.emplace(*c.stats, c.stats->config().convergence);
+  if (run.until_converged && c.stats) watch.emplace(*c.stats, c.stats->config().convergence, 0.1, c.watch_skip);
   while (!interrupted && !time_up) {
     const uint64_t done_c = k.collisions() - c0;
     const double done_t = k.time() - t0;
@@ -172,14 +172,21 @@ bool run_cell(CellRun& c, const std::string& tag, bool quiet, const std::functio
                                fmt("%g", c.spec.gas.t_init) + ", took that long): run on collisions, or warm the gas");
     p.update(on_time ? k.time() - t0 : static_cast<double>(k.collisions() - c0));
     if (watch && watch->steady()) {
-      log(quiet, "vibrobox: converged" + tag + " (" +
-                     sim::describe(watch->last(), c.stats->config().convergence) + ")");
+      log(quiet, "vibrobox: converged" + tag + " after " + fmt("%.4g", watch->last().whole.collisions_per_ball) +
+                     " collisions per ball (" + sim::describe(watch->last(), c.stats->config().convergence) + ")");
       converged = true;  // done, even if a stop signal came during this chunk
       break;
     }
+    if (watch) c.watch_skip = watch->skip_until();
     after_chunk();
   }
   if (interrupted && !converged) return false;
+  if (watch && !converged)
+    log(quiet, "vibrobox: run.until_converged" + tag + ": not steady at the cap, " +
+                   (on_time ? "run.time = " + fmt("%g", *run.time)
+                            : "run.collisions = " + std::to_string(run.collisions) + " (" +
+                                  fmt("%.4g", static_cast<double>(run.collisions) / k.size()) + " per ball)") +
+                   "; the verdict below says how long it would need");
   p.finish();
   return true;
 }

@@ -154,6 +154,26 @@ void warn_if_locked(Section& r, const sim::DriveParams& drive, const RunSettings
     warnings.push_back(warning);
 }
 
+// run.warmup: "auto" by default where the walls give energy (moving or thermal) and balls
+// collide; an integer counts collisions. run.warmup_cap goes with "auto".
+void read_warmup(Section& r, int64_t n, const sim::DriveParams& drive, RunSettings& run) {
+  const toml::node* warmup = r.get("warmup");
+  if (warmup && warmup->is_string()) {
+    if (r.string("warmup", "auto") != "auto") r.fail("warmup", "must be \"auto\" or an integer >= 0");
+    run.warmup_auto = true;
+  } else if (warmup) {
+    run.warmup = r.integer("warmup", 0, 0, INT64_MAX / 2);
+  } else {
+    run.warmup_auto = drive.law != sim::Law::Static && n > 1;
+  }
+  if (n == 1 && (run.warmup > 0 || run.warmup_auto))
+    r.fail("warmup", "counts ball-ball collisions, and a single ball has none: use run.warmup = 0");
+  if (run.warmup_auto)
+    run.warmup_cap = r.integer("warmup_cap", 1000, 1, INT64_MAX / 2 / std::max<int64_t>(n, 1));
+  else
+    r.applies_not("warmup_cap", "applies to run.warmup = \"auto\" only");
+}
+
 void read_run(Section& r, int64_t n, const sim::DriveParams& drive, const std::string& quality,
               RunSettings& run, std::vector<std::string>& warnings) {
   const double period = drive.period;
@@ -172,23 +192,7 @@ void read_run(Section& r, int64_t n, const sim::DriveParams& drive, const std::s
   }
   if (n == 1 && run.collisions > 0) r.fail("collisions", "a single ball has no ball-ball collisions: use run.time");
   if (run.collisions == 0 && !run.time) r.fail("collisions", "must be > 0 unless run.time is given");
-  // "auto" by default where the walls give energy (moving or thermal) and balls collide; an
-  // integer counts collisions.
-  const toml::node* warmup = r.get("warmup");
-  if (warmup && warmup->is_string()) {
-    if (r.string("warmup", "auto") != "auto") r.fail("warmup", "must be \"auto\" or an integer >= 0");
-    run.warmup_auto = true;
-  } else if (warmup) {
-    run.warmup = r.integer("warmup", 0, 0, INT64_MAX / 2);
-  } else {
-    run.warmup_auto = drive.law != sim::Law::Static && n > 1;
-  }
-  if (n == 1 && (run.warmup > 0 || run.warmup_auto))
-    r.fail("warmup", "counts ball-ball collisions, and a single ball has none: use run.warmup = 0");
-  if (run.warmup_auto)
-    run.warmup_cap = r.integer("warmup_cap", 1000, 1, INT64_MAX / 2 / std::max<int64_t>(n, 1));
-  else
-    r.applies_not("warmup_cap", "applies to run.warmup = \"auto\" only");
+  read_warmup(r, n, drive, run);
   run.sampling = sampling_names().value(r.choice("sampling", "collisions", sampling_names().names()));
   // Default N/10, but never longer than a short run.
   const int64_t every = std::max<int64_t>(1, n / 10);

@@ -123,7 +123,12 @@ class Cli(unittest.TestCase):
                 for h5 in glob.glob(os.path.join(tmp, "*.h5")):
                     with h5py.File(h5, "r") as f:
                         a, run = f["parameters"].attrs, f["run"].attrs
-                        warmup, collisions = int(a["run.warmup"]), int(a["run.collisions"])
+                        # The warm-up as run: "auto" says its length in /run (and so does a fixed one).
+                        warmup, collisions = int(run["warmup_collisions"]), int(a["run.collisions"])
+                        if a["run.warmup"] not in ("auto", b"auto"):
+                            self.assertEqual(warmup, int(a["run.warmup"]), h5)
+                        else:
+                            self.assertGreaterEqual(warmup, 20 * int(a["gas.N"]), h5)
                         if "run.until_converged" in a:  # stopped once steady, before its cap
                             self.assertTrue(f["stats"].attrs["steady"], h5)
                             self.assertLess(run["collisions"], warmup + collisions, h5)
@@ -232,7 +237,7 @@ class Cli(unittest.TestCase):
                          "run.warmup=300000", "--set", "run.until_converged=1.5", "--set",
                          "run.collisions=30000", "--set", "data.trajectory=false", "--out", tmp)
             self.assertEqual(r.returncode, 0, r.stderr)
-            self.assertNotIn("converged", r.stderr)
+            self.assertNotIn("vibrobox: converged", r.stderr)
             self.assertIn("not steady", r.stderr)
             path = os.path.join(tmp, "biparabolic-nsym.h5")
             with h5py.File(path) as f:
@@ -242,8 +247,8 @@ class Cli(unittest.TestCase):
                 self.assertEqual(a["steady_threshold"], 1.5)  # the scene's until_converged
             r = vibrobox("stats", path)
             self.assertEqual(r.returncode, 0, r.stderr)
-            self.assertIn("not steady: convergence", r.stdout)
-            self.assertIn("9.9 collisions per ball (< 50)", r.stdout)
+            self.assertIn("not steady: failed: convergence", r.stdout)
+            self.assertIn("9.9 collisions per ball < 50", r.stdout)
             # An elastic gas between static walls, at equilibrium from the start: it stops once
             # steady, long before its cap of 1000 collisions per ball.
             static = os.path.join(SOURCE, "scenes/static.toml")
@@ -251,7 +256,8 @@ class Cli(unittest.TestCase):
                          "--set", "run.collisions=300000", "--set", "data.trajectory=false",
                          "--out", tmp)
             self.assertEqual(r.returncode, 0, r.stderr)
-            self.assertIn("vibrobox: converged (steady: convergence", r.stderr)
+            self.assertIn("vibrobox: converged after", r.stderr)
+            self.assertIn("collisions per ball (steady: convergence", r.stderr)
             path = os.path.join(tmp, "static.h5")
             with h5py.File(path, "r+") as f:
                 a = f["stats"].attrs

@@ -63,7 +63,7 @@ class Stopped(unittest.TestCase):
         # A guard too weak to matter: bounces shrink to nothing, the clock stops.
         with tempfile.TemporaryDirectory() as tmp:
             r = vibrobox("run", scene("sine"), "--out", tmp, "--set", "gas.e_wall=0.3",
-                         "--set", "gas.wall_rest_speed=1e-300")
+                         "--set", "gas.wall_rest_speed=1e-300", "--set", "run.warmup=0")
             self.assertEqual(r.returncode, 1, r.stderr)
             line = r.stderr.strip().splitlines()[-1]
             for words in ("stopped during the run", "lower wall", "gas.wall_rest_speed = 1e-300"):
@@ -84,7 +84,7 @@ class Stopped(unittest.TestCase):
         # 2e9 with 1e-9, hops far below the heights' resolution. It used to run for hours.
         with tempfile.TemporaryDirectory() as tmp:
             r = vibrobox("run", scene("biparabolic"), "--out", tmp, "--quiet", "--set", "gas.e_wall=0.5",
-                         "--set", "gas.wall_rest_speed=1e-9")
+                         "--set", "gas.wall_rest_speed=1e-9", "--set", "run.warmup=0")
             self.assertEqual(r.returncode, 1, r.stderr)
             line = one_line(self, r)
             for words in ("stopped during the run", "hops too often", "on the lower wall", "262144",
@@ -97,7 +97,7 @@ class Stopped(unittest.TestCase):
             path = os.path.join(tmp, "zeno.toml")
             with open(path, "w") as f:
                 f.write('name = "zeno"\n[gas]\nN = 300\ne_wall = 0.3\nwall_rest_speed = 1e-300\n'
-                        '[drive]\nlaw = "sine"\n[data]\ntrajectory = false\nstats = false\n'
+                        '[drive]\nlaw = "sine"\n[run]\nwarmup = 0\n[data]\ntrajectory = false\nstats = false\n'
                         '[[movie]]\nname = "clip"\nsize = [64, 64]\nduration = 4.0\nfps = 10\n'
                         'time_per_second = 1.0\n')
             out = os.path.join(tmp, "out")

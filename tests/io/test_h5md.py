@@ -24,6 +24,7 @@ law = "biparabolic"
 [run]
 collisions = 3000
 snapshot_every = 100
+warmup = 0
 """
 
 
@@ -35,6 +36,7 @@ seed = 4
 [run]
 collisions = 2000
 snapshot_every = 100
+warmup = 0
 [data]
 trajectory = false
 [[cell]]
@@ -344,7 +346,7 @@ class RoughSpheres(unittest.TestCase):
             scene = os.path.join(tmp, "s.toml")
             with open(scene, "w") as f:
                 f.write("[gas]\nN = 2\ne = 0.8\nseed = 1\nbeta_wall = 1.0\nbeta_side = 1.0\n"
-                        "[drive]\nlaw = \"sawtooth\"\n[run]\ncollisions = 22000\n")
+                        "[drive]\nlaw = \"sawtooth\"\n[run]\ncollisions = 22000\nwarmup = 0\n")
             r = subprocess.run([VIBROBOX, "run", scene, "--out", tmp, "--quiet"], capture_output=True, text=True)
             self.assertEqual(r.returncode, 1, r.stderr)
             self.assertIn("caught in a corner", r.stderr)

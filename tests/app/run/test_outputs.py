@@ -196,6 +196,7 @@ name = "moving"
 N = 600
 [run]
 collisions = 600
+warmup = 0
 [data]
 trajectory = false
 stats = false

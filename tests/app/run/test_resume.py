@@ -398,7 +398,7 @@ class Resume(unittest.TestCase):
         # The state such a kill leaves: every data file in place, a partial file not yet removed
         # (its last checkpoint made after the run). --resume removes it and simulates nothing.
         killed = os.path.join(self.tmp.name, "between-killed")
-        code, err = kill_at(self.scene, killed, "vibrobox: statistics from")
+        code, err = kill_at(self.scene, killed, "vibrobox: statistics (cell 1) from")
         self.assertEqual(code, -signal.SIGKILL, err)
         out = os.path.join(self.tmp.name, "between")
         shutil.copytree(self.reference, out)

@@ -57,6 +57,8 @@ Kernel::Kernel(const GasParams& gas, std::unique_ptr<WallLaw> law)
   // cascade goes below any spacing.
   const double v_ref = std::max({std::sqrt(gas.t_init), 4.0 * law_->reach() / period, 1e-300});
   stall_dt_ = 1e-12 / v_ref;
+  // The most hops a ride may make: a few times what the wall's speed range allows at this guard.
+  ride_cap_ = ride_cap(law_->speed_range(), gas.wall_rest_speed);
   // Which z layers of cells a moving wall can reach.
   const int nz = grid_.real_cells(2) + 2;
   near_lo_.assign(nz, 0);
@@ -269,7 +271,8 @@ void Kernel::stalled(Stall::Kind kind, int i, double hop) {
     s.events = streak_, s.span = now_ - streak_start_;
     s.collisions = streak_collisions_, s.wall_hits = streak_walls_, s.side_hits = streak_sides_;
   } else if (kind == Stall::Kind::Ride) {
-    s.events = kRideHops, s.period = law_->period(), s.hop = hop;
+    s.events = ride_cap_, s.period = law_->period(), s.hop = hop;
+    s.ride_hops = ride_hops(law_->speed_range(), gas_.wall_rest_speed);
   } else {
     s.events = since_collision_;
   }
@@ -392,7 +395,7 @@ void Kernel::wall_event(int i, const Candidate& c) {
         ++counters_.wall_guard;
         ride += sign;
         // Its wall is the candidate's, still in cand_[i] (the next is predicted below).
-        if (ride * sign >= static_cast<int32_t>(kRideHops)) stalled(Stall::Kind::Ride, i, since);
+        if (ride * sign >= static_cast<int32_t>(ride_cap_)) stalled(Stall::Kind::Ride, i, since);
       }
     }
     if (wall_observer_) wall_observer_(i, side, time(), b.v);

@@ -211,6 +211,7 @@ class Kernel {
   double streak_start_ = 0.0;
   uint64_t since_collision_ = 0;
   std::vector<int32_t> ride_;  // per ball: its ride's hops (wall_event), + lower, - upper wall
+  uint32_t ride_cap_ = kRideHopsMin;  // a ride stops at this many hops (sim/stall.h, ride_cap)
 };
 
 }  // namespace sim

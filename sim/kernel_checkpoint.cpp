@@ -119,9 +119,11 @@ void Kernel::restore(const Checkpoint& c, const std::string& p) {
   streak_start_ = c.reals(p + "watch_time", 1)[0];
   if (!std::isfinite(streak_start_)) throw std::runtime_error("checkpoint: the watchdog's time is not finite");
   const auto& ride = c.ints(p + "ride", n);
+  // A ride stops at its cap (the same guard, the same cap): a count at or past it cannot be.
+  const int64_t cap = ride_cap_;
   ride_.resize(n);
   for (size_t i = 0; i < n; ++i) {
-    if (std::abs(ride[i]) >= kRideHops) throw std::runtime_error("checkpoint: a ride count is out of range");
+    if (ride[i] <= -cap || ride[i] >= cap) throw std::runtime_error("checkpoint: a ride count is out of range");
     ride_[i] = static_cast<int32_t>(ride[i]);
   }
   std::array<uint64_t, 6> rng;

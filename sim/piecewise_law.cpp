@@ -11,11 +11,19 @@ namespace sim {
 
 PiecewiseLaw::PiecewiseLaw(WallContact contact, double period, double e_wall,
                            std::vector<Piece> pieces)
-    : WallLaw(contact), period_(period), e_wall_(e_wall), reach_(0.0), pieces_(std::move(pieces)) {
+    : WallLaw(contact),
+      period_(period),
+      e_wall_(e_wall),
+      reach_(0.0),
+      speed_range_(0.0),
+      pieces_(std::move(pieces)) {
   if (!(period_ > 0.0)) throw std::invalid_argument("drive period must be positive");
+  double w_min = kInf, w_max = -kInf;
   for (const Piece& p : pieces_) {
     // The extreme of s on a piece lies at its ends or where the wall speed vanishes.
     const double len = (p.u1 - p.u0) * period_;
+    w_min = std::min({w_min, p.w0, p.w0 + p.a * len});
+    w_max = std::max({w_max, p.w0, p.w0 + p.a * len});
     reach_ =
         std::max({reach_, std::abs(p.s0), std::abs(p.s0 + p.w0 * len + 0.5 * p.a * len * len)});
     if (p.a != 0.0) {
@@ -23,6 +31,7 @@ PiecewiseLaw::PiecewiseLaw(WallContact contact, double period, double e_wall,
       if (dt > 0.0 && dt < len) reach_ = std::max(reach_, std::abs(p.s0 + 0.5 * p.w0 * dt));
     }
   }
+  if (!pieces_.empty()) speed_range_ = w_max - w_min;
 }
 
 double PiecewiseLaw::phase(double t) const {

@@ -22,6 +22,7 @@ class PiecewiseLaw : public WallLaw {
   double speed(double t) const override;
   double phase(double t) const override;
   double reach() const override { return reach_; }
+  double speed_range() const override { return speed_range_; }
   double period() const override { return period_; }
   double next_hit(double z, double vz, double t, double horizon, Side side) const override;
   void apply(Vec3& v, double t, Side side, Rng& rng) const override;
@@ -39,6 +40,7 @@ class PiecewiseLaw : public WallLaw {
   double period_;
   double e_wall_;
   double reach_;
+  double speed_range_;  // the speed is linear on each piece: its extremes are at the pieces' ends
   std::vector<Piece> pieces_;
 };
 

@@ -19,6 +19,7 @@ class Sine final : public WallLaw {
   double speed(double t) const override;
   double phase(double t) const override;
   double reach() const override { return b_; }
+  double speed_range() const override { return 2.0 * b_ * omega_; }  // ds/dt = b omega sin(omega t)
   double period() const override { return period_; }
   double next_hit(double z, double vz, double t, double horizon, Side side) const override;
   void apply(Vec3& v, double t, Side side, Rng& rng) const override;

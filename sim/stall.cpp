@@ -1,5 +1,6 @@
 #include "sim/stall.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -14,6 +15,17 @@ std::string format(const char* f, double x) {
 
 }  // namespace
 
+double ride_hops(double speed_range, double guard) {
+  if (!(speed_range > 0.0)) return 0.0;  // fixed walls: no ride
+  return guard > 0.0 ? speed_range / (2.0 * guard) : INFINITY;
+}
+
+uint32_t ride_cap(double speed_range, double guard) {
+  const double cap = std::ceil(kRideMargin * ride_hops(speed_range, guard));
+  if (!(cap < static_cast<double>(kRideHopsMax))) return kRideHopsMax;  // NaN too
+  return std::max(kRideHopsMin, static_cast<uint32_t>(cap));
+}
+
 std::string describe(const Stall& s) {
   const std::string at = "t = " + format("%.10g", s.time);
   if (s.kind == Stall::Kind::Resolution) {
@@ -26,7 +38,8 @@ std::string describe(const Stall& s) {
   if (s.kind == Stall::Kind::Ride)
     return "a ball resting on a wall hops too often to get through the drive: ball " +
            std::to_string(s.ball) + (s.wall == 0 ? " on the lower wall" : " on the upper wall") + " made " +
-           std::to_string(s.events) + " resting-contact hops in a row, the last " + format("%.3g", s.hop) +
+           std::to_string(s.events) + " resting-contact hops in a row (the watchdog's cap; a ride at this guard "
+           "needs at most " + format("%.3g", s.ride_hops) + "), the last " + format("%.3g", s.hop) +
            " long (" + format("%.3g", s.hop / s.period) + " periods), " + at;
   if (s.kind == Stall::Kind::NoCollisions)
     return "no ball-ball collision in the last " + std::to_string(s.events) + " events (" + at + ", " +

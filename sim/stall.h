@@ -7,7 +7,8 @@
 //   stretch of events (a single ball, a gas whose balls no longer meet, a gas at rest).
 // - a ride too fine to get through: a ball resting on an accelerating wall, kept hopping by the
 //   resting-contact guard, makes about (change of the wall's speed) / (2 guard speed) hops in a
-//   row, some thousands with the default guard; a guard far too small makes it millions or more;
+//   row, some thousands with the default guard, millions with a small one; a ride that goes on
+//   well past what the wall's whole speed range allows cannot end, and is stopped;
 // A wall law raises a fourth: a contact so far ahead (a ball too slow for the drive, 1e14 periods
 // from the wall's reach) that the clock cannot resolve the wall's motion there.
 #pragma once
@@ -21,7 +22,26 @@ namespace sim {
 // Consecutive events each closer than the stall spacing to the one before: a Zeno cascade.
 inline constexpr uint64_t kZenoEvents = uint64_t{1} << 20;
 // Guard-set hops of one ball on one wall, nothing but that wall changing its velocity: a ride.
-inline constexpr uint32_t kRideHops = uint32_t{1} << 18;
+// Each hop leaves the wall at the guard speed and is met again at about that speed the other
+// way, so the wall gains about twice the guard speed a hop: a ride is at most
+// ride_hops(ΔW, guard) = ΔW / (2 guard) hops, ΔW the range of the wall's speed over a period
+// (WallLaw::speed_range). The watchdog stops a ride at ride_cap(ΔW, guard) hops: kRideMargin
+// times that (a hop rounded to the gap's vertex gains only one guard speed), at least
+// kRideHopsMin, at most kRideHopsMax, the largest count the int32 ride counter holds. A guard so
+// small that the clamp applies (below kRideMargin ΔW / (2 kRideHopsMax), 3.7e-9 V_e on the
+// bi-parabola, 2.9e-9 V_e on the sine) has hops far below the heights' resolution; a ride of
+// more than kRideHopsMax hops is stopped there, after minutes of events (a ball at 1e-9 V_e made
+// 1.4e9 hops in 6 minutes from perigee to the peak), though it may be finite, and one whose hops
+// fall below the clock's resolution (1e-300 V_e) stops the clock: the Zeno watchdog's 2^20
+// events stop it first.
+inline constexpr uint32_t kRideHopsMin = uint32_t{1} << 18;
+inline constexpr uint32_t kRideHopsMax = uint32_t{INT32_MAX};
+inline constexpr double kRideMargin = 4.0;
+// ΔW / (2 guard): the hops a ride needs at most (infinite for a guard of 0 on a moving wall).
+double ride_hops(double speed_range, double guard);
+// The watchdog's cap on a ride: kRideMargin ride_hops rounded up, within [kRideHopsMin,
+// kRideHopsMax].
+uint32_t ride_cap(double speed_range, double guard);
 // A flight longer than this (in periods) ends a ride: the default guard's hops last < 1e-3 period.
 inline constexpr double kRideFlight = 1e-2;
 // Events without a ball-ball collision, while a collision count is the goal.
@@ -37,7 +57,8 @@ struct Stall {
   double span = 0.0;  // simulated time the stalled events spanned (Resolution: how far ahead)
   double period = 0.0;  // the drive's period (Ride)
   double hop = 0.0;     // the ball's last hop (Ride)
-  uint64_t events = 0;       // events in the stall
+  double ride_hops = 0.0;  // the most hops a ride needs at this guard, ride_hops (Ride)
+  uint64_t events = 0;       // events in the stall (Ride: the hops, the cap)
   uint64_t collisions = 0;   // of which ball-ball collisions
   uint64_t wall_hits = 0;    // of which z-wall events
   uint64_t side_hits = 0;    // of which side-wall events

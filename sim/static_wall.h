@@ -12,6 +12,7 @@ class FixedWalls : public WallLaw {
   double speed(double) const override { return 0.0; }
   double phase(double t) const override;
   double reach() const override { return 0.0; }
+  double speed_range() const override { return 0.0; }
   double period() const override { return period_; }
   double next_hit(double z, double vz, double t, double horizon, Side side) const override;
 

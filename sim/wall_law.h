@@ -35,6 +35,9 @@ class WallLaw {
   virtual double phase(double t) const = 0;
   // The largest |s(t)|: how far the walls reach beyond their rest positions.
   virtual double reach() const = 0;
+  // The range of the wall speed over a period, max ds/dt − min ds/dt (0 for fixed walls): the most
+  // the wall's speed changes while a ball rides it (the ride watchdog's cap, sim/stall.h).
+  virtual double speed_range() const = 0;
   // Phase of apogee (s maximal); perigee is phase 0.
   virtual double apogee_phase() const { return 0.5; }
   // The drive's period (a nominal 1 for laws without one), used to keep times relative.

@@ -68,8 +68,9 @@ class Stopped(unittest.TestCase):
             line = r.stderr.strip().splitlines()[-1]
             for words in ("stopped during the run", "lower wall", "gas.wall_rest_speed = 1e-300"):
                 self.assertIn(words, line)
-            # A guard of 1e-300 sets every hop, so the ride stop may come first (it does in the
-            # clang build, not in the g++ one): either names the wall and the key.
+            # A guard of 1e-300 sets its hops below the clock's resolution: the Zeno stop comes
+            # first (the ride's cap is then 2^31 - 1 hops; it came first in a clang build when the
+            # cap was 2^18): either names the wall and the key.
             self.assertTrue("Zeno cascade" in line or "hops too often" in line, line)
             self.assertEqual(sum("error" in l for l in r.stderr.splitlines()), 1, r.stderr)
             # What was computed so far: the partial file with its checkpoint, finite and inside.
@@ -79,17 +80,34 @@ class Stopped(unittest.TestCase):
                 if "particles" in f:
                     self.assertTrue(np.isfinite(f["particles/all/position/value"][()]).all())
 
-    def test_a_guard_too_small_for_the_wall_stops_with_a_ride(self):
-        # A ball resting on the bi-parabola makes about 2 V_e / (2 wall_rest_speed) hops a ride:
-        # 2e9 with 1e-9, hops far below the heights' resolution. It used to run for hours.
+    def test_a_small_guard_rides_through(self):
+        # A ball resting on the bi-parabola makes up to ΔW / (2 wall_rest_speed) hops a ride, ΔW =
+        # 4 V_e the range of the wall's speed, and the ride watchdog's cap scales with it
+        # (sim/stall.h). The issue's run (BP Nsym, N = 4500, e = 0.5, e_wall = 0.05, a guard of
+        # 5e-6 V_e: rides of up to 4e5 hops) was stopped at t = 2.78 by a fixed cap of 2^18 hops.
+        with tempfile.TemporaryDirectory() as tmp:
+            r = vibrobox("run", scene("biparabolic"), "--out", tmp, "--set", "gas.N=4500", "--set", "gas.e=0.5",
+                         "--set", "gas.e_wall=0.05", "--set", "gas.wall_rest_speed=5e-6", "--set",
+                         "drive.asymmetry=0.25", "--set", "run.collisions=0", "--set", "run.time=4", "--set",
+                         "run.sampling=time", "--set", "data.trajectory=false", "--set", "data.stats=false")
+            self.assertEqual(r.returncode, 0, r.stderr)
+            line = r.stderr.strip().splitlines()[-1]
+            self.assertIn("t = 4.0", line)
+            guarded = int(line.split("the resting-contact guard acted ")[1].split()[0])
+            self.assertGreater(guarded, 2 ** 18, line)
+
+    def test_a_guard_below_the_clocks_resolution_stops(self):
+        # With 1e-300 the hops fall below the clock's resolution: the clock stops and the ride
+        # cannot end. Its cap is the clamp, 2^31 - 1 hops; the Zeno watchdog's 2^20 events come
+        # first. Either names the wall and the key.
         with tempfile.TemporaryDirectory() as tmp:
             r = vibrobox("run", scene("biparabolic"), "--out", tmp, "--quiet", "--set", "gas.e_wall=0.5",
-                         "--set", "gas.wall_rest_speed=1e-9")
+                         "--set", "gas.wall_rest_speed=1e-300")
             self.assertEqual(r.returncode, 1, r.stderr)
             line = one_line(self, r)
-            for words in ("stopped during the run", "hops too often", "on the lower wall", "262144",
-                          "gas.wall_rest_speed = 1e-09 is too small"):
+            for words in ("stopped during the run", "lower wall", "gas.wall_rest_speed = 1e-300"):
                 self.assertIn(words, line)
+            self.assertTrue("Zeno cascade" in line or "hops too often" in line, line)
             self.assertEqual(sorted(os.listdir(tmp)), ["biparabolic.partial.h5"])
 
     def test_zeno_cascade_during_a_movie_keeps_the_frames(self):

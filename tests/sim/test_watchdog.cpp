@@ -4,11 +4,15 @@
 // bit of the trajectory.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <memory>
+#include <numbers>
 #include <string>
 #include <vector>
 
+#include "sim/checkpoint.h"
 #include "sim/drive.h"
 #include "sim/kernel.h"
 
@@ -83,8 +87,7 @@ TEST(Watchdog, ARoughBallCaughtInACornerStopsAndSaysSo) {
 
 // A ball at rest on a bi-parabolic wall at perigee, accelerating into it: the guard keeps it
 // hopping, about (change of the wall's speed) / (2 guard speed) hops a ride. With the default
-// guard, 1e-3 V_e, that is at most 2000 a ride, and the run goes through; with a guard of 1e-9 V_e,
-// 2e9 a ride, more than a run can make: it stops with a ride, naming the ball and its wall.
+// guard, 1e-3 V_e, that is at most 2000 a ride, and the run goes through.
 sim::Kernel resting_on_the_wall(double rest, sim::DriveParams& d) {
   d.law = sim::Law::Biparabolic;
   d.e_wall = 0.5;
@@ -92,22 +95,6 @@ sim::Kernel resting_on_the_wall(double rest, sim::DriveParams& d) {
   const std::vector<Vec3> r{Vec3(10, 10, k.law().offset(0.0) + 0.5 + 1e-9)}, v{Vec3(0, 0, 0)};
   k.place(r, v);
   return k;
-}
-
-TEST(Watchdog, ARideTooFineForTheDriveStopsWithTheBallAndTheWall) {
-  sim::DriveParams d;
-  sim::Kernel k = resting_on_the_wall(1e-9 * d.v_scale(), d);
-  const sim::Stall s = stall_of(k, {UINT64_MAX, 400.0});
-  EXPECT_EQ(s.kind, sim::Stall::Kind::Ride);
-  EXPECT_EQ(s.ball, 0);
-  EXPECT_EQ(s.wall, 0);
-  EXPECT_EQ(s.events, sim::kRideHops);
-  EXPECT_LT(s.time, d.period);  // within the first ride
-  EXPECT_GT(s.hop, 0.0);
-  EXPECT_LT(s.hop, 1e-6 * d.period);
-  EXPECT_GE(k.counters().wall_guard, sim::kRideHops);
-  EXPECT_TRUE(k.all_inside(1e-9));
-  EXPECT_NE(std::string(sim::StallError(s).what()).find("lower wall"), std::string::npos);
 }
 
 TEST(Watchdog, TheDefaultGuardRidesThrough) {
@@ -118,6 +105,205 @@ TEST(Watchdog, TheDefaultGuardRidesThrough) {
   // It rode from rest at perigee to the peak wall speed 2 V_e, (2 V_e) / (2 guard speed) = 1000
   // hops, far below the watchdog's count, and was thrown off.
   EXPECT_GE(k.counters().wall_guard, 900u);
+}
+
+// The watchdog's cap on a ride, on hand-made inputs: kRideMargin (4) times the hops the guard
+// implies, ΔW / (2 guard), rounded up, never below 2^18 nor above the int32 counter's largest.
+TEST(Watchdog, TheRideCapIsAMarginOverTheHopsTheGuardImplies) {
+  const double g = std::ldexp(1.0, -20);  // a power of 2: every value below is exact
+  EXPECT_EQ(sim::ride_hops(4.0, g), 2097152.0);         // 4 / 2^-19 = 2^21
+  EXPECT_EQ(sim::ride_cap(4.0, g), 8388608u);           // 4 x 2^21 = 2^23
+  EXPECT_EQ(sim::ride_cap(4.0, 5e-6), 1600000u);        // the BP ride: 4e5 hops, 4 x 4e5
+  EXPECT_EQ(sim::ride_cap(4.0, 3 * g), 2796203u);       // 4 x 2^21 / 3 = 2796202.67, rounded up
+  EXPECT_EQ(sim::ride_cap(4.0, 1e-3), sim::kRideHopsMin);  // the default guard: 8000, the floor
+  EXPECT_EQ(sim::kRideHopsMin, 262144u);
+  EXPECT_EQ(sim::ride_cap(4.0, std::ldexp(1.0, -21)), 1u << 24);
+  // The clamp: 4 x 4 / (2 guard) reaches 2^31 - 1 at guard 3.725e-9.
+  EXPECT_EQ(sim::kRideHopsMax, 2147483647u);
+  EXPECT_EQ(sim::ride_cap(4.0, 3.8e-9), 2105263158u);
+  EXPECT_EQ(sim::ride_cap(4.0, 3.7e-9), sim::kRideHopsMax);
+  EXPECT_EQ(sim::ride_cap(4.0, 1e-300), sim::kRideHopsMax);
+  EXPECT_EQ(sim::ride_cap(4.0, 0.0), sim::kRideHopsMax);  // no guard: no bound on a ride
+  EXPECT_EQ(sim::ride_hops(4.0, 0.0), INFINITY);
+  // Fixed walls: no ride, the floor.
+  EXPECT_EQ(sim::ride_hops(0.0, 1e-3), 0.0);
+  EXPECT_EQ(sim::ride_cap(0.0, 0.0), sim::kRideHopsMin);
+}
+
+// Each moving law's speed range, max ds/dt - min ds/dt, against its own speed sampled over a
+// period, and in closed form: the bi-parabola's 2 x 8b/T, the sine's 2 x 2 pi b/T, the saw-tooth's
+// V1 + V2 = 2b/(alpha T) + 2b/((1 - alpha) T); 0 for fixed and thermal walls.
+TEST(Watchdog, EachLawsSpeedRangeIsItsOwn) {
+  for (const char* law : {"sawtooth", "biparabolic", "sine", "static", "thermal"})
+    for (double alpha : {0.5, 0.25, 0.8}) {
+      sim::DriveParams d;
+      d.law = sim::law_from_name(law), d.asymmetry = alpha, d.amplitude = 1.5, d.period = 3.0;
+      const auto w = sim::make_wall_law(d, 60.0);
+      double lo = INFINITY, hi = -INFINITY;
+      for (int k = 0; k < 100000; ++k) {
+        const double v = w->speed(d.period * (k + 0.5) / 100000);
+        lo = std::min(lo, v), hi = std::max(hi, v);
+      }
+      EXPECT_NEAR(w->speed_range(), hi - lo, 2e-4 * (1 + hi - lo)) << law << " " << alpha;
+      EXPECT_LE(hi - lo, w->speed_range() * (1 + 1e-12)) << law << " " << alpha;
+      const double b = d.amplitude, t = d.period;
+      const double closed = d.law == sim::Law::Biparabolic ? 16 * b / t
+                            : d.law == sim::Law::Sine      ? 4 * std::numbers::pi * b / t
+                            : d.law == sim::Law::Sawtooth  ? 2 * b / (alpha * t) + 2 * b / ((1 - alpha) * t)
+                                                           : 0.0;
+      EXPECT_NEAR(w->speed_range(), closed, 1e-12 * (1 + closed)) << law << " " << alpha;
+      if (d.law != sim::Law::Sawtooth) EXPECT_NEAR(w->speed_range(), 2 * sim::max_wall_speed(d), 1e-12) << law;
+    }
+}
+
+// A ball resting on the bi-parabola's lower wall at the start of its accelerating stretch (phase
+// 3/4, the wall at its lowest speed -2 V_e): it rides the whole range, 4 V_e, to the peak.
+sim::Kernel resting_at_the_slowest(double rest, double e_wall, std::unique_ptr<sim::WallLaw> law = nullptr) {
+  sim::DriveParams d;
+  d.law = sim::Law::Biparabolic;
+  d.e_wall = e_wall;
+  sim::GasParams gas;
+  gas.n = 1;
+  gas.e = 0.8;
+  gas.wall_rest_speed = rest;
+  gas.t_start = 0.75 * d.period;
+  sim::Kernel k(gas, law ? std::move(law) : sim::make_wall_law(d, gas.box.z()));
+  const double t = k.time();
+  EXPECT_DOUBLE_EQ(k.law().speed(t), -2.0);
+  const std::vector<Vec3> r{Vec3(10, 10, k.law().offset(t) + 0.5 + 1e-12)}, v{Vec3(0, 0, -2.0)};
+  k.place(r, v);
+  return k;
+}
+
+// The ride (BP, e_wall = 0.05, guard 5e-6 V_e): about 4 V_e / (2 x 5e-6) = 4e5 hops in
+// one ride, finite, which the old cap of 2^18 stopped. It runs through; saved in mid-ride, past
+// 2^18 hops, it is taken back (the restore checks against the same cap) and goes on bit for bit;
+// a ride count at the cap is refused.
+TEST(Watchdog, AFiniteRideAtASmallGuardRunsThrough) {
+  const double rest = 5e-6;
+  sim::Kernel k = resting_at_the_slowest(rest, 0.05);
+  k.run({UINT64_MAX, 1.5});  // 3e5 hops of 5e-6 into the ride
+  sim::Checkpoint c;
+  k.save(c, "k.");
+  const int64_t ride = c.ints("k.ride", 1)[0];
+  EXPECT_GT(ride, int64_t{sim::kRideHopsMin});  // one ride, past the old cap
+  EXPECT_NO_THROW(k.run({UINT64_MAX, 2.5}));  // through the peak and off the wall, at 7 = 3 + T
+  const uint64_t hops = k.counters().wall_guard;
+  EXPECT_NEAR(hops, sim::ride_hops(4.0, rest), 0.01 * 4e5);  // 4e5: the whole range, one ride
+  EXPECT_LT(hops, sim::ride_cap(4.0, rest));
+  EXPECT_LE(k.wall_events(), hops + 4);  // no hops the guard did not set, then the flight
+  EXPECT_DOUBLE_EQ(k.time(), 7.0);
+  // Taken back in mid-ride by a kernel with the same guard, it continues bit for bit.
+  sim::Kernel b = resting_at_the_slowest(rest, 0.05);
+  ASSERT_NO_THROW(b.restore(c, "k."));
+  EXPECT_NO_THROW(b.run({UINT64_MAX, 2.5}));
+  EXPECT_EQ(b.counters().wall_guard, hops);
+  EXPECT_EQ(b.time(), k.time());
+  EXPECT_EQ(b.frame().positions[0], k.frame().positions[0]);
+  EXPECT_EQ(b.frame().velocities[0], k.frame().velocities[0]);
+  // A ride count at the cap cannot be: refused, either wall; one below it is taken.
+  const int64_t cap = sim::ride_cap(4.0, rest);
+  for (int64_t bad : {cap, -cap, cap - 1}) {
+    sim::Checkpoint forged = c;
+    forged.put("k.ride", std::vector<int64_t>{bad});
+    sim::Kernel f = resting_at_the_slowest(rest, 0.05);
+    if (bad == cap - 1)
+      EXPECT_NO_THROW(f.restore(forged, "k."));
+    else
+      EXPECT_THROW(f.restore(forged, "k."), std::runtime_error) << bad;
+  }
+}
+
+// A wall law that tells the kernel a smaller speed range than its own: a ride on it goes on past
+// what the kernel is told the wall allows, which is how a ride that cannot end looks to the
+// watchdog (a real one takes a clock that no longer advances, below).
+class Understated final : public sim::WallLaw {
+ public:
+  Understated(std::unique_ptr<sim::WallLaw> law, double fraction)
+      : WallLaw(law->contact()), law_(std::move(law)), fraction_(fraction) {}
+  std::string_view name() const override { return law_->name(); }
+  double offset(double t) const override { return law_->offset(t); }
+  double speed(double t) const override { return law_->speed(t); }
+  double phase(double t) const override { return law_->phase(t); }
+  double reach() const override { return law_->reach(); }
+  double speed_range() const override { return fraction_ * law_->speed_range(); }
+  double apogee_phase() const override { return law_->apogee_phase(); }
+  double period() const override { return law_->period(); }
+  double next_hit(double z, double vz, double t, double horizon, sim::Side side) const override {
+    return law_->next_hit(z, vz, t, horizon, side);
+  }
+  void apply(Vec3& v, double t, sim::Side side, sim::Rng& rng) const override { law_->apply(v, t, side, rng); }
+
+ private:
+  std::unique_ptr<sim::WallLaw> law_;
+  double fraction_;
+};
+
+std::unique_ptr<sim::WallLaw> understated(double e_wall, double fraction) {
+  sim::DriveParams d;
+  d.law = sim::Law::Biparabolic;
+  d.e_wall = e_wall;
+  return std::make_unique<Understated>(sim::make_wall_law(d, 60.0), fraction);
+}
+
+// Told an eighth of the range (0.5 V_e), with a guard of 2^-19 V_e: the cap is 4 x 0.5 / 2^-18 =
+// 2^19 hops, past the old 2^18; the ride needs 2^20 of them: it stops at the cap, in mid-ride,
+// naming the ball, its wall, the cap and the hops the guard implies.
+TEST(Watchdog, ARideThatCannotEndStopsAtTheCap) {
+  const double rest = std::ldexp(1.0, -19);
+  sim::Kernel k = resting_at_the_slowest(rest, 0.5, understated(0.5, 0.125));
+  ASSERT_EQ(k.law().speed_range(), 0.5);
+  const sim::Stall s = stall_of(k, {UINT64_MAX, 4.0, uint64_t{1} << 21});
+  EXPECT_EQ(s.kind, sim::Stall::Kind::Ride);
+  EXPECT_EQ(s.ball, 0);
+  EXPECT_EQ(s.wall, 0);
+  EXPECT_EQ(s.events, 524288u);  // 2^19: scaled with the guard, with the margin
+  EXPECT_EQ(s.events, sim::ride_cap(0.5, rest));
+  EXPECT_EQ(s.ride_hops, 131072.0);
+  EXPECT_EQ(k.counters().wall_guard, s.events);
+  EXPECT_GT(s.time, 3.0);
+  EXPECT_LT(s.time, 5.0);  // within the ride, which ends at the peak, t = 5
+  EXPECT_NEAR(s.hop, rest, 1e-3 * rest);  // 2 guard / Γ1, the wall's acceleration Γ1 = 4 V_e / τ1 = 2
+  EXPECT_TRUE(k.all_inside(1e-9));
+  const std::string what = sim::StallError(s).what();
+  EXPECT_NE(what.find("lower wall"), std::string::npos) << what;
+  EXPECT_NE(what.find("524288 resting-contact hops"), std::string::npos) << what;
+  EXPECT_NE(what.find("needs at most 1.31e+05"), std::string::npos) << what;
+}
+
+// A guard far below the heights' resolution (1e-9 V_e; hops of 5e-19 D): hops the guard did not
+// set (rounding) come between those it did, and neither count nor end the ride. Told a range
+// 1e-5 of its own, the cap is the floor, 2^18, and the ride (2e9 hops) stops there, well within
+// 2^20 events (a ride that rounding ends would run on for billions).
+TEST(Watchdog, ARideOfHopsBelowTheHeightsResolutionIsCountedThroughTheRounding) {
+  sim::DriveParams d;
+  sim::Kernel k = resting_at_the_slowest(1e-9, 0.5, understated(0.5, 1e-5));
+  const sim::Stall s = stall_of(k, {UINT64_MAX, 4.0, uint64_t{1} << 20});
+  EXPECT_EQ(s.kind, sim::Stall::Kind::Ride);
+  EXPECT_EQ(s.ball, 0);
+  EXPECT_EQ(s.wall, 0);
+  EXPECT_EQ(s.events, sim::kRideHopsMin);
+  EXPECT_LT(s.time, 3.0 + 1e-3);  // early in the ride
+  EXPECT_GT(s.hop, 0.0);
+  EXPECT_LT(s.hop, 1e-6 * d.period);
+  EXPECT_GE(k.counters().wall_guard, sim::kRideHopsMin);
+  EXPECT_TRUE(k.all_inside(1e-9));
+}
+
+// A guard so small that the hops fall below the clock's resolution (1e-300 V_e): the clock stops
+// and the ride truly cannot end. Its cap is the clamp, 2^31 - 1 hops, but the Zeno watchdog stops
+// it first, after 2^20 events within a vanishing time, naming the ball and its wall.
+TEST(Watchdog, ARideBelowTheClocksResolutionStopsAsAZenoCascade) {
+  sim::DriveParams d;
+  sim::Kernel k = resting_on_the_wall(1e-300, d);
+  const sim::Stall s = stall_of(k, {UINT64_MAX, 400.0});
+  EXPECT_EQ(s.kind, sim::Stall::Kind::Zeno);
+  EXPECT_EQ(s.ball, 0);
+  EXPECT_EQ(s.wall, 0);
+  EXPECT_EQ(s.events, sim::kZenoEvents);
+  EXPECT_LT(s.span, 1e-6);
+  EXPECT_LT(s.time, 1e-3 * d.period);  // early in the first ride
+  EXPECT_TRUE(k.all_inside(1e-9));
 }
 
 // Three balls on a line with e far below 7 - 4 sqrt(3) and no TC model: inelastic collapse,

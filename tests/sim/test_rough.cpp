@@ -233,34 +233,37 @@ TEST(RoughGas, PartlyRoughElasticGasDissipatesAndASmoothGasKeepsNoSpin) {
   EXPECT_EQ(smooth.rotational_energy(), 0.0);
 }
 
-// Homogeneous cooling in collisions per ball tau, with eta = q (1 + beta) / (2 (1 + q)):
-//   dT_tr/dtau = 4/3 (-A T_tr + B T_rot),  dT_rot/dtau = 4/3 (B T_tr - C T_rot),
+// Homogeneous cooling in collisions per ball c = collisions / N (the project's count, as in
+// run.collisions_per_ball), with eta = q (1 + beta) / (2 (1 + q)):
+//   dT_tr/dc = 8/3 (-A T_tr + B T_rot),  dT_rot/dc = 8/3 (B T_tr - C T_rot),
 //   A = (1 - e^2)/4 + eta (1 - eta),  B = eta^2 / q,  C = eta/q (1 - eta/q)
-// (Luding et al. 1998, eq. 7, with time measured by collisions: each collision takes 4 T_tr A
-// from translation per pair, as a Monte Carlo over Maxwellian pairs confirms).
+// (docs/model.md; Luding et al. 1998, eq. 7, with time measured by collisions: each collision
+// takes 4 T_tr A from translation per pair, as a Monte Carlo over Maxwellian pairs confirms,
+// and 3/2 N T_tr is the translation's energy. Their tau = 2c counts the collisions each ball
+// takes part in, two a collision, and has rates 4/3.)
 struct Cooling {
   double t_tr, t_rot;
 };
 
-Cooling theory(double e, double beta, double q, Cooling c, double tau) {
+Cooling theory(double e, double beta, double q, Cooling x, double c) {
   const double eta = q * (1 + beta) / (2 * (1 + q));
   const double A = (1 - e * e) / 4 + eta * (1 - eta), B = eta * eta / q, C = eta / q * (1 - eta / q);
   const int steps = 20000;
-  const double h = tau / steps;
-  auto rate = [&](const Cooling& x) {
-    return Cooling{4.0 / 3 * (-A * x.t_tr + B * x.t_rot), 4.0 / 3 * (B * x.t_tr - C * x.t_rot)};
+  const double h = c / steps;
+  auto rate = [&](const Cooling& y) {
+    return Cooling{8.0 / 3 * (-A * y.t_tr + B * y.t_rot), 8.0 / 3 * (B * y.t_tr - C * y.t_rot)};
   };
   for (int s = 0; s < steps; ++s) {  // classic Runge-Kutta
-    const Cooling k1 = rate(c), k2 = rate({c.t_tr + h / 2 * k1.t_tr, c.t_rot + h / 2 * k1.t_rot});
-    const Cooling k3 = rate({c.t_tr + h / 2 * k2.t_tr, c.t_rot + h / 2 * k2.t_rot});
-    const Cooling k4 = rate({c.t_tr + h * k3.t_tr, c.t_rot + h * k3.t_rot});
-    c.t_tr += h / 6 * (k1.t_tr + 2 * k2.t_tr + 2 * k3.t_tr + k4.t_tr);
-    c.t_rot += h / 6 * (k1.t_rot + 2 * k2.t_rot + 2 * k3.t_rot + k4.t_rot);
+    const Cooling k1 = rate(x), k2 = rate({x.t_tr + h / 2 * k1.t_tr, x.t_rot + h / 2 * k1.t_rot});
+    const Cooling k3 = rate({x.t_tr + h / 2 * k2.t_tr, x.t_rot + h / 2 * k2.t_rot});
+    const Cooling k4 = rate({x.t_tr + h * k3.t_tr, x.t_rot + h * k3.t_rot});
+    x.t_tr += h / 6 * (k1.t_tr + 2 * k2.t_tr + 2 * k3.t_tr + k4.t_tr);
+    x.t_rot += h / 6 * (k1.t_rot + 2 * k2.t_rot + 2 * k3.t_rot + k4.t_rot);
   }
-  return c;
+  return x;
 }
 
-// The fixed ratio R* = T_rot / T_tr of homogeneous cooling: dR/dtau = 0, the positive root of
+// The fixed ratio R* = T_rot / T_tr of homogeneous cooling: dR/dc = 0, the positive root of
 // B R^2 + (C - A) R - B = 0.
 double fixed_ratio(double e, double beta, double q) {
   const double eta = q * (1 + beta) / (2 * (1 + q));
@@ -270,7 +273,7 @@ double fixed_ratio(double e, double beta, double q) {
 
 TEST(RoughGas, DiluteGasCoolsAsKineticTheorySays) {
   // N = 2000 in 50^3 (phi = 0.008), smooth elastic walls: only ball-ball collisions dissipate.
-  // Compared at tau = 1, 2, 4, 8, 16 collisions per ball (T_tr falls by up to 10). A temperature
+  // Compared at c = 0.5, 1, 2, 4, 8 collisions per ball (T_tr falls by up to 10). A temperature
   // from N balls has a relative error of sqrt(2 / (3 N)) = 1.8%; the bound is 4 of them, plus 2%
   // for what the theory leaves out (the velocity distribution's departure from a Maxwellian and
   // the correlations of a gas that is not infinitely dilute).
@@ -280,25 +283,25 @@ TEST(RoughGas, DiluteGasCoolsAsKineticTheorySays) {
     sim::Kernel k = closed_gas(n, 50.0, e, beta, test::seed(13));
     const sim::Frame f0 = k.frame();
     const Cooling start{t_tr(f0), t_rot(f0, 0.1)};
-    for (double tau : {1.0, 2.0, 4.0, 8.0, 16.0}) {
-      k.run({static_cast<uint64_t>(tau * n / 2) - k.collisions()});
+    for (double c : {0.5, 1.0, 2.0, 4.0, 8.0}) {
+      k.run({static_cast<uint64_t>(c * n) - k.collisions()});
       const sim::Frame f = k.frame();
-      const Cooling expected = theory(e, beta, 0.4, start, tau);
+      const Cooling expected = theory(e, beta, 0.4, start, c);
       const double tol = 4 * std::sqrt(2.0 / (3 * n)) + 0.02;
-      EXPECT_NEAR(t_tr(f) / expected.t_tr, 1.0, tol) << "e " << e << " beta " << beta << " tau " << tau;
-      EXPECT_NEAR(t_rot(f, 0.1) / expected.t_rot, 1.0, tol) << "e " << e << " beta " << beta << " tau " << tau;
+      EXPECT_NEAR(t_tr(f) / expected.t_tr, 1.0, tol) << "e " << e << " beta " << beta << " c " << c;
+      EXPECT_NEAR(t_rot(f, 0.1) / expected.t_rot, 1.0, tol) << "e " << e << " beta " << beta << " c " << c;
       // The ratio R = T_rot / T_tr on its way from 1 to the fixed point R*, the root of
       // B R^2 + (C - A) R - B = 0: a ratio of two temperatures, twice the variance.
       const double r = t_rot(f, 0.1) / t_tr(f), r_theory = expected.t_rot / expected.t_tr;
-      EXPECT_NEAR(r / r_theory, 1.0, 4 * std::sqrt(4.0 / (3 * n)) + 0.02) << "e " << e << " beta " << beta << " tau " << tau;
-      // Where the theory has come within 2% of R* (beta = 0.5 by tau = 16; beta = 0 is 2.4% away
+      EXPECT_NEAR(r / r_theory, 1.0, 4 * std::sqrt(4.0 / (3 * n)) + 0.02) << "e " << e << " beta " << beta << " c " << c;
+      // Where the theory has come within 2% of R* (beta = 0.5 by c = 8; beta = 0 is 2.4% away
       // then, beta = -0.5 relaxes 5 times slower), the gas is at R* too.
       if (std::abs(r_theory / fixed_ratio(e, beta, 0.4) - 1.0) < 0.02 && ++at_fixed_point)
         EXPECT_NEAR(r / fixed_ratio(e, beta, 0.4), 1.0, 4 * std::sqrt(4.0 / (3 * n)) + 0.02)
-            << "e " << e << " beta " << beta << " tau " << tau;
+            << "e " << e << " beta " << beta << " c " << c;
     }
   }
-  EXPECT_GE(at_fixed_point, 1);  // beta = 0.5 reaches R* by tau = 16
+  EXPECT_GE(at_fixed_point, 1);  // beta = 0.5 reaches R* by c = 8
 }
 
 }  // namespace

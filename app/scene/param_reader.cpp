@@ -242,7 +242,14 @@ void Section::report_unused() const {
     if (auto it = inapplicable_.find(key); it != inapplicable_.end()) fail(key, it->second);
     const auto hint = nearest(key, known);
     const std::string q = qualified(key);
-    const std::string where = origins_ && origins_->count(q) ? origins_->at(q) : describe(k.source(), file_);
+    // A --set of the key, or of a key under it (--set bogus.key=1 makes the unknown table bogus).
+    std::string where = describe(k.source(), file_);
+    if (origins_)
+      for (const auto& [set, origin] : *origins_)
+        if (set == q || set.rfind(q + ".", 0) == 0) {
+          where = origin;
+          break;
+        }
     throw SceneError(where + ": unknown key " + qualified(key) +
                      (hint ? " (did you mean " + qualified(*hint) + "?)"
                            : path_.empty() ? "" : " (not a key of [" + path_ + "])"));

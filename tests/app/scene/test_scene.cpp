@@ -354,3 +354,13 @@ TEST(Scene, IntegralNumbersAreIntegersAndSynonymsAreSuggested) {
   EXPECT_NE(quality.find("\"draft\", \"paper\""), std::string::npos) << quality;
   EXPECT_EQ(quality.find("\"\""), std::string::npos) << quality;
 }
+
+// An unknown table made by a --set (bogus.key=1 makes the table bogus) is said at the --set.
+TEST(Scene, AnUnknownTableOfASetNamesTheSet) {
+  try {
+    app::parse_scene("", "x.toml", {"bogus.key=1"});
+    FAIL() << "accepted";
+  } catch (const app::SceneError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("--set bogus.key=1: unknown key bogus", 0), 0u) << e.what();
+  }
+}

@@ -15,7 +15,7 @@ namespace {
 
 struct ThumbArgs {
   std::vector<std::string> inputs;
-  std::string size = "320x180", out_dir, phase = "perigee", backend = "auto", camera = "auto", sheet;
+  std::string size = "320x180", out_dir, phase, backend = "auto", camera = "auto", sheet;
   app::ThumbOptions options;
 };
 
@@ -32,7 +32,7 @@ void parse_size(const std::string& size, app::ThumbOptions& o) {
 int thumbs(const ThumbArgs& a) {
   app::ThumbOptions o = a.options;
   parse_size(a.size, o);
-  o.phase = app::moment_names().value(a.phase);
+  if (!a.phase.empty()) o.phase = app::moment_names().value(a.phase);
   o.backend = app::backend_names().value(a.backend);
   o.camera = app::camera_names().value(a.camera);
   o.sheet = a.sheet;
@@ -48,7 +48,12 @@ Command add_thumbs(CLI::App& root) {
   c->add_option("inputs", a->inputs, "scenes (.toml) or data files (.h5)")->required();
   c->add_option("--size", a->size, "WxH (default 320x180)");
   c->add_option("--out", a->out_dir, "output folder (default out/thumbs)");
-  c->add_option("--phase", a->phase, "scenes: perigee or apogee")->check(CLI::IsMember(app::moment_names().names()));
+  c->add_option("--phase", a->phase,
+                "perigee or apogee: scenes run on to it (default perigee); data files drawn at their snapshot "
+                "nearest it (default: their last snapshot)")
+      ->check(CLI::IsMember(app::moment_names().names()));
+  c->add_option("--set", a->options.overrides,
+                "override a key of every scene input, as `run --set` does: KEY=VALUE (repeatable)");
   c->add_option("--backend", a->backend, "OpenGL: auto (a GPU through EGL, EGL surfaceless, OSMesa), egl, osmesa")
       ->check(CLI::IsMember(app::backend_names().names()));
   c->add_option("--camera", a->camera, "auto (as images: lying in a wide thumbnail, standing in a tall one), front, side, oblique")

@@ -6,6 +6,7 @@ add_executable(vibrobox_tests
   render/test_framing.cpp
   render/test_renderer.cpp
   app/products/test_figures.cpp
+  app/products/test_thumbs.cpp
   app/scene/test_scene.cpp
   bench/test_bench_study.cpp
   sim/test_checkpoint.cpp

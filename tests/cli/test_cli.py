@@ -374,5 +374,157 @@ color = "speed"
             self.assertTrue(os.path.exists(os.path.join(tmp, "default.h5")))
 
 
+def read(path):
+    with open(path) as f:
+        return f.read()
+
+
+def circular(a, b):
+    d = abs(a - b) % 1.0
+    return min(d, 1.0 - d)
+
+
+class Thumbs(unittest.TestCase):
+    """`vibrobox thumbs`: --set as `run` takes it; --phase on a data file picks the snapshot nearest
+    that phase (within 0.05 of a period, the latest of the near-equal ones), says its phase, and
+    skips a file with none that near."""
+
+    TOLERANCE = 0.05
+
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = tempfile.TemporaryDirectory()
+        d = cls.tmp.name
+        sawtooth = os.path.join(SOURCE, "scenes/sawtooth.toml")
+        # ST Nsym (apogee at phase 0.25, not 1/2), snapshots by collisions: 300 at spread phases.
+        r = vibrobox("run", sawtooth, "--out", os.path.join(d, "nsym"), "--quiet", "--set", "gas.N=300",
+                     "--set", "drive.asymmetry=0.25", "--set", "run.collisions=9000", "--set", "run.warmup=3000")
+        assert r.returncode == 0, r.stderr
+        cls.nsym = os.path.join(d, "nsym", "sawtooth.h5")
+        # Stroboscopic snapshots (one a period, each at perigee): none near apogee.
+        r = vibrobox("run", sawtooth, "--out", os.path.join(d, "strobe"), "--quiet", "--set", "gas.N=300",
+                     "--set", "run.sampling=time", "--set", "run.snapshot_dt=4", "--set", "run.time=40")
+        assert r.returncode == 0, r.stderr
+        cls.strobe = os.path.join(d, "strobe", "sawtooth.h5")
+        r = vibrobox("run", os.path.join(SOURCE, "scenes/thermal.toml"), "--out", os.path.join(d, "thermal"), "--quiet",
+                     "--set", "gas.N=300", "--set", "run.collisions=3000")
+        assert r.returncode == 0, r.stderr
+        cls.thermal = os.path.join(d, "thermal", "thermal.h5")
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.tmp.cleanup()
+
+    def thumb(self, out, name):
+        from PIL import Image
+        with Image.open(os.path.join(out, name)) as im:
+            return dict(im.text)
+
+    def test_set_is_taken_as_run_takes_it(self):
+        scene = os.path.join(SOURCE, "scenes/sawtooth.toml")
+        with tempfile.TemporaryDirectory() as d:
+            r = vibrobox("thumbs", "sawtooth.toml", "--set", "run.warmup=2000", "--set", "gas.N=300", "--out", d,
+                         "--size", "160x90", cwd=os.path.dirname(scene))
+            self.assertEqual(r.returncode, 0, r.stderr)
+            self.assertIn("perigee, phase 0.000", r.stderr)
+            self.assertIn("after 2000 warm-up collisions", r.stderr)
+            text = self.thumb(d, "sawtooth.toml.png")
+            self.assertGreater(float(text["time"]), 0.0)  # warmed up: not the gas as it starts
+            self.assertAlmostEqual(circular(float(text["phase"]), 0.0), 0.0, delta=1e-9)
+            # Without a warm-up the thumbnail says so.
+            r = vibrobox("thumbs", scene, "--set", "gas.N=300", "--out", d, "--force", "--sheet",
+                         os.path.join(d, "s.png"))
+            self.assertEqual(r.returncode, 0, r.stderr)
+            self.assertIn("after 0 warm-up collisions (none: the gas as it starts; --set run.warmup=N", r.stderr)
+            self.assertIn("t = 0 (no warm-up)", read(os.path.join(d, "s.html")))
+        # A refused --set refuses the command before anything is drawn (exit 2, as `run`), naming
+        # the scene and the --set; so does one that does not apply to one of the scenes.
+        thermal = os.path.join(SOURCE, "scenes/thermal.toml")
+        for sets, named in ((["gas.N=abc"], scene), (["bogus.key=1"], scene),
+                            (["run.warmup=-1"], scene), (["drive.asymmetry=0.25"], thermal)):
+            with tempfile.TemporaryDirectory() as d:
+                out = os.path.join(d, "thumbs")
+                args = [a for s in sets for a in ("--set", s)]
+                r = vibrobox("thumbs", scene, thermal, *args, "--out", out)
+                self.assertEqual(r.returncode, 2, (sets, r.stderr))
+                self.assertEqual(len(r.stderr.strip().splitlines()), 1, r.stderr)
+                self.assertIn(named + ": --set " + sets[0] + ":", r.stderr)
+                self.assertFalse(os.path.exists(out), sets)
+                run = vibrobox("check", named, *args)
+                self.assertEqual(run.returncode, 2)
+                self.assertIn(run.stderr.strip()[len("vibrobox: "):], r.stderr)  # the same message as check's
+        # Only data files: nothing to set.
+        with tempfile.TemporaryDirectory() as d:
+            r = vibrobox("thumbs", self.nsym, "--set", "gas.N=3", "--out", d)
+            self.assertEqual(r.returncode, 2, r.stderr)
+            self.assertIn("--set applies to scenes", r.stderr)
+
+    def test_phase_on_a_data_file_picks_the_snapshot_nearest_it(self):
+        import h5py
+        with h5py.File(self.nsym, "r") as f:
+            phases = f["observables/drive_phase/value"][()]
+            times = f["particles/all/position/time"][()]
+            apogee = float(f["parameters"].attrs["drive.asymmetry"])
+        self.assertEqual(apogee, 0.25)
+        for asked, target in (("apogee", apogee), ("perigee", 0.0)):
+            with tempfile.TemporaryDirectory() as d:
+                r = vibrobox("thumbs", self.nsym, "--phase", asked, "--out", d, "--sheet", os.path.join(d, "s.png"))
+                self.assertEqual(r.returncode, 0, r.stderr)
+                text = self.thumb(d, [n for n in os.listdir(d) if n.endswith(".h5.png")][0])
+                k = int(text["snapshot"])
+                # The phase drawn is the file's own at that snapshot, within the tolerance of the
+                # asked one, and the latest of those within 0.01 of the nearest.
+                self.assertEqual(float(text["phase"]), phases[k])
+                self.assertEqual(float(text["time"]), times[k])
+                distances = [circular(p, target) for p in phases]
+                self.assertLessEqual(distances[k], self.TOLERANCE)
+                self.assertLessEqual(distances[k], min(distances) + 0.01 + 1e-12)
+                self.assertTrue(all(x > min(distances) + 0.01 for x in distances[k + 1:]), asked)
+                self.assertLess(k, len(phases) - 1)  # not merely the last snapshot
+                said = "%s, phase %.3f" % (asked, phases[k] if phases[k] < 0.9995 else 0.0)
+                self.assertIn(said, r.stderr)
+                self.assertIn("(snapshot %d of %d)" % (k + 1, len(phases)), r.stderr)
+                html = read(os.path.join(d, "s.html"))
+                self.assertIn("%s, phase %.2f, t = " % (asked, phases[k] if phases[k] < 0.995 else 0.0), html)
+        # Without --phase: the last snapshot, its phase said.
+        with tempfile.TemporaryDirectory() as d:
+            r = vibrobox("thumbs", self.nsym, "--out", d)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            text = self.thumb(d, os.listdir(d)[0])
+            self.assertEqual(int(text["snapshot"]), len(phases) - 1)
+            self.assertIn("last snapshot, phase %.3f" % phases[-1], r.stderr)
+
+    def test_no_snapshot_near_the_phase_skips_the_file_saying_the_nearest(self):
+        import h5py
+        with h5py.File(self.strobe, "r") as f:
+            phases = f["observables/drive_phase/value"][()]
+        self.assertTrue(all(circular(p, 0.5) > self.TOLERANCE for p in phases))
+        with tempfile.TemporaryDirectory() as d:
+            r = vibrobox("thumbs", self.strobe, self.nsym, "--phase", "apogee", "--out", d)
+            self.assertEqual(r.returncode, 1, r.stderr)  # a broken input: skipped, the others drawn
+            self.assertEqual(len(os.listdir(d)), 1)
+            self.assertIn(self.strobe + ": --phase apogee: no snapshot within 0.05 of a period of apogee (phase 0.5)",
+                          r.stderr)
+            self.assertIn("the nearest is snapshot 1 of %d, at phase 0.000" % len(phases), r.stderr)
+            self.assertIn("leave --phase out to draw the last snapshot", r.stderr)
+            self.assertIn("1 of 2 written", r.stderr)
+            # At perigee it has them all: the latest is drawn.
+            r = vibrobox("thumbs", self.strobe, "--phase", "perigee", "--out", d, "--force")
+            self.assertEqual(r.returncode, 0, r.stderr)
+            self.assertIn("(snapshot %d of %d)" % (len(phases), len(phases)), r.stderr)
+
+    def test_walls_without_a_phase_draw_the_last_snapshot_and_say_so(self):
+        import h5py
+        with h5py.File(self.thermal, "r") as f:
+            count = f["particles/all/position/value"].shape[0]
+        with tempfile.TemporaryDirectory() as d:
+            r = vibrobox("thumbs", self.thermal, "--phase", "apogee", "--out", d, "--sheet", os.path.join(d, "s.png"))
+            self.assertEqual(r.returncode, 0, r.stderr)
+            self.assertIn("last snapshot (--phase apogee: thermal walls have no drive phase)", r.stderr)
+            text = self.thumb(d, [n for n in os.listdir(d) if n.endswith(".h5.png")][0])
+            self.assertEqual(int(text["snapshot"]), count - 1)
+            self.assertIn("last snapshot, no phase, t = ", read(os.path.join(d, "s.html")))
+
+
 if __name__ == "__main__":
     unittest.main()

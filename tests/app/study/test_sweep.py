@@ -272,8 +272,8 @@ class Thumbs(unittest.TestCase):
                 self.assertIn('src="thumbs/' + name + '"', html)
             self.assertIn("ST Sym, N = 1200, e = 0.8", html)  # default.h5's drive, N and e
             self.assertIn("3 cells: N = ", html)               # fig1's cells by their labels
-            self.assertIn("perigee, t = ", html)
-            self.assertIn("last snapshot, t = ", html)
+            self.assertIn("perigee, phase 0.00, t = ", html)  # fig1: run on to perigee after its warm-ups
+            self.assertIn("last snapshot, phase 0.", html)     # a data file: its last snapshot, at its phase
             r = vibrobox("thumbs", os.path.join(tmp, "default.h5"), "--out", out, "--size", "big")
             self.assertNotEqual(r.returncode, 0)
             # Without a trajectory there is nothing to draw, and the message says which key keeps one.

@@ -31,34 +31,45 @@ ImageJobs::ImageJobs(const Scene& scene, const std::vector<sim::Kernel*>& kernel
   const sim::WallLaw& law = kernels[0]->law();
   for (const ImageSpec& spec : scene.images) {
     std::vector<std::pair<std::string, double>> moments;
+    // After the runs: their moment is known once every run has ended (finish).
     for (const Moment p : spec.phases)
-      moments.emplace_back(moment_names().name(p), next_phase_time(law, t0, p == Moment::Perigee ? 0.0 : law.apogee_phase()));
+      moments.emplace_back(moment_names().name(p), spec.after_run ? NAN : next_phase_time(law, t0, phase_of(law, p)));
     for (double t : spec.times) {
       if (t < t0)
         throw std::runtime_error("image " + spec.name + ": time " + fmt("%g", t) +
                                  " is before the end of the warm-up (t = " + fmt("%g", t0) + ")");
       moments.emplace_back("t" + fmt("%g", t), t);
     }
-    for (const auto& [moment, time] : moments) {
+    for (size_t m = 0; m < moments.size(); ++m) {
+      const auto& [moment, time] = moments[m];
       auto job = std::make_unique<Job>(Job{&spec, moment, time, std::vector<Capture>(kernels.size()), nullptr});
+      job->after_run = spec.after_run && m < spec.phases.size();
       job->file = std::make_unique<io::OutputFile>(dir / (spec.name + "-" + moment + ".png"), force);
-      for (size_t i = 0; i < kernels.size(); ++i) {
-        Capture* c = &job->cells[i];
-        const sim::WallLaw* cell_law = &kernels[i]->law();
-        kernels[i]->subscribe(sim::SamplingRule::once_after(std::max(0.0, time - kernels[i]->time())),
-                              [c, cell_law](const sim::Frame& f) {
-                                const CellState state = state_of(f, *cell_law);
-                                c->taken = true;
-                                c->time = state.time, c->phase = state.phase, c->offset = state.offset;
-                                c->direction = state.direction;
-                                c->r.assign(f.positions.begin(), f.positions.end());
-                                c->v.assign(f.velocities.begin(), f.velocities.end());
-                                c->w.assign(f.angular_velocities.begin(), f.angular_velocities.end());
-                                c->q.assign(f.orientations.begin(), f.orientations.end());
-                              });
-      }
+      if (!job->after_run) schedule(*job, kernels);
       jobs_.push_back(std::move(job));
     }
+  }
+}
+
+double ImageJobs::phase_of(const sim::WallLaw& law, Moment m) { return m == Moment::Perigee ? 0.0 : law.apogee_phase(); }
+
+// Each cell's capture of the job, at its moment.
+void ImageJobs::schedule(Job& job, const std::vector<sim::Kernel*>& kernels) {
+  for (size_t i = 0; i < kernels.size(); ++i) {
+    Capture* c = &job.cells[i];
+    if (c->taken) continue;
+    const sim::WallLaw* cell_law = &kernels[i]->law();
+    kernels[i]->subscribe(sim::SamplingRule::once_after(std::max(0.0, job.time - kernels[i]->time())),
+                          [c, cell_law](const sim::Frame& f) {
+                            const CellState state = state_of(f, *cell_law);
+                            c->taken = true;
+                            c->time = state.time, c->phase = state.phase, c->offset = state.offset;
+                            c->direction = state.direction;
+                            c->r.assign(f.positions.begin(), f.positions.end());
+                            c->v.assign(f.velocities.begin(), f.velocities.end());
+                            c->w.assign(f.angular_velocities.begin(), f.angular_velocities.end());
+                            c->q.assign(f.orientations.begin(), f.orientations.end());
+                          });
   }
 }
 
@@ -68,6 +79,8 @@ void ImageJobs::save(sim::Checkpoint& c, size_t cell) const {
   for (size_t j = 0; j < jobs_.size(); ++j) {
     const Capture& k = jobs_[j]->cells[cell];
     const std::string p = "image." + std::to_string(j) + ".";
+    // An image after the runs: its moment once chosen (NaN before), so that a resume keeps it.
+    if (jobs_[j]->after_run) c.put(p + "moment", std::vector<double>{jobs_[j]->time});
     c.put_int(p + "taken", k.taken ? 1 : 0);
     c.put(p + "state", std::vector<double>{k.time, k.phase, k.offset, k.direction});
     c.put(p + "r", std::span<const double>(k.r.empty() ? nullptr : k.r[0].data(), 3 * k.r.size()));
@@ -84,6 +97,7 @@ void ImageJobs::restore(const sim::Checkpoint& c, size_t cell) {
   for (size_t j = 0; j < jobs_.size(); ++j) {
     Capture& k = jobs_[j]->cells[cell];
     const std::string p = "image." + std::to_string(j) + ".";
+    if (c.has(p + "moment")) jobs_[j]->time = c.real(p + "moment");
     k.taken = c.integer(p + "taken") != 0;
     const auto& state = c.reals(p + "state", 4);
     k.time = state[0], k.phase = state[1], k.offset = state[2], k.direction = state[3];
@@ -108,6 +122,16 @@ void ImageJobs::restore(const sim::Checkpoint& c, size_t cell) {
 
 bool ImageJobs::finish(const std::vector<sim::Kernel*>& kernels, bool quiet, const std::atomic<bool>& interrupted) {
   if (jobs_.empty()) return true;
+  // Images after the runs: the first such phase at or after the end of every cell's run.
+  double end = 0;
+  for (const sim::Kernel* k : kernels) end = std::max(end, k->time());
+  for (const auto& job : jobs_)
+    if (job->after_run) {
+      if (std::isnan(job->time))
+        job->time = next_phase_time(kernels[0]->law(), end,
+                                    phase_of(kernels[0]->law(), moment_names().value(job->moment)));
+      schedule(*job, kernels);
+    }
   // Captures still due: run those kernels on until the moment (past the end of their run).
   for (const auto& job : jobs_)
     for (size_t i = 0; i < kernels.size(); ++i)

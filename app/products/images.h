@@ -1,6 +1,6 @@
 // The images a scene asks for ([[image]]): each is captured from every cell's kernel at one
-// moment (the first perigee or apogee after the warm-ups, or a given time), then rendered off
-// screen and written as PNG. No GL context exists unless a scene has images.
+// moment (the first perigee or apogee after the warm-ups, or with after = "run" after the runs,
+// or a given time), then rendered off screen and written as PNG. No GL context exists unless a scene has images.
 #pragma once
 
 #include <atomic>
@@ -43,7 +43,11 @@ class ImageJobs {
     double time;
     std::vector<Capture> cells;
     std::unique_ptr<io::OutputFile> file;
+    bool after_run = false;  // a phase after the runs: time is NaN until they have ended
   };
+  static double phase_of(const sim::WallLaw& law, Moment m);
+  void schedule(Job& job, const std::vector<sim::Kernel*>& kernels);
+
   const Scene& scene_;
   std::vector<std::unique_ptr<Job>> jobs_;
 };

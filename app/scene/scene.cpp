@@ -332,6 +332,9 @@ void read_image(Section& im, const Scene& s, int index, ImageSpec& out) {
   }
   im.mark("phases");
   if (out.phases.empty() && out.times.empty()) im.fail("phases", "the image needs a phase or a time");
+  // The phases counted from the end of the warm-ups (the default) or of the runs (the settled gas).
+  if (!out.phases.empty()) out.after_run = im.choice("after", "warmup", {"warmup", "run"}) == "run";
+  else im.applies_not("after", "applies to phases, not to times (they are absolute)");
   read_look(im, s, out, 1280, 720);
 }
 
@@ -559,6 +562,7 @@ toml::table image_table(const ImageSpec& im) {
                 {"color", color_names().name(im.color)}, {"samples", im.samples},
                 {"lighting", im.lighting},  {"labels", im.labels},
                 {"legend", im.legend},      {"overlay", im.overlay}};
+  if (!im.phases.empty()) t.insert("after", im.after_run ? "run" : "warmup");
   if (!im.times.empty()) t.insert("times", numbers(im.times));
   if (im.camera.perspective) t.insert("fov", im.camera.fov_deg);
   if (im.color != render::ColorBy::Uniform) t.insert("color_range", im.color_range);
@@ -633,6 +637,7 @@ std::string Scene::resolved_toml() const {
     for (const auto& m : movies) {
       toml::table mt = image_table(m.look);
       mt.erase("phases");
+      mt.erase("after");
       mt.insert_or_assign("name", m.name);
       mt.insert("duration", m.duration);
       mt.insert("fps", m.fps);

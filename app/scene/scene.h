@@ -84,6 +84,7 @@ struct CellScene {
 struct ImageSpec {
   std::string name;                 // file stem; the phase or time is appended
   std::vector<Moment> phases;
+  bool after_run = false;           // phases: the first after every cell's run, not its warm-up
   std::vector<double> times;        // absolute times
   int width = 1280, height = 720;
   render::CameraSpec camera;

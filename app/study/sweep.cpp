@@ -56,7 +56,8 @@ std::string slug_part(const std::string& key, const toml::node& v) {
 }
 
 // The study's additions to every case: its figure set (PNG, then PDF), a rough gas's spin figures
-// too, and a thumbnail.
+// too, and a thumbnail: the first perigee after the run, the gas its figures describe (at most a
+// period more of simulation).
 std::string case_outputs(bool rough) {
   std::string out = "\n";
   std::vector<std::string> figures = study_figures();
@@ -67,6 +68,7 @@ std::string case_outputs(bool rough) {
   return out + R"([[image]]
 name = "thumb"
 phases = ["perigee"]
+after = "run"
 size = [320, 180]
 camera = "side"
 labels = false

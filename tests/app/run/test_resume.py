@@ -34,7 +34,7 @@ if "ASAN_OPTIONS" in ENV:
     ENV["ASAN_OPTIONS"] += ":detect_leaks=0"
 
 # Two cells (their files must agree on the checkpoint), trajectory, statistics with phases,
-# images taken during the run; a checkpoint every 12000 collisions over both cells.
+# images taken during the run and one after it; a checkpoint every 12000 collisions over both cells.
 SCENE = """
 name = "ck"
 [gas]
@@ -57,6 +57,11 @@ drive.law = "biparabolic"
 name = "shot"
 phases = ["apogee"]
 times = [400.0]
+size = [160, 120]
+[[image]]
+name = "end"
+phases = ["perigee"]
+after = "run"
 size = [160, 120]
 """
 
@@ -177,7 +182,7 @@ class Resume(unittest.TestCase):
         cls.seconds = time.monotonic() - start
         assert r.returncode == 0, r.stderr
         cls.files = sorted(os.listdir(cls.reference))
-        assert cls.files == ["ck-cell1.h5", "ck-cell2.h5", "shot-apogee.png", "shot-t400.png"], cls.files
+        assert cls.files == ["ck-cell1.h5", "ck-cell2.h5", "end-perigee.png", "shot-apogee.png", "shot-t400.png"], cls.files
 
     @classmethod
     def tearDownClass(cls):

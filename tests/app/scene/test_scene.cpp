@@ -364,3 +364,18 @@ TEST(Scene, AnUnknownTableOfASetNamesTheSet) {
     EXPECT_EQ(std::string(e.what()).rfind("--set bogus.key=1: unknown key bogus", 0), 0u) << e.what();
   }
 }
+
+// An image's phases after the warm-ups (the default) or after the runs; times take no `after`.
+TEST(Scene, ImagePhasesAfterTheWarmUpOrTheRun) {
+  const app::Scene a = app::parse_scene("[[image]]\nphases = [\"perigee\"]\n", "a.toml");
+  EXPECT_FALSE(a.images[0].after_run);
+  const app::Scene b = app::parse_scene("[[image]]\nphases = [\"perigee\"]\nafter = \"run\"\n", "b.toml");
+  EXPECT_TRUE(b.images[0].after_run);
+  EXPECT_NE(b.resolved_toml().find("after = 'run'"), std::string::npos) << b.resolved_toml();
+  EXPECT_TRUE(app::parse_scene(b.resolved_toml(), "again.toml").images[0].after_run);
+  EXPECT_THROW(app::parse_scene("[[image]]\nphases = [\"perigee\"]\nafter = \"end\"\n", "c.toml"), app::SceneError);
+  EXPECT_THROW(app::parse_scene("[[image]]\ntimes = [4.0]\nafter = \"run\"\n", "d.toml"), app::SceneError);
+  // A movie's look has no phases, and no `after` in its resolved table.
+  const app::Scene m = app::parse_scene("[[movie]]\nduration = 1\n", "m.toml");
+  EXPECT_EQ(m.resolved_toml().find("after"), std::string::npos);
+}

@@ -67,6 +67,17 @@ class Sweep(unittest.TestCase):
                     self.assertTrue(os.path.exists(os.path.join(d, f + "." + ext)), (c, f, ext))
             self.assertTrue(os.path.exists(os.path.join(d, c + ".h5")))
             self.assertTrue(os.path.exists(os.path.join(d, "thumb-perigee.png")))
+            # The thumbnail is the settled gas: the first perigee after the run, not after the
+            # warm-up (the run's last snapshot is before it, at most a period and a snapshot apart).
+            from PIL import Image
+            with Image.open(os.path.join(d, "thumb-perigee.png")) as im:
+                t, phase = float(im.text["time"]), float(im.text["phase"])
+            with h5py.File(os.path.join(d, c + ".h5")) as f:
+                last = f["observables/collisions/time"][-1]
+                period = float(f["parameters"].attrs["drive.period"])
+            self.assertGreaterEqual(t, last, c)
+            self.assertLess(t, last + 2 * period, c)
+            self.assertLess(min(phase % 1.0, 1.0 - phase % 1.0), 1e-9, c)
         for f in ["summary-T.png", "summary-N.png", "summary-T.pdf", "manifest.json", "index.html"]:
             self.assertTrue(os.path.exists(os.path.join(self.out, f)), f)
         # The manifest lists every case, its parameters, convergence and existing files.

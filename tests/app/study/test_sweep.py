@@ -67,6 +67,17 @@ class Sweep(unittest.TestCase):
                     self.assertTrue(os.path.exists(os.path.join(d, f + "." + ext)), (c, f, ext))
             self.assertTrue(os.path.exists(os.path.join(d, c + ".h5")))
             self.assertTrue(os.path.exists(os.path.join(d, "thumb-perigee.png")))
+            # The thumbnail is the settled gas: the first perigee after the run, not after the
+            # warm-up (the run's last snapshot is before it, at most a period and a snapshot apart).
+            from PIL import Image
+            with Image.open(os.path.join(d, "thumb-perigee.png")) as im:
+                t, phase = float(im.text["time"]), float(im.text["phase"])
+            with h5py.File(os.path.join(d, c + ".h5")) as f:
+                last = f["observables/collisions/time"][-1]
+                period = float(f["parameters"].attrs["drive.period"])
+            self.assertGreaterEqual(t, last, c)
+            self.assertLess(t, last + 2 * period, c)
+            self.assertLess(min(phase % 1.0, 1.0 - phase % 1.0), 1e-9, c)
         for f in ["summary-T.png", "summary-N.png", "summary-T.pdf", "manifest.json", "index.html"]:
             self.assertTrue(os.path.exists(os.path.join(self.out, f)), f)
         # The manifest lists every case, its parameters, convergence and existing files.
@@ -272,8 +283,8 @@ class Thumbs(unittest.TestCase):
                 self.assertIn('src="thumbs/' + name + '"', html)
             self.assertIn("ST Sym, N = 1200, e = 0.8", html)  # default.h5's drive, N and e
             self.assertIn("3 cells: N = ", html)               # fig1's cells by their labels
-            self.assertIn("perigee, t = ", html)
-            self.assertIn("last snapshot, t = ", html)
+            self.assertIn("perigee, phase 0.00, t = ", html)  # fig1: run on to perigee after its warm-ups
+            self.assertIn("last snapshot, phase 0.", html)     # a data file: its last snapshot, at its phase
             r = vibrobox("thumbs", os.path.join(tmp, "default.h5"), "--out", out, "--size", "big")
             self.assertNotEqual(r.returncode, 0)
             # Without a trajectory there is nothing to draw, and the message says which key keeps one.

@@ -198,6 +198,25 @@ double tau_in_collisions_per_ball(const ConvergenceCheck& w) {
   return w.samples > 1 ? w.tau_int * w.collisions_per_ball / static_cast<double>(w.samples - 1) : kNaN;
 }
 
+SteadyVerdict judge_lengths(int64_t samples, const ConvergenceCriteria& cr,
+                            const std::function<ConvergenceCheck(int64_t)>& check) {
+  SteadyVerdict v;
+  const std::vector<int64_t> lengths = check_lengths(samples, cr);
+  for (size_t j = 0; j < lengths.size(); ++j) {
+    const ConvergenceCheck c = check(lengths[j]);
+    if (j == 0) v.whole = c;
+    if (!c.passes(cr)) {
+      if (!(std::isfinite(c.number) && c.number < cr.threshold)) v.failed_number = c.number;
+      break;
+    }
+    ++v.held;
+  }
+  if (lengths.empty()) v.whole = check(samples);
+  v.steady = v.held >= cr.checks;
+  v.suggested_collisions_per_ball = suggested_length(v, cr);
+  return v;
+}
+
 double suggested_length(const SteadyVerdict& v, const ConvergenceCriteria& c) {
   const ConvergenceCheck& w = v.whole;
   if (v.steady || !(w.effective_samples > 0.0) || !(w.collisions_per_ball > 0.0)) return kNaN;
@@ -206,7 +225,13 @@ double suggested_length(const SteadyVerdict& v, const ConvergenceCriteria& c) {
   const double f = std::max(1.0 - (c.checks - 1) * c.check_spacing, 0.1);
   const double for_samples = w.collisions_per_ball * c.min_effective_samples / (w.effective_samples * f);
   const double for_collisions = c.min_collisions_per_ball / f;
-  return round_up_2(1.1 * std::max({for_samples, for_collisions, w.collisions_per_ball}));
+  // A margin of 25%, and more where series are uncertain: their tau is a lower bound (a slow mode
+  // shows as the run grows), so their effective samples an upper one.
+  const double unresolved = std::isfinite(w.unresolved) ? w.unresolved : 1.0;
+  const double margin = 1.25 * (1.0 + 2.0 * unresolved);
+  const double x = v.failed_number / (0.8 * c.threshold);
+  const double for_number = std::isfinite(x) ? w.collisions_per_ball * x * x : 0.0;
+  return round_up_2(std::max(margin * std::max({for_samples, for_collisions, w.collisions_per_ball}), for_number));
 }
 
 std::string describe(const SteadyVerdict& v, const ConvergenceCriteria& c) {
@@ -279,8 +304,12 @@ bool ConvergenceWatch::steady() {
     return false;
   if (m < skip_until_) return false;
   last_ = stats_.verdict(criteria_);
-  // Too short by the estimate: the next verdict at 90% of the suggested length, in snapshots.
-  const double cpb = last_.whole.collisions_per_ball, suggested = last_.suggested_collisions_per_ball;
+  // Too short by the estimate of its effective samples: the next verdict at 90% of the length
+  // they ask for, in snapshots (a number over the threshold may be chance: judged again at the
+  // grid's next point).
+  SteadyVerdict samples_only = last_;
+  samples_only.failed_number = kNaN;
+  const double cpb = last_.whole.collisions_per_ball, suggested = suggested_length(samples_only, criteria_);
   if (!last_.steady && std::isfinite(suggested) && cpb > 0.0 && suggested > cpb)
     skip_until_ = static_cast<int64_t>(std::floor(0.9 * static_cast<double>(m) * suggested / cpb));
   return last_.steady;

@@ -11,6 +11,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <span>
 #include <string>
@@ -105,6 +106,8 @@ struct SteadyVerdict {
   ConvergenceCheck whole;
   int held = 0;  // successive checks that passed, from the whole run back
   bool steady = false;
+  // The convergence number of the first check that failed on it (NaN if none did).
+  double failed_number = std::numeric_limits<double>::quiet_NaN();
   // Not steady: the collisions per ball (after the warm-up) at which the effective samples and
   // the collisions per ball of every check would pass, from the measured tau_int (effective
   // samples grow as the run); NaN when steady or unknown.
@@ -115,9 +118,16 @@ struct SteadyVerdict {
 // apart); NaN where unknown.
 double tau_in_collisions_per_ball(const ConvergenceCheck& check);
 
+// The verdict of a run of `samples` snapshots: check(m) of each of check_lengths, longest first,
+// until one fails; steady when all pass; with its suggested length.
+SteadyVerdict judge_lengths(int64_t samples, const ConvergenceCriteria& criteria,
+                            const std::function<ConvergenceCheck(int64_t)>& check);
+
 // That length: the whole run scaled so that its shortest check holds min_effective_samples and
-// min_collisions_per_ball, 10% over, rounded up to two significant digits; NaN when steady or
-// when the run has no effective samples to scale.
+// min_collisions_per_ball, times 1.25 (1 + 2 u) with u the fraction of uncertain series, rounded
+// up to two significant digits; NaN when steady or when the run has no effective samples. A
+// check that failed on its convergence number x asks for (x / (0.8 threshold))^2 times the run
+// too: a transient that is over weighs as 1 / sqrt(length) against the errors.
 double suggested_length(const SteadyVerdict& verdict, const ConvergenceCriteria& criteria);
 
 // One line saying what the verdict found. Steady: "steady: convergence 1.12 < 1.5, 240 effective
@@ -133,7 +143,7 @@ std::string describe(const SteadyVerdict& verdict, const ConvergenceCriteria& cr
 // snapshots have grown by `growth` since the last time it was (the run stops at most that much
 // later than it could have), and not at all while the shortest check has too few collisions per
 // ball or snapshots. A verdict that fails for too few effective samples or collisions per ball
-// sets how far the run must grow before the next (at 90% of its suggested length: the run grows
+// sets how far the run must grow before the next (at 90% of the length they ask for: the run grows
 // to what its measured tau_int says it needs, without a verdict at every 10% on the way).
 // Construct it when the run, or the resumed part of it, begins, with the `skip_until` a
 // checkpoint kept: it takes the snapshots so far as those of the chunk before, so a resumed run

@@ -370,19 +370,8 @@ ConvergenceCheck StatsAccumulator::check(int64_t m, const ConvergenceCriteria& c
 }
 
 SteadyVerdict StatsAccumulator::verdict(const ConvergenceCriteria& cr) const {
-  // Every check, longest first, until one fails.
-  SteadyVerdict v;
-  const std::vector<int64_t> lengths = check_lengths(static_cast<int64_t>(times_.size()), cr);
-  for (size_t j = 0; j < lengths.size(); ++j) {
-    const ConvergenceCheck c = check(lengths[j], cr);
-    if (j == 0) v.whole = c;
-    if (!c.passes(cr)) break;
-    ++v.held;
-  }
-  if (lengths.empty()) v.whole = check(static_cast<int64_t>(times_.size()), cr);
-  v.steady = v.held >= cr.checks;
-  v.suggested_collisions_per_ball = suggested_length(v, cr);
-  return v;
+  return judge_lengths(static_cast<int64_t>(times_.size()), cr,
+                       [&](int64_t m) { return check(m, cr); });
 }
 
 void StatsAccumulator::fill_phase(StatsResult& out) const {

@@ -151,39 +151,33 @@ double data_apogee_phase(hid_t params, double lz) {
   return sim::make_wall_law(d, lz)->apogee_phase();
 }
 
-// A data file: one snapshot (the last, or the one nearest the asked phase), drawn where the cell
-// was then.
-render::Image data_thumb(const std::string& path, render::Renderer& renderer, const ThumbOptions& o,
-                         render::TextChunks& text, std::vector<std::string>& caption, Drawn& drawn) {
-  h5::Handle f = io::open_data_file(path);
-  std::vector<hsize_t> shape;
-  if (!h5::exists(f.id(), "particles/all/position"))
-    throw std::runtime_error("no trajectory in this file (its scene had data.trajectory = false): nothing to draw; "
-                             "thumbnail the scene instead, or run it with data.trajectory = true");
-  const h5::RecordReader snapshots(f.id(), "/particles/all/position/value");
-  const size_t count = snapshots.size();
-  if (count == 0) throw std::runtime_error("no snapshot stored");
-  h5::Handle params = h5::open_group(f.id(), "parameters");
-  const sim::Law law = sim::law_from_name(h5::read_string_attribute(params.id(), "drive.law"));
-  size_t index = count - 1;
+// Which snapshot of a data file a thumbnail draws: the last, or with --phase the one nearest
+// that phase (thrown when none is within kSnapshotTolerance); `moment` and `said` for the
+// caption and the log.
+struct SnapshotChoice {
+  size_t index = 0;
   std::string moment = "last snapshot", said;
+};
+SnapshotChoice choose_snapshot(hid_t file, hid_t params, sim::Law law, size_t count, const ThumbOptions& o) {
+  SnapshotChoice out;
+  out.index = count - 1;
   if (o.phase && !sim::moves(law)) {
-    moment = "last snapshot, no phase";
-    said = "last snapshot (--phase " + moment_names().name(*o.phase) + ": " + sim::law_name(law) +
-           " walls have no drive phase)";
+    out.moment = "last snapshot, no phase";
+    out.said = "last snapshot (--phase " + moment_names().name(*o.phase) + ": " + sim::law_name(law) +
+               " walls have no drive phase)";
   } else if (o.phase) {
-    const auto box = h5::read_record(f.id(), "/particles/all/box/edges/value", -1, nullptr);
+    const auto box = h5::read_record(file, "/particles/all/box/edges/value", -1, nullptr);
     if (box.size() != 3) throw std::runtime_error("box edges malformed");
-    const double target = *o.phase == Moment::Apogee ? data_apogee_phase(params.id(), box[2]) : 0.0;
+    const double target = *o.phase == Moment::Apogee ? data_apogee_phase(params, box[2]) : 0.0;
     const std::string asked = moment_names().name(*o.phase);
-    const std::vector<double> phases = h5::read_doubles(f.id(), "/observables/drive_phase/value", nullptr);
+    const std::vector<double> phases = h5::read_doubles(file, "/observables/drive_phase/value", nullptr);
     if (phases.size() != count)
       throw std::runtime_error("/observables/drive_phase has " + std::to_string(phases.size()) + " values for " +
                                std::to_string(count) + " snapshots");
     const SnapshotPick pick = pick_snapshot(phases, target);
     if (!pick.nearest) throw std::runtime_error("--phase " + asked + ": no snapshot has a finite drive phase");
     if (!pick.index) {
-      const auto t = h5::read_record(f.id(), "/particles/all/position/time", static_cast<long>(*pick.nearest), nullptr);
+      const auto t = h5::read_record(file, "/particles/all/position/time", static_cast<long>(*pick.nearest), nullptr);
       throw std::runtime_error(
           "--phase " + asked + ": no snapshot within " + fmt("%g", kSnapshotTolerance) + " of a period of " + asked +
           " (phase " + phase_text(target, "%.3g") + "); the nearest is snapshot " + std::to_string(*pick.nearest + 1) +
@@ -192,19 +186,62 @@ render::Image data_thumb(const std::string& path, render::Renderer& renderer, co
           "): leave --phase out to draw the last snapshot, or run the scene again with snapshots at more phases "
           "of the drive (a smaller run.snapshot_every, or run.sampling = \"time\" with its default snapshot_dt)");
     }
-    index = *pick.index;
-    moment = asked;
+    out.index = *pick.index;
+    out.moment = asked;
   }
-  const long at = static_cast<long>(index);
-  const auto r = h5::read_record(f.id(), "/particles/all/position/value", at, &shape);
+  return out;
+}
+
+// One stored snapshot's balls: positions (finite), velocities, and a rough gas's orientations.
+struct StoredBalls {
+  std::vector<sim::Vec3> positions, velocities;
+  std::vector<Eigen::Quaterniond> orientations;
+};
+StoredBalls read_balls(hid_t file, long at) {
+  std::vector<hsize_t> shape;
+  const auto r = h5::read_record(file, "/particles/all/position/value", at, &shape);
   if (shape.size() != 2 || shape[1] != 3) throw std::runtime_error("positions are not [N][3]");
-  const auto v = h5::read_record(f.id(), "/particles/all/velocity/value", at, &shape);
+  const auto v = h5::read_record(file, "/particles/all/velocity/value", at, &shape);
   if (v.size() != r.size()) throw std::runtime_error("velocities do not match positions");
+  for (double x : r)
+    if (!std::isfinite(x)) throw std::runtime_error("positions hold NaN or infinite values");
+  StoredBalls b;
+  for (size_t i = 0; i < r.size() / 3; ++i) {
+    b.positions.emplace_back(r[3 * i], r[3 * i + 1], r[3 * i + 2]);
+    b.velocities.emplace_back(v[3 * i], v[3 * i + 1], v[3 * i + 2]);
+  }
+  // A rough gas's file: the orientations too (w x y z), for the marking.
+  if (h5::exists(file, "particles/all/orientation")) {
+    const auto q = h5::read_record(file, "/particles/all/orientation/value", at, &shape);
+    if (shape.size() != 2 || shape[1] != 4 || q.size() / 4 != b.positions.size())
+      throw std::runtime_error("orientations are not [N][4]");
+    for (size_t i = 0; i < b.positions.size(); ++i) b.orientations.push_back(stored_orientation(&q[4 * i], "an orientation"));
+  }
+  return b;
+}
+
+// A data file: one snapshot (the last, or the one nearest the asked phase), drawn where the cell
+// was then.
+render::Image data_thumb(const std::string& path, render::Renderer& renderer, const ThumbOptions& o,
+                         render::TextChunks& text, std::vector<std::string>& caption, Drawn& drawn) {
+  h5::Handle f = io::open_data_file(path);
+  if (!h5::exists(f.id(), "particles/all/position"))
+    throw std::runtime_error("no trajectory in this file (its scene had data.trajectory = false): nothing to draw; "
+                             "thumbnail the scene instead, or run it with data.trajectory = true");
+  const h5::RecordReader snapshots(f.id(), "/particles/all/position/value");
+  const size_t count = snapshots.size();
+  if (count == 0) throw std::runtime_error("no snapshot stored");
+  h5::Handle params = h5::open_group(f.id(), "parameters");
+  const sim::Law law = sim::law_from_name(h5::read_string_attribute(params.id(), "drive.law"));
+  const SnapshotChoice choice = choose_snapshot(f.id(), params.id(), law, count, o);
+  const size_t index = choice.index;
+  const std::string& moment = choice.moment;
+  const std::string& said = choice.said;
+  const long at = static_cast<long>(index);
+  const StoredBalls b = read_balls(f.id(), at);
   const auto offset = h5::read_record(f.id(), "/observables/wall_offset/value", at, nullptr);
   const auto edges = h5::read_record(f.id(), "/particles/all/box/edges/value", at, nullptr);
   if (offset.size() != 1 || edges.size() != 3) throw std::runtime_error("wall offset or box edges malformed");
-  for (double x : r)
-    if (!std::isfinite(x)) throw std::runtime_error("positions hold NaN or infinite values");
   caption.push_back(data_caption(params.id()));
   const auto times = h5::read_record(f.id(), "/particles/all/position/time", at, nullptr);
   const auto phases = h5::read_record(f.id(), "/observables/drive_phase/value", at, nullptr);
@@ -219,19 +256,6 @@ render::Image data_thumb(const std::string& path, render::Renderer& renderer, co
   text.push_back({"snapshot", std::to_string(index)});  // 0-based, along the file's first axis
   double reach = 0.0;
   if (sim::moves(law)) reach = h5::read_double_attribute(params.id(), "drive.amplitude");
-  std::vector<sim::Vec3> pos(r.size() / 3), vel(v.size() / 3);
-  for (size_t i = 0; i < pos.size(); ++i) {
-    pos[i] = sim::Vec3(r[3 * i], r[3 * i + 1], r[3 * i + 2]);
-    vel[i] = sim::Vec3(v[3 * i], v[3 * i + 1], v[3 * i + 2]);
-  }
-  // A rough gas's file: the orientations too (w x y z), for the marking.
-  std::vector<Eigen::Quaterniond> orient;
-  if (h5::exists(f.id(), "particles/all/orientation")) {
-    const auto q = h5::read_record(f.id(), "/particles/all/orientation/value", at, &shape);
-    if (shape.size() != 2 || shape[1] != 4 || q.size() / 4 != pos.size())
-      throw std::runtime_error("orientations are not [N][4]");
-    for (size_t i = 0; i < pos.size(); ++i) orient.push_back(stored_orientation(&q[4 * i], "an orientation"));
-  }
   const ImageSpec look = thumb_look(o);
   render::Picture p;
   p.width = look.width, p.height = look.height;
@@ -241,9 +265,9 @@ render::Image data_thumb(const std::string& path, render::Renderer& renderer, co
   c.box = Eigen::Vector3d(edges[0], edges[1], edges[2]);
   c.wall_offset = offset[0];
   c.reach = reach;
-  c.positions = pos;
-  c.velocities = vel;
-  c.orientations = orient;
+  c.positions = b.positions;
+  c.velocities = b.velocities;
+  c.orientations = b.orientations;
   p.cells.push_back(c);
   return renderer.render(p);
 }

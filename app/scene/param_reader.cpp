@@ -228,6 +228,11 @@ std::vector<Section*> Section::tables(const std::string& key) {
   return out;
 }
 
+bool Section::from_set(const std::string& key) const {
+  if (origins_ && origins_->count(qualified(key))) return true;
+  return !(table_ && table_->contains(key)) && fallback_ && fallback_->from_set(key);
+}
+
 void Section::applies_not(const std::string& key, const std::string& why) {
   inapplicable_.emplace(key, why);
   if (fallback_) fallback_->applies_not(key, why);

@@ -48,6 +48,8 @@ class Section {
   }
 
   bool has(const std::string& key) const;  // here or in the fallback
+  // Whether the key's value comes from a --set (here, or in the fallback it is read from).
+  bool from_set(const std::string& key) const;
   double number(const std::string& key, double fallback, const Range& range);
   std::optional<double> optional_number(const std::string& key, const Range& range);
   int64_t integer(const std::string& key, int64_t fallback, int64_t lo, int64_t hi);

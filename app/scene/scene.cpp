@@ -186,7 +186,10 @@ void read_run(Section& r, int64_t n, const sim::DriveParams& drive, const std::s
   run.collisions = r.integer("collisions", default_collisions, 0, INT64_MAX / 2);
   // The same length per ball (a sweep over N at one length per ball): N times it, resolved.
   if (const auto per = r.optional_integer("collisions_per_ball", 1, INT64_MAX / 2 / std::max<int64_t>(n, 1))) {
-    if (r.has("collisions")) r.fail("collisions_per_ball", "give run.collisions or run.collisions_per_ball, not both");
+    // Both in one place is a contradiction; a --set of it over a file's run.collisions wins (the
+    // verdict suggests it so).
+    if (r.has("collisions") && !(r.from_set("collisions_per_ball") && !r.from_set("collisions")))
+      r.fail("collisions_per_ball", "give run.collisions or run.collisions_per_ball, not both");
     if (n == 1) r.fail("collisions_per_ball", "a single ball has no ball-ball collisions: use run.time");
     run.collisions = *per * n;
   }

@@ -266,24 +266,31 @@ TEST(Convergence, WatchJudgesWhenTheSnapshotsGrewAndAgreesWithTheVerdict) {
   Gas g(4000, 0.0, 11);
   g.feed(100);
   sim::ConvergenceWatch watch(g.stats(), c, 0.1);
-  // Fed one snapshot at a time: judged only where the count passes a power of 1.1, and not
-  // before the shortest check has 100 snapshots per window (at 500 snapshots).
-  std::vector<int64_t> judged;
+  // Fed one snapshot at a time: judged only where the count passes a power of 1.1, not before
+  // the shortest check has 100 snapshots per window (at 500 snapshots), and, after a verdict
+  // too short by its suggested length, not before 90% of it (skip_until).
+  std::vector<int64_t> judged, skip;
   int64_t stop = 0;
   for (int m = 101; m <= 4000 && !stop; ++m) {
     g.feed(1);
     const bool steady = watch.steady();
     if (watch.last().whole.samples == m) {
       judged.push_back(m);
+      skip.push_back(watch.skip_until());
       EXPECT_EQ(steady, g.stats().verdict(c).steady) << m;
+      sim::SteadyVerdict samples_only = watch.last();
+      samples_only.failed_number = NAN;
+      const double suggested = sim::suggested_length(samples_only, c);
+      if (!steady && suggested > watch.last().whole.collisions_per_ball)
+        EXPECT_EQ(watch.skip_until(), static_cast<int64_t>(0.9 * m * suggested / watch.last().whole.collisions_per_ball));
     }
     if (steady) stop = m;
   }
   ASSERT_GE(judged.size(), 2u);
   EXPECT_GE(judged.front(), 500);
   for (size_t j = 1; j < judged.size(); ++j) {
-    EXPECT_GE(judged[j], 1.1 * judged[j - 1] - 2) << judged[j];
-    EXPECT_LE(judged[j], 1.1 * judged[j - 1] + 2) << judged[j];
+    EXPECT_GE(judged[j], std::max<double>(1.1 * judged[j - 1] - 2, skip[j - 1])) << judged[j];
+    EXPECT_LE(judged[j], 1.1 * std::max<double>(judged[j - 1], skip[j - 1]) + 2) << judged[j];
   }
   // It stops at the first point judged steady: a steady gas of 300 balls, 0.1 collisions per
   // ball a snapshot, needs 625 snapshots for the collisions per ball (50) of the shortest check.
@@ -349,16 +356,7 @@ sim::SteadyVerdict synthetic_verdict(int n, double tau, double drift, uint64_t s
     sim::judge(terms, names, c, out);
     return out;
   };
-  sim::SteadyVerdict v;
-  const std::vector<int64_t> lengths = sim::check_lengths(n, c);
-  for (size_t j = 0; j < lengths.size(); ++j) {
-    const sim::ConvergenceCheck k = check(lengths[j]);
-    if (j == 0) v.whole = k;
-    if (!k.passes(c)) break;
-    ++v.held;
-  }
-  v.steady = v.held >= c.checks;
-  return v;
+  return sim::judge_lengths(n, c, check);
 }
 
 }  // namespace calibration
@@ -395,21 +393,29 @@ TEST(VerdictCalibration, ADriftOfTwoAndAHalfWindowErrorsIsNotSteadyIn95PercentOf
 
 TEST(VerdictCalibration, SuggestedLengthScalesTheShortestCheckToWhatPasses) {
   // 100 collisions per ball, 40 effective samples per window: the shortest check (80%) needs
-  // 100 x 100 / (40 x 0.8) = 312.5 collisions per ball; 10% over, 343.75; up to 2 digits, 350.
+  // 100 x 100 / (40 x 0.8) = 312.5 collisions per ball; with 5% of series uncertain, times
+  // 1.25 x (1 + 2 x 0.05) = 1.375: 429.6875; up to 2 digits, 430.
   const sim::ConvergenceCriteria c;
   sim::SteadyVerdict v;
   v.whole.samples = 1001, v.whole.collisions_per_ball = 100, v.whole.effective_samples = 40;
   v.whole.number = 1.2, v.whole.tau_int = 12.5, v.whole.unresolved = 0.05;
-  EXPECT_DOUBLE_EQ(sim::suggested_length(v, c), 350.0);
+  EXPECT_DOUBLE_EQ(sim::suggested_length(v, c), 430.0);
   // tau_int in collisions per ball: 12.5 snapshots of 0.1.
   EXPECT_NEAR(sim::tau_in_collisions_per_ball(v.whole), 1.25, 1e-12);
-  // Few collisions per ball instead: 50 / 0.8 = 62.5, x 1.1 = 68.75 -> 69 (and at least the run).
+  // Few collisions per ball instead: 50 / 0.8 = 62.5, x 1.375 = 85.9375 -> 86 (at least the run).
   v.whole.collisions_per_ball = 10, v.whole.effective_samples = 1000;
-  EXPECT_DOUBLE_EQ(sim::suggested_length(v, c), 69.0);
+  EXPECT_DOUBLE_EQ(sim::suggested_length(v, c), 86.0);
+  // Every series uncertain: times 1.25 x 3.
+  v.whole.unresolved = 1.0;
+  EXPECT_DOUBLE_EQ(sim::suggested_length(v, c), 240.0);
+  v.whole.unresolved = 0.05;
   v.steady = true;
   EXPECT_TRUE(std::isnan(sim::suggested_length(v, c)));
   v.steady = false, v.whole.effective_samples = 0;
   EXPECT_TRUE(std::isnan(sim::suggested_length(v, c)));
+  // A check that failed on its number, 1.8 against 1.5: (1.8 / 1.2)^2 = 2.25 times the run, 225.
+  v.whole.effective_samples = 1000, v.whole.collisions_per_ball = 100, v.failed_number = 1.8;
+  EXPECT_DOUBLE_EQ(sim::suggested_length(v, c), 230.0);
 }
 
 TEST(VerdictCalibration, AFailedVerdictListsItsFailuresApartAndSaysWhatToDo) {
@@ -421,8 +427,8 @@ TEST(VerdictCalibration, AFailedVerdictListsItsFailuresApartAndSaysWhatToDo) {
   EXPECT_EQ(d,
             "not steady: failed: convergence 1.73 (scatter of n) >= 1.5; 40 effective samples per window < 100 "
             "(tau_int 1.25 collisions per ball, 5% of series uncertain); passed: 100 collisions per ball >= 50. "
-            "Next: about 350 collisions per ball for 100 effective samples per window: --set "
-            "run.collisions_per_ball=350, or run.until_converged; the windows disagree (scatter of n): the gas was "
+            "Next: about 430 collisions per ball for 100 effective samples per window: --set "
+            "run.collisions_per_ball=430, or run.until_converged; the windows disagree (scatter of n): the gas was "
             "still changing, so warm it up longer (run.warmup) or run longer");
   // Every check of the whole run passed, a shorter one did not.
   v.whole.number = 1.2, v.whole.effective_samples = 150, v.held = 1;

@@ -54,8 +54,7 @@ double IntegratedTime::effective(int64_t n) const {
   return tau > 0.0 ? std::min(len, len / (2.0 * tau)) : len;
 }
 
-IntegratedTime integrated_time(std::span<const std::span<const double>> in, double c,
-                               double max_relative_error) {
+IntegratedTime integrated_time(std::span<const std::span<const double>> in, double max_relative_error) {
   IntegratedTime out;
   std::vector<Series> windows;
   for (const auto& w : in) windows.emplace_back(w.begin(), w.end());
@@ -70,27 +69,34 @@ IntegratedTime integrated_time(std::span<const std::span<const double>> in, doub
   for (int64_t b = 1;; b *= 2) {
     const double n = static_cast<double>(total(windows));
     const double gamma0 = autocovariance(windows, 0, n);
-    // Lags up to kMaxLag, and a quarter of the shortest window at most.
+    // Lags up to kMaxLag, and a quarter of the shortest window at most, in pairs.
     const size_t lags = std::min<size_t>(kMaxLag, shortest(windows) / 4);
-    // tau_b(M) = 1/2 + sum_{t=1}^{M} rho(t); the window closes at the first M >= c tau_b(M).
-    double tau_b = 0.5;
-    size_t m = 0;
+    // Geyer's initial monotone sequence: Gamma_k = gamma(2k) + gamma(2k + 1), summed while
+    // positive, each at most the one before; tau_b = -1/2 + sum Gamma_k / gamma(0).
+    double sum = 0.0, previous = INFINITY;
+    size_t pairs = 0;
     bool closed = false;
-    for (size_t t = 1; t <= lags && !closed; ++t) {
-      tau_b += gamma0 > 0.0 ? autocovariance(windows, t, n) / gamma0 : 0.0;
-      m = t;
-      closed = static_cast<double>(t) >= c * tau_b;
+    for (size_t k = 0; 2 * k + 1 <= lags; ++k) {
+      const double big = (k == 0 ? gamma0 : autocovariance(windows, 2 * k, n)) + autocovariance(windows, 2 * k + 1, n);
+      if (!(big > 0.0)) {
+        closed = true;
+        break;
+      }
+      sum += std::min(big, previous);
+      previous = std::min(big, previous);
+      ++pairs;
     }
+    const double tau_b = gamma0 > 0.0 ? -0.5 + sum / gamma0 : 0.5;
     // The error of the mean is the same at every level: tau in samples from this level's.
     out.tau = std::max(0.5, tau_b * (n1 / n) * gamma0 / gamma1);
-    out.window = static_cast<int64_t>(m);
+    out.window = pairs > 0 ? static_cast<int64_t>(2 * pairs - 1) : 0;
     out.coarsening = b;
-    out.tau_error = out.tau * std::sqrt(2.0 * (2.0 * static_cast<double>(m) + 1.0) / n);
+    out.tau_error = out.tau * std::sqrt(2.0 * (2.0 * static_cast<double>(out.window) + 1.0) / n);
     if (closed) {
       out.uncertain = !(out.tau_error <= max_relative_error * out.tau);
       return out;
     }
-    // Not closed: a coarser level, while its windows can still hold a search of 4 lags.
+    // Still positive at the last lag: a coarser level, while its windows can hold 4 lags.
     if (shortest(windows) / 2 < 16) {
       out.uncertain = true;  // tau is a lower bound
       return out;
@@ -99,9 +105,9 @@ IntegratedTime integrated_time(std::span<const std::span<const double>> in, doub
   }
 }
 
-IntegratedTime integrated_time(std::span<const double> series, double c, double max_relative_error) {
+IntegratedTime integrated_time(std::span<const double> series, double max_relative_error) {
   const std::span<const double> one[1] = {series};
-  return integrated_time(std::span<const std::span<const double>>(one), c, max_relative_error);
+  return integrated_time(std::span<const std::span<const double>>(one), max_relative_error);
 }
 
 void remove_phase_mean(std::span<double> x, std::span<const double> phase, int bins) {

@@ -56,7 +56,7 @@ TermWindows term_windows(std::span<const double> raw, std::span<const double> re
   std::vector<std::span<const double>> windows;
   for (size_t j = 0; j < w; ++j)
     windows.push_back(residual.subspan(starts[j], starts[j + 1] - starts[j]));
-  const IntegratedTime tau = integrated_time(windows, 6.0, cr.max_relative_error);
+  const IntegratedTime tau = integrated_time(windows, cr.max_relative_error);
   out.tau = tau.tau, out.uncertain = tau.uncertain;
   std::vector<double> phase_part;
   for (size_t j = 0; j < w; ++j) {

@@ -306,8 +306,23 @@ constexpr int kCountOf[kTerms] = {0, 1, 2}, kPowerOf[kTerms] = {-1, 3, 4};
 
 std::vector<std::vector<TermWindows>> StatsAccumulator::term_windows_of(
     int64_t m, const std::vector<int>& first, const ConvergenceCriteria& cr) const {
-  const int bins = config_.bins, w = config_.windows;
   std::vector<std::vector<TermWindows>> out(kTerms);
+  visit_terms(m, first, cr, [&](int q, int, std::span<const double> raw, std::span<const double> residual,
+                                const std::vector<int>& starts) {
+    out[q].push_back(term_windows(raw, residual, starts, cr));
+  });
+  return out;
+}
+
+void StatsAccumulator::for_each_term(int64_t m, const ConvergenceCriteria& cr, const TermVisitor& visit) const {
+  m = std::clamp<int64_t>(m, 0, static_cast<int64_t>(times_.size()));
+  if (m < 2) return;
+  visit_terms(m, window_starts(static_cast<size_t>(m)), cr, visit);
+}
+
+void StatsAccumulator::visit_terms(int64_t m, const std::vector<int>& first, const ConvergenceCriteria& cr,
+                                   const TermVisitor& visit) const {
+  const int bins = config_.bins, w = config_.windows;
   // Bins a few at a time: the sums the terms use as contiguous series over the run's snapshots,
   // column[sum][bin][k].
   constexpr int kUsed = 5, kChunk = 8;
@@ -350,10 +365,9 @@ std::vector<std::vector<TermWindows>> StatsAccumulator::term_windows_of(
         }
         residual = raw;
         remove_phase_mean(residual, phases, phase_bins);
-        out[q].push_back(term_windows(raw, residual, first, cr));
+        visit(q, c0 + c, raw, residual, first);
       }
   }
-  return out;
 }
 
 ConvergenceCheck StatsAccumulator::check(int64_t m, const ConvergenceCriteria& cr) const {

@@ -6,6 +6,8 @@
 #pragma once
 
 #include <array>
+#include <functional>
+#include <span>
 #include <cstdint>
 #include <limits>
 #include <map>
@@ -134,6 +136,18 @@ class StatsAccumulator {
   // n, T+ and T- of each bin that saw min_count balls in every window (sim/convergence.h).
   std::vector<std::vector<TermWindows>> term_windows_of(int64_t m, const std::vector<int>& first,
                                                         const ConvergenceCriteria& criteria) const;
+
+ public:
+  // Each term of the verdict over the first m snapshots, as the verdict sees it: its quantity (0
+  // n, 1 T_plus, 2 T_minus), bin, values (raw), the same less the drive-phase part (residual)
+  // and the windows' starts (windows + 1 of them). For independent checks of the verdict.
+  using TermVisitor = std::function<void(int quantity, int bin, std::span<const double> raw,
+                                         std::span<const double> residual, const std::vector<int>& starts)>;
+  void for_each_term(int64_t m, const ConvergenceCriteria& criteria, const TermVisitor& visit) const;
+
+ private:
+  void visit_terms(int64_t m, const std::vector<int>& first, const ConvergenceCriteria& criteria,
+                   const TermVisitor& visit) const;
   std::pair<int, int> row_span(const std::vector<int>& first, int row) const;
   void fill_profiles(StatsResult& out, int row, int first, int last) const;
   void fill_pdfs(StatsResult& out, const std::vector<int>& first) const;

@@ -9,6 +9,7 @@ add_executable(vibrobox_tests
   app/products/test_thumbs.cpp
   app/scene/test_scene.cpp
   bench/test_bench_study.cpp
+  app/control/test_warmup.cpp
   sim/test_autocorrelation.cpp
   sim/test_checkpoint.cpp
   sim/test_convergence.cpp

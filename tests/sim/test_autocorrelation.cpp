@@ -1,5 +1,5 @@
 // The integrated autocorrelation time (sim/autocorrelation.h): exact values on hand-built series
-// against a reference written out here, AR(1) series of known tau from 1/2 to 200, pooled
+// against Geyer's sequence written out here, AR(1) series of known tau from 1/2 to 200, pooled
 // windows, coarse levels and the drive-phase part.
 #include <gtest/gtest.h>
 
@@ -24,13 +24,14 @@ std::vector<double> ar1_of_tau(size_t n, double tau, uint64_t seed) {
   return x;
 }
 
-// Sokal's windowing written out on one series: rho(t) = C(t) / C(0) with C(t) = sum_k d_k d_(k+t)
-// / n, tau(M) = 1/2 + sum_{t<=M} rho(t), the first M >= c tau(M).
+// Geyer's initial monotone sequence written out on one series: C(t) = sum_k d_k d_(k+t) / n,
+// Gamma_k = C(2k) + C(2k + 1) while positive (and at most the one before), up to max_lag;
+// tau = -1/2 + sum Gamma_k / C(0). window: the last lag summed, -1 when still positive there.
 struct Reference {
   double tau;
   int window;
 };
-Reference sokal(const std::vector<double>& x, double c, int max_lag) {
+Reference geyer(const std::vector<double>& x, int max_lag) {
   double mean = 0;
   for (double v : x) mean += v;
   mean /= x.size();
@@ -39,34 +40,22 @@ Reference sokal(const std::vector<double>& x, double c, int max_lag) {
     for (size_t k = 0; k + t < x.size(); ++k) s += (x[k] - mean) * (x[k + t] - mean);
     return s / x.size();
   };
-  double tau = 0.5;
-  for (int t = 1; t <= max_lag; ++t) {
-    tau += cov(t) / cov(0);
-    if (t >= c * tau) return {tau, t};
+  double sum = 0, previous = INFINITY;
+  int pairs = 0;
+  for (int k = 0; 2 * k + 1 <= max_lag; ++k) {
+    const double big = cov(2 * k) + cov(2 * k + 1);
+    if (big <= 0) return {-0.5 + sum / cov(0), 2 * pairs - 1};
+    previous = std::min(previous, big);
+    sum += previous;
+    ++pairs;
   }
-  return {tau, -1};
+  return {-0.5 + sum / cov(0), -1};
 }
 
-TEST(IntegratedTime, PeriodFourSeriesByHand) {
-  // 1 1 -1 -1 repeated, 64 samples: C(0) = 1, C(1) = 1/64 (63 products, +1 -1 alternating, one
-  // +1 left), C(2) = -62/64. tau(1) = 0.515625 < 1/6 no; tau(2) = 0.515625 - 0.96875 < 2/6: the
-  // window closes at M = 2; tau is held at 1/2 (no sample counts more than once); its error
-  // 1/2 sqrt(2 (2 x 2 + 1) / 64) is 40% of it: uncertain.
-  std::vector<double> x;
-  for (int k = 0; k < 16; ++k) x.insert(x.end(), {1, 1, -1, -1});
-  const sim::IntegratedTime t = sim::integrated_time(x);
-  EXPECT_EQ(t.window, 2);
-  EXPECT_EQ(t.coarsening, 1);
-  EXPECT_DOUBLE_EQ(t.tau, 0.5);
-  EXPECT_NEAR(t.tau_error, 0.5 * std::sqrt(10.0 / 64.0), 1e-15);
-  EXPECT_TRUE(t.uncertain);
-  EXPECT_DOUBLE_EQ(t.effective(64), 64.0);
-}
-
-TEST(IntegratedTime, EqualsTheWrittenOutWindowingOnShortCorrelations) {
+TEST(IntegratedTime, EqualsTheWrittenOutSequenceOnShortCorrelations) {
   for (const double tau : {0.5, 1.0, 3.0}) {
     const std::vector<double> x = ar1_of_tau(4000, tau, 11);
-    const Reference r = sokal(x, 6.0, sim::kMaxLag);
+    const Reference r = geyer(x, sim::kMaxLag);
     ASSERT_GT(r.window, 0) << tau;
     const sim::IntegratedTime t = sim::integrated_time(x);
     EXPECT_EQ(t.coarsening, 1);
@@ -77,8 +66,8 @@ TEST(IntegratedTime, EqualsTheWrittenOutWindowingOnShortCorrelations) {
 }
 
 TEST(IntegratedTime, CoarseLevelsKeepTheErrorOfTheMean) {
-  // tau = 40 does not close within 32 lags: pairs are averaged until it does, and tau in samples
-  // is tau_b b C_b(0) / C(0), the windowing written out on the test's own coarse series.
+  // tau = 40 is still positive at lag 63: pairs are averaged until it is not, and tau in samples
+  // is tau_b b C_b(0) / C(0), the sequence written out on the test's own coarse series.
   const std::vector<double> x = ar1_of_tau(1 << 16, 40.0, 5);
   const sim::IntegratedTime t = sim::integrated_time(x);
   ASSERT_GT(t.coarsening, 1);
@@ -94,7 +83,7 @@ TEST(IntegratedTime, CoarseLevelsKeepTheErrorOfTheMean) {
     for (double a : v) s += (a - m) * (a - m);
     return s / v.size();
   };
-  const Reference r = sokal(y, 6.0, sim::kMaxLag);
+  const Reference r = geyer(y, sim::kMaxLag);
   ASSERT_EQ(r.window, t.window);
   const double expected = r.tau * (double(x.size()) / y.size()) * variance(y) / variance(x);
   EXPECT_NEAR(t.tau, expected, 1e-9 * expected);

@@ -407,9 +407,11 @@ class Thumbs(unittest.TestCase):
                      "--set", "drive.asymmetry=0.25", "--set", "run.collisions=9000", "--set", "run.warmup=3000")
         assert r.returncode == 0, r.stderr
         cls.nsym = os.path.join(d, "nsym", "sawtooth.h5")
-        # Stroboscopic snapshots (one a period, each at perigee): none near apogee.
+        # Stroboscopic snapshots (one a period, each at perigee, from t = 0: no warm-up): none near
+        # apogee.
         r = vibrobox("run", sawtooth, "--out", os.path.join(d, "strobe"), "--quiet", "--set", "gas.N=300",
-                     "--set", "run.sampling=time", "--set", "run.snapshot_dt=4", "--set", "run.time=40")
+                     "--set", "run.sampling=time", "--set", "run.snapshot_dt=4", "--set", "run.time=40",
+                     "--set", "run.warmup=0")
         assert r.returncode == 0, r.stderr
         cls.strobe = os.path.join(d, "strobe", "sawtooth.h5")
         r = vibrobox("run", os.path.join(SOURCE, "scenes/thermal.toml"), "--out", os.path.join(d, "thermal"), "--quiet",
@@ -437,9 +439,12 @@ class Thumbs(unittest.TestCase):
             text = self.thumb(d, "sawtooth.toml.png")
             self.assertGreater(float(text["time"]), 0.0)  # warmed up: not the gas as it starts
             self.assertAlmostEqual(circular(float(text["phase"]), 0.0), 0.0, delta=1e-9)
-            # Without a warm-up the thumbnail says so.
-            r = vibrobox("thumbs", scene, "--set", "gas.N=300", "--out", d, "--force", "--sheet",
-                         os.path.join(d, "s.png"))
+            # By default the automatic warm-up; without one the thumbnail says so.
+            r = vibrobox("thumbs", scene, "--set", "gas.N=300", "--out", d, "--force")
+            self.assertEqual(r.returncode, 0, r.stderr)
+            self.assertRegex(r.stderr, r"after [1-9][0-9]* warm-up collisions")
+            r = vibrobox("thumbs", scene, "--set", "gas.N=300", "--set", "run.warmup=0", "--out", d, "--force",
+                         "--sheet", os.path.join(d, "s.png"))
             self.assertEqual(r.returncode, 0, r.stderr)
             self.assertIn("after 0 warm-up collisions (none: the gas as it starts; --set run.warmup=N", r.stderr)
             self.assertIn("t = 0 (no warm-up)", read(os.path.join(d, "s.html")))

@@ -8,7 +8,7 @@ const std::vector<Benchmark>& benchmarks() {
   static const std::vector<Benchmark> all = {{"kernel", kernel, true}, {"render", render},
                                              {"plot", plot},           {"movie", movie},
                                              {"tradeoff", tradeoff},   {"checkpoint", checkpoint},
-                                             {"study", study}};
+                                             {"study", study}, {"study-steady", study_steady}};
   return all;
 }
 

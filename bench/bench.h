@@ -44,7 +44,11 @@ void checkpoint(std::ostream& out, const Options& options);
 // The paper's 144-case study at 1000 collisions per ball through `vibrobox sweep`: wall time,
 // peak memory, and how many cases converged.
 void study(std::ostream& out, const Options& options);
-// Writes the study's sweep file (at this many collisions per ball) and its base scene into dir;
+// The shipped study as shipped: each case after its automatic warm-up and until steady, at most
+// its cap (scenes/paper-study.toml): wall time, steady count, the others named with their need.
+void study_steady(std::ostream& out, const Options& options);
+// Writes the study's sweep file (at this many collisions per ball; 0: as shipped, until steady)
+// and its base scene into dir;
 // returns the sweep file's path.
 std::filesystem::path write_study(const std::filesystem::path& dir, int collisions_per_ball);
 

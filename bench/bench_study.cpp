@@ -17,6 +17,8 @@
 #include "app/scene/scene.h"
 #include "app/study/sweep.h"
 #include "app/study/sweep_case.h"
+#include "io/data_file.h"
+#include "io/hdf5.h"
 #include "bench/bench.h"
 #include "sim/convergence.h"
 #include "study_scenes.h"
@@ -46,6 +48,21 @@ void write_text(const fs::path& path, const std::string& text) {
   if (!out) throw std::runtime_error("bench study: cannot write " + path.string());
 }
 
+// The ball-ball collisions the cases ran, warm-ups included (each data file's /run).
+uint64_t cases_collisions(const app::Sweep& sweep, const fs::path& out) {
+  uint64_t n = 0;
+  for (const app::SweepCase& c : sweep.cases) {
+    const fs::path data = app::case_dir(out, c) / (c.name + ".h5");
+    try {
+      h5::Handle f = io::open_data_file(data.string());
+      h5::Handle g = h5::open_group(f.id(), "run");
+      n += static_cast<uint64_t>(h5::read_double_attribute(g.id(), "collisions"));
+    } catch (const std::exception&) {
+    }
+  }
+  return n;
+}
+
 // Cases whose data file says steady; the others on stderr, with what their verdict found.
 int steady_cases(const app::Sweep& sweep, const fs::path& out) {
   int steady = 0;
@@ -70,19 +87,26 @@ int steady_cases(const app::Sweep& sweep, const fs::path& out) {
 fs::path write_study(const fs::path& dir, int collisions_per_ball) {
   write_text(dir / "study-base.toml", scenes::study_base_toml);
   const fs::path sweep = dir / "paper-study.toml";
-  write_text(sweep, std::string(scenes::paper_study_toml) + "\n[set]\n\"run.collisions_per_ball\" = " +
-                        std::to_string(collisions_per_ball) + "\n");
+  std::string text = scenes::paper_study_toml;
+  if (collisions_per_ball > 0) {
+    // The shipped [set] (until steady, with a cap) gives way to one fixed length.
+    if (const size_t set = text.find("\n[set]"); set != std::string::npos) {
+      const size_t next = text.find("\n[", set + 1);
+      text.erase(set, next == std::string::npos ? std::string::npos : next - set);
+    }
+    text += "\n[set]\n\"run.collisions_per_ball\" = " + std::to_string(collisions_per_ball) + "\n";
+  }
+  write_text(sweep, text);
   return sweep;
 }
 
-void study(std::ostream& out, const Options& options) {
-  constexpr int kPerBall = 1000;
+namespace {
+
+// The study through the sweep on every core: wall time, the rate over what its cases ran, the
+// largest case's memory, the steady count (the others named on stderr), as lines named `name`.
+void run_study(std::ostream& out, const Options& options, int per_ball, const std::string& name) {
   const TempDir dir;
-  const app::Sweep sweep = app::load_sweep(write_study(dir.path, kPerBall).string());
-  uint64_t collisions = 0;  // what the cases' resolved scenes ask for, every cell
-  for (const app::SweepCase& c : sweep.cases)
-    for (const app::CellScene& cell : app::parse_scene(c.scene_toml, c.name + ".toml").cells)
-      collisions += cell.run.collisions;
+  const app::Sweep sweep = app::load_sweep(write_study(dir.path, per_ball).string());
   const fs::path results = dir.path / "out";
   const auto t0 = std::chrono::steady_clock::now();
   const int rc = app::run_sweep(sweep, {results, 0, false}, options.self);
@@ -90,13 +114,21 @@ void study(std::ostream& out, const Options& options) {
   rusage children{};
   getrusage(RUSAGE_CHILDREN, &children);  // ru_maxrss: the largest case's, in KiB
   const int steady = steady_cases(sweep, results);
-  char line[256];
+  const double ran = static_cast<double>(cases_collisions(sweep, results));
+  const char* n = name.c_str();
+  char line[512];
   std::snprintf(line, sizeof line,
-                "study.paper_1000N: %.0f s\nstudy.paper_1000N_rate: %.3g collisions/s\n"
-                "study.paper_1000N_case_peak_memory: %.0f MB\nstudy.paper_1000N_steady: %d cases of %zu\n",
-                s, collisions / s, children.ru_maxrss / 1024.0, steady, sweep.cases.size());
+                "study.%s: %.0f s\nstudy.%s_rate: %.3g collisions/s\n"
+                "study.%s_case_peak_memory: %.0f MB\nstudy.%s_steady: %d cases of %zu\n",
+                n, s, n, ran / s, n, children.ru_maxrss / 1024.0, n, steady, sweep.cases.size());
   out << line << std::flush;
   if (rc != 0) throw std::runtime_error("bench study: some cases failed (above)");
 }
+
+}  // namespace
+
+void study(std::ostream& out, const Options& options) { run_study(out, options, 1000, "paper_1000N"); }
+
+void study_steady(std::ostream& out, const Options& options) { run_study(out, options, 0, "paper_until_steady"); }
 
 }  // namespace bench

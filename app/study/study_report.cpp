@@ -44,6 +44,9 @@ struct CaseResult {
   // (no data, or a file of an older vibrobox); what it was judged on.
   std::string steady = "null";
   double effective_samples = NAN, collisions_per_ball = NAN;
+  double tau_int = NAN;    // collisions per ball
+  double suggested = NAN;  // not steady: the collisions per ball its verdict asks for
+  std::string verdict;     // sim::describe's line
   std::vector<std::string> files;  // relative to the study folder
 };
 
@@ -63,6 +66,9 @@ CaseResult read_case(const SweepCase& c, const CaseStatus& st, const fs::path& o
       r.steady = run.stats.verdict.steady ? "true" : "false";
       r.effective_samples = run.stats.verdict.whole.effective_samples;
       r.collisions_per_ball = run.stats.verdict.whole.collisions_per_ball;
+      r.tau_int = sim::tau_in_collisions_per_ball(run.stats.verdict.whole);
+      r.suggested = run.stats.verdict.suggested_collisions_per_ball;
+      r.verdict = sim::describe(run.stats.verdict, run.stats.criteria);
     }
     r.v_e = run.meta.v_e;
     // Next to the lower wall: the first pair of bins, whole run.
@@ -134,6 +140,23 @@ void summary_figures(const Sweep& sw, const std::vector<CaseResult>& res, const 
                  (out / "summary-N.png").c_str(), rough ? " and summary-R.png" : "");
 }
 
+int steady_count(const std::vector<CaseResult>& res) {
+  return static_cast<int>(std::count_if(res.begin(), res.end(), [](const CaseResult& r) { return r.steady == "true"; }));
+}
+
+// A case's length and tau_int; not steady, the length its verdict asks for.
+std::string length_line(const CaseResult& r) {
+  if (r.steady == "null") return "";
+  char b[160];
+  std::snprintf(b, sizeof b, "%.4g collisions per ball, tau_int %.2g", r.collisions_per_ball, r.tau_int);
+  std::string out = b;
+  if (r.steady == "false" && std::isfinite(r.suggested)) {
+    std::snprintf(b, sizeof b, "; needs about %.2g", r.suggested);
+    out += b;
+  }
+  return out;
+}
+
 void manifest(const Sweep& sw, const std::vector<CaseStatus>& st, const std::vector<CaseResult>& res, const fs::path& out) {
   io::OutputFile file(out / "manifest.json", true);
   {
@@ -149,6 +172,9 @@ void manifest(const Sweep& sw, const std::vector<CaseStatus>& st, const std::vec
       m << "], \"convergence\": " << number(res[i].convergence) << ", \"steady\": " << res[i].steady
         << ", \"effective_samples\": " << number(res[i].effective_samples)
         << ", \"collisions_per_ball\": " << number(res[i].collisions_per_ball)
+        << ", \"tau_int_collisions_per_ball\": " << number(res[i].tau_int)
+        << ", \"suggested_collisions_per_ball\": " << number(res[i].suggested)
+        << ", \"verdict\": " << json(res[i].verdict)
         << ", \"V_e\": " << number(res[i].v_e) << ", \"R_centre\": " << number(res[i].r_centre)
         << ", \"files\": [";
       for (size_t k = 0; k < res[i].files.size(); ++k) m << (k ? ", " : "") << json(res[i].files[k]);
@@ -173,7 +199,8 @@ void index_html(const Sweep& sw, const std::vector<CaseStatus>& st, const std::v
       << "</title>\n<style>body{font-family:sans-serif;margin:1em}figure{display:inline-block;margin:4px;"
          "text-align:center;font-size:12px}img{border:1px solid #ccc}.failed{width:320px;height:180px;"
          "background:#fdd;display:flex;align-items:center;justify-content:center}</style></head>\n<body>\n<h1>"
-      << html(sw.file.filename().string()) << "</h1>\n<p>" << sw.cases.size() << " cases. Summary: "
+      << html(sw.file.filename().string()) << "</h1>\n<p>" << sw.cases.size() << " cases, "
+      << steady_count(res) << " of " << sw.cases.size() << " steady. Summary: "
       << "<a href=\"summary-T.png\"><img src=\"summary-T.png\" height=\"120\"></a> "
       << "<a href=\"summary-N.png\"><img src=\"summary-N.png\" height=\"120\"></a> "
       << (any_rough(res) ? "<a href=\"summary-R.png\"><img src=\"summary-R.png\" height=\"120\"></a> " : "")
@@ -194,7 +221,7 @@ void index_html(const Sweep& sw, const std::vector<CaseStatus>& st, const std::v
           h << "<div class=\"failed\">" << html(st[i].state) << " " << html(st[i].message) << "</div>";
         h << "<figcaption>"
           << html(sw.first_key.empty() ? c.name : sw.first_key + " = " + c.order_key)
-          << (res[i].steady == "false" ? " (not steady)" : "") << "<br>";
+          << (res[i].steady == "false" ? " (not steady)" : "") << "<br>" << html(length_line(res[i])) << "<br>";
         std::vector<std::string> figures = study_figures();
         figures.insert(figures.end(), study_rough_figures().begin(), study_rough_figures().end());
         for (const std::string& f : figures) {
@@ -235,7 +262,12 @@ void write_study_report(const Sweep& sw, const std::vector<CaseStatus>& st, cons
   summary_figures(sw, res, out, quiet);
   manifest(sw, st, res, out);
   index_html(sw, st, res, out);
-  if (!quiet) std::fprintf(stderr, "vibrobox sweep: wrote %s\n", (out / "index.html").c_str());
+  if (quiet) return;
+  std::fprintf(stderr, "vibrobox sweep: %d of %zu cases steady\n", steady_count(res), sw.cases.size());
+  for (size_t i = 0; i < sw.cases.size(); ++i)
+    if (res[i].steady == "false")
+      std::fprintf(stderr, "vibrobox sweep: not steady: %s: %s\n", sw.cases[i].name.c_str(), length_line(res[i]).c_str());
+  std::fprintf(stderr, "vibrobox sweep: wrote %s\n", (out / "index.html").c_str());
 }
 
 }  // namespace app

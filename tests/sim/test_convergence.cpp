@@ -438,3 +438,14 @@ TEST(VerdictCalibration, AFailedVerdictListsItsFailuresApartAndSaysWhatToDo) {
   EXPECT_EQ(sim::describe(v, c).rfind("steady: convergence 1.2 (scatter of n) < 1.5, 150 effective samples per window >= 100", 0), 0u)
       << sim::describe(v, c);
 }
+
+TEST(VerdictCalibration, UncertainSeriesAreCountedApartNotAsZero) {
+  // tau 20 snapshots in windows of 500: every series' estimate is uncertain (its own error over
+  // 20%), yet each window holds about 500 / 40 = 12.5 effective samples, and the verdict says so,
+  // with the fraction uncertain beside it (an unresolved series once counted as 0).
+  const sim::ConvergenceCriteria c;
+  const sim::SteadyVerdict v = calibration::synthetic_verdict(2000, 20.0, 0.0, 7, c);
+  EXPECT_GT(v.whole.unresolved, 0.5);
+  EXPECT_NEAR(v.whole.effective_samples / 12.5, 1.0, 0.5);
+  EXPECT_NEAR(v.whole.tau_int / 20.0, 1.0, 0.5);
+}

@@ -77,17 +77,6 @@ TEST(Convergence, Chi2UpperOnePercentPoint) {
   for (const auto& [k, q] : table) EXPECT_NEAR(sim::chi2_upper_1pc(k) / q, 1.0, 0.01) << k;
 }
 
-// AR(1) series x_k = rho x_(k-1) + noise of unit stationary variance.
-std::vector<double> ar1(size_t n, double rho, uint64_t seed) {
-  std::mt19937_64 g(seed);
-  std::normal_distribution<double> normal;
-  std::vector<double> x(n);
-  double v = normal(g);
-  const double kick = std::sqrt(1 - rho * rho);
-  for (auto& s : x) s = v = rho * v + kick * normal(g);
-  return x;
-}
-
 TEST(Convergence, CheckLengthsAndWhatPasses) {
   sim::ConvergenceCriteria c;  // 3 checks, 10% apart
   EXPECT_EQ(sim::check_lengths(1000, c), (std::vector<int64_t>{1000, 900, 800}));

@@ -166,7 +166,7 @@ void read_warmup(Section& r, int64_t n, const sim::DriveParams& drive, RunSettin
   } else {
     run.warmup_auto = drive.law != sim::Law::Static && n > 1;
   }
-  if (n == 1 && (run.warmup > 1000000000 || false))
+  if (n == 1 && (run.warmup > 0 || run.warmup_auto))
     r.fail("warmup", "counts ball-ball collisions, and a single ball has none: use run.warmup = 0");
   if (run.warmup_auto)
     run.warmup_cap = r.integer("warmup_cap", 1000, 1, INT64_MAX / 2 / std::max<int64_t>(n, 1));

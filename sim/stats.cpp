@@ -33,6 +33,64 @@ constexpr uint32_t kOverflow = 3;  // added to the component of a packed entry o
 // Rough gases' omega_x entries: their own component, and one for its overflow.
 constexpr uint32_t kWx = 6, kWxOverflow = 7;
 
+// The error of the mean of a flux series f[0..m) (one bin's, snapshot by snapshot) from that of
+// the sums q whose time derivative it is (the cell-frame flux in bin b is dQ_b/dt, Q_b = dz (balls
+// above b) + the heights of its balls above its floor; collisions change velocities, not
+// positions: Q is continuous). With h = span / (m - 1), span the time from the first snapshot to
+// the last, the identity
+//   mean(f[0..m-1)) = (q[m-1] - q[0]) / span + mean(d),  d[k] = f[k] - (q[k+1] - q[k]) / h,
+// splits the mean into a term that falls as 1 / span (q is bounded) and the sampling rule's
+// remainder d. Their errors add: 2 var(q) / span^2 (q at the two ends far apart, independent),
+// and the block error of d's mean over `blocks` blocks.
+// Both are taken less what the drive does at each phase (`phase`, in up to kFluxPhases bins of
+// 20 snapshots or more): the heap pushed to and fro is the same in every period, and snapshots
+// whose phases cover [0, 1) evenly sum it to nearly nothing; counted as noise, it made d's block
+// error 1.3 to 1.9 times the spread of 6 runs at the centre of a heap of 1200 balls. Within a
+// phase bin, the part of d that follows the drive's speed goes too: n r[k], n the bin's mean
+// count n[k], r[k] = (s[k+1] - s[k]) / h - ds/dt[k] in the cell frame (without ds/dt in the
+// lab's), which ramps across the saw-tooth's kinks faster than any bin (without it, ST Nsym's
+// errors were 1.3 times the spread).
+// The blocks of f itself overstate the error where q moves little (2.6 to 5.4 times the spread
+// at the centre of that heap): their means anticorrelate, each block's being its own
+// (q_end - q_start) / its length. The identity holds in either frame; f[m-1], left out,
+// weighs 1/m.
+constexpr int kFluxPhases = 20;
+
+double flux_error(const double* f, const double* q, const double* n, const double* phase,
+                  const double* r, int m, double span, int blocks) {
+  const int nd = m - 1, nb = std::min(nd, blocks), np = std::clamp(nd / 20, 1, kFluxPhases);
+  const double h = span / nd;
+  std::vector<int> bin(m);
+  for (int k = 0; k < m; ++k) bin[k] = std::clamp(static_cast<int>(phase[k] * np), 0, np - 1);
+  // q about its mean at each phase.
+  std::vector<double> q_sum(np, 0.0), q_seen(np, 0.0);
+  for (int k = 0; k < m; ++k) q_sum[bin[k]] += q[k], q_seen[bin[k]] += 1.0;
+  const int used = static_cast<int>(
+      std::count_if(q_seen.begin(), q_seen.end(), [](double x) { return x > 0.0; }));
+  double var = 0.0;
+  for (int k = 0; k < m; ++k) {
+    const double x = q[k] - q_sum[bin[k]] / q_seen[bin[k]];
+    var += x * x;
+  }
+  var /= std::max(1, m - used);
+  // d less the drive's speed's part and its mean, at each phase.
+  std::vector<double> d(nd), n_sum(np, 0.0), d_sum(np, 0.0), seen(np, 0.0);
+  for (int k = 0; k < nd; ++k) n_sum[bin[k]] += n[k], seen[bin[k]] += 1.0;
+  for (int k = 0; k < nd; ++k) {
+    d[k] = f[k] - (q[k + 1] - q[k]) / h - n_sum[bin[k]] / seen[bin[k]] * r[k];
+    d_sum[bin[k]] += d[k];
+  }
+  std::vector<double> sum(nb, 0.0), count(nb, 0.0);
+  for (int k = 0; k < nd; ++k) {
+    const int j = static_cast<int>(static_cast<int64_t>(k) * nb / nd);
+    sum[j] += d[k] - d_sum[bin[k]] / seen[bin[k]];
+    count[j] += 1.0;
+  }
+  for (int j = 0; j < nb; ++j) sum[j] /= count[j];
+  const double e = block_estimate(sum, nb).error;
+  return std::sqrt(2.0 * var / (span * span) + e * e);
+}
+
 }  // namespace
 
 double PdfTable::overflow_fraction(int r, int p) const {
@@ -106,12 +164,17 @@ int StatsAccumulator::bin_of(double z_cell) const {
 }
 
 void StatsAccumulator::accumulate(const Frame& f, Sums& sums, std::vector<uint32_t>* entries,
-                                  std::vector<double>* counts,
-                                  std::vector<double>* overflow) const {
+                                  std::vector<double>* counts, std::vector<double>* overflow,
+                                  std::vector<double>* heights) const {
   const int bins = config_.bins, npos = static_cast<int>(pdf_bin_.size()), nb = config_.pdf_bins;
   const double vmax = config_.pdf_vmax, scale = nb / (2.0 * vmax);
+  const double dz = (config_.height - 1.0) / bins;  // bin_of's width
   for (size_t i = 0; i < f.positions.size(); ++i) {
-    const int k = bin_of(f.positions[i].z() - f.wall_offset);
+    const double z_cell = f.positions[i].z() - f.wall_offset;
+    const int k = bin_of(z_cell);
+    // Above the bin's floor: in [0, dz), or beyond it in the end bins, which take the balls
+    // past the range (so that the sums Q stay continuous there too).
+    if (heights) (*heights)[k] += z_cell - (0.5 + k * dz);
     const Vec3& v = f.velocities[i];
     const double vz = config_.cell_frame ? v.z() - f.wall_speed : v.z();
     double* s = sums.data() + k;
@@ -169,18 +232,22 @@ void StatsAccumulator::add(const Frame& f) {
   if (rough() && f.angular_velocities.size() != f.positions.size())
     throw std::invalid_argument("stats of a rough gas need the frames' angular velocities");
   times_.push_back(f.time);
+  phases_.push_back(f.phase);
+  wall_offsets_.push_back(f.wall_offset);
+  wall_speeds_.push_back(f.wall_speed);
   collisions_.push_back(f.collisions);
   snapshot_sums_.emplace_back(sums_ * config_.bins, 0.0);
   snapshot_pdf_.emplace_back();
+  snapshot_heights_.emplace_back(config_.bins, 0.0);
   accumulate(f, snapshot_sums_.back(), pdf_bin_.empty() ? nullptr : &snapshot_pdf_.back(), nullptr,
-             nullptr);
+             nullptr, &snapshot_heights_.back());
 }
 
 void StatsAccumulator::add_phase(const Frame& f) {
   const int k = std::clamp(static_cast<int>(f.phase * config_.phase_bins), 0, config_.phase_bins - 1);
   std::vector<double> counts(pdf_bin_.size() * config_.pdf_bins, 0.0),
       overflow(pdf_bin_.size() * 2, 0.0);
-  accumulate(f, phase_sums_[k], nullptr, &counts, &overflow);
+  accumulate(f, phase_sums_[k], nullptr, &counts, &overflow, nullptr);
   const size_t off = static_cast<size_t>(k) * counts.size();
   for (size_t i = 0; i < counts.size(); ++i) phase_pdf_[off + i] += counts[i];
   for (size_t i = 0; i < overflow.size(); ++i)
@@ -234,6 +301,37 @@ void StatsAccumulator::fill_profiles(StatsResult& out, int r, int a, int b) cons
   std::vector<Sums> block_pair;
   for (const auto& s : block) block_pair.push_back(pair_sums(s));
   const Sums total_pair = pair_sums(total);
+  // Under time sampling the flux's own error (flux_error), from at least 3 snapshots over a
+  // time (fewer: the block error, as under collision sampling): the flux and the
+  // sums Q of each bin and pair (the pair's the mean of its bins') as series, [column][snapshot].
+  const int m = b - a;
+  const double span = times_[b - 1] - times_[a];
+  const bool by_q = config_.time_sampling && m >= 3 && span > 0.0;
+  std::vector<double> series[2][3];  // [bin or pair][flux, q, count]
+  std::vector<double> drive;         // the drive's speed's part per count, r in flux_error
+  if (by_q) {
+    const double dz = (config_.height - 1.0) / bins, h = span / (m - 1);
+    for (auto& p : series)
+      for (auto& x : p) x.resize(static_cast<size_t>(bins) * m);
+    auto at = [m](int c, int k) { return static_cast<size_t>(c) * m + k; };
+    for (int k = 0; k < m; ++k) {
+      const Sums& s = snapshot_sums_[a + k];
+      const std::vector<double>& height = snapshot_heights_[a + k];
+      double above = 0.0;  // balls in the bins above
+      for (int c = bins - 1; c >= 0; --c) {
+        series[0][0][at(c, k)] = s[kFp * bins + c] + s[kFm * bins + c];
+        series[0][1][at(c, k)] = dz * above + height[c];
+        series[0][2][at(c, k)] = s[kN * bins + c];
+        above += s[kN * bins + c];
+      }
+      for (int c = 0; c + 1 < bins; ++c)
+        for (int u = 0; u < 3; ++u)
+          series[1][u][at(c, k)] = 0.5 * (series[0][u][at(c, k)] + series[0][u][at(c + 1, k)]);
+    }
+    for (int k = a; k + 1 < b; ++k)
+      drive.push_back((wall_offsets_[k + 1] - wall_offsets_[k]) / h -
+                      (config_.cell_frame ? wall_speeds_[k] : 0.0));
+  }
   for (const auto& name : names()) {
     for (const bool pair : {false, true}) {
       const int cols = pair ? bins - 1 : bins, factor = pair ? 2 : 1;
@@ -247,6 +345,12 @@ void StatsAccumulator::fill_profiles(StatsResult& out, int r, int a, int b) cons
           if (std::isfinite(v)) x.push_back(v);
         }
         if (x.size() >= 2) t.error[r * cols + c] = block_estimate(x, static_cast<int>(x.size())).error;
+        if (name == "flux" && by_q) {
+          const size_t at = static_cast<size_t>(c) * m;
+          const auto& x = series[pair];
+          t.error[r * cols + c] = flux_error(x[0].data() + at, x[1].data() + at, x[2].data() + at,
+                                             phases_.data() + a, drive.data(), m, span, nblocks);
+        }
       }
     }
   }
@@ -470,8 +574,15 @@ void StatsAccumulator::save(Checkpoint& c, const std::string& p) const {
     entries.insert(entries.end(), e.begin(), e.end());
   }
   c.put(p + "times", times_);
+  c.put(p + "phases", phases_);
+  c.put(p + "wall_offsets", wall_offsets_);
+  c.put(p + "wall_speeds", wall_speeds_);
   c.put(p + "collisions", std::vector<int64_t>(collisions_.begin(), collisions_.end()));
   c.put(p + "sums", std::move(sums));
+  std::vector<double> heights;
+  heights.reserve(snapshot_heights_.size() * config_.bins);
+  for (const auto& h : snapshot_heights_) heights.insert(heights.end(), h.begin(), h.end());
+  c.put(p + "heights", std::move(heights));
   c.put(p + "pdf_entries", std::move(entries));
   c.put(p + "pdf_starts", std::move(starts));
   std::vector<double> phase;
@@ -493,12 +604,21 @@ void StatsAccumulator::restore(const Checkpoint& c, const std::string& p) {
         "checkpoint: the statistics' collision counts are negative or decreasing");
   collisions_.assign(collisions.begin(), collisions.end());
   const auto& sums = c.reals(p + "sums", m * width);
+  // The flux's error needs the heights (sim/stats.h): a checkpoint of a vibrobox before them
+  // (app's checkpoint format 3) has none, and is refused naming them.
+  const auto& heights = c.reals(p + "heights", m * config_.bins);
+  phases_ = c.reals(p + "phases", m);
+  wall_offsets_ = c.reals(p + "wall_offsets", m);
+  wall_speeds_ = c.reals(p + "wall_speeds", m);
   const auto& entries = c.ints(p + "pdf_entries");
   const auto& starts = c.ints(p + "pdf_starts", m);
   snapshot_sums_.assign(m, Sums());
+  snapshot_heights_.assign(m, {});
   snapshot_pdf_.assign(m, {});
   for (size_t k = 0; k < m; ++k) {
     snapshot_sums_[k].assign(sums.begin() + k * width, sums.begin() + (k + 1) * width);
+    snapshot_heights_[k].assign(heights.begin() + k * config_.bins,
+                                heights.begin() + (k + 1) * config_.bins);
     const int64_t end = k + 1 < m ? starts[k + 1] : static_cast<int64_t>(entries.size());
     if (starts[k] < 0 || starts[k] > end || end > static_cast<int64_t>(entries.size()))
       throw std::runtime_error("checkpoint: pdf entries out of order");
@@ -524,7 +644,8 @@ void StatsAccumulator::restore(const Checkpoint& c, const std::string& p) {
   auto finite = [](const std::vector<double>& x) {
     return std::all_of(x.begin(), x.end(), [](double v) { return std::isfinite(v); });
   };
-  if (!finite(times_) || !finite(sums) || !finite(phase) || !finite(phase_pdf_) ||
+  if (!finite(times_) || !finite(phases_) || !finite(wall_offsets_) || !finite(wall_speeds_) ||
+      !finite(sums) || !finite(heights) || !finite(phase) || !finite(phase_pdf_) ||
       !finite(phase_overflow_) ||
       std::any_of(samples.begin(), samples.end(), [](int64_t n) { return n < 0; }) ||
       !std::is_sorted(times_.begin(), times_.end()))

@@ -27,6 +27,14 @@ struct StatsConfig {
   bool cell_frame = false;     // velocities vz - ds/dt instead of lab-frame vz
   int windows = 4;
   int blocks = 10;             // blocks per window for the errors
+  // The snapshots come at times the gas does not choose (run.sampling = "time"): the flux's
+  // error is then drawn from the sums Q it is the time derivative of and from the remainder of
+  // the sampling rule, less what the drive does at each phase (sim/stats.cpp, flux_error),
+  // instead of its blocks, which overstate it 2.6 to 5.4 times in a heap. Snapshots every k
+  // collisions come where the gas collides most, and a phase of the drive as often as the gas
+  // collides there: what the drive does at a phase is noise then, and the flux keeps its block
+  // error (1.0 to 1.06 times the spread of 6 runs at the walls and in a heap).
+  bool time_sampling = false;
   int phase_bins = 0;          // 0: no phase-resolved statistics
   ConvergenceCriteria convergence;  // what the steady verdict asks for
   // Rough gases: the moment of inertia I / (m D^2) (sim/rough.h); 0 for a smooth gas, which has
@@ -127,8 +135,10 @@ class StatsAccumulator {
   using Sums = std::vector<double>;  // sums_ * bins
 
   int bin_of(double z_cell) const;
+  // heights: per bin, the sum of z' - z_lo(b) (snapshot_heights_), or none.
   void accumulate(const Frame& f, Sums& sums, std::vector<uint32_t>* pdf_entries,
-                  std::vector<double>* pdf_counts, std::vector<double>* pdf_overflow) const;
+                  std::vector<double>* pdf_counts, std::vector<double>* pdf_overflow,
+                  std::vector<double>* heights) const;
   std::vector<int> window_starts(size_t samples) const;  // of the first `samples` snapshots
   // One window's estimate of a term of the steady verdict (n, T+ or T- in a bin), from the
   // series of its snapshots [first, first + len); NaN and no effective samples below min_count.
@@ -155,6 +165,13 @@ class StatsAccumulator {
   std::vector<double> times_;
   std::vector<uint64_t> collisions_;  // ball-ball collisions so far, at each snapshot
   std::vector<Sums> snapshot_sums_;
+  // Per snapshot and bin b, the sum of z' - z_lo(b) over its balls (z_lo(b) = 0.5 + b dz, the
+  // floor of the bin): with the counts above it, Q_b = dz (balls above b) + that sum, of which
+  // the cell-frame flux in b is the time derivative; the flux's error is drawn from it.
+  std::vector<std::vector<double>> snapshot_heights_;
+  // The drive at each snapshot: its phase, the wall's offset s and speed ds/dt (the flux's
+  // error again: what the drive does at each phase is no noise).
+  std::vector<double> phases_, wall_offsets_, wall_speeds_;
   // Packed (component, position, speed bin); component + 3 and bin 0 or 1 for an overflow.
   std::vector<std::vector<uint32_t>> snapshot_pdf_;
   std::vector<Sums> phase_sums_;

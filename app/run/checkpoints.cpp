@@ -13,8 +13,8 @@ namespace {
 
 
 // The layout of the checkpoints this version writes (2: the statistics keep their collisions;
-// 3: the watchdog keeps its ride).
-constexpr int64_t kFormat = 3;
+// 3: the watchdog keeps its ride; 4: the statistics keep the heights of the flux's error).
+constexpr int64_t kFormat = 4;
 
 std::string group_name(int64_t serial) { return "s" + std::to_string(serial); }
 

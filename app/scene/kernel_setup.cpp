@@ -15,6 +15,8 @@ sim::StatsConfig stats_config(const CellScene& cell) {
   c.cell_frame = st.frame == VelocityFrame::Cell;
   c.blocks = st.blocks;
   c.phase_bins = st.phase_bins;
+  // Snapshots in time: the flux's error from the sums it is the time derivative of.
+  c.time_sampling = cell.run.sampling == Sampling::Time;
   // A rough gas's statistics add its rotational temperatures.
   if (cell.gas.rough.any()) c.inertia = cell.gas.rough.inertia();
   // The steady verdict's threshold: the cell's run.until_converged, so that a run that stopped

@@ -71,6 +71,7 @@ struct GasRun {
     sim::StatsConfig c;
     c.pdf_z = {5.0, 30.0};
     c.phase_bins = 4;
+    c.time_sampling = true;  // the statistics' frames come every 0.37: the flux's error from Q
     return c;
   }
 };
@@ -79,8 +80,12 @@ std::vector<uint64_t> bits_of(const sim::StatsResult& r) {
   std::vector<uint64_t> out{r.samples, std::bit_cast<uint64_t>(r.convergence),
                             std::bit_cast<uint64_t>(r.verdict.whole.collisions_per_ball),
                             std::bit_cast<uint64_t>(r.verdict.whole.effective_samples)};
-  for (const auto& [name, t] : r.profiles)
-    for (double x : t.value) out.push_back(std::bit_cast<uint64_t>(x));
+  // Values and errors (the flux's come from the snapshots' heights, phases and walls).
+  for (const auto* tables : {&r.profiles, &r.pairs})
+    for (const auto& [name, t] : *tables) {
+      for (double x : t.value) out.push_back(std::bit_cast<uint64_t>(x));
+      for (double x : t.error) out.push_back(std::bit_cast<uint64_t>(x));
+    }
   for (const auto& p : {r.pdf[0], r.pdf[1], r.pdf[2], r.phase_pdf_vz}) {
     for (double x : p.count) out.push_back(std::bit_cast<uint64_t>(x));
     for (double x : p.overflow) out.push_back(std::bit_cast<uint64_t>(x));

@@ -2,7 +2,12 @@
 // windows, block errors, pdf normalisation, cell-frame velocities.
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
+#include <span>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "sim/block_average.h"
@@ -270,6 +275,146 @@ TEST(Stats, PhaseResolvedProfilesFallInTheirPhaseBins) {
   EXPECT_DOUBLE_EQ(r.phase_profiles.at("n").at(1, 0), 1.0);
   EXPECT_TRUE(std::isnan(r.phase_profiles.at("n").at(0, 0)));  // no sample in bin 0
   EXPECT_DOUBLE_EQ(r.phase_pdf_vz.counts(1, 0, 3), 1.0);
+}
+
+// The flux's error under time sampling (StatsAccumulator's flux_error) on one ball, by hand.
+// Q_b = dz (balls above bin b) + the ball's height above b's floor when in b; snapshots at
+// t = 0..4 (h = 1, span 4); with so few snapshots a single phase bin, and no wall motion (the
+// drive's term is 0). error^2 = 2 var(Q) / span^2 + the block error^2 of the remainder
+// D_k = F_k - (Q_k+1 - Q_k) / h.
+TEST(Stats, FluxErrorUnderTimeSamplingFromTheSumsItIsTheDerivativeOf) {
+  sim::StatsConfig c = small_config();  // 10 bins of width 1 from z = 0.5, 2 windows, 2 blocks
+  c.time_sampling = true;
+  sim::StatsAccumulator acc(c), by_blocks(small_config());
+  const double z[5] = {1.2, 1.5, 2.3, 2.1, 1.9}, vz[5] = {0.5, 1.0, -0.5, -0.2, 0.4};
+  for (int k = 0; k < 5; ++k) {
+    Snapshot s{{Vec3(1, 1, z[k])}, {Vec3(0, 0, vz[k])}};
+    acc.add(s.frame(k));
+    by_blocks.add(s.frame(k));
+  }
+  const sim::StatsResult r = acc.result(), old = by_blocks.result();
+  const sim::Table& flux = r.profiles.at("flux");
+  const int whole = 2;  // 5 snapshots in 4 blocks: D's 4 values one per block
+  // Bin 0 (z in [0.5, 1.5)): Q = 0.7, 1, 1, 1, 1 (the ball in it at 0.2 above, then above it),
+  // F = 0.5, 0, 0, 0, 0; D = 0.2, 0, 0, 0, less their mean 0.05: 0.15, -0.05, -0.05, -0.05,
+  // whose block error is sqrt(0.03 / 3 / 4); var(Q) = 0.072 / 4.
+  EXPECT_NEAR(flux.err(whole, 0), std::sqrt(2 * (0.072 / 4) / 16 + 0.03 / 3 / 4), 1e-12);
+  // Bin 1: Q = 0, 0, 0.8, 0.6, 0.4, F = 0, 1, -0.5, -0.2, 0.4; D = 0, 0.2, -0.3, 0, less -0.025:
+  // sum of squares 0.1275; var(Q) = 0.512 / 4.
+  EXPECT_NEAR(flux.err(whole, 1), std::sqrt(2 * (0.512 / 4) / 16 + 0.1275 / 3 / 4), 1e-12);
+  // The pair of bins 0 and 1: the mean of their F and Q. Q = 0.35, 0.5, 0.9, 0.8, 0.7
+  // (var 0.2 / 4), D = 0.1, 0.1, -0.15, 0, less 0.0125: sum of squares 0.041875.
+  EXPECT_NEAR(r.pairs.at("flux").err(whole, 0), std::sqrt(2 * (0.2 / 4) / 16 + 0.041875 / 3 / 4),
+              1e-12);
+  // Window 2, t = 2..4 (span 2, 2 blocks): bin 1's Q = 0.8, 0.6, 0.4 (var 0.08 / 2), D = -0.3, 0.
+  EXPECT_NEAR(flux.err(1, 1), std::sqrt(2 * (0.08 / 2) / 4 + 0.045 / 1 / 2), 1e-12);
+  // Window 1 has 2 snapshots, too few for D's blocks: the block error, |1 - 0| / 2 in bin 1.
+  EXPECT_DOUBLE_EQ(flux.err(0, 1), 0.5);
+  // Sampled by collisions: the block error, of block means 0.5, -0.5, -0.2, 0.4 in bin 1.
+  EXPECT_NEAR(old.profiles.at("flux").err(whole, 1), std::sqrt(0.69 / 3 / 4), 1e-12);
+  // Bins of width dz = 2 (a 21 high cell): the ball crosses into bin 1 and back, and Q_0 counts it
+  // dz = 2 while above. z = 1.2, 2.0, 2.8, 3.1, 2.2: Q_0 = 0.7, 1.5, 2, 2, 1.7 (var 1.148 / 4),
+  // F_0 = 0.5, 1, 0, 0, 0.4; D = -0.3, 0.5, 0, 0.3, less 0.125: sum of squares 0.3675.
+  {
+    sim::StatsConfig wide = c;
+    wide.height = 21.0;
+    sim::StatsAccumulator two(wide);
+    const double zw[5] = {1.2, 2.0, 2.8, 3.1, 2.2};
+    for (int k = 0; k < 5; ++k) {
+      Snapshot s{{Vec3(1, 1, zw[k])}, {Vec3(0, 0, vz[k])}};
+      two.add(s.frame(k));
+    }
+    EXPECT_NEAR(two.result().profiles.at("flux").err(whole, 0),
+                std::sqrt(2 * (1.148 / 4) / 16 + 0.3675 / 3 / 4), 1e-12);
+  }
+  // Only the flux's errors change: its values, and every other profile's values and errors, are
+  // the same bits.
+  auto bits = [](double x) { return std::isnan(x) ? 0 : std::bit_cast<uint64_t>(x); };
+  for (const bool pair : {false, true})
+    for (const auto& [name, t] : pair ? r.pairs : r.profiles)
+      for (size_t i = 0; i < t.value.size(); ++i) {
+        const sim::Table& o = (pair ? old.pairs : old.profiles).at(name);
+        EXPECT_EQ(bits(t.value[i]), bits(o.value[i])) << name << " " << pair << " " << i;
+        if (name != "flux") {
+          EXPECT_EQ(bits(t.error[i]), bits(o.error[i])) << name << " " << pair << " " << i;
+        }
+      }
+}
+
+// What the drive does at a phase is the same in every period: no noise. A ball at rest in the
+// lab seen at 20 phases exactly (h = T / 20), the wall a triangle wave s(t): Q follows s, the
+// cell-frame flux -ds/dt, both functions of the phase alone, and the flux's error is 0 where its
+// blocks (of half a period) see an error. And a ball at rest while the frames' wall speed jumps
+// at random from snapshot to snapshot (as a saw-tooth's does at a kink, between two snapshots):
+// the cell-frame flux -ds/dt n that Q does not follow is the drive's, and no noise either.
+TEST(Stats, FluxErrorLeavesOutWhatTheDriveDoesAtEachPhase) {
+  sim::StatsConfig c = small_config();
+  c.cell_frame = true;
+  c.windows = 1;
+  c.blocks = 40;
+  sim::StatsConfig by_blocks = c;
+  c.time_sampling = true;
+  for (const bool jumps : {false, true}) {
+    sim::StatsAccumulator acc(c), old(by_blocks);
+    uint64_t state = 12345;
+    for (int k = 0; k <= 400; ++k) {  // 20 periods: 20 phase bins of 20 snapshots
+      Snapshot s{{Vec3(1, 1, 5.2)}, {Vec3(0, 0, 0)}};
+      const double phase = (k % 20 + 0.5) / 20, tri = phase < 0.5 ? phase : 1 - phase;
+      double offset = 0.4 * tri - 0.1, speed = phase < 0.5 ? 0.8 : -0.8;
+      if (jumps) {
+        state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+        offset = 0.0, speed = (state >> 63) ? 1.0 : -1.0;
+      }
+      sim::Frame f = s.frame(0.25 * k, offset, speed);
+      f.phase = phase;
+      acc.add(f);
+      old.add(f);
+    }
+    const int bin = 4;  // z' = 5.2 - s in [5.1, 5.3]: bin 4 throughout
+    const sim::StatsResult r = acc.result(), o = old.result();
+    EXPECT_EQ(r.profiles.at("n").at(1, bin), 1.0);
+    EXPECT_LT(r.profiles.at("flux").err(1, bin), 1e-12) << jumps;
+    EXPECT_GT(o.profiles.at("flux").err(1, bin), 1e-3) << jumps;
+  }
+}
+
+// The flux's error needs every snapshot's heights, phase and wall: a checkpoint keeps them (its
+// error comes back to the bit), and one of a vibrobox before them is refused, naming them.
+TEST(Stats, CheckpointKeepsTheFluxErrorsSumsAndAnOlderOneIsRefused) {
+  sim::StatsConfig c = small_config();
+  c.time_sampling = true;
+  c.cell_frame = true;
+  sim::StatsAccumulator acc(c);
+  for (int k = 0; k < 7; ++k) {
+    Snapshot s{{Vec3(1, 1, 1.2 + 0.3 * k), Vec3(1, 3, 6.0 - 0.2 * k)},
+               {Vec3(0, 0, 0.3 * k - 1), Vec3(0, 0, 0.5)}};
+    sim::Frame f = s.frame(0.4 * k, 0.1 * k, 0.25);
+    f.phase = 0.1 * k;
+    acc.add(f);
+  }
+  sim::Checkpoint saved;
+  acc.save(saved, "s.");
+  sim::StatsAccumulator back(c);
+  back.restore(saved, "s.");
+  const sim::StatsResult r = acc.result(), b = back.result();
+  for (const auto* t : {&r.profiles.at("flux"), &r.pairs.at("flux")})
+    for (double e : t->error) EXPECT_TRUE(std::isfinite(e));
+  EXPECT_EQ(b.profiles.at("flux").error, r.profiles.at("flux").error);
+  EXPECT_EQ(b.pairs.at("flux").error, r.pairs.at("flux").error);
+  // The checkpoint of a vibrobox before the flux's error: no heights, phases, walls.
+  sim::Checkpoint older;
+  for (const auto& [key, values] : saved.real_arrays())
+    if (key != "s.heights" && key != "s.phases" && key != "s.wall_offsets" &&
+        key != "s.wall_speeds")
+      older.put(key, std::span<const double>(values));
+  for (const auto& [key, values] : saved.int_arrays())
+    older.put(key, std::span<const int64_t>(values));
+  try {
+    sim::StatsAccumulator(c).restore(older, "s.");
+    ADD_FAILURE() << "an older checkpoint restored";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("missing s.heights"), std::string::npos) << e.what();
+  }
 }
 
 TEST(BlockAverage, KnownSeries) {

@@ -5,8 +5,11 @@
 // the 4 windows used as replicas).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
+#include <ostream>
+#include <vector>
 
 #include "sim/drive.h"
 #include "sim/kernel.h"
@@ -125,9 +128,42 @@ TEST(StatsPhysics, SymmetricDriveIsMirrorSymmetric) {
   }
 }
 
+// Mass conservation's check: the cell-frame flux of row `row` against 0 in its errors: z = flux /
+// error in each bin, the chi^2 per bin and the largest |z|.
+struct FluxCheck {
+  double chi2 = 0.0, worst = 0.0;
+  int bins = 0;
+  // Each bin within 4 errors, the bins together as a chi^2 within 4 of its standard deviations
+  // of 1 (above: a bias; 59 bins under time sampling, 52 runs of the four drives gave 0.44 to
+  // 1.58, at most 3.8 errors in a bin), and above 0.25 (below: errors that would hide one; the
+  // block errors, 2 to 5 times too large in the heap, gave 0.15 to 0.7).
+  bool vanishes() const {
+    return worst < 4.0 && chi2 < 1.0 + 4.0 * std::sqrt(2.0 / bins) && chi2 > 0.25;
+  }
+};
+FluxCheck flux_check(const sim::Table& flux, int row) {
+  FluxCheck c;
+  for (int b = 0; b < flux.cols; ++b) {
+    const double z = flux.at(row, b) / flux.err(row, b);
+    c.chi2 += z * z;
+    c.worst = std::max(c.worst, std::abs(z));
+    ++c.bins;
+  }
+  c.chi2 /= c.bins;
+  return c;
+}
+std::ostream& operator<<(std::ostream& os, const FluxCheck& c) {
+  return os << "chi^2 per bin " << c.chi2 << " over " << c.bins << " bins, at most " << c.worst
+            << " errors";
+}
+
 // Mass conservation under the default time sampling: the cell-frame flux vanishes in every bin for
 // each moving wall, symmetric or not. Snapshots every T/10 instead see 10 phases of the drive and
-// the flux next to the walls comes out 10 to 75 errors from 0 (chi^2 per bin 10 to 2000).
+// the flux next to the walls comes out 10 to 75 errors from 0 (chi^2 per bin 10 to 2000). The
+// flux's errors are those of time sampling (StatsConfig::time_sampling), close to the spread of
+// independent runs in the heap as next to the walls (FluxErrorMatchesTheSpreadOfSixSeeds...);
+// its block errors were 2 to 3 times that spread in the heap here, and the check blind there
+// (chi^2 per bin 0.15 to 0.7).
 TEST(StatsPhysics, CellFrameFluxVanishesUnderTheDefaultTimeSampling) {
   struct Case {
     const char* law;
@@ -146,26 +182,164 @@ TEST(StatsPhysics, CellFrameFluxVanishesUnderTheDefaultTimeSampling) {
     k.run({240000});  // warm-up: the heap formed
     sim::StatsConfig config;
     config.cell_frame = true;
+    config.time_sampling = true;
     sim::StatsAccumulator acc(config);
     k.subscribe(sim::SamplingRule::time(sim::default_snapshot_dt(drive.period)),
                 [&](const sim::Frame& f) { acc.add(f); });
     k.run({960000});
     const sim::StatsResult r = acc.result();
     const sim::Table& flux = r.profiles.at("flux");
-    // Each bin within 4 errors, and the 59 together as a chi^2 within 4 of its standard deviations.
-    // (The flux's block errors are safe, not small: the bin flux is the time derivative of a
-    // bounded sum, so block means anticorrelate; against 16 seeds of ST Sym they are 1.2-1.8 times
-    // the spread of the seeds at the walls and about 4 times in the heap.)
-    double z2 = 0;
-    for (int b = 0; b < flux.cols; ++b) {
+    for (int b = 0; b < flux.cols; ++b)
       ASSERT_GT(flux.err(kWhole, b), 0.0) << c.law << " " << c.asymmetry << " bin " << b;
-      const double z = flux.at(kWhole, b) / flux.err(kWhole, b);
-      EXPECT_LT(std::abs(z), 4.0) << c.law << " " << c.asymmetry << " bin " << b;
-      z2 += z * z;
-    }
-    EXPECT_LT(z2 / flux.cols, 1.0 + 4.0 * std::sqrt(2.0 / flux.cols))
-        << c.law << " " << c.asymmetry;
+    const FluxCheck check = flux_check(flux, kWhole);
+    EXPECT_TRUE(check.vanishes()) << c.law << " " << c.asymmetry << ": " << check;
   }
+}
+
+// Six independent runs of a heap (N = 1200, e = 0.8, ST Sym: the case above), sampled in time,
+// cell frame; per run the statistics with the flux's error of time sampling, the same with its
+// block error (StatsConfig::time_sampling off, as under collision sampling: the error quoted
+// before), and the first again fed frames whose balls in the bulk (bins 10 to 48, z' in
+// [10.5, 49.5)) move up faster by kBulkBias. The warm-up is long: after 200 collisions per ball the
+// heap's slow wandering has not reached its spread yet, and the runs' Q (flux_error) spread less
+// than in a steady heap.
+constexpr int kSeeds = 6;
+constexpr double kBulkBias = 0.0011;  // V_e; the block error is about 0.0045 n in every bin here
+struct SixRuns {
+  std::vector<sim::StatsResult> by_time, by_blocks, biased;
+};
+const SixRuns& six_runs() {
+  static const SixRuns runs = [] {
+    SixRuns out;
+    for (int s = 0; s < kSeeds; ++s) {
+      sim::GasParams gas;
+      gas.n = 1200;
+      gas.e = 0.8;
+      gas.seed = test::seed(40 + s);
+      const sim::DriveParams drive;  // sawtooth, symmetric
+      sim::Kernel k(gas, sim::make_wall_law(drive, 60.0));
+      k.run({960000});
+      sim::StatsConfig c;
+      c.cell_frame = true;
+      sim::StatsAccumulator by_blocks(c);
+      c.time_sampling = true;
+      sim::StatsAccumulator by_time(c), biased(c);
+      std::vector<sim::Vec3> v;
+      auto feed = [&](const sim::Frame& f) {
+        by_time.add(f);
+        by_blocks.add(f);
+        v.assign(f.velocities.begin(), f.velocities.end());
+        for (size_t i = 0; i < v.size(); ++i) {
+          const double z = f.positions[i].z() - f.wall_offset;
+          if (z >= 10.5 && z < 49.5) v[i].z() += kBulkBias;
+        }
+        sim::Frame g = f;
+        g.velocities = v;
+        biased.add(g);
+      };
+      k.subscribe(sim::SamplingRule::time(sim::default_snapshot_dt(drive.period)), feed);
+      k.run({480000});
+      out.by_time.push_back(by_time.result());
+      out.by_blocks.push_back(by_blocks.result());
+      out.biased.push_back(biased.result());
+    }
+    return out;
+  }();
+  return runs;
+}
+
+// sqrt(mean quoted error^2 / mean variance over the runs) of the whole-run flux, over columns
+// [lo, hi) and [cols - hi, cols - lo) (a region and its mirror image) of the bins or pairs.
+double error_over_spread(const std::vector<sim::StatsResult>& runs, bool pair, int lo, int hi) {
+  double e2 = 0.0, var = 0.0;
+  const int cols = (pair ? runs[0].pairs : runs[0].profiles).at("flux").cols;
+  for (int c = 0; c < cols; ++c) {
+    if (!((c >= lo && c < hi) || (c >= cols - hi && c < cols - lo))) continue;
+    double mean = 0.0;
+    for (const auto& r : runs)
+      mean += (pair ? r.pairs : r.profiles).at("flux").at(kWhole, c) / runs.size();
+    for (const auto& r : runs) {
+      const sim::Table& t = (pair ? r.pairs : r.profiles).at("flux");
+      var += std::pow(t.at(kWhole, c) - mean, 2) / (runs.size() - 1);
+      e2 += std::pow(t.err(kWhole, c), 2) / runs.size();
+    }
+  }
+  return std::sqrt(e2 / var);
+}
+
+// The flux's quoted error against the spread of six independent runs, next to the walls (the 10
+// bins on each side) and in the bulk (the 39 between, the heap). The spread of 6 runs is uncertain
+// (5 degrees of freedom per bin), and neighbouring bins' fluxes are correlated (the heap moves as
+// one): their spreads pooled over a region count as about 5 independent bins (5.4 to 5.6 from 12
+// runs), 25 degrees of freedom, with which a right error's ratio is above 1.5 with probability
+// 0.8%, under 1 / 1.5 with 0.03%. The pairs' spread in the bulk is mostly that of the heap's Q
+// (flux_error), nearly one variable over the 38 pairs: about 10 degrees of freedom, outside
+// [1/2, 2] with probability 0.9% (outside [1/1.5, 1.5] 9%). Over 13 sets of six runs
+// (VIBROBOX_TEST_SEED 0 to 12) the ratio was 0.84 to 1.29 next to the walls and 0.78 to 1.13 in the
+// bulk, the pairs' 0.86 to 1.24 and 0.64 to 1.20; the block error's 1.5 to 2.2 and 3.6 to 5.1 (the
+// pairs' 2.5 to 3.7 and 4.4 to 8.2).
+TEST(StatsPhysics, FluxErrorMatchesTheSpreadOfSixSeedsInTheBulkAndAtTheWalls) {
+  const SixRuns& runs = six_runs();
+  for (const bool pair : {false, true}) {
+    // One past the middle column: the bulk and its mirror image meet there.
+    const int last = pair ? 29 : 30;
+    const double walls = error_over_spread(runs.by_time, pair, 0, 10);
+    const double bulk = error_over_spread(runs.by_time, pair, 10, last);
+    const double bulk_tolerance = pair ? 2.0 : 1.5;
+    EXPECT_GT(walls, 1 / 1.5) << "pairs " << pair;
+    EXPECT_LT(walls, 1.5) << "pairs " << pair;
+    EXPECT_GT(bulk, 1 / bulk_tolerance) << "pairs " << pair;
+    EXPECT_LT(bulk, bulk_tolerance) << "pairs " << pair;
+    // The block error overstated it in the bulk, where the heap's Q moves little.
+    EXPECT_GT(error_over_spread(runs.by_blocks, pair, 10, last), 2.0) << "pairs " << pair;
+  }
+}
+
+// The flux of the six runs together (their mean, the error of a mean). Mass conservation holds in
+// their errors of time sampling; moving the bulk's balls up by kBulkBias, a quarter of the block
+// error in each bulk bin (about one error of time sampling of a run, 2.5 of the six together),
+// breaks it; the block errors would not see it (0.6 of theirs together). A single run's check
+// saw 0.3 block errors in half the runs: the bias moves every bulk bin alike, as the heap's own
+// wandering does. Over 13 sets of six runs: the bias 0.22 to 0.27 block errors; chi^2 per bin 0.67 to 1.31
+// unbiased, 2.2 to 7.3 biased (the bound 1.74), 0.24 to 0.54 in the block errors.
+sim::Table together(const std::vector<sim::StatsResult>& runs) {
+  sim::Table out = runs[0].profiles.at("flux");
+  for (int c = 0; c < out.cols; ++c) {
+    double sum = 0.0, e2 = 0.0;
+    for (const auto& r : runs) {
+      sum += r.profiles.at("flux").at(kWhole, c);
+      e2 += std::pow(r.profiles.at("flux").err(kWhole, c), 2);
+    }
+    out.value[kWhole * out.cols + c] = sum / runs.size();
+    out.error[kWhole * out.cols + c] = std::sqrt(e2) / runs.size();
+  }
+  return out;
+}
+
+TEST(StatsPhysics, ABulkBiasUnderAThirdOfTheBlockErrorFailsMassConservation) {
+  const SixRuns& runs = six_runs();
+  // The bias injected, in block errors, bin by bin (the flux is linear in the velocities).
+  double bias = 0.0;
+  for (int s = 0; s < kSeeds; ++s)
+    for (int c = 10; c < 49; ++c) {
+      const double d = runs.biased[s].profiles.at("flux").at(kWhole, c) -
+                       runs.by_time[s].profiles.at("flux").at(kWhole, c);
+      EXPECT_NEAR(d, kBulkBias * runs.by_time[s].profiles.at("n").at(kWhole, c), 1e-9) << c;
+      bias += d / runs.by_blocks[s].profiles.at("flux").err(kWhole, c) / (kSeeds * 39);
+    }
+  EXPECT_GT(bias, 0.2);
+  EXPECT_LT(bias, 0.3);
+  const FluxCheck plain = flux_check(together(runs.by_time), kWhole);
+  const FluxCheck biased = flux_check(together(runs.biased), kWhole);
+  EXPECT_TRUE(plain.vanishes()) << plain;
+  EXPECT_FALSE(biased.vanishes()) << biased;
+  // The block errors: the bias within their chi^2 and under 4 of them in every bin.
+  std::vector<sim::StatsResult> old = runs.by_blocks;
+  for (int s = 0; s < kSeeds; ++s)
+    old[s].profiles.at("flux").value = runs.biased[s].profiles.at("flux").value;
+  const FluxCheck blind = flux_check(together(old), kWhole);
+  EXPECT_LT(blind.worst, 4.0) << blind;
+  EXPECT_LT(blind.chi2, 1.0 + 4.0 * std::sqrt(2.0 / blind.bins)) << blind;
 }
 
 // Next to a bi-parabolic wall (peak speed 2 V_e) balls leave at up to 4 V_e plus their own speed:

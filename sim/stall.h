@@ -27,15 +27,16 @@ inline constexpr uint64_t kZenoEvents = uint64_t{1} << 20;
 // ride_hops(ΔW, guard) = ΔW / (2 guard) hops, ΔW the range of the wall's speed over a period
 // (WallLaw::speed_range). The watchdog stops a ride at ride_cap(ΔW, guard) hops: kRideMargin
 // times that (a hop rounded to the gap's vertex gains only one guard speed), at least
-// kRideHopsMin, at most kRideHopsMax, the largest count the int32 ride counter holds. A guard so
-// small that the clamp applies (below kRideMargin ΔW / (2 kRideHopsMax), 3.7e-9 V_e on the
-// bi-parabola, 2.9e-9 V_e on the sine) has hops far below the heights' resolution; a ride of
-// more than kRideHopsMax hops is stopped there, after minutes of events (a ball at 1e-9 V_e made
-// 1.4e9 hops in 6 minutes from perigee to the peak), though it may be finite, and one whose hops
-// fall below the clock's resolution (1e-300 V_e) stops the clock: the Zeno watchdog's 2^20
-// events stop it first.
+// kRideHopsMin, at most kRideHopsMax = 2^23: about ten seconds of hops, so that every run ends
+// in a bounded time (a ball at 1e-9 V_e made 1.4e9 hops, 6 minutes, from perigee to the peak;
+// a soak scene of a guard of 4.7e-8 V_e on a bi-parabola of 94 000 V_e, 2e12 hops a ride, ran
+// past its 2 minutes). A guard so small that the clamp applies (below kRideMargin ΔW /
+// (2 kRideHopsMax): 9.5e-7 V_e on the bi-parabola, 7.5e-7 V_e on the sine, with b = 1 and T = 4)
+// makes rides that may be finite but are stopped there, the message naming the hops they need;
+// one whose hops fall below the clock's resolution (1e-300 V_e) stops the clock: the Zeno
+// watchdog's 2^20 events stop it first.
 inline constexpr uint32_t kRideHopsMin = uint32_t{1} << 18;
-inline constexpr uint32_t kRideHopsMax = uint32_t{INT32_MAX};
+inline constexpr uint32_t kRideHopsMax = uint32_t{1} << 23;
 inline constexpr double kRideMargin = 4.0;
 // ΔW / (2 guard): the hops a ride needs at most (infinite for a guard of 0 on a moving wall).
 double ride_hops(double speed_range, double guard);

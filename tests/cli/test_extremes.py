@@ -69,7 +69,7 @@ class Stopped(unittest.TestCase):
             for words in ("stopped during the run", "lower wall", "gas.wall_rest_speed = 1e-300"):
                 self.assertIn(words, line)
             # A guard of 1e-300 sets its hops below the clock's resolution: the Zeno stop comes
-            # first (the ride's cap is then 2^31 - 1 hops; it came first in a clang build when the
+            # first (the ride's cap is then 2^23 hops; it came first in a clang build when the
             # cap was 2^18): either names the wall and the key.
             self.assertTrue("Zeno cascade" in line or "hops too often" in line, line)
             self.assertEqual(sum("error" in l for l in r.stderr.splitlines()), 1, r.stderr)
@@ -99,7 +99,7 @@ class Stopped(unittest.TestCase):
 
     def test_a_guard_below_the_clocks_resolution_stops(self):
         # With 1e-300 the hops fall below the clock's resolution: the clock stops and the ride
-        # cannot end. Its cap is the clamp, 2^31 - 1 hops; the Zeno watchdog's 2^20 events come
+        # cannot end. Its cap is the clamp, 2^23 hops; the Zeno watchdog's 2^20 events come
         # first. Either names the wall and the key.
         with tempfile.TemporaryDirectory() as tmp:
             r = vibrobox("run", scene("biparabolic"), "--out", tmp, "--quiet", "--set", "gas.e_wall=0.5",

@@ -112,16 +112,16 @@ TEST(Watchdog, TheDefaultGuardRidesThrough) {
 TEST(Watchdog, TheRideCapIsAMarginOverTheHopsTheGuardImplies) {
   const double g = std::ldexp(1.0, -20);  // a power of 2: every value below is exact
   EXPECT_EQ(sim::ride_hops(4.0, g), 2097152.0);         // 4 / 2^-19 = 2^21
-  EXPECT_EQ(sim::ride_cap(4.0, g), 8388608u);           // 4 x 2^21 = 2^23
+  EXPECT_EQ(sim::ride_cap(4.0, g), 8388608u);           // 4 x 2^21 = 2^23, the clamp itself
   EXPECT_EQ(sim::ride_cap(4.0, 5e-6), 1600000u);        // the BP ride: 4e5 hops, 4 x 4e5
   EXPECT_EQ(sim::ride_cap(4.0, 3 * g), 2796203u);       // 4 x 2^21 / 3 = 2796202.67, rounded up
   EXPECT_EQ(sim::ride_cap(4.0, 1e-3), sim::kRideHopsMin);  // the default guard: 8000, the floor
   EXPECT_EQ(sim::kRideHopsMin, 262144u);
-  EXPECT_EQ(sim::ride_cap(4.0, std::ldexp(1.0, -21)), 1u << 24);
-  // The clamp: 4 x 4 / (2 guard) reaches 2^31 - 1 at guard 3.725e-9.
-  EXPECT_EQ(sim::kRideHopsMax, 2147483647u);
-  EXPECT_EQ(sim::ride_cap(4.0, 3.8e-9), 2105263158u);
-  EXPECT_EQ(sim::ride_cap(4.0, 3.7e-9), sim::kRideHopsMax);
+  // The clamp: 4 x 4 / (2 guard) reaches 2^23 at guard 2^-20 = 9.54e-7.
+  EXPECT_EQ(sim::kRideHopsMax, 8388608u);
+  EXPECT_EQ(sim::ride_cap(4.0, 1e-6), 8000000u);
+  EXPECT_EQ(sim::ride_cap(4.0, std::ldexp(1.0, -21)), sim::kRideHopsMax);
+  EXPECT_EQ(sim::ride_cap(4.0, 9e-7), sim::kRideHopsMax);
   EXPECT_EQ(sim::ride_cap(4.0, 1e-300), sim::kRideHopsMax);
   EXPECT_EQ(sim::ride_cap(4.0, 0.0), sim::kRideHopsMax);  // no guard: no bound on a ride
   EXPECT_EQ(sim::ride_hops(4.0, 0.0), INFINITY);

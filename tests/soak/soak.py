@@ -250,9 +250,17 @@ def draw_run(rng, cost, n, drive, budget):
                                (30, lambda: rng.randint(1, c_cap)))
         # Collisions alone when they are cheap enough; else time too (whichever comes first).
         warm_cap = int(min(1000, 10 * n, budget / 4 / epc)) if epc < math.inf else 0
+        # A warm-up of a few collisions, the automatic one under a cap its budget holds, or none
+        # (the default of a driven cell is "auto", up to 1000 collisions a ball: never left out).
         if warm_cap >= 1 and rng.random() < 0.4:
             r["warmup"] = rng.choice([1, warm_cap, rng.randint(1, warm_cap)])
-        on_collisions = (r["collisions"] + r.get("warmup", 0)) * epc <= budget
+        elif warm_cap >= n and drive["law"] != "static" and rng.random() < 0.3:
+            r["warmup"] = "auto"
+            r["warmup_cap"] = rng.randint(1, max(1, warm_cap // n))
+        else:
+            r["warmup"] = 0
+        warm = r["warmup_cap"] * n if r["warmup"] == "auto" else r["warmup"]
+        on_collisions = (r["collisions"] + warm) * epc <= budget
         if not on_collisions or rng.random() < 0.5:
             r["time"] = t_budget * log_uniform(rng, 1e-3, 1.0)
         r["sampling"] = "time" if "time" in r and rng.random() < 0.5 else "collisions"
@@ -557,7 +565,7 @@ def read_expect(path):
 
 # Scene keys, to recognise a refusal naming one (the last component of the dotted key).
 KNOWN_KEYS = set("""name size label N e e_wall seed T_init wall_rest_speed tc law amplitude period asymmetry T0 T1
-tolerance mode collisions time warmup sampling snapshot_every snapshot_dt until_converged quality bins pdf_z
+tolerance mode collisions time warmup warmup_cap sampling snapshot_every snapshot_dt until_converged quality bins pdf_z
 pdf_bins pdf_vmax phase_bins blocks frame trajectory stats every minutes cell image movie phases times camera
 projection color color_range samples duration fps frames time_per_second phase crf preset""".split())
 REFUSAL = re.compile(r"^vibrobox: (?:--set \S+|\S+?)(?::\d+:\d+)?: (?:unknown key )?([A-Za-z_][\w.]*)(?: = .*?)?[: ].+$")
@@ -646,7 +654,10 @@ def check_file(f, cell, expect, np):
     obs = f["observables"]
     if len(times):
         collisions = obs["collisions"]["value"][()]
-        warm = run.get("warmup", 0)
+        # The warm-up as run: "auto" ends when it ends, /run says after how many collisions.
+        warm = int(f["run"].attrs["warmup_collisions"]) if "run" in f else run.get("warmup", 0)
+        if run.get("warmup") == "auto" and warm > run["warmup_cap"] * cell["N"]:
+            problems.append(f"an automatic warm-up of {warm} collisions, over its cap")
         if run.get("collisions") and collisions[-1] > warm + run["collisions"]:
             problems.append(f"a frame after {collisions[-1]} collisions, the run ends at {warm + run['collisions']}")
         if run.get("time") and run.get("sampling") == "time":

@@ -311,7 +311,8 @@ bool ConvergenceWatch::steady() {
   samples_only.failed_number = kNaN;
   const double cpb = last_.whole.collisions_per_ball, suggested = suggested_length(samples_only, criteria_);
   if (!last_.steady && std::isfinite(suggested) && cpb > 0.0 && suggested > cpb)
-    skip_until_ = static_cast<int64_t>(std::floor(0.9 * static_cast<double>(m) * suggested / cpb));
+    skip_until_ = static_cast<int64_t>(
+        std::min(std::floor(0.9 * static_cast<double>(m) * suggested / cpb), 0x1p62));  // no overflow
   return last_.steady;
 }
 

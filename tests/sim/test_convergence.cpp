@@ -259,10 +259,12 @@ TEST(Convergence, WatchJudgesWhenTheSnapshotsGrewAndAgreesWithTheVerdict) {
   // the shortest check has 100 snapshots per window (at 500 snapshots), and, after a verdict
   // too short by its suggested length, not before 90% of it (skip_until).
   std::vector<int64_t> judged, skip;
+  std::vector<int64_t> skip_at(4001, 0);  // the watch's skip_until after snapshot m (a checkpoint's)
   int64_t stop = 0;
   for (int m = 101; m <= 4000 && !stop; ++m) {
     g.feed(1);
     const bool steady = watch.steady();
+    skip_at[m] = watch.skip_until();
     if (watch.last().whole.samples == m) {
       judged.push_back(m);
       skip.push_back(watch.skip_until());
@@ -304,7 +306,7 @@ TEST(Convergence, WatchJudgesWhenTheSnapshotsGrewAndAgreesWithTheVerdict) {
   for (const int64_t resumed : {early - 1, stop - 1, int64_t{400}}) {
     Gas again(4000, 0.0, 11);
     again.feed(static_cast<int>(resumed));
-    sim::ConvergenceWatch watch_again(again.stats(), c, 0.1);
+    sim::ConvergenceWatch watch_again(again.stats(), c, 0.1, skip_at[resumed]);
     int64_t m = resumed;
     do again.feed(1), ++m;
     while (!watch_again.steady() && m < 4000);

@@ -8,6 +8,9 @@ the source tree, build it incrementally, run the tests that should catch it, and
   scripts/mutants.sh --list          the mutants, one line each
   scripts/mutants.sh --in-place ...  mutate this tree and build/ itself, restoring each file
                                      (CI's throwaway clone: no second full build)
+  scripts/mutants.sh --generated --sample K --seed S [--in-place]
+                                     a random sample of the generated mutants instead
+                                     (scripts/mutants_generated.py; docs/mutants.md)
 
 A mutant is killed when one of its tests fails or hangs past its `timeout` (seconds, in the list;
 default --timeout); one that does not build is
@@ -85,6 +88,10 @@ def run_test(scratch, test, timeout, log):
 
 
 def main():
+    if "--generated" in sys.argv[1:]:
+        sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+        import mutants_generated
+        return mutants_generated.main([x for x in sys.argv[1:] if x != "--generated"], sync)
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--only", help="comma-separated mutant ids")
     p.add_argument("--rotate", type=int, help="run this many mutants, chosen by the commit count")

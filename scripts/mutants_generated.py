@@ -1,0 +1,311 @@
+"""Generated mutants (scripts/mutants.sh --generated): a random sample of every mutant of a few
+standard kinds over sim/, io/ and app/products (scripts/mutant_sites.py), compiled into one build
+as mutant schemata (scripts/mutant_schemata.py) and each judged by the tests that reach it.
+
+  1. The sites are found on libclang's syntax tree (cached by a hash of the sources).
+  2. K are drawn with the seed; those that do not compile are replaced by the next ones drawn.
+  3. One build. Each gtest test, and each Python test of the sampled files' folders, runs once
+     with VB_MUTANT_TRACE set: which mutants it reaches, and how long it takes.
+  4. Each mutant runs the gtest tests that reach it (fastest first, stopping at the first
+     failure), then the Python tests of its folder that reach it. A failure, a crash or a run past
+     three times the test's own time kills it; one that no test reaches survives.
+Prints `killed K of M` (M: the sample less the mutants tests/mutants/equivalent.toml lists as
+equivalent) and each survivor as a diff; writes the result as JSON beside the build.
+"""
+import concurrent.futures
+import difflib
+import json
+import os
+import random
+import re
+import signal
+import subprocess
+import sys
+import time
+import tomllib
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import mutant_schemata  # noqa: E402
+import mutant_sites  # noqa: E402
+
+FOLDERS = ["sim", "io", "app/products"]
+ENC = "latin-1"  # libclang's offsets count bytes: a one-byte-per-character reading keeps them
+ERROR = re.compile(r"^(/[^:\s]+):(\d+):\d+: error:", re.M)
+
+
+def read(path):
+    with open(path, encoding=ENC) as f:
+        return f.read()
+
+
+def write(path, text):
+    with open(path, "w", encoding=ENC) as f:
+        f.write(text)
+
+
+def cmake(scratch, build_dir, log):
+    if not os.path.exists(os.path.join(build_dir, "compile_commands.json")):
+        subprocess.run(["cmake", "-S", scratch, "-B", build_dir, "-G", "Ninja", "-DCMAKE_BUILD_TYPE=Release",
+                        "-DPython3_EXECUTABLE=/usr/bin/python3", "-DCMAKE_EXPORT_COMPILE_COMMANDS=ON"],
+                       check=True, stdout=log, stderr=log)
+
+
+def ninja(build_dir, log):
+    """The build's output, and whether it built."""
+    r = subprocess.run(["ninja", "-C", build_dir, "-k", "0", "-j", str(os.cpu_count() or 2)],
+                       capture_output=True, text=True, encoding=ENC)
+    log.write(r.stdout.encode(ENC) + r.stderr.encode(ENC))
+    return r.stdout + r.stderr, r.returncode == 0
+
+
+def all_mutants(scratch, build_dir):
+    key = mutant_sites.tree_hash(scratch, FOLDERS)
+    cache = os.path.join(build_dir, f"mutants-generated-{key}.json")
+    if os.path.exists(cache):
+        with open(cache) as f:
+            return json.load(f)
+    print("mutants: finding the sites on the syntax tree (a minute or two, once per source tree)", file=sys.stderr)
+    found = mutant_sites.generate(scratch, build_dir, FOLDERS)
+    with open(cache, "w") as f:
+        json.dump(found, f)
+    return found
+
+
+def equivalents(root, mutants):
+    """The names of the mutants the list of equivalent ones names (same file, kind and change, and
+    the same line text, wherever the line has moved to)."""
+    path = os.path.join(root, "tests/mutants/equivalent.toml")
+    if not os.path.exists(path):
+        return {}
+    with open(path, "rb") as f:
+        listed = tomllib.load(f).get("equivalent", [])
+    lines = {}
+    out = {}
+    for m in mutants:
+        if m["file"] not in lines:
+            lines[m["file"]] = read(os.path.join(root, m["file"])).split("\n")
+        text = lines[m["file"]][m["line"] - 1].strip()
+        change = m["name"].split(":", 3)[3]
+        for e in listed:
+            if e["file"] == m["file"] and e["change"] == change and e["line"].strip() == text:
+                out[m["name"]] = e["why"]
+    return out
+
+
+class Schemata:
+    """The sampled mutants written into the tree, rebuilt until every one compiles."""
+
+    def __init__(self, scratch, build_dir, log):
+        self.scratch, self.build_dir, self.log = scratch, build_dir, log
+        self.header = os.path.join(build_dir, "vb_mutant.h")
+        self.originals = {}
+
+    def apply(self, sample):
+        files = {}
+        for i, m in enumerate(sample):
+            m["id"] = i
+            files.setdefault(m["file"], []).append(m)
+        self.restore()
+        for rel, ms in files.items():
+            path = os.path.join(self.scratch, rel)
+            self.originals[rel] = read(path)
+            write(path, mutant_schemata.File(self.originals[rel], ms).rewritten(self.header))
+
+    def restore(self):
+        for rel, text in self.originals.items():
+            write(os.path.join(self.scratch, rel), text)
+        self.originals = {}
+
+    def build(self, order, k):
+        """The first k of order that compile together, drawing further ones for those that do not."""
+        mutant_schemata.write_header(self.header)
+        chosen, pool, dropped = list(order[:k]), iter(order[k:]), []
+        for attempt in range(12):
+            self.apply(chosen)
+            out, ok = ninja(self.build_dir, self.log)
+            if ok:
+                return chosen, dropped
+            bad = set()
+            for path, line in ERROR.findall(out):
+                bad |= mutant_schemata.blame(path, int(line))
+            if not bad:
+                self.restore()
+                sys.exit("mutants: the schemata build failed where no mutant is to blame: see the log")
+            dropped += [m for m in chosen if m["id"] in bad]
+            chosen = [m for m in chosen if m["id"] not in bad]
+            chosen += [m for _, m in zip(range(k - len(chosen)), pool)]
+            print(f"mutants: {len(bad)} do not compile as schemata (drawn again)", file=sys.stderr)
+        self.restore()
+        sys.exit("mutants: the schemata build did not settle")
+
+
+def run(cmd, cwd, env, timeout, log):
+    """True when the command passes; False when it fails, crashes or runs past its time."""
+    p = subprocess.Popen(cmd, cwd=cwd, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                         start_new_session=True)
+    try:
+        out, _ = p.communicate(timeout=timeout)
+        log.write(out[-4000:])
+        return p.returncode == 0
+    except subprocess.TimeoutExpired:
+        os.killpg(p.pid, signal.SIGKILL)
+        p.communicate()
+        return False
+
+
+class Judge:
+    """The tests, what each reaches, and the verdict on each mutant."""
+
+    def __init__(self, build_dir, folders, log, jobs):
+        self.build_dir, self.log, self.jobs = build_dir, log, jobs
+        self.binary = os.path.join(build_dir, "tests/vibrobox_tests")
+        self.gtests = self.list_gtests()
+        self.python = self.list_python(folders)
+        self.reach, self.seconds = {}, {}
+
+    def list_gtests(self):
+        out = subprocess.run([self.binary, "--gtest_list_tests"], capture_output=True, text=True, check=True).stdout
+        names, suite = [], None
+        for line in out.split("\n"):
+            if not line.strip() or line.startswith("Running main"):
+                continue
+            if not line.startswith(" "):
+                suite = line.split("#")[0].strip()
+            else:
+                names.append(suite + line.split("#")[0].strip())
+        return names
+
+    def list_python(self, folders):
+        """The ctest names of the Python tests under tests/<folder>/, for each folder."""
+        show = subprocess.run(["ctest", "--show-only=json-v1"], cwd=self.build_dir, capture_output=True,
+                              text=True, check=True).stdout
+        out = {}
+        for t in json.loads(show)["tests"]:
+            script = next((c for c in t.get("command", []) if c.endswith(".py")), None)
+            for d in folders:
+                if script and f"/tests/{d}/" in script and os.path.dirname(script).endswith("tests/" + d):
+                    out.setdefault(d, []).append(t["name"])
+        return out
+
+    def command(self, test):
+        if test.startswith("ctest:"):
+            return ["ctest", "-R", "^" + re.escape(test[6:]) + "$", "--output-on-failure"]
+        return [self.binary, "--gtest_filter=" + test, "--gtest_brief=1"]
+
+    def trace(self, tests, trace_dir):
+        os.makedirs(trace_dir, exist_ok=True)
+
+        def one(test):
+            path = os.path.join(trace_dir, re.sub(r"[^\w.-]", "_", test) + ".trace")
+            if os.path.exists(path):
+                os.remove(path)
+            env = dict(os.environ, VB_MUTANT_TRACE=path)
+            env.pop("VB_MUTANT", None)
+            t0 = time.time()
+            ok = run(self.command(test), self.build_dir, env, 3600, self.log)
+            seconds = time.time() - t0
+            ids = {int(x) for x in open(path).read().split()} if os.path.exists(path) else set()
+            return test, ok, seconds, ids
+
+        with concurrent.futures.ThreadPoolExecutor(self.jobs) as pool:
+            for test, ok, seconds, ids in pool.map(one, tests):
+                if not ok:
+                    print(f"mutants: {test} fails unmutated: left out of the judging", file=sys.stderr)
+                    continue
+                self.reach[test], self.seconds[test] = ids, seconds
+
+    def verdict(self, m):
+        """("killed", by) or ("survived", why)."""
+        env = dict(os.environ, VB_MUTANT=str(m["id"]))
+        env.pop("VB_MUTANT_TRACE", None)
+        gtests = sorted((t for t in self.gtests if m["id"] in self.reach.get(t, ())), key=lambda t: self.seconds[t])
+        if gtests:
+            limit = 3 * sum(self.seconds[t] for t in gtests) + 30
+            cmd = [self.binary, "--gtest_filter=" + ":".join(gtests), "--gtest_fail_fast", "--gtest_brief=1"]
+            if not run(cmd, self.build_dir, env, limit, self.log):
+                return "killed", f"gtest ({len(gtests)} reach it)"
+        folder = os.path.dirname(m["file"])
+        python = [t for t in self.python.get(folder, []) if m["id"] in self.reach.get("ctest:" + t, ())]
+        for t in sorted(python, key=lambda t: self.seconds["ctest:" + t]):
+            if not run(self.command("ctest:" + t), self.build_dir, env, 3 * self.seconds["ctest:" + t] + 30, self.log):
+                return "killed", "ctest:" + t
+        if not gtests and not python:
+            return "survived", "no test reaches it"
+        return "survived", f"{len(gtests)} gtest and {len(python)} Python tests reach it"
+
+
+def diff(scratch, m, original):
+    after = mutant_schemata.plain(original, m)
+    lines = difflib.unified_diff(original.split("\n"), after.split("\n"), "a/" + m["file"], "b/" + m["file"],
+                                 n=1, lineterm="")
+    return "\n".join(lines)
+
+
+def main(argv, sync):
+    import argparse
+    p = argparse.ArgumentParser(prog="mutants.sh --generated", description=__doc__,
+                                formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--sample", type=int, default=200, help="how many mutants to draw (default 200)")
+    p.add_argument("--seed", type=int, default=1)
+    p.add_argument("--scratch", default=os.environ.get("VIBROBOX_MUTANTS_GEN_DIR", "/tmp/vibrobox-mutants-gen"))
+    p.add_argument("--in-place", action="store_true", help="mutate this tree and its build/ (a throwaway clone)")
+    p.add_argument("--jobs", type=int, default=os.cpu_count() or 2)
+    p.add_argument("--count", action="store_true", help="print how many mutants there are, by kind, and stop")
+    a = p.parse_args(argv)
+    root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+    scratch = root if a.in_place else a.scratch
+    if not a.in_place:
+        os.makedirs(scratch, exist_ok=True)
+        sync(scratch)
+    build_dir = os.path.join(scratch, "build")
+    os.makedirs(build_dir, exist_ok=True)
+    t0 = time.time()
+    with open(os.path.join(build_dir, "mutants-generated.log"), "wb") as log:
+        cmake(scratch, build_dir, log)
+        everything = all_mutants(scratch, build_dir)
+        if a.count:
+            kinds = {}
+            for m in everything:
+                kinds[m["kind"]] = kinds.get(m["kind"], 0) + 1
+            print(f"{len(everything)} mutants: " + ", ".join(f"{k} {n}" for k, n in sorted(kinds.items())))
+            return 0
+        order = sorted(everything, key=lambda m: m["name"])
+        random.Random(a.seed).shuffle(order)
+        schemata = Schemata(scratch, build_dir, log)
+        try:
+            sample, dropped = schemata.build(order, a.sample)
+            originals = dict(schemata.originals)
+            return judge(a, root, scratch, build_dir, sample, dropped, len(everything), originals, log, t0)
+        finally:
+            schemata.restore()
+            if a.in_place:
+                ninja(build_dir, log)  # build/ back to the unmutated tree
+
+
+def judge(a, root, scratch, build_dir, sample, dropped, population, originals, log, t0):
+    folders = sorted({os.path.dirname(m["file"]) for m in sample})
+    judge = Judge(build_dir, folders, log, a.jobs)
+    print(f"mutants: {len(sample)} drawn of {population} (seed {a.seed}; {len(dropped)} that do not compile "
+          f"as schemata drawn again); tracing {len(judge.gtests)} gtest and "
+          f"{sum(len(v) for v in judge.python.values())} Python tests", file=sys.stderr, flush=True)
+    judge.trace(judge.gtests + ["ctest:" + t for v in judge.python.values() for t in v],
+                os.path.join(build_dir, "mutants-trace"))
+    equivalent = equivalents(root, sample)
+    results = []
+    with concurrent.futures.ThreadPoolExecutor(a.jobs) as pool:
+        for m, (verdict, why) in zip(sample, pool.map(judge.verdict, sample)):
+            tag = "equivalent" if m["name"] in equivalent and verdict == "survived" else verdict
+            print(f"{m['name']:60} {tag}: {equivalent.get(m['name'], why)}", flush=True)
+            results.append({"name": m["name"], "verdict": tag, "why": why})
+    killed = sum(r["verdict"] == "killed" for r in results)
+    counted = sum(r["verdict"] != "equivalent" for r in results)
+    survivors = [m for m, r in zip(sample, results) if r["verdict"] == "survived"]
+    for m in survivors:
+        print(diff(scratch, m, originals[m["file"]]))
+    minutes = (time.time() - t0) / 60
+    print(f"killed {killed} of {counted} ({100 * killed / max(1, counted):.1f}%; "
+          f"{len(sample) - counted} equivalent left out; seed {a.seed}; {minutes:.0f} min)")
+    with open(os.path.join(build_dir, "mutants-generated-result.json"), "w") as f:
+        json.dump({"seed": a.seed, "sample": len(sample), "population": population, "killed": killed,
+                   "counted": counted, "minutes": minutes, "results": results}, f, indent=1)
+    return 1 if survivors else 0

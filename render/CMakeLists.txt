@@ -14,6 +14,7 @@ pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavcodec libavformat libavut
 find_package(PNG REQUIRED)
 
 add_library(vibrobox_render STATIC
+  backend_choice.cpp
   camera.cpp
   framing.cpp
   markup.cpp

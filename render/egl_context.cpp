@@ -27,7 +27,7 @@ using EGLBoolean = unsigned;
 using EGLenum = unsigned;
 constexpr EGLint kNone = 0x3038, kSurfaceType = 0x3033, kRenderableType = 0x3040, kOpenglBit = 0x0008,
                  kDontCare = -1, kVendor = 0x3053, kExtensions = 0x3055, kMajor = 0x3098, kMinor = 0x30FB,
-                 kProfileMask = 0x30FD, kCoreProfileBit = 0x1;
+                 kProfileMask = 0x30FD, kCoreProfileBit = 0x1, kRendererExt = 0x335F, kDrmDeviceFile = 0x3233;
 constexpr EGLenum kOpenglApi = 0x30A2, kPlatformDevice = 0x313F, kPlatformSurfaceless = 0x31DD;
 
 struct Egl {
@@ -116,11 +116,13 @@ bool has_word(const char* list, const std::string& ext) {
 class EglContext final : public GlContext {
  public:
   // Initialises the display and makes a 3.3 core context current on it, without a surface.
-  EglContext(EGLDisplay display, std::string platform) : display_(display), platform_(std::move(platform)) {
+  // platform: how the log names it ("EGL device 0 of 1 [...]", "EGL surfaceless").
+  EglContext(EGLDisplay display, Platform kind, std::string platform)
+      : display_(display), kind_(kind), platform_(std::move(platform)) {
     const Egl& e = egl();
     EGLint major = 0, minor = 0;
     if (!display_ || !e.initialize(display_, &major, &minor))
-      throw RenderError("EGL " + platform_ + ": no display (" + hex(e.get_error()) + ")");
+      throw RenderError(platform_ + ": no display (" + hex(e.get_error()) + ")");
     if (!e.bind_api(kOpenglApi)) fail("binds no desktop OpenGL");
     const EGLint config_attribs[] = {kSurfaceType, kDontCare, kRenderableType, kOpenglBit, kNone};
     EGLConfig config = nullptr;
@@ -147,10 +149,11 @@ class EglContext final : public GlContext {
   }
   const GlFunctions& gl() const override { return gl_; }
   std::string description() const override {
-    return "EGL " + platform_ + " (" + vendor_ + "): OpenGL " +
-           reinterpret_cast<const char*>(gl_.GetString(GL_VERSION)) + ", " +
-           reinterpret_cast<const char*>(gl_.GetString(GL_RENDERER));
+    return platform_ + " (" + vendor_ + "): OpenGL " + reinterpret_cast<const char*>(gl_.GetString(GL_VERSION)) +
+           ", " + renderer() + "; " + renderer_kind(renderer());
   }
+  Platform platform() const override { return kind_; }
+  std::string renderer() const { return reinterpret_cast<const char*>(gl_.GetString(GL_RENDERER)); }
 
  private:
   [[noreturn]] void fail(const std::string& what) {
@@ -158,53 +161,69 @@ class EglContext final : public GlContext {
     if (context_) egl().destroy_context(display_, context_);
     egl().terminate(display_);
     display_ = nullptr, context_ = nullptr;
-    throw RenderError("EGL " + platform_ + " " + what + " (" + hex(code) + ")");
+    throw RenderError(platform_ + " " + what + " (" + hex(code) + ")");
   }
 
   EGLDisplay display_ = nullptr;
   EGLContext context_ = nullptr;
+  Platform kind_;
   std::string platform_, vendor_;
   GlFunctions gl_;
 };
 
-// The EGL devices that are GPUs: every device but Mesa's software one (llvmpipe).
-std::vector<EGLDeviceEXT> gpu_devices() {
+// Every EGL device, software ones included.
+std::vector<EGLDeviceEXT> all_devices() {
   const Egl& e = egl();
   if (!e.query_devices || !e.device_string)
     throw RenderError("EGL device: this libEGL has no EGL_EXT_device_enumeration");
   EGLDeviceEXT devices[32];
   EGLint n = 0;
   if (!e.query_devices(32, devices, &n)) throw RenderError("EGL device: the devices cannot be listed");
-  std::vector<EGLDeviceEXT> gpus;
-  for (EGLint i = 0; i < n; ++i) {
-    const char* ext = e.device_string(devices[i], kExtensions);
-    if (!ext || !has_word(ext, "EGL_MESA_device_software")) gpus.push_back(devices[i]);
-  }
-  return gpus;
+  return std::vector<EGLDeviceEXT>(devices, devices + n);
+}
+
+// A device string, "" where the device has none.
+std::string device_string(EGLDeviceEXT device, EGLint name) {
+  const char* s = egl().device_string(device, name);
+  return s ? s : "";
 }
 
 }  // namespace
 
-std::unique_ptr<GlContext> make_egl_device_context() {
-  const std::vector<EGLDeviceEXT> gpus = gpu_devices();
-  if (gpus.empty()) throw RenderError("EGL device: no GPU (only Mesa's software device)");
-  std::string errors;
-  for (size_t i = 0; i < gpus.size(); ++i) {
-    try {
-      return std::make_unique<EglContext>(egl().platform_display(kPlatformDevice, gpus[i], nullptr),
-                                          "device " + std::to_string(i));
-    } catch (const RenderError& e) {
-      errors += std::string(errors.empty() ? "" : "; ") + e.what();
-    }
+std::vector<EglDeviceInfo> egl_devices() {
+  std::vector<EglDeviceInfo> out;
+  for (EGLDeviceEXT d : all_devices()) {
+    EglDeviceInfo info;
+    info.extensions = device_string(d, kExtensions);
+    // Asked only of devices that offer them (others answer EGL_BAD_PARAMETER).
+    if (has_word(info.extensions.c_str(), "EGL_EXT_device_query_name"))
+      info.vendor = device_string(d, kVendor), info.renderer = device_string(d, kRendererExt);
+    if (has_word(info.extensions.c_str(), "EGL_EXT_device_drm")) info.drm_file = device_string(d, kDrmDeviceFile);
+    out.push_back(std::move(info));
   }
-  throw RenderError(errors);
+  return out;
+}
+
+std::unique_ptr<GlContext> make_egl_device_context(int index) {
+  const std::vector<EGLDeviceEXT> devices = all_devices();
+  if (index < 0 || index >= static_cast<int>(devices.size()))
+    throw RenderError("EGL device " + std::to_string(index) + ": no such device");
+  const std::string name = platform_name(Platform::EglDevice, index, static_cast<int>(devices.size()),
+                                         device_name(egl_devices()[index]));
+  auto c = std::make_unique<EglContext>(egl().platform_display(kPlatformDevice, devices[index], nullptr),
+                                        Platform::EglDevice, name);
+  // A device that renders in software is not a GPU, whatever its extensions say.
+  const std::string soft = software_rasterizer(c->renderer());
+  if (!soft.empty()) throw RenderError(name + " renders with " + soft + ", in software: not a GPU");
+  return c;
 }
 
 std::unique_ptr<GlContext> make_egl_surfaceless_context() {
   const char* ext = egl().query_string(nullptr, kExtensions);
   if (!ext || !has_word(ext, "EGL_MESA_platform_surfaceless"))
     throw RenderError("EGL surfaceless: this libEGL has no EGL_MESA_platform_surfaceless (Debian: libegl-mesa0)");
-  return std::make_unique<EglContext>(egl().platform_display(kPlatformSurfaceless, nullptr, nullptr), "surfaceless");
+  return std::make_unique<EglContext>(egl().platform_display(kPlatformSurfaceless, nullptr, nullptr),
+                                      Platform::EglSurfaceless, "EGL surfaceless");
 }
 
 }  // namespace render

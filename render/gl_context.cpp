@@ -1,7 +1,5 @@
 #include "render/gl_context.h"
 
-#include <functional>
-#include <utility>
 #include <vector>
 
 namespace render {
@@ -19,16 +17,26 @@ int GlContext::max_size() const {
 }
 
 std::unique_ptr<GlContext> make_context(Backend backend) {
-  using Maker = std::unique_ptr<GlContext> (*)();
-  std::vector<Maker> tries;
-  if (backend != Backend::Osmesa) tries = {make_egl_device_context, make_egl_surfaceless_context};
-  if (backend != Backend::Egl) tries.push_back(make_osmesa_context);
   std::string errors;
-  for (Maker make : tries) {
+  auto failed = [&](const std::string& why) { errors += std::string(errors.empty() ? "" : "; ") + why; };
+  std::vector<EglDeviceInfo> devices;
+  if (backend != Backend::Osmesa) {
     try {
-      return make();
+      devices = egl_devices();
     } catch (const RenderError& e) {
-      errors += std::string(errors.empty() ? "" : "; ") + e.what();
+      failed(e.what());
+    }
+  }
+  const std::vector<BackendTry> plan = backend_plan(backend, devices);
+  if (backend != Backend::Osmesa && (plan.empty() || plan[0].platform != Platform::EglDevice) && !devices.empty())
+    failed("EGL device: no GPU (only Mesa's software device)");
+  for (const BackendTry& t : plan) {
+    try {
+      if (t.platform == Platform::EglDevice) return make_egl_device_context(t.device);
+      if (t.platform == Platform::EglSurfaceless) return make_egl_surfaceless_context();
+      return make_osmesa_context();
+    } catch (const RenderError& e) {
+      failed(e.what());
     }
   }
   const char* asked = backend == Backend::Egl ? "render.backend = \"egl\"" :

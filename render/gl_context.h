@@ -5,7 +5,9 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
+#include "render/backend_choice.h"
 #include "render/gl_functions.h"
 
 namespace render {
@@ -14,22 +16,26 @@ class GlContext {
  public:
   virtual ~GlContext() = default;
   virtual const GlFunctions& gl() const = 0;
-  // The backend and what drives it: "EGL surfaceless (Mesa Project): OpenGL 4.5 ..., llvmpipe ...".
+  // The backend and what drives it, and whether that is a GPU: "EGL surfaceless (Mesa Project):
+  // OpenGL 4.5 ..., llvmpipe (LLVM ...); software renderer (llvmpipe)", "EGL device 0 of 1
+  // [NVIDIA, NVIDIA H100 80GB HBM3] (NVIDIA): OpenGL 4.6.0 ..., NVIDIA H100 ...; GPU".
   virtual std::string description() const = 0;
+  virtual Platform platform() const = 0;
   int max_samples() const;
   int max_size() const;  // largest renderbuffer side
 };
 
-// Which backend draws: auto (a GPU through EGL, else EGL surfaceless, else OSMesa), or one forced.
-enum class Backend { Auto, Egl, Osmesa };
-
 // Each throws RenderError saying what is missing and the package to install.
 std::unique_ptr<GlContext> make_osmesa_context();
-std::unique_ptr<GlContext> make_egl_device_context();       // a GPU, never Mesa's software device
+// What EGL says of each of its devices (EGL_EXT_device_enumeration), software ones included.
+std::vector<EglDeviceInfo> egl_devices();
+// Device `index` of egl_devices(); refused when its GL renderer is a software rasteriser.
+std::unique_ptr<GlContext> make_egl_device_context(int index);
 std::unique_ptr<GlContext> make_egl_surfaceless_context();  // Mesa's surfaceless platform
 
-// The backend asked for: auto tries a GPU through EGL, then EGL surfaceless, then OSMesa; egl tries
-// the two EGL platforms. Throws RenderError naming every try and why it failed.
+// The backend asked for, tried in the order of backend_plan over egl_devices(): auto tries each
+// GPU through EGL, then EGL surfaceless, then OSMesa; egl the two EGL platforms. Throws
+// RenderError naming every try and why it failed.
 std::unique_ptr<GlContext> make_context(Backend backend = Backend::Auto);
 
 }  // namespace render

@@ -60,9 +60,11 @@ class OsmesaContext final : public GlContext {
   }
   const GlFunctions& gl() const override { return gl_; }
   std::string description() const override {
+    const std::string renderer = reinterpret_cast<const char*>(gl_.GetString(GL_RENDERER));
     return std::string("OSMesa: OpenGL ") + reinterpret_cast<const char*>(gl_.GetString(GL_VERSION)) + ", " +
-           reinterpret_cast<const char*>(gl_.GetString(GL_RENDERER));
+           renderer + "; " + renderer_kind(renderer);
   }
+  Platform platform() const override { return Platform::Osmesa; }
 
  private:
   void* lib_ = nullptr;

@@ -146,13 +146,10 @@ void legend(cairo_t* cr, const Picture& p, const LegendBox& box) {
   cairo_set_line_width(cr, 1.0);
   cairo_stroke(cr);
   set_font(cr, band * 0.2, false);
-  char buf[32];
-  const double lo = s.color_by == ColorBy::Vz || s.color_by == ColorBy::SpinX ? -s.color_range : 0.0;
+  const std::vector<std::string> ticks = legend_ticks(s);
   for (int k = 0; k <= 4; ++k) {
     const double x = x0 + w * k / 4;
-    std::snprintf(buf, sizeof buf, "%g", lo + (s.color_range - lo) * k / 4);
-    std::string tick = buf;
-    if (tick[0] == '-') tick.replace(0, 1, "\u2212");  // a minus sign, not a hyphen
+    const std::string& tick = ticks[k];
     cairo_move_to(cr, x, y0 + h);
     cairo_line_to(cr, x, y0 + h + band * 0.06);
     cairo_stroke(cr);
@@ -254,6 +251,19 @@ void bottom_band(cairo_t* cr, const Picture& p) {
 }
 
 }  // namespace
+
+std::vector<std::string> legend_ticks(const Style& s) {
+  std::vector<std::string> out;
+  char buf[32];
+  const double lo = s.color_by == ColorBy::Vz || s.color_by == ColorBy::SpinX ? -s.color_range : 0.0;
+  for (int k = 0; k <= 4; ++k) {
+    std::snprintf(buf, sizeof buf, "%g", lo + (s.color_range - lo) * k / 4);
+    std::string tick = buf;
+    if (tick[0] == '-') tick.replace(0, 1, "\u2212");  // a minus sign, not a hyphen
+    out.push_back(tick);
+  }
+  return out;
+}
 
 BottomLayout bottom_layout(const Picture& p) {
   const CairoSurface surface = CairoSurface::image(CAIRO_FORMAT_ARGB32, 1, 1);

@@ -2,12 +2,20 @@
 // legend, and lines of text (time, phase, N, e, drive). Real fonts through FreeType.
 #pragma once
 
+#include <string>
+#include <vector>
+
 #include "render/image.h"
 #include "render/renderer.h"
 
 namespace render {
 
 void draw_overlays(Image& image, const Picture& picture);
+
+// The colour legend's five tick labels, in the units of the quantity the colour shows (the
+// legend's title names it: V_z, |V|, |ω| D): from -color_range (0 for a sequential map) to
+// color_range, minus signs typeset.
+std::vector<std::string> legend_ticks(const Style& style);
 
 // Where the bottom band puts its parts, left to right (pixels): the text lines end at
 // text_right; the drive-phase inset spans [inset_x0, inset_x1] when drawn; the legend, title and

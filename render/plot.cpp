@@ -100,14 +100,7 @@ void draw_figure_legend(cairo_t* cr, const Figure& f) {
 
 // The series' error band (shaded) or bars, under its line.
 void draw_errors(cairo_t* cr, const PlotArea& a, const Panel& p, const Series& s, double lw) {
-  std::vector<std::pair<double, double>> lower, upper;
-  for (size_t k = 0; k < s.x.size() && k < s.err.size(); ++k) {
-    if (!usable(s.x[k], p.x.log) || !usable(s.y[k], p.y.log) || !std::isfinite(s.err[k])) continue;
-    // On a log axis the lower edge stops at a thousandth of the value.
-    const double lo = p.y.log ? std::max(s.y[k] - s.err[k], s.y[k] * 1e-3) : s.y[k] - s.err[k];
-    lower.emplace_back(a.map_x(s.x[k]), a.map_y(lo));
-    upper.emplace_back(a.map_x(s.x[k]), a.map_y(s.y[k] + s.err[k]));
-  }
+  const auto [lower, upper] = error_band(a, p, s);
   if (lower.empty()) return;
   if (s.band) {
     cairo_set_source_rgba(cr, s.color[0], s.color[1], s.color[2], 0.18);
@@ -199,6 +192,18 @@ CairoSurface draw_image(const Figure& f) {
 
 int Figure::pixel_width() const { return static_cast<int>(std::lround(width * dpi / 72.0)); }
 int Figure::pixel_height() const { return static_cast<int>(std::lround(height * dpi / 72.0)); }
+
+ErrorBand error_band(const PlotArea& a, const Panel& p, const Series& s) {
+  ErrorBand band;
+  for (size_t k = 0; k < s.x.size() && k < s.y.size() && k < s.err.size(); ++k) {
+    if (!usable(s.x[k], p.x.log) || !usable(s.y[k], p.y.log) || !std::isfinite(s.err[k])) continue;
+    // On a log axis the lower edge stops at a thousandth of the value.
+    const double lo = p.y.log ? std::max(s.y[k] - s.err[k], s.y[k] * 1e-3) : s.y[k] - s.err[k];
+    band.lower.emplace_back(a.map_x(s.x[k]), a.map_y(lo));
+    band.upper.emplace_back(a.map_x(s.x[k]), a.map_y(s.y[k] + s.err[k]));
+  }
+  return band;
+}
 
 bool has_data(const Panel& p) {
   for (const Series& s : p.series)

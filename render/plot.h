@@ -6,6 +6,7 @@
 #pragma once
 
 #include <optional>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -107,6 +108,14 @@ void draw_figure(cairo_t* cr, const Figure& figure);
 Image rasterize(const Figure& figure);
 // format: "png", "pdf" or "svg". Throws RenderError.
 void save_figure(const Figure& figure, const std::string& path, const std::string& format);
+
+// A series' errors as drawn (a band's edges, or the bars' ends): for each point that can be
+// drawn, value - err and value + err through the plot area (points, y down), in the axis's
+// units as the series holds them; on a log axis the lower edge stops at a thousandth of the value.
+struct ErrorBand {
+  std::vector<std::pair<double, double>> lower, upper;
+};
+ErrorBand error_band(const PlotArea& area, const Panel& panel, const Series& series);
 
 // Whether any series of the panel has a finite point to draw.
 bool has_data(const Panel& panel);

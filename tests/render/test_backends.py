@@ -1,12 +1,16 @@
 """The OpenGL backends (README, "Rendering backends"): images, a movie and thumbnails drawn through
-EGL and through OSMesa agree to one level per channel; auto takes EGL here (no GPU: surfaceless)
-and says so; a backend that cannot start is one error naming what was tried and what to install,
-and auto falls back past it.
+EGL and through OSMesa agree to one level per channel; the log line names the platform that drew
+and says whether its renderer is software; auto takes an EGL device only where EGL lists one that
+is a GPU (asked here of libEGL itself, through ctypes: no GPU here, Mesa's software device only, so
+EGL surfaceless on llvmpipe); a backend that cannot start is one error naming what was tried and
+what to install, and auto falls back past it.
 
 Run by CTest with Debian's /usr/bin/python3; VIBROBOX names the binary, SOURCE the source tree.
 """
+import ctypes
 import glob
 import os
+import re
 import subprocess
 import tempfile
 import unittest
@@ -31,6 +35,34 @@ duration = 0.4
 fps = 10
 size = [320, 240]
 """
+
+
+def egl_gpu_count():
+    """How many EGL devices are GPUs, as libEGL lists them: those without EGL_MESA_device_software
+    (Mesa's llvmpipe device). None when EGL cannot list devices."""
+    try:
+        egl = ctypes.CDLL("libEGL.so.1")
+    except OSError:
+        return None
+    egl.eglGetProcAddress.restype = ctypes.c_void_p
+    egl.eglGetProcAddress.argtypes = [ctypes.c_char_p]
+    query, string = egl.eglGetProcAddress(b"eglQueryDevicesEXT"), egl.eglGetProcAddress(b"eglQueryDeviceStringEXT")
+    if not query or not string:
+        return None
+    query = ctypes.CFUNCTYPE(ctypes.c_uint, ctypes.c_int, ctypes.POINTER(ctypes.c_void_p),
+                             ctypes.POINTER(ctypes.c_int))(query)
+    string = ctypes.CFUNCTYPE(ctypes.c_char_p, ctypes.c_void_p, ctypes.c_int)(string)
+    devices, n = (ctypes.c_void_p * 32)(), ctypes.c_int()
+    if not query(32, devices, ctypes.byref(n)):
+        return None
+    return sum(b"EGL_MESA_device_software" not in (string(devices[i], 0x3055) or b"").split() for i in range(n.value))
+
+
+def rendering_line(log):
+    """The log's `rendering with ...` line (the same for every picture of a run)."""
+    lines = [l for l in log.splitlines() if l.startswith("vibrobox: rendering with ")]
+    assert lines, log
+    return lines[0][len("vibrobox: rendering with "):]
 
 
 def vibrobox(*args, env=None):
@@ -76,10 +108,18 @@ class Backends(unittest.TestCase):
     def path(self, backend, name):
         return os.path.join(self.tmp.name, backend, name)
 
-    def test_each_says_which_backend_drew(self):
-        self.assertIn("rendering with EGL", self.logs["egl"])
-        self.assertIn("rendering with OSMesa", self.logs["osmesa"])
+    def assert_what_egl_takes_here(self, line):
+        gpus = egl_gpu_count()
+        if gpus == 0:  # this machine: Mesa's software device only
+            self.assertRegex(line, r"^EGL surfaceless \(Mesa[^)]*\): OpenGL .*llvmpipe.*; software renderer \(llvmpipe\)$")
+        elif gpus:
+            self.assertRegex(line, r"^EGL device \d+ of \d+ \[.*\] \(.*\): OpenGL .*; GPU$")
+
+    def test_each_says_which_platform_drew_and_that_llvmpipe_is_software(self):
+        self.assert_what_egl_takes_here(rendering_line(self.logs["egl"]))
+        self.assertRegex(rendering_line(self.logs["osmesa"]), r"^OSMesa: OpenGL .*llvmpipe.*; software renderer \(llvmpipe\)$")
         self.assertNotIn("OSMesa", self.logs["egl"])
+        self.assertEqual(len(set(re.findall(r"rendering with .*", self.logs["egl"]))), 1)  # run and thumbs agree
 
     def test_images_agree_to_one_level(self):
         a, b = pixels(self.path("egl", "backends-perigee.png")), pixels(self.path("osmesa", "backends-perigee.png"))
@@ -103,14 +143,15 @@ class Backends(unittest.TestCase):
         self.assertLessEqual(np.abs(a.astype(int) - b.astype(int)).mean(), 1.0)
         self.assertGreater(np.abs(a[0].astype(int) - a[-1].astype(int)).mean(), 0.1)  # the gas moves
 
-    def test_auto_takes_egl_and_falls_back_to_osmesa(self):
+    def test_auto_takes_a_gpu_only_where_egl_lists_one_and_falls_back_to_osmesa(self):
         r = vibrobox("thumbs", self.scene, "--out", os.path.join(self.tmp.name, "auto"))
         self.assertEqual(r.returncode, 0, r.stderr)
-        self.assertIn("rendering with EGL", r.stderr)  # no GPU here: surfaceless, after the device platform
+        self.assertNotEqual(egl_gpu_count(), None, "libEGL here lists its devices")
+        self.assert_what_egl_takes_here(rendering_line(r.stderr))
         r = vibrobox("thumbs", self.scene, "--out", os.path.join(self.tmp.name, "fallback"),
                      env={"VIBROBOX_EGL_LIBRARY": "/nonexistent/libEGL.so.1"})
         self.assertEqual(r.returncode, 0, r.stderr)
-        self.assertIn("rendering with OSMesa", r.stderr)
+        self.assertRegex(rendering_line(r.stderr), r"^OSMesa: .*; software renderer \(llvmpipe\)$")
 
     def test_a_backend_that_cannot_start_is_one_error_saying_what_to_install(self):
         r = vibrobox("run", self.scene, "--out", os.path.join(self.tmp.name, "noegl"), "--set", "render.backend=egl",

@@ -122,6 +122,49 @@ TEST(Plot, CurvesLandWhereTheirDataMap) {
   }
 }
 
+// An error band spans value - err to value + err in the axis's units, whatever the data's scale:
+// its edges are those values through the plot area, the band is shaded between them and the
+// background lies beyond.
+TEST(Plot, ErrorBandSpansValueLessErrorToValuePlusError) {
+  render::Figure f;
+  render::Panel p;
+  render::Series s;
+  s.color = {0.85f, 0.1f, 0.1f};
+  s.band = true;
+  for (int k = 0; k <= 20; ++k) {
+    s.x.push_back(30 + 2.0 * k);  // z from 30 to 70
+    s.y.push_back(250.0 + 5.0 * k);
+    s.err.push_back(40.0 + k);
+  }
+  p.series = {s};
+  p.legend = false;
+  p.y.lo = 100.0, p.y.hi = 450.0;
+  f.panels = {p};
+  f.width = 400, f.height = 300, f.dpi = 72;  // a pixel per point
+  const render::PlotArea area = render::plot_area(f, 0);
+  const render::ErrorBand band = render::error_band(area, f.panels[0], s);
+  ASSERT_EQ(band.lower.size(), s.x.size());
+  ASSERT_EQ(band.upper.size(), s.x.size());
+  for (size_t k = 0; k < s.x.size(); ++k) {
+    EXPECT_NEAR(band.upper[k].first, area.map_x(s.x[k]), 1e-12);
+    EXPECT_NEAR(band.upper[k].second, area.map_y(290.0 + 6.0 * k), 1e-9) << k;  // y + err
+    EXPECT_NEAR(band.lower[k].second, area.map_y(210.0 + 4.0 * k), 1e-9) << k;  // y - err
+  }
+  const render::Image img = render::rasterize(f);
+  for (int k : {3, 10, 16}) {
+    const int x = static_cast<int>(std::lround(area.map_x(s.x[k])));
+    const double y = s.y[k], e = s.err[k];
+    for (double inside : {y - 0.6 * e, y + 0.6 * e}) {
+      const uint8_t* px = img.pixel(x, static_cast<int>(std::lround(area.map_y(inside))));
+      EXPECT_GT(px[0], px[2] + 10) << k << " " << inside;  // the red band's shade
+    }
+    for (double outside : {y - 1.3 * e, y + 1.3 * e}) {
+      const uint8_t* px = img.pixel(x, static_cast<int>(std::lround(area.map_y(outside))));
+      EXPECT_GT(px[0] + px[1] + px[2], 3 * 245) << k << " " << outside;  // background
+    }
+  }
+}
+
 TEST(Plot, LogAxisSkipsZerosAndNaNsAndEmptyPanelsSayNoData) {
   render::Figure f;
   render::Panel p;

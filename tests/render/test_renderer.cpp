@@ -353,12 +353,36 @@ TEST(Renderer, SpinColoursFollowTheAngularVelocities) {
 
 }  // namespace
 
-// The context says which backend it is, and the one CTest asked for is the one that drew.
-TEST(Renderer, TheContextNamesItsBackend) {
+// The context says which backend it is, and the one CTest asked for is the one that drew: the
+// first of the plan over this machine's own EGL devices (render/backend_choice.h). No GPU here:
+// every device is Mesa's software one, so auto and egl take EGL surfaceless, on llvmpipe; the
+// log line ends saying whether the renderer is software.
+TEST(Renderer, TheContextNamesItsBackendAndWhetherItIsSoftware) {
   const std::string d = context().description();
   const char* b = std::getenv("VIBROBOX_TEST_BACKEND");
-  if (b && std::string(b) == "osmesa") EXPECT_EQ(d.rfind("OSMesa: OpenGL ", 0), 0u) << d;
-  else if (b && std::string(b) == "egl") EXPECT_EQ(d.rfind("EGL ", 0), 0u) << d;
-  else EXPECT_TRUE(d.rfind("EGL ", 0) == 0 || d.rfind("OSMesa: ", 0) == 0) << d;
+  const std::string asked = b ? b : "auto";
   EXPECT_NE(d.find("OpenGL "), std::string::npos) << d;
+  const std::string kind = d.substr(d.rfind("; ") + 2);
+  EXPECT_EQ(kind, d.find("llvmpipe") != std::string::npos ? "software renderer (llvmpipe)" : "GPU") << d;
+  if (asked == "osmesa") {
+    EXPECT_EQ(context().platform(), render::Platform::Osmesa);
+    EXPECT_EQ(d.rfind("OSMesa: OpenGL ", 0), 0u) << d;
+    return;
+  }
+  std::vector<render::EglDeviceInfo> devices;
+  try {
+    devices = render::egl_devices();
+  } catch (const std::exception& e) {
+    EXPECT_EQ(context().platform(), render::Platform::Osmesa) << e.what();  // auto past a missing EGL
+    return;
+  }
+  const auto plan = render::backend_plan(asked == "egl" ? render::Backend::Egl : render::Backend::Auto, devices);
+  EXPECT_EQ(context().platform(), plan.at(0).platform) << d;
+  if (plan[0].platform == render::Platform::EglSurfaceless) {
+    EXPECT_EQ(d.rfind("EGL surfaceless (", 0), 0u) << d;
+    EXPECT_EQ(kind, "software renderer (llvmpipe)") << d;  // Mesa's surfaceless platform: llvmpipe
+  } else {
+    EXPECT_EQ(d.rfind("EGL device " + std::to_string(plan[0].device) + " of ", 0), 0u) << d;
+    EXPECT_EQ(kind, "GPU") << d;
+  }
 }

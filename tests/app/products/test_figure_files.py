@@ -1,5 +1,8 @@
 """Figures as files a journal takes: the page is the style's size, the fonts are embedded, the axes
-say their units, titles go when asked, and a bad style is refused with what is allowed.
+say their units, titles go when asked, and a bad style is refused with what is allowed. At units
+that are not the paper's (b = 1.5, T = 2.4: V_e = 2.5; a 12 x 12 x 40 cell) the axes' ticks span
+the data in the units the axes name (V_z / V_e, T / m V_e^2, z / D, s / b), as the data file holds
+them divided by V_e.
 
 Run by CTest with Debian's /usr/bin/python3 (poppler-utils: pdfinfo, pdffonts, pdftotext).
 """
@@ -8,6 +11,9 @@ import re
 import subprocess
 import tempfile
 import unittest
+
+import h5py
+import numpy as np
 
 VIBROBOX = os.environ["VIBROBOX"]
 SOURCE = os.environ["SOURCE"]
@@ -116,6 +122,82 @@ class FigureFiles(unittest.TestCase):
             self.assertEqual(r.returncode, 2, line)
             self.assertIn(message, r.stderr, line)
             self.assertIn("bad.toml:", r.stderr, line)
+
+
+def ticks(pdf, axis):
+    """The numbers of a figure's axis ticks, from the PDF's words and their boxes: the x axis's are
+    the lowest row of three or more numbers, the y axis's the right-aligned column of three or more."""
+    html = tool("pdftotext", "-bbox", pdf, "-")
+    words = []
+    for m in re.finditer(r'<word xMin="([0-9.]+)" yMin="([0-9.]+)" xMax="([0-9.]+)" yMax="([0-9.]+)">([^<]*)</word>', html):
+        try:
+            words.append((float(m.group(1)), float(m.group(2)), float(m.group(3)), float(m.group(5).replace("\u2212", "-"))))
+        except ValueError:
+            pass
+    key = (lambda w: round(w[1])) if axis == "x" else (lambda w: round(w[2]))
+    groups = {}
+    for w in words:
+        groups.setdefault(key(w), []).append(w[3])
+    groups = {k: v for k, v in groups.items() if len(v) >= 3}
+    return sorted(groups[max(groups)] if axis == "x" else groups[min(groups)])
+
+
+class FigureFilesAtOtherUnits(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = tempfile.TemporaryDirectory()
+        cls.dir = cls.tmp.name
+        scene = os.path.join(cls.dir, "units.toml")
+        with open(scene, "w") as f:
+            f.write('name = "units"\n[cell]\nsize = [12, 12, 40]\n[gas]\nN = 300\ne = 0.8\nseed = 5\n'
+                    '[drive]\nlaw = "sawtooth"\namplitude = 1.5\nperiod = 2.4\n'
+                    '[run]\nwarmup = 6000\ncollisions = 24000\n[data]\ntrajectory = false\n')
+        r = vibrobox("run", scene, "--out", cls.dir, "--quiet")
+        assert r.returncode == 0, r.stderr
+        cls.data = os.path.join(cls.dir, "units.h5")
+        with h5py.File(cls.data, "r") as f:
+            cls.v_e = float(f["stats"].attrs["V_e"])
+            cls.vmax = float(np.max(np.abs(f["stats/pdf_vz/v"][()])))
+            cls.t_max = max(float(np.nanmax(f["stats/" + q + "_pair"][()][:4])) for q in ("T_plus", "T_minus"))
+            cls.z_pair = f["stats/z_pair"][()]
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.tmp.cleanup()
+
+    def plot(self, figure):
+        r = vibrobox("plot", self.data, "--figure", figure, "--format", "pdf", "--out", self.dir, "--force")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        return os.path.join(self.dir, figure + ".pdf")
+
+    def test_the_data_file_and_stats_say_the_scenes_ve(self):
+        self.assertAlmostEqual(self.v_e, 2.5, places=12)
+        self.assertIn("V_e = 2.5", vibrobox("stats", self.data).stdout)
+
+    def test_pdf_speeds_are_plotted_in_ve(self):
+        x = ticks(self.plot("fig4a"), "x")
+        reach = self.vmax / self.v_e  # the speed range in V_e: the axis spans it, to a tick step
+        step = x[1] - x[0]
+        self.assertGreaterEqual(max(x) + step, reach, x)
+        self.assertLessEqual(max(x) - step, reach, x)
+        self.assertAlmostEqual(min(x), -max(x), delta=step)
+
+    def test_temperatures_are_plotted_in_m_ve2_along_z_over_d(self):
+        pdf = self.plot("fig4c")
+        y, x = ticks(pdf, "y"), ticks(pdf, "x")
+        top = self.t_max / self.v_e ** 2
+        step = y[1] - y[0]
+        self.assertGreaterEqual(max(y) + step, top, y)  # the curves (and bands) reach the top tick
+        self.assertLessEqual(max(y) - 2 * step, top, y)
+        self.assertLessEqual(max(x) - (x[1] - x[0]), self.z_pair[-1], x)  # z / D up to 40, not 60
+        self.assertGreaterEqual(max(x) + (x[1] - x[0]), self.z_pair[-1], x)
+
+    def test_the_drive_is_plotted_as_s_over_b_with_b_and_t_in_its_title(self):
+        pdf = self.plot("fig3a")
+        self.assertIn("b = 1.5 D, T = 2.4", tool("pdftotext", pdf, "-"))
+        y = ticks(pdf, "y")
+        self.assertLessEqual(max(y), 1.5, y)  # the axis holds [-1.15, 1.15]
+        self.assertGreaterEqual(max(y), 1.0, y)
 
 
 if __name__ == "__main__":

@@ -5,7 +5,11 @@ add_executable(vibrobox_tests
   render/test_camera.cpp
   render/test_framing.cpp
   render/test_renderer.cpp
+  render/test_backend_choice.cpp
   app/products/test_figures.cpp
+  app/products/test_figure_units.cpp
+  app/products/test_pdf_units.cpp
+  app/products/test_picture_units.cpp
   app/products/test_thumbs.cpp
   app/scene/test_scene.cpp
   bench/test_bench_study.cpp
@@ -16,7 +20,9 @@ add_executable(vibrobox_tests
   sim/test_convergence_physics.cpp
   sim/test_event_queue.cpp
   sim/test_extremes.cpp
+  sim/test_initial_equipartition.cpp
   sim/test_kernel.cpp
+  sim/test_pair_budgets.cpp
   sim/test_pdf_range.cpp
   sim/test_rough.cpp
   sim/test_roots.cpp
@@ -24,9 +30,12 @@ add_executable(vibrobox_tests
   sim/test_sine.cpp
   sim/test_snapshot_times.cpp
   sim/test_stats.cpp
+  sim/test_stats_frame_split.cpp
   sim/test_stats_physics.cpp
+  sim/test_stats_sum_rules.cpp
   sim/test_thermal_gas.cpp
   sim/test_watchdog.cpp
+  sim/test_wall_budgets.cpp
   sim/test_wall_laws.cpp
   sim/test_wall_search.cpp
 )
@@ -47,7 +56,7 @@ else()
   set(sanitized 0)
 endif()
 foreach(path cli/test_cli cli/test_extremes io/test_h5md cli/test_hostile app/run/test_outputs
-             app/run/test_resume app/study/test_sweep render/test_backends
+             app/run/test_resume app/run/test_resume_table app/study/test_sweep render/test_backends
              app/products/test_figure_files docs/test_docs)
   get_filename_component(file ${path} NAME)
   string(REPLACE "test_" "" name ${file})

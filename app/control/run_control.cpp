@@ -1,5 +1,6 @@
 #include "app/control/run_control.h"
 
+#include "app/control/test_kill.h"
 #include "app/scene/text.h"
 
 namespace app {
@@ -7,9 +8,11 @@ namespace app {
 bool run_until(sim::Kernel& k, double t, const std::atomic<bool>& interrupted, size_t cell) {
   try {
     while (t > k.time()) {
+      test_kill::poll();
       if (interrupted) return false;
       if (k.run({UINT64_MAX, t - k.time(), kChunkWork}) == sim::RunEnd::Time) break;
     }
+    test_kill::poll();  // the look after the last chunk
   } catch (const sim::StallError& e) {
     throw CellStallError(e, cell);
   }

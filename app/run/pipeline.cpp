@@ -13,6 +13,7 @@
 
 #include "app/run/cell_run.h"
 #include "app/scene/kernel_setup.h"
+#include "app/control/test_kill.h"
 #include "app/run/checkpoints.h"
 #include "io/data_file.h"
 #include "app/products/figures.h"
@@ -79,7 +80,11 @@ void warm_up(CellRun& c, const std::string& tag, bool quiet) {
   const double total = run.warmup_auto ? static_cast<double>(run.warmup_cap) * per_ball : static_cast<double>(run.warmup);
   Progress p("warm-up" + tag, total, quiet);
   const WarmupOutcome w = warm_up_kernel(
-      c.kernel, c.spec, [] { return interrupted.load(); }, [&](uint64_t done) { p.update(static_cast<double>(done)); });
+      c.kernel, c.spec,
+      [] {
+        test_kill::poll();
+        return interrupted.load();
+      }, [&](uint64_t done) { p.update(static_cast<double>(done)); });
   p.finish();
   c.warmup_capped = w.capped;
   if (!run.warmup_auto || interrupted) return;
@@ -366,6 +371,7 @@ void SceneRun::make_cells() {
                     ", V_e = " + std::to_string(spec.drive.v_scale()));
   }
   for (auto& c : cells_) kernels_.push_back(&c->kernel);
+  test_kill::watch({kernels_.begin(), kernels_.end()});
 }
 
 // What the scene leaves out, said once at the start.
@@ -449,6 +455,7 @@ void SceneRun::checkpoint() {
   });
   for (auto& c : cells_) c->data_file->keep();
   clock_->reset(total_collisions());
+  test_kill::after_checkpoint(progress_.serial);
 }
 
 void SceneRun::checkpoint_if_due() {
@@ -507,7 +514,10 @@ bool SceneRun::run_cells() {
     if (cells_[i]->finished) continue;
     bool done = false;
     try {
-      done = run_cell(*cells_[i], cell_tag(scene_, i), quiet_, [this] { checkpoint_if_due(); });
+      done = run_cell(*cells_[i], cell_tag(scene_, i), quiet_, [this] {
+        checkpoint_if_due();
+        test_kill::poll();
+      });
     } catch (const sim::StallError& e) {
       throw stalled(e, i, "during the run");
     }

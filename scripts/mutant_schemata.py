@@ -145,6 +145,9 @@ def blame(path, line):
 
 def write_header(path):
     os.makedirs(os.path.dirname(path), exist_ok=True)
-    if not os.path.exists(path) or open(path).read() != HEADER:
-        with open(path, "w") as f:
-            f.write(HEADER)
+    if os.path.exists(path):
+        with open(path) as f:
+            if f.read() == HEADER:
+                return  # unchanged: nothing rebuilt for it
+    with open(path, "w") as f:
+        f.write(HEADER)

@@ -4,16 +4,18 @@ as mutant schemata (scripts/mutant_schemata.py) and each judged by the tests tha
 
   1. The sites are found on libclang's syntax tree (cached by a hash of the sources).
   2. K are drawn with the seed; those that do not compile are replaced by the next ones drawn.
-  3. One build. Each gtest test, and each Python test of the sampled files' folders, runs once
+  3. One build. Each gtest test, and each of CTest's other tests, runs once
      with VB_MUTANT_TRACE set: which mutants it reaches, and how long it takes.
   4. Each mutant runs the gtest tests that reach it (fastest first, stopping at the first
-     failure), then the Python tests of its folder that reach it. A failure, a crash or a run past
+     failure), then the other CTest tests that reach it (the Python tests and the soak: those of
+     its folder first, then the fastest first). A failure, a crash or a run past
      three times the test's own time kills it; one that no test reaches survives.
 Prints `killed K of M` (M: the sample less the mutants tests/mutants/equivalent.toml lists as
 equivalent) and each survivor as a diff; writes the result as JSON beside the build.
 """
 import concurrent.futures
 import difflib
+import fcntl
 import json
 import os
 import random
@@ -130,7 +132,9 @@ class Schemata:
                 bad |= mutant_schemata.blame(path, int(line))
             if not bad:
                 self.restore()
-                sys.exit("mutants: the schemata build failed where no mutant is to blame: see the log")
+                errors = [l for l in out.split("\n") if "error" in l][:8]
+                sys.exit("mutants: the schemata build failed where no mutant is to blame (the log: " +
+                         os.path.join(self.build_dir, "mutants-generated.log") + "):\n" + "\n".join(errors))
             dropped += [m for m in chosen if m["id"] in bad]
             chosen = [m for m in chosen if m["id"] not in bad]
             chosen += [m for _, m in zip(range(k - len(chosen)), pool)]
@@ -156,11 +160,11 @@ def run(cmd, cwd, env, timeout, log):
 class Judge:
     """The tests, what each reaches, and the verdict on each mutant."""
 
-    def __init__(self, build_dir, folders, log, jobs):
+    def __init__(self, build_dir, log, jobs):
         self.build_dir, self.log, self.jobs = build_dir, log, jobs
         self.binary = os.path.join(build_dir, "tests/vibrobox_tests")
         self.gtests = self.list_gtests()
-        self.python = self.list_python(folders)
+        self.python = self.list_python()
         self.reach, self.seconds = {}, {}
 
     def list_gtests(self):
@@ -175,16 +179,19 @@ class Judge:
                 names.append(suite + line.split("#")[0].strip())
         return names
 
-    def list_python(self, folders):
-        """The ctest names of the Python tests under tests/<folder>/, for each folder."""
+    def list_python(self):
+        """The ctest names of the tests that are not the gtest binary's (the Python tests, the
+        soak), by the folder of tests/ their script lies in."""
         show = subprocess.run(["ctest", "--show-only=json-v1"], cwd=self.build_dir, capture_output=True,
                               text=True, check=True).stdout
         out = {}
         for t in json.loads(show)["tests"]:
-            script = next((c for c in t.get("command", []) if c.endswith(".py")), None)
-            for d in folders:
-                if script and f"/tests/{d}/" in script and os.path.dirname(script).endswith("tests/" + d):
-                    out.setdefault(d, []).append(t["name"])
+            command = t.get("command", [])
+            if any(c.endswith("vibrobox_tests") for c in command):
+                continue
+            script = next((c for c in command if c.endswith(".py")), "")
+            folder = os.path.dirname(script).split("/tests/", 1)[-1] if "/tests/" in script else ""
+            out.setdefault(folder, []).append(t["name"])
         return out
 
     def command(self, test):
@@ -224,14 +231,39 @@ class Judge:
             cmd = [self.binary, "--gtest_filter=" + ":".join(gtests), "--gtest_fail_fast", "--gtest_brief=1"]
             if not run(cmd, self.build_dir, env, limit, self.log):
                 return "killed", f"gtest ({len(gtests)} reach it)"
+        # The other tests that reach it: those of the mutant's folder first, then the fastest.
         folder = os.path.dirname(m["file"])
-        python = [t for t in self.python.get(folder, []) if m["id"] in self.reach.get("ctest:" + t, ())]
-        for t in sorted(python, key=lambda t: self.seconds["ctest:" + t]):
+        python = [t for d, ts in self.python.items() for t in ts if m["id"] in self.reach.get("ctest:" + t, ())]
+        for t in sorted(python, key=lambda t: (t not in self.python.get(folder, []), self.seconds["ctest:" + t])):
             if not run(self.command("ctest:" + t), self.build_dir, env, 3 * self.seconds["ctest:" + t] + 30, self.log):
                 return "killed", "ctest:" + t
         if not gtests and not python:
             return "survived", "no test reaches it"
         return "survived", f"{len(gtests)} gtest and {len(python)} Python tests reach it"
+
+
+class QuickJudge(Judge):
+    """CI's rotation: no tracing first. Each mutant runs the whole gtest binary (stopping at the
+    first failure) with the trace on, then, if it survives, the CTest tests of its folder; a hang
+    is a kill past a fixed bound (the suite's own slowest test takes a tenth of it)."""
+
+    GTEST_LIMIT, CTEST_LIMIT = 600, 400
+
+    def verdict(self, m):
+        trace = os.path.join(self.build_dir, f"mutants-quick-{m['id']}.trace")
+        if os.path.exists(trace):
+            os.remove(trace)
+        env = dict(os.environ, VB_MUTANT=str(m["id"]), VB_MUTANT_TRACE=trace)
+        if not run([self.binary, "--gtest_fail_fast", "--gtest_brief=1"], self.build_dir, env, self.GTEST_LIMIT,
+                   self.log):
+            return "killed", "gtest"
+        reached = os.path.exists(trace) and str(m["id"]) in open(trace).read().split()
+        tests = self.python.get(os.path.dirname(m["file"]), [])
+        for t in tests:
+            if not run(self.command("ctest:" + t), self.build_dir, env, self.CTEST_LIMIT, self.log):
+                return "killed", "ctest:" + t
+        return "survived", ("no gtest reaches it" if not reached else "the gtest binary passes") + \
+            f"; {len(tests)} tests of its folder pass"
 
 
 def diff(scratch, m, original):
@@ -251,11 +283,19 @@ def main(argv, sync):
     p.add_argument("--in-place", action="store_true", help="mutate this tree and its build/ (a throwaway clone)")
     p.add_argument("--jobs", type=int, default=os.cpu_count() or 2)
     p.add_argument("--count", action="store_true", help="print how many mutants there are, by kind, and stop")
+    p.add_argument("--quick", action="store_true",
+                   help="CI's rotation: no tracing; the whole gtest binary, then the tests of the mutant's folder; "
+                        "survivors are reported, not fatal (the score is a sample's, docs/mutants.md)")
     a = p.parse_args(argv)
     root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
     scratch = root if a.in_place else a.scratch
+    os.makedirs(scratch, exist_ok=True)
+    lock = open(os.path.join(scratch, ".mutants.lock"), "w")
+    try:  # two runs on one tree would mutate and build each other's files
+        fcntl.flock(lock, fcntl.LOCK_EX | fcntl.LOCK_NB)
+    except BlockingIOError:
+        sys.exit(f"mutants: another mutation run is using {scratch}: wait for it, or give --scratch")
     if not a.in_place:
-        os.makedirs(scratch, exist_ok=True)
         sync(scratch)
     build_dir = os.path.join(scratch, "build")
     os.makedirs(build_dir, exist_ok=True)
@@ -283,13 +323,14 @@ def main(argv, sync):
 
 
 def judge(a, root, scratch, build_dir, sample, dropped, population, originals, log, t0):
-    folders = sorted({os.path.dirname(m["file"]) for m in sample})
-    judge = Judge(build_dir, folders, log, a.jobs)
+    judge = (QuickJudge if a.quick else Judge)(build_dir, log, a.jobs)
     print(f"mutants: {len(sample)} drawn of {population} (seed {a.seed}; {len(dropped)} that do not compile "
-          f"as schemata drawn again); tracing {len(judge.gtests)} gtest and "
-          f"{sum(len(v) for v in judge.python.values())} Python tests", file=sys.stderr, flush=True)
-    judge.trace(judge.gtests + ["ctest:" + t for v in judge.python.values() for t in v],
-                os.path.join(build_dir, "mutants-trace"))
+          f"as schemata drawn again)", file=sys.stderr, flush=True)
+    if not a.quick:
+        print(f"mutants: tracing {len(judge.gtests)} gtest and {sum(len(v) for v in judge.python.values())} "
+              f"other CTest tests (which reach which mutant)", file=sys.stderr, flush=True)
+        judge.trace(judge.gtests + ["ctest:" + t for v in judge.python.values() for t in v],
+                    os.path.join(build_dir, "mutants-trace"))
     equivalent = equivalents(root, sample)
     results = []
     with concurrent.futures.ThreadPoolExecutor(a.jobs) as pool:
@@ -308,4 +349,6 @@ def judge(a, root, scratch, build_dir, sample, dropped, population, originals, l
     with open(os.path.join(build_dir, "mutants-generated-result.json"), "w") as f:
         json.dump({"seed": a.seed, "sample": len(sample), "population": population, "killed": killed,
                    "counted": counted, "minutes": minutes, "results": results}, f, indent=1)
+    if a.quick:  # CI's rotation reports; the score is measured on a sample of 200 (docs/mutants.md)
+        return 0
     return 1 if survivors else 0

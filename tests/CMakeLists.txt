@@ -14,6 +14,7 @@ add_executable(vibrobox_tests
   app/scene/test_scene.cpp
   bench/test_bench_study.cpp
   app/control/test_warmup.cpp
+  io/test_output_file.cpp
   sim/test_autocorrelation.cpp
   sim/test_checkpoint.cpp
   sim/test_convergence.cpp
@@ -75,6 +76,10 @@ endforeach()
 # The include graph against the README's table of layers (needs nothing built).
 add_test(NAME python.layers COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_layers.py -v)
 set_tests_properties(python.layers PROPERTIES TIMEOUT 60 ENVIRONMENT "SOURCE=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1")
+
+# The generated mutants' machinery on a small C++ program (scripts/mutant_sites.py, libclang).
+add_test(NAME python.mutants_generated COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/mutants/test_generated.py -v)
+set_tests_properties(python.mutants_generated PROPERTIES TIMEOUT 300 ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
 
 # Sweeps through a real one-node Slurm that the test starts and stops (tests/slurm/cluster.py).
 add_test(NAME python.slurm COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/app/study/test_slurm.py -v)

@@ -428,6 +428,20 @@ class Thumbs(unittest.TestCase):
         with Image.open(os.path.join(out, name)) as im:
             return dict(im.text)
 
+    def test_quiet_silences_thumbs_and_without_it_each_file_and_the_summary_are_reported(self):
+        with tempfile.TemporaryDirectory() as d:
+            sheet = os.path.join(d, "s.png")
+            r = vibrobox("thumbs", self.nsym, self.thermal, "--out", os.path.join(d, "q"), "--sheet", sheet,
+                         "--quiet")
+            self.assertEqual(r.returncode, 0, r.stderr)
+            self.assertEqual(r.stderr, "")
+            self.assertEqual(len(os.listdir(os.path.join(d, "q"))), 2)
+            r = vibrobox("thumbs", self.nsym, self.thermal, "--out", os.path.join(d, "l"), "--sheet", sheet,
+                         "--force")
+            self.assertEqual(r.returncode, 0, r.stderr)
+            self.assertIn("contact sheet " + sheet, r.stderr)
+            self.assertRegex(r.stderr, r"vibrobox thumbs: 2 of 2 written to .*/l in [0-9.]+ s\n")
+
     def test_set_is_taken_as_run_takes_it(self):
         scene = os.path.join(SOURCE, "scenes/sawtooth.toml")
         with tempfile.TemporaryDirectory() as d:

@@ -16,6 +16,7 @@ equivalent) and each survivor as a diff; writes the result as JSON beside the bu
 import concurrent.futures
 import difflib
 import fcntl
+import hashlib
 import json
 import os
 import random
@@ -31,6 +32,14 @@ import mutant_schemata  # noqa: E402
 import mutant_sites  # noqa: E402
 
 FOLDERS = ["sim", "io", "app/products"]
+# CTest tests not used to judge: what they check, other tests check faster.
+NOT_JUDGED = {
+    "soak.scenes": "300 random scenes (100 s) checked for no crash, no hang and no NaN, which every test sees",
+    "python.slurm": "python.sweep's sweep again, through a Slurm it starts (50 s)",
+    "python.docs": "the README's commands; fails in the scratch tree (its sources include the schemata header)",
+    "python.layers": "the include graph; fails in the scratch tree (its sources include the schemata header)",
+    "python.mutants_generated": "this machinery's own test: runs no vibrobox",
+}
 ENC = "latin-1"  # libclang's offsets count bytes: a one-byte-per-character reading keeps them
 ERROR = re.compile(r"^(/[^:\s]+):(\d+):\d+: error:", re.M)
 
@@ -187,7 +196,7 @@ class Judge:
         out = {}
         for t in json.loads(show)["tests"]:
             command = t.get("command", [])
-            if any(c.endswith("vibrobox_tests") for c in command):
+            if any(c.endswith("vibrobox_tests") for c in command) or t["name"] in NOT_JUDGED:
                 continue
             script = next((c for c in command if c.endswith(".py")), "")
             folder = os.path.dirname(script).split("/tests/", 1)[-1] if "/tests/" in script else ""
@@ -199,8 +208,18 @@ class Judge:
             return ["ctest", "-R", "^" + re.escape(test[6:]) + "$", "--output-on-failure"]
         return [self.binary, "--gtest_filter=" + test, "--gtest_brief=1"]
 
-    def trace(self, tests, trace_dir):
+    def trace(self, tests, trace_dir, key):
+        """Each test run once, traced; kept in trace_dir/<key>.json (key: the sources and the
+        sample), so that the same sample judged again skips this."""
         os.makedirs(trace_dir, exist_ok=True)
+        cache = os.path.join(trace_dir, key + ".json")
+        if os.path.exists(cache):
+            with open(cache) as f:
+                saved = json.load(f)
+            self.reach = {t: set(ids) for t, ids in saved["reach"].items()}
+            self.seconds = saved["seconds"]
+            print("mutants: the trace of this sample from " + cache, file=sys.stderr)
+            return
 
         def one(test):
             path = os.path.join(trace_dir, re.sub(r"[^\w.-]", "_", test) + ".trace")
@@ -220,6 +239,8 @@ class Judge:
                     print(f"mutants: {test} fails unmutated: left out of the judging", file=sys.stderr)
                     continue
                 self.reach[test], self.seconds[test] = ids, seconds
+        with open(cache, "w") as f:
+            json.dump({"reach": {t: sorted(v) for t, v in self.reach.items()}, "seconds": self.seconds}, f)
 
     def verdict(self, m):
         """("killed", by) or ("survived", why)."""
@@ -329,15 +350,24 @@ def judge(a, root, scratch, build_dir, sample, dropped, population, originals, l
     if not a.quick:
         print(f"mutants: tracing {len(judge.gtests)} gtest and {sum(len(v) for v in judge.python.values())} "
               f"other CTest tests (which reach which mutant)", file=sys.stderr, flush=True)
+        key = mutant_sites.tree_hash(scratch, FOLDERS) + "-" + \
+            hashlib.sha256("\n".join(m["name"] for m in sample).encode()).hexdigest()[:12]
         judge.trace(judge.gtests + ["ctest:" + t for v in judge.python.values() for t in v],
-                    os.path.join(build_dir, "mutants-trace"))
+                    os.path.join(build_dir, "mutants-trace"), key)
     equivalent = equivalents(root, sample)
     results = []
     with concurrent.futures.ThreadPoolExecutor(a.jobs) as pool:
-        for m, (verdict, why) in zip(sample, pool.map(judge.verdict, sample)):
+        futures = {pool.submit(judge.verdict, m): m for m in sample}
+        verdicts = {}
+        for k, done in enumerate(concurrent.futures.as_completed(futures), 1):
+            m = futures[done]
+            verdict, why = done.result()
             tag = "equivalent" if m["name"] in equivalent and verdict == "survived" else verdict
-            print(f"{m['name']:60} {tag}: {equivalent.get(m['name'], why)}", flush=True)
-            results.append({"name": m["name"], "verdict": tag, "why": why})
+            verdicts[m["name"]] = (tag, why)
+            print(f"[{k}/{len(sample)}] {m['name']:60} {tag}: {equivalent.get(m['name'], why)}", flush=True)
+    for m in sample:
+        tag, why = verdicts[m["name"]]
+        results.append({"name": m["name"], "verdict": tag, "why": why})
     killed = sum(r["verdict"] == "killed" for r in results)
     counted = sum(r["verdict"] != "equivalent" for r in results)
     survivors = [m for m, r in zip(sample, results) if r["verdict"] == "survived"]

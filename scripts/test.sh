@@ -2,7 +2,8 @@
 # Set-up command 2: install what is missing, build, run the whole suite through CTest; then the
 # same suite built with clang's AddressSanitizer and UndefinedBehaviorSanitizer (any report is
 # fatal), with the bounded fuzz run of the scene reader; between the two, two mutants of the
-# mutation run (scripts/mutants.sh), which the suite must kill.
+# curated mutation run (scripts/mutants.sh), which the suite must kill, and two generated ones,
+# reported (docs/mutants.md).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
@@ -11,6 +12,8 @@ bash scripts/build.sh
 
 echo "== mutation run: two mutants of tests/mutants/mutants.toml, rotating with each commit =="
 bash scripts/mutants.sh --in-place --rotate 2
+echo "== generated mutants: two, drawn with the commit count as the seed (reported; the score: docs/mutants.md) =="
+bash scripts/mutants.sh --generated --quick --in-place --sample 2 --seed "$(git rev-list --count HEAD 2>/dev/null || echo 1)"
 
 echo "== sanitizer build (clang, ASan + UBSan) =="
 CC=clang CXX=clang++ cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \

@@ -14,9 +14,11 @@ add_executable(vibrobox_tests
   app/scene/test_scene.cpp
   bench/test_bench_study.cpp
   app/control/test_warmup.cpp
+  io/test_hdf5_files.cpp
   io/test_output_file.cpp
   sim/test_autocorrelation.cpp
   sim/test_checkpoint.cpp
+  sim/test_checkpoint_ranges.cpp
   sim/test_convergence.cpp
   sim/test_convergence_physics.cpp
   sim/test_event_queue.cpp

@@ -442,6 +442,23 @@ class Thumbs(unittest.TestCase):
             self.assertIn("contact sheet " + sheet, r.stderr)
             self.assertRegex(r.stderr, r"vibrobox thumbs: 2 of 2 written to .*/l in [0-9.]+ s\n")
 
+    def test_files_that_cannot_be_drawn_are_skipped_each_named_once_and_the_rest_drawn(self):
+        with tempfile.TemporaryDirectory() as d:
+            broken, missing = os.path.join(d, "broken.h5"), os.path.join(d, "missing.toml")
+            with open(broken, "w") as f:
+                f.write("not an HDF5 file")
+            r = vibrobox("thumbs", broken, missing, self.thermal, "--out", os.path.join(d, "t"))
+            self.assertEqual(r.returncode, 1, r.stderr)
+            for name in (broken, missing):
+                lines = [line for line in r.stderr.splitlines() if line.endswith("(skipped)") and name in line]
+                self.assertEqual(len(lines), 1, r.stderr)
+                self.assertEqual(lines[0].count(name), 1, lines[0])
+                self.assertTrue(lines[0].startswith("vibrobox thumbs: " + name + ": "), lines[0])
+            drawn = os.listdir(os.path.join(d, "t"))
+            self.assertEqual(len(drawn), 1, drawn)
+            self.assertTrue(drawn[0].endswith("thermal.h5.png"), drawn)
+            self.assertIn("1 of 3 written", r.stderr)
+
     def test_set_is_taken_as_run_takes_it(self):
         scene = os.path.join(SOURCE, "scenes/sawtooth.toml")
         with tempfile.TemporaryDirectory() as d:

@@ -157,6 +157,20 @@ TEST_P(StatsSumRules, PlusAndMinusPartsAddUpToTheWholeInEveryBinPairAndPhase) {
   check_tables(result.phase_profiles, GetParam().rough, "phase", rel(phase_frames));
 }
 
+// Every ball is in one bin of every snapshot: the densities of a row sum to N, in each window,
+// the whole run and each phase bin (the run's 9 x 100 collisions span many periods, so that every
+// phase bin has snapshots).
+TEST_P(StatsSumRules, TheDensitiesOfEveryRowSumToTheNumberOfBallsInEveryWindowAndPhase) {
+  for (const auto* table : {&result.profiles.at("n"), &result.phase_profiles.at("n")}) {
+    ASSERT_GT(table->rows, 1);
+    for (int r = 0; r < table->rows; ++r) {
+      double sum = 0.0;
+      for (int c = 0; c < table->cols; ++c) sum += table->at(r, c);
+      EXPECT_NEAR(sum, 90.0, 90.0 * rel(std::max(ref.frames, phase_frames))) << "row " << r;
+    }
+  }
+}
+
 TEST_P(StatsSumRules, WholeRunTotalsEqualTheSumsOverTheFramesInTheRunsFrame) {
   const Close expect_close{rel(ref.frames)};
   const int whole = config.windows;

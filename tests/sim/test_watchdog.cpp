@@ -394,3 +394,24 @@ TEST(Watchdog, WorkBoundedCallsCountEventsAndChangeNoBit) {
 }
 
 }  // namespace
+
+namespace {
+
+// A Zeno stall built by hand: the message counts each kind of event it saw, and a side-wall count
+// only where there were side-wall hits.
+TEST(Watchdog, AZenoMessageCountsEachKindOfEventAndTheSideWallOnlyWhenHit) {
+  sim::Stall s;
+  s.kind = sim::Stall::Kind::Zeno;
+  s.ball = 7, s.wall = 0, s.time = 12.5, s.span = 1e-9;
+  s.events = 1000, s.collisions = 3, s.wall_hits = 600, s.side_hits = 397;
+  const std::string cornered = sim::describe(s);
+  EXPECT_NE(cornered.find("(3 ball-ball, 600 wall, 397 side wall)"), std::string::npos) << cornered;
+  EXPECT_NE(cornered.find("caught in a corner"), std::string::npos) << cornered;
+  s.side_hits = 0, s.wall_hits = 997;
+  const std::string lower = sim::describe(s);
+  EXPECT_NE(lower.find("(3 ball-ball, 997 wall)"), std::string::npos) << lower;
+  EXPECT_EQ(lower.find("side wall"), std::string::npos) << lower;
+  EXPECT_NE(lower.find("ball 7 at the lower wall"), std::string::npos) << lower;
+}
+
+}  // namespace

@@ -6,6 +6,8 @@
 // animation.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <cmath>
 #include <string>
 #include <memory>
@@ -366,6 +368,36 @@ TEST(Figures, PdfWxDrawsTheSpinPdfsAtFig3sPositionsAndTheCentresGaussian) {
   const double var = r.stats.profiles.at("Trot_x").at(4, bin) / 0.1;
   EXPECT_NEAR(peak / ve, 1.0 / std::sqrt(2 * M_PI * var), 0.05 / std::sqrt(2 * M_PI * var));
   EXPECT_DOUBLE_EQ(*panel.x.lo, -*panel.x.hi);
+}
+
+}  // namespace
+
+namespace {
+
+// Every figure: each swatch of a legend (the figure's, or a panel's own entries) is one that some
+// curve of the figure is drawn with: its dash is a curve's, and its colour too unless it is a
+// window's line-style swatch. A legend cannot name a colour or a line style nothing is drawn in.
+TEST(Figures, EveryLegendSwatchIsTheColourOrDashOfACurveDrawn) {
+  for (const auto& name : app::figure_names()) {
+    const app::RunData& r = app::figure_needs_rough(name) ? rough_run() : paper_run();
+    const render::Figure f = app::make_figure(name, std::vector<app::RunData>(app::figure_inputs(name), r));
+    std::vector<render::Rgb> colours;
+    std::vector<std::vector<double>> dashes;
+    for (const auto& p : f.panels)
+      for (const auto& s : p.series) colours.push_back(s.color), dashes.push_back(s.dash);
+    auto check = [&](const std::vector<render::LegendEntry>& legend, const std::string& where) {
+      for (const auto& e : legend) {
+        const bool colour_drawn = std::find(colours.begin(), colours.end(), e.color) != colours.end();
+        const bool dash_drawn = std::find(dashes.begin(), dashes.end(), e.dash) != dashes.end();
+        EXPECT_TRUE(dash_drawn) << name << " " << where << ": " << e.label << " shows a dash no curve has";
+        // A window's swatch shows its line style in a neutral colour; every other its curve's colour.
+        if (e.label.rfind("window", 0) != 0)
+          EXPECT_TRUE(colour_drawn) << name << " " << where << ": " << e.label << " shows a colour no curve has";
+      }
+    };
+    check(f.legend, "figure legend");
+    for (size_t i = 0; i < f.panels.size(); ++i) check(f.panels[i].legend_entries, "panel " + std::to_string(i));
+  }
 }
 
 }  // namespace

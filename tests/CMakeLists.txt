@@ -20,6 +20,7 @@ add_executable(vibrobox_tests
   sim/test_checkpoint.cpp
   sim/test_checkpoint_ranges.cpp
   sim/test_convergence.cpp
+  sim/test_verdict_terms.cpp
   sim/test_convergence_physics.cpp
   sim/test_event_queue.cpp
   sim/test_extremes.cpp

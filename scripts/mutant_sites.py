@@ -56,6 +56,7 @@ class Sites:
 
     def __init__(self, root, wanted):
         self.root, self.wanted, self.found = root, wanted, {}
+        self.bounds = set()  # the hashes of the literals that are array bounds
         self.text = {}
 
     def rel(self, cursor):
@@ -95,6 +96,9 @@ class Sites:
                 continue
             if kind == K.VAR_DECL and is_constexpr(child):
                 continue
+            if kind == K.VAR_DECL and child.type.get_canonical().kind == ci.TypeKind.CONSTANTARRAY:
+                # An array's bound is a constant expression: only its initialiser holds sites.
+                self.bounds.update(g.hash for g in child.get_children() if g.kind == K.INTEGER_LITERAL)
             if in_body:
                 rel = self.rel(child)
                 if rel is not None:
@@ -152,6 +156,8 @@ class Sites:
             self.add(rel, c, "neg", "!", "", whole[0], whole[1], [], form="negate")
 
     def literal(self, rel, c):
+        if c.hash in self.bounds:
+            return
         whole = self.span(rel, c)
         if whole is None:
             return

@@ -70,7 +70,9 @@ def ninja(build_dir, log):
 
 
 def all_mutants(scratch, build_dir):
-    key = mutant_sites.tree_hash(scratch, FOLDERS)
+    with open(mutant_sites.__file__, "rb") as f:  # the walker's own version too
+        walker = hashlib.sha256(f.read()).hexdigest()[:8]
+    key = mutant_sites.tree_hash(scratch, FOLDERS) + "-" + walker
     cache = os.path.join(build_dir, f"mutants-generated-{key}.json")
     if os.path.exists(cache):
         with open(cache) as f:

@@ -42,6 +42,8 @@ int main(int argc, char** argv) {
     for (int b = 1; b < 5; ++b) std::printf("%d %d %d\n", a, b, steps(a, b));
   for (int k = 0; k < 8; ++k) std::printf("%.17g %.17g\n", shape(0.2 * k, false), shape(0.2 * k, true));
   if (argc > 5) std::printf("%d\n", never_called(std::atoi(argv[1])));
+  const char* names[3] = {"a", "b", "c"};  // the bound is a constant expression: no mutant of it
+  std::printf("%s\n", names[argc % 3]);
   return 0;
 }
 """
@@ -86,6 +88,7 @@ class GeneratedMutants(unittest.TestCase):
         for m in self.mutants:
             self.assertNotIn("constexpr", self.line_of(m), m["name"])
             self.assertNotIn("static_assert", self.line_of(m), m["name"])
+            self.assertFalse("names[3]" in self.line_of(m) and m["from"] == "3", m["name"])
         # Each operator of steps() and shape() by hand: the comparisons, both logical operators,
         # the compound assignments and the unary minus.
         changes = {(m["line"], m["from"], m["to"]) for m in self.mutants}

@@ -24,6 +24,7 @@ add_executable(vibrobox_tests
   sim/test_convergence_physics.cpp
   sim/test_event_queue.cpp
   sim/test_extremes.cpp
+  sim/test_inside.cpp
   sim/test_initial_equipartition.cpp
   sim/test_kernel.cpp
   sim/test_pair_budgets.cpp

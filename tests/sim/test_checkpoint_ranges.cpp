@@ -5,6 +5,7 @@
 // overflow entry's bin is 0, below, or 1, above).
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdint>
 #include <functional>
 #include <stdexcept>
@@ -55,6 +56,22 @@ TEST(CheckpointRanges, AQueueEntryNamingALeafPastTheLastOrBelowTheFirstIsRefused
   }
   sim::Kernel b = small_kernel();
   EXPECT_NO_THROW(b.restore(good, "k."));
+}
+
+// Each of a ball's event times alone not a number: the checkpoint is refused.
+TEST(CheckpointRanges, AnyOneEventTimeThatIsNotANumberIsRefused) {
+  sim::Kernel a = small_kernel();
+  a.run({300});
+  sim::Checkpoint good;
+  a.save(good, "k.");
+  for (const char* key : {"k.cand_t", "k.cross_t", "k.last_collision"}) {
+    sim::Checkpoint c = good;
+    std::vector<double> x = c.reals(key);
+    x[3] = std::nan("");
+    c.put(key, x);
+    sim::Kernel b = small_kernel();
+    EXPECT_THROW(b.restore(c, "k."), std::runtime_error) << key;
+  }
 }
 
 sim::StatsConfig pdf_config(bool rough) {

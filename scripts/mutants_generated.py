@@ -333,6 +333,8 @@ def main(argv, sync):
             print(f"{len(everything)} mutants: " + ", ".join(f"{k} {n}" for k, n in sorted(kinds.items())))
             return 0
         order = sorted(everything, key=lambda m: m["name"])
+        if a.quick:  # CI's rotation: a header's mutant would rebuild every file that includes it
+            order = [m for m in order if m["file"].endswith(".cpp")]
         random.Random(a.seed).shuffle(order)
         schemata = Schemata(scratch, build_dir, log)
         try:

@@ -17,28 +17,6 @@ namespace fs = std::filesystem;
 
 std::string escaped(const std::string& s) { return html_escaped(s); }
 
-// Plot markup as HTML: V_e -> V<sub>e</sub>, T_{+} -> T<sub>+</sub>, ^ likewise.
-std::string html_markup(const std::string& s) {
-  std::string out;
-  for (size_t i = 0; i < s.size(); ++i) {
-    if ((s[i] == '_' || s[i] == '^') && i + 1 < s.size()) {
-      const char* tag = s[i] == '_' ? "sub" : "sup";
-      std::string piece;
-      if (s[i + 1] == '{') {
-        const size_t end = s.find('}', i + 2);
-        piece = s.substr(i + 2, end - i - 2);
-        i = end == std::string::npos ? s.size() : end;
-      } else {
-        piece = s.substr(i + 1, 1);
-        ++i;
-      }
-      out += std::string("<") + tag + ">" + escaped(piece) + "</" + tag + ">";
-    } else {
-      out += escaped(std::string(1, s[i]));
-    }
-  }
-  return out;
-}
 
 std::string sheet_html(const std::vector<Thumb>& thumbs, const fs::path& sheet) {
   std::string h = "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>" + escaped(sheet.stem().string()) +
@@ -62,6 +40,28 @@ std::string sheet_html(const std::vector<Thumb>& thumbs, const fs::path& sheet) 
 }
 
 }  // namespace
+
+std::string html_markup(const std::string& s) {
+  std::string out;
+  for (size_t i = 0; i < s.size(); ++i) {
+    if ((s[i] == '_' || s[i] == '^') && i + 1 < s.size()) {
+      const char* tag = s[i] == '_' ? "sub" : "sup";
+      std::string piece;
+      if (s[i + 1] == '{') {
+        const size_t end = s.find('}', i + 2);
+        piece = s.substr(i + 2, end - i - 2);
+        i = end == std::string::npos ? s.size() : end;
+      } else {
+        piece = s.substr(i + 1, 1);
+        ++i;
+      }
+      out += std::string("<") + tag + ">" + escaped(piece) + "</" + tag + ">";
+    } else {
+      out += escaped(std::string(1, s[i]));
+    }
+  }
+  return out;
+}
 
 std::vector<std::string> thumb_names(const std::vector<std::string>& inputs) {
   std::vector<std::string> names;

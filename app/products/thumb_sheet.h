@@ -15,6 +15,10 @@ namespace app {
 // its root and "." dropped and ".." said "up". Names still equal (the same input twice) get -2, -3.
 std::vector<std::string> thumb_names(const std::vector<std::string>& inputs);
 
+// A caption's plot markup as HTML, every other character escaped: V_e -> V<sub>e</sub>,
+// T_{+} -> T<sub>+</sub>, x^2 -> x<sup>2</sup>; a '_' or '^' at the end stays as it is.
+std::string html_markup(const std::string& s);
+
 struct Thumb {
   std::string input;
   std::filesystem::path file;         // the thumbnail written

@@ -226,6 +226,36 @@ class Cli(unittest.TestCase):
             self.assertEqual(r.returncode, 1)
             self.assertIn("not an HDF5 file", r.stderr)
 
+    def test_stats_says_how_the_warm_up_ended_as_the_file_records_it(self):
+        """A fixed warm-up, an automatic one that found the transient's end and one stopped at its
+        cap each read as what /run records (warmup, warmup_capped), never one for another."""
+        import h5py
+        scene = os.path.join(SOURCE, "tests/data/minimal.toml")
+        cases = [("fixed", ["run.warmup=2000"], "(run.warmup)"),
+                 ("auto", ["run.warmup=auto"], "the start-up transient over"),
+                 ("capped", ["run.warmup=auto", "run.warmup_cap=2"], "stopped at run.warmup_cap")]
+        said = {}
+        with tempfile.TemporaryDirectory() as tmp:
+            for name, keys, words in cases:
+                out = os.path.join(tmp, name)
+                sets = [a for k in keys + ["gas.N=300", "run.collisions=3000", "data.trajectory=false"]
+                        for a in ("--set", k)]
+                r = vibrobox("run", scene, *sets, "--out", out, "--quiet")
+                self.assertEqual(r.returncode, 0, r.stderr)
+                with h5py.File(os.path.join(out, "default.h5"), "r") as f:
+                    run = f["run"].attrs
+                    automatic = run["warmup"] in ("auto", b"auto")
+                    capped = automatic and bool(run["warmup_capped"])
+                self.assertEqual((automatic, capped), (name != "fixed", name == "capped"), name)
+                r = vibrobox("stats", os.path.join(out, "default.h5"))
+                self.assertEqual(r.returncode, 0, r.stderr)
+                said[name] = [line for line in r.stdout.splitlines() if line.startswith("warm-up:")]
+                self.assertEqual(len(said[name]), 1, r.stdout)
+                self.assertIn(words, said[name][0], name)
+            others = [w for n, _, w in cases]
+            for name, _, words in cases:
+                self.assertEqual([w for w in others if w in said[name][0]], [words], said[name])
+
     def test_steady_verdict(self):
         """The issue's case is not called converged; an elastic gas is, and every reader agrees."""
         import h5py
@@ -566,6 +596,54 @@ class Thumbs(unittest.TestCase):
             text = self.thumb(d, [n for n in os.listdir(d) if n.endswith(".h5.png")][0])
             self.assertEqual(int(text["snapshot"]), count - 1)
             self.assertIn("last snapshot, no phase, t = ", read(os.path.join(d, "s.html")))
+
+    def test_a_data_file_is_drawn_as_stored_every_box_edge_and_a_rough_gas_orientations(self):
+        """The thumbnail of a data file draws the stored snapshot: each edge of a cell that is not
+        square, and a rough gas's stored orientations (its marking), change the picture when
+        changed in the file."""
+        import shutil
+        import h5py
+        from PIL import Image
+        with tempfile.TemporaryDirectory() as d:
+            r = vibrobox("run", os.path.join(SOURCE, "scenes/sawtooth.toml"), "--out", d, "--quiet",
+                         "--set", "gas.N=200", "--set", "cell.size=[16, 24, 48]", "--set", "gas.beta=0.5",
+                         "--set", "run.collisions=2000", "--set", "run.warmup=1000")
+            self.assertEqual(r.returncode, 0, r.stderr)
+            stored = os.path.join(d, "sawtooth.h5")
+
+            def drawn(path, name):
+                out = os.path.join(d, name)
+                r = vibrobox("thumbs", path, "--out", out, "--size", "960x720", "--quiet")
+                self.assertEqual(r.returncode, 0, r.stderr)
+                (png,) = os.listdir(out)
+                with Image.open(os.path.join(out, png)) as im:
+                    return im.convert("RGB").tobytes()
+
+            def changed(name, edit):
+                path = os.path.join(d, name + ".h5")
+                shutil.copy(stored, path)
+                with h5py.File(path, "r+") as f:
+                    edit(f)
+                return drawn(path, name)
+
+            reference = drawn(stored, "as-stored")
+            self.assertTrue(drawn(stored, "again") == reference)  # the same file, the same pixels
+            with h5py.File(stored, "r") as f:
+                self.assertEqual(list(f["particles/all/box/edges/value"][-1]), [16.0, 24.0, 48.0])
+            for k in range(3):
+                def longer(f, k=k):
+                    edges = f["particles/all/box/edges/value"]
+                    e = edges[...]
+                    e[:, k] *= 1.25
+                    edges[...] = e
+                self.assertTrue(changed("edge%d" % k, longer) != reference, "edge %d not drawn from the file" % k)
+
+            def turned(f):
+                q = f["particles/all/orientation/value"]
+                t = q[...]
+                t[..., [0, 1, 2, 3]] = t[..., [1, 0, 3, 2]]  # each ball turned half a turn about x
+                q[...] = t
+            self.assertTrue(changed("turned", turned) != reference, "the orientations not drawn from the file")
 
 
 if __name__ == "__main__":

@@ -161,6 +161,8 @@ TABLE = [
     Row("rough_images_trajectory_kept", dict(ROUGH, **{"data.trajectory": True}), extra=IMAGES),
     Row("rough_images_coloured_by_spin_captured_before_the_kill", ROUGH,
         extra=IMAGES.replace("size = [96, 64]", 'size = [96, 64]\ncolor = "spin"'), kills=[("run", 0.6), ("run", 0.9)]),
+    Row("images_coloured_by_speed_captured_before_the_kill",
+        extra=IMAGES.replace("size = [96, 64]", 'size = [96, 64]\ncolor = "speed"'), kills=[("run", 0.6), ("run", 0.9)]),
     Row("movie_killed_while_made", extra=MOVIE,
         kills=[("checkpoint", 2, "movie segments"), ("run", 0.15, "movie segments"), ("run", 0.8)]),
     Row("stroboscopic_movie_rough", ROUGH, extra=STROBOSCOPIC_MOVIE, kills=[("run", 0.05), ("run", 0.6)]),

@@ -31,6 +31,7 @@ add_executable(vibrobox_tests
   sim/test_pair_budgets.cpp
   sim/test_pdf_range.cpp
   sim/test_rough.cpp
+  sim/test_rng.cpp
   sim/test_roots.cpp
   sim/test_roots_property.cpp
   sim/test_sine.cpp

@@ -13,6 +13,40 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
+TEST(Convergence, TermWindowsAddThePhasePartsVarianceOverTheWindowsSamples) {
+  // raw = residual + phase part. The windows' means are raw's; tau comes from the residual alone,
+  // so the same residual with and without a phase part differ in error^2 by var(phase part) / n
+  // exactly: here +a, -a alternating in window j (variance a^2), windows of 60, 90 and 150.
+  std::mt19937_64 g(7);
+  std::normal_distribution<double> normal;
+  const std::vector<int> starts = {0, 60, 150, 300};
+  const double a[3] = {0.5, 2.0, 3.0};
+  std::vector<double> residual(300), raw(300);
+  for (int k = 0; k < 300; ++k) {
+    residual[k] = 10.0 + normal(g);
+    const int j = k < 60 ? 0 : k < 150 ? 1 : 2;
+    raw[k] = residual[k] + (k % 2 == 0 ? a[j] : -a[j]);
+  }
+  const sim::ConvergenceCriteria c;
+  const sim::TermWindows plain = sim::term_windows(residual, residual, starts, c);
+  const sim::TermWindows phased = sim::term_windows(raw, residual, starts, c);
+  ASSERT_EQ(phased.error.size(), 3u);
+  EXPECT_EQ(phased.tau, plain.tau);
+  for (int j = 0; j < 3; ++j) {
+    const int n = starts[j + 1] - starts[j];
+    double mean = 0.0;
+    for (int k = starts[j]; k < starts[j + 1]; ++k) mean += raw[k];
+    EXPECT_NEAR(phased.mean[j], mean / n, 1e-12) << j;
+    EXPECT_NEAR(phased.error[j] * phased.error[j] - plain.error[j] * plain.error[j], a[j] * a[j] / n, 1e-12) << j;
+    // The residual's part alone: its variance x 2 tau / n.
+    double var = 0.0, m = 0.0;
+    for (int k = starts[j]; k < starts[j + 1]; ++k) m += residual[k] / n;
+    for (int k = starts[j]; k < starts[j + 1]; ++k) var += (residual[k] - m) * (residual[k] - m) / n;
+    EXPECT_NEAR(plain.error[j] * plain.error[j], var * 2.0 * plain.tau / n, 1e-12) << j;
+    EXPECT_EQ(phased.effective[j], plain.effective[j]) << j;
+  }
+}
+
 TEST(Convergence, WindowChi2AboutTheWeightedMean) {
   // Equal errors: about the plain mean 2.5, (1.5^2 + 0.5^2) x 2 = 5.
   EXPECT_DOUBLE_EQ(

@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "sim/biparabolic.h"
+#include "sim/piecewise_law.h"
 #include "sim/rng.h"
 #include "sim/sawtooth.h"
 #include "sim/sine.h"
@@ -97,6 +98,58 @@ TEST(WallSearch, EveryClosingBallInsideIsMetBeforeItLeavesTheBand) {
   }
   EXPECT_EQ(met, drawn);
   EXPECT_GT(drawn, 80000);
+}
+
+TEST(WallSearch, AtAHitFoundWhereAPieceBeginsTheWallMovesAsThatPieceSays) {
+  // A ball at rest on the wall (or a few ulps off it) where a piece begins that moves the wall
+  // into it, far into the run, where the phase of a piece's start rounds to either side: the
+  // hit's wall speed must be the closing piece's (apply() reflects with it), never that of the
+  // piece before, which moves the wall away (the ball would be sent through the wall).
+  sim::Rng rng(test::seed(31));
+  int tried = 0;
+  for (int k = 0; k < 20000; ++k) {
+    const double height = decades(rng, 0.0, 2.0);
+    const WallContact wc{0.5, height - 0.5};
+    const double period = decades(rng, -3.0, 4.0);
+    const double amplitude = decades(rng, -6.0, 0.0) * 0.5 * height;
+    const double asymmetry = decades(rng, -3.0, 0.0);
+    const int which = k % 2;  // the piecewise laws: bi-parabola, saw-tooth
+    const auto law = make_law(which, wc, amplitude, period, asymmetry);
+    const auto& pieces = dynamic_cast<const sim::PiecewiseLaw&>(*law).pieces();
+    const auto& p = pieces[static_cast<size_t>(rng.uniform() * pieces.size()) % pieces.size()];
+    const Side side = rng.uniform() < 0.5 ? Side::Lower : Side::Upper;
+    if ((side == Side::Lower) != (p.w0 > 0.0) || p.w0 == 0.0) continue;  // a piece moving away
+    const double m = std::floor(decades(rng, 0.0, 6.0));
+    double t = (m + p.u0) * period;
+    for (int ulps = static_cast<int>(rng.uniform() * 5) - 2; ulps != 0; ulps += ulps > 0 ? -1 : 1)
+      t = std::nextafter(t, ulps > 0 ? kInf : -kInf);
+    const double off = std::ldexp(std::floor(rng.uniform() * 4), -52) * height;
+    const double z = side == Side::Lower ? law->offset(t) + wc.lo + off : law->offset(t) + wc.hi - off;
+    ++tried;
+    const double hit = law->next_hit(z, 0.0, t, kInf, side);
+    ASSERT_NE(hit, kInf) << "law " << which << " t " << t;
+    const double closing = side == Side::Lower ? law->speed(hit) : -law->speed(hit);
+    EXPECT_GT(closing, 0.0) << "law " << which << " period " << period << " amplitude " << amplitude
+                            << " asymmetry " << asymmetry << " t " << t << " hit " << hit << " phase "
+                            << law->phase(hit);
+  }
+  EXPECT_GT(tried, 3000);
+}
+
+TEST(WallLaws, ThePhaseIsInZeroToOneAtEveryTimeEvenJustBelowAWholePeriod) {
+  for (int which = 0; which < 3; ++which) {
+    const auto law = make_law(which, WallContact{0.5, 19.5}, 0.5, 4.0, 0.5);
+    for (double t : {0.0, -1e-300, -1e-20, -1e-17, -4.0, std::nextafter(4.0, 0.0), std::nextafter(4e6, 0.0),
+                     std::nextafter(-8.0, 0.0), 1e15, -3.999999999999999}) {
+      const double f = law->phase(t);
+      EXPECT_GE(f, 0.0) << which << " t " << t;
+      EXPECT_LT(f, 1.0) << which << " t " << t;
+    }
+    // Just below a whole period the phase is all but 1 or, rounded, 0: never 1.
+    EXPECT_EQ(law->phase(-1e-20), 0.0) << which;
+    EXPECT_EQ(law->phase(4.0), 0.0) << which;
+    EXPECT_NEAR(law->phase(1.0), 0.25, 1e-15) << which;
+  }
 }
 
 }  // namespace

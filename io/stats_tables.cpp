@@ -190,9 +190,11 @@ StatsResult read_stats(hid_t file, StatsMeta* meta) {
     if (r.profiles[name].cols != static_cast<int>(r.z.size()))
       throw h5::Error("HDF5: /stats/" + name + " does not match /stats/z");
   }
-  const char* pdf_names[3] = {"pdf_vz", "pdf_vx", "pdf_vy"};
-  for (int c = 0; c < 3; ++c)
-    if (h5::exists(s, pdf_names[c])) r.pdf[c] = read_pdf(s, pdf_names[c]);
+  size_t c = 0;  // r.pdf's order: v_z, v_x, v_y
+  for (const char* name : {"pdf_vz", "pdf_vx", "pdf_vy"}) {
+    if (h5::exists(s, name)) r.pdf.at(c) = read_pdf(s, name);
+    ++c;
+  }
   if (h5::exists(s, "pdf_wx")) r.pdf_wx = read_pdf(s, "pdf_wx");
   if (h5::exists(s, "phase")) {
     h5::Handle ph = h5::open_group(s, "phase");

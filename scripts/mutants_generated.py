@@ -4,12 +4,12 @@ as mutant schemata (scripts/mutant_schemata.py) and each judged by the tests tha
 
   1. The sites are found on libclang's syntax tree (cached by a hash of the sources).
   2. K are drawn with the seed; those that do not compile are replaced by the next ones drawn.
-  3. One build. Each gtest test, and each of CTest's other tests, runs once
-     with VB_MUTANT_TRACE set: which mutants it reaches, and how long it takes.
+  3. One build. Each gtest test, and each method of each Python test (as CTest runs its file),
+     runs once with VB_MUTANT_TRACE set: which mutants it reaches, and how long it takes.
   4. Each mutant runs the gtest tests that reach it (fastest first, stopping at the first
-     failure), then the other CTest tests that reach it (the Python tests and the soak: those of
-     its folder first, then the fastest first). A failure, a crash or a run past
-     three times the test's own time kills it; one that no test reaches survives.
+     failure), then the Python methods that reach it, one run per file (those of its folder
+     first, then the fastest). A failure, a crash or a run past three times the tests' own
+     time kills it; one that no test reaches survives.
 Prints `killed K of M` (M: the sample less the mutants tests/mutants/equivalent.toml lists as
 equivalent) and each survivor as a diff; writes the result as JSON beside the build.
 """
@@ -40,6 +40,17 @@ NOT_JUDGED = {
     "python.layers": "the include graph; fails in the scratch tree (its sources include the schemata header)",
     "python.mutants_generated": "this machinery's own test: runs no vibrobox",
 }
+# Prints a unittest script's test ids (Class.method), the script's module code run but not its main.
+LIST_METHODS = """
+import runpy, sys, unittest
+path = sys.argv[1]
+sys.argv = [path]
+g = runpy.run_path(path, run_name="vb_list")
+for name, obj in sorted(g.items()):
+    if isinstance(obj, type) and issubclass(obj, unittest.TestCase) and obj.__module__ == "vb_list":
+        for method in unittest.defaultTestLoader.getTestCaseNames(obj):
+            print(name + "." + method)
+"""
 ENC = "latin-1"  # libclang's offsets count bytes: a one-byte-per-character reading keeps them
 ERROR = re.compile(r"^(/[^:\s]+):(\d+):\d+: error:", re.M)
 
@@ -205,7 +216,35 @@ class Judge:
             out.setdefault(folder, []).append(t["name"])
         return out
 
+    def list_units(self):
+        """Each Python test's methods (unittest ids), each a unit of its own: traced alone, so that a
+        mutant is judged by the methods that reach it, not by the whole file. {ctest name: (command,
+        cwd, env, [ids])}; a test whose methods cannot be listed stays one unit (ids empty)."""
+        show = subprocess.run(["ctest", "--show-only=json-v1"], cwd=self.build_dir, capture_output=True,
+                              text=True, check=True).stdout
+        wanted = {t for ts in self.python.values() for t in ts}
+        out = {}
+        for t in json.loads(show)["tests"]:
+            if t["name"] not in wanted:
+                continue
+            props = {q["name"]: q["value"] for q in t.get("properties", [])}
+            env = dict(os.environ, **dict(e.split("=", 1) for e in props.get("ENVIRONMENT", [])))
+            cwd = props.get("WORKING_DIRECTORY", self.build_dir)
+            command = t["command"]
+            script = next((c for c in command if c.endswith(".py")), None)
+            ids = []
+            if script:
+                r = subprocess.run([command[0], "-c", LIST_METHODS, script], cwd=cwd, env=env, capture_output=True,
+                                   text=True)
+                ids = r.stdout.split() if r.returncode == 0 else []
+            out[t["name"]] = (command, cwd, env, ids)
+        return out
+
     def command(self, test):
+        if test.startswith("py:"):  # py:<ctest name>:<Class.method>[,<Class.method>...]
+            name, ids = test[3:].split(":", 1)
+            command = self.units[name][0]
+            return command + ["-f"] + ids.split(",")
         if test.startswith("ctest:"):
             return ["ctest", "-R", "^" + re.escape(test[6:]) + "$", "--output-on-failure"]
         return [self.binary, "--gtest_filter=" + test, "--gtest_brief=1"]
@@ -227,10 +266,11 @@ class Judge:
             path = os.path.join(trace_dir, re.sub(r"[^\w.-]", "_", test) + ".trace")
             if os.path.exists(path):
                 os.remove(path)
-            env = dict(os.environ, VB_MUTANT_TRACE=path)
+            cwd, env = self.where(test)
+            env = dict(env, VB_MUTANT_TRACE=path)
             env.pop("VB_MUTANT", None)
             t0 = time.time()
-            ok = run(self.command(test), self.build_dir, env, 3600, self.log)
+            ok = run(self.command(test), cwd, env, 3600, self.log)
             seconds = time.time() - t0
             ids = {int(x) for x in open(path).read().split()} if os.path.exists(path) else set()
             return test, ok, seconds, ids
@@ -244,6 +284,24 @@ class Judge:
         with open(cache, "w") as f:
             json.dump({"reach": {t: sorted(v) for t, v in self.reach.items()}, "seconds": self.seconds}, f)
 
+    def where(self, test):
+        """The folder and environment a test runs in: a Python unit's as CTest gives them."""
+        if test.startswith("py:"):
+            _, cwd, env, _ = self.units[test[3:].split(":", 1)[0]]
+            return cwd, dict(env)
+        return self.build_dir, dict(os.environ)
+
+    def traced(self):
+        """The units to trace: each gtest test, each method of each Python test (the whole
+        test where its methods could not be listed), each other CTest test."""
+        self.units = self.list_units()
+        out = list(self.gtests)
+        for ts in self.python.values():
+            for t in ts:
+                ids = self.units.get(t, (None, None, None, []))[3]
+                out += [f"py:{t}:{i}" for i in ids] if ids else ["ctest:" + t]
+        return out
+
     def verdict(self, m):
         """("killed", by) or ("survived", why)."""
         env = dict(os.environ, VB_MUTANT=str(m["id"]))
@@ -254,15 +312,30 @@ class Judge:
             cmd = [self.binary, "--gtest_filter=" + ":".join(gtests), "--gtest_fail_fast", "--gtest_brief=1"]
             if not run(cmd, self.build_dir, env, limit, self.log):
                 return "killed", f"gtest ({len(gtests)} reach it)"
-        # The other tests that reach it: those of the mutant's folder first, then the fastest.
+        # The other tests that reach it, each test's reaching methods in one run: those of the
+        # mutant's folder first, then the fastest.
         folder = os.path.dirname(m["file"])
-        python = [t for d, ts in self.python.items() for t in ts if m["id"] in self.reach.get("ctest:" + t, ())]
-        for t in sorted(python, key=lambda t: (t not in self.python.get(folder, []), self.seconds["ctest:" + t])):
-            if not run(self.command("ctest:" + t), self.build_dir, env, 3 * self.seconds["ctest:" + t] + 30, self.log):
-                return "killed", "ctest:" + t
-        if not gtests and not python:
+        groups, gtest_names = {}, set(self.gtests)
+        for unit, ids in self.reach.items():
+            if m["id"] in ids and unit not in gtest_names:
+                name = unit.split(":")[1]
+                groups.setdefault(name, []).append(unit)
+        methods = sum(len(v) for v in groups.values())
+        order = sorted(groups, key=lambda t: (t not in self.python.get(folder, []),
+                                              sum(self.seconds[u] for u in groups[t])))
+        for t in order:
+            units = groups[t]
+            limit = 3 * sum(self.seconds[u] for u in units) + 30
+            test = units[0] if units[0].startswith("ctest:") else \
+                f"py:{t}:" + ",".join(u.split(":", 2)[2] for u in units)
+            cwd, run_env = self.where(test)
+            run_env.update(VB_MUTANT=str(m["id"]))
+            run_env.pop("VB_MUTANT_TRACE", None)
+            if not run(self.command(test), cwd, run_env, limit, self.log):
+                return "killed", f"ctest:{t} ({len(units)} of its methods reach it)"
+        if not gtests and not groups:
             return "survived", "no test reaches it"
-        return "survived", f"{len(gtests)} gtest and {len(python)} Python tests reach it"
+        return "survived", f"{len(gtests)} gtest and {methods} Python test methods ({len(groups)} tests) reach it"
 
 
 class QuickJudge(Judge):
@@ -352,12 +425,13 @@ def judge(a, root, scratch, build_dir, sample, dropped, population, originals, l
     print(f"mutants: {len(sample)} drawn of {population} (seed {a.seed}; {len(dropped)} that do not compile "
           f"as schemata drawn again)", file=sys.stderr, flush=True)
     if not a.quick:
-        print(f"mutants: tracing {len(judge.gtests)} gtest and {sum(len(v) for v in judge.python.values())} "
-              f"other CTest tests (which reach which mutant)", file=sys.stderr, flush=True)
+        units = judge.traced()
+        print(f"mutants: tracing {len(judge.gtests)} gtest tests and {len(units) - len(judge.gtests)} methods of "
+              f"{sum(len(v) for v in judge.python.values())} other CTest tests (which reach which mutant)",
+              file=sys.stderr, flush=True)
         key = mutant_sites.tree_hash(scratch, FOLDERS) + "-" + \
-            hashlib.sha256("\n".join(m["name"] for m in sample).encode()).hexdigest()[:12]
-        judge.trace(judge.gtests + ["ctest:" + t for v in judge.python.values() for t in v],
-                    os.path.join(build_dir, "mutants-trace"), key)
+            hashlib.sha256("\n".join(["units: methods"] + [m["name"] for m in sample]).encode()).hexdigest()[:12]
+        judge.trace(units, os.path.join(build_dir, "mutants-trace"), key)
     equivalent = equivalents(root, sample)
     results = []
     with concurrent.futures.ThreadPoolExecutor(a.jobs) as pool:

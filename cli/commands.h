@@ -4,6 +4,7 @@
 
 #include <CLI/CLI.hpp>
 #include <functional>
+#include <string>
 
 namespace cli {
 
@@ -11,6 +12,17 @@ struct Command {
   CLI::App* app;             // parsed: this subcommand was asked for
   std::function<int()> run;  // returns the exit code; throws on error (main says it)
 };
+
+// A command-line parser's error as one line, with the help of the subcommand it was parsing:
+// "--format: jpg not in {png,pdf,svg,mp4} (vibrobox plot --help)".
+std::string usage_message(const CLI::App& root, const std::string& what);
+
+// An input where a data file belongs: one that does not exist says so and suggests the nearest
+// name in its folder; a scene (.toml) says to run it first. Throws std::runtime_error.
+void check_data_input(const std::string& path);
+
+// An --out folder: refused (app::SceneError, exit 2) when it names something that is not a folder.
+void check_out_folder(const std::string& option, const std::string& path);
 
 Command add_run(CLI::App& root);     // simulate a scene, write its outputs
 Command add_check(CLI::App& root);   // validate a scene or sweep file

@@ -31,6 +31,7 @@ void parse_size(const std::string& size, app::ThumbOptions& o) {
 
 int thumbs(const ThumbArgs& a) {
   app::ThumbOptions o = a.options;
+  check_out_folder("--out", a.out_dir);
   parse_size(a.size, o);
   if (!a.phase.empty()) o.phase = app::moment_names().value(a.phase);
   o.backend = app::backend_names().value(a.backend);
@@ -69,6 +70,7 @@ Command add_stats(CLI::App& root) {
   CLI::App* c = root.add_subcommand("stats", "summarise the statistics of a data file");
   c->add_option("file", *path, "data file (.h5)")->required();
   return {c, [path] {
+            check_data_input(*path);
             app::print_stats_summary(*path, std::cout);
             return 0;
           }};

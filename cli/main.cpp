@@ -1,5 +1,5 @@
 // `vibrobox`: parses the command line, runs the one subcommand asked for, and turns every error
-// into one message on stderr and an exit code (2: a scene error, 1: any other).
+// into one message on stderr and an exit code (2: a usage or scene error, 1: any other).
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
@@ -19,7 +19,9 @@ int main(int argc, char** argv) {
   try {
     root.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return root.exit(e);
+    if (e.get_exit_code() == 0) return root.exit(e);  // --help, --version
+    std::fprintf(stderr, "vibrobox: %s\n", cli::usage_message(root, e.what()).c_str());
+    return 2;
   }
   try {
     for (const cli::Command& c : commands)

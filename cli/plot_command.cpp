@@ -11,6 +11,7 @@
 
 #include "app/products/figures.h"
 #include "app/scene/param_reader.h"
+#include "app/scene/text.h"
 #include "cli/commands.h"
 #include "io/output_file.h"
 #include "render/video.h"
@@ -54,6 +55,16 @@ app::FigureStyle figure_style(const PlotArgs& a, bool animated) {
   return s;
 }
 
+// A PNG or a movie frame is drawn on one cairo image: at most 32767 pixels a side.
+void check_raster_size(const PlotArgs& a, int width, int height) {
+  constexpr int kMost = 32767;
+  if (a.format == "pdf" || a.format == "svg" || (width <= kMost && height <= kMost)) return;
+  throw app::SceneError("--width " + (a.width.empty() ? "(the style's)" : a.width) + " at --dpi " +
+                        (a.dpi ? app::fmt("%g", *a.dpi) : "(the style's)") + ": " + std::to_string(width) + " x " +
+                        std::to_string(height) + " pixels, over the 32767 a side an image can have: lower --dpi, "
+                        "--width or --height, or use --format pdf or svg");
+}
+
 bool is_animated(const std::string& figure) {
   const auto& names = app::animated_figure_names();
   return std::find(names.begin(), names.end(), figure) != names.end();
@@ -71,6 +82,7 @@ int plot_animation(const PlotArgs& a, const std::vector<app::RunData>& runs) {
   if (runs.size() != 1) throw std::runtime_error("figure " + a.figure + " takes 1 data file");
   const auto frames = app::make_animation(a.figure, runs[0], figure_style(a, true));
   const int w = frames[0].pixel_width(), h = frames[0].pixel_height();
+  check_raster_size(a, w, h);
   if (w % 2 || h % 2)
     throw app::SceneError("--format mp4: the frames are " + std::to_string(w) + " x " + std::to_string(h) +
                           " pixels; H.264 needs an even width and height (change --width, --height or --dpi)");
@@ -102,18 +114,10 @@ void check_figure(const std::string& figure) {
                         "; the figures: " + list);
 }
 
-// A scene given where a data file belongs: say how to get the data file.
-void check_not_a_scene(const std::string& file) {
-  if (fs::path(file).extension() != ".toml") return;
-  const std::string name = fs::path(file).stem().string();
-  throw std::runtime_error(file + " is a scene, not a data file: run it first (vibrobox run " + file +
-                           "), then plot its data file (out/" + name + "/" + name + ".h5 unless the scene names "
-                           "itself otherwise or --out says)");
-}
-
 int plot(const PlotArgs& a) {
   check_figure(a.figure);
-  for (const auto& f : a.files) check_not_a_scene(f);
+  for (const auto& f : a.files) check_data_input(f);
+  check_out_folder("--out", a.out_dir);
   std::vector<app::RunData> runs;
   for (const auto& f : a.files) runs.push_back(app::read_run_data(f));
   const bool animated = is_animated(a.figure);
@@ -125,6 +129,7 @@ int plot(const PlotArgs& a) {
   if (animated) return plot_animation(a, runs);
   const render::Figure fig = app::make_figure(a.figure, runs, figure_style(a, false));  // refuses unfit inputs first
   app::warn_if_empty(fig, a.figure);
+  check_raster_size(a, fig.pixel_width(), fig.pixel_height());
   io::OutputFile file(out_dir(a) / (a.figure + "." + a.format), a.force);
   render::save_figure(fig, file.temp_path().string(), a.format);
   file.commit();

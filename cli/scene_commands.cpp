@@ -23,9 +23,11 @@ struct RunArgs {
 int run(const RunArgs& a) {
   if (app::is_sweep_file(a.scene))
     throw app::SceneError(a.scene + ": a sweep file (it names a base scene): use vibrobox sweep");
+  check_out_folder("--out", a.out_dir);
   const app::Scene scene = app::load_scene(a.scene, a.overrides);
   app::RunOptions o = a.options;
   o.out_dir = a.out_dir;
+  o.overrides = a.overrides;
   return app::run_scene(scene, o);
 }
 

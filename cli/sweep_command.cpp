@@ -22,6 +22,7 @@ struct SweepArgs {
 };
 
 int sweep(const SweepArgs& a, const CLI::App& c) {
+  check_out_folder("--out", a.out_dir);
   const app::Sweep sw = app::load_sweep(a.path);
   const std::string self = std::filesystem::read_symlink("/proc/self/exe").string();
   const std::filesystem::path out = app::sweep_out_dir(sw, a.out_dir);

@@ -466,8 +466,8 @@ int SceneRun::stopped(const std::string& what) {
   if (checkpointed_) {
     checkpoint();
     log(quiet_, "\nvibrobox: interrupted " + what + "; checkpoint " + std::to_string(progress_.serial) + " in " +
-                    cells_[0]->data_file->temp_path().string() + ": continue with `vibrobox run " + scene_.file +
-                    " --resume` (and the same --out and --set)");
+                    cells_[0]->data_file->temp_path().string() + ": continue with\n  " +
+                    resume_command(scene_, options_));
   } else {
     log(quiet_, "\nvibrobox: interrupted " + what + "; no data file kept");
   }
@@ -554,6 +554,28 @@ void SceneRun::put_in_place() {
 }
 
 }  // namespace
+
+namespace {
+
+// A word as a POSIX shell reads it back: as it is when it holds only safe characters, otherwise
+// in single quotes (a quote inside as '\'').
+std::string shell_word(const std::string& w) {
+  const bool safe = !w.empty() && w.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz"
+                                                      "0123456789._/=:,+-@%") == std::string::npos;
+  if (safe) return w;
+  std::string out = "'";
+  for (char c : w) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+}  // namespace
+
+std::string resume_command(const Scene& scene, const RunOptions& options) {
+  std::string c = "vibrobox run " + shell_word(scene.file) + " --resume";
+  if (!options.out_dir.empty()) c += " --out " + shell_word(options.out_dir.string());
+  for (const auto& o : options.overrides) c += " --set " + shell_word(o);
+  return c;
+}
 
 int run_scene(const Scene& scene, const RunOptions& options) { return SceneRun(scene, options).run(); }
 

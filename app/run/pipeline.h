@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "app/scene/scene.h"
 
@@ -14,7 +15,12 @@ struct RunOptions {
   bool force = false;
   bool quiet = false;
   bool resume = false;  // continue from the partial data files' last checkpoint
+  std::vector<std::string> overrides;  // the --set options as given: the stop message's resume command repeats them
 };
+
+// The command that resumes this run: "vibrobox run SCENE --resume --out DIR --set K=V ...", each
+// word quoted for a POSIX shell where it needs it.
+std::string resume_command(const Scene& scene, const RunOptions& options);
 
 // Runs the scene; returns the process exit code (0, or 128 + the signal when stopped by SIGINT
 // or SIGTERM: 130, 143).

@@ -1,7 +1,12 @@
 #include "app/run/resume.h"
 
 #include <algorithm>
+#include <charconv>
+#include <map>
+#include <sstream>
 #include <stdexcept>
+#include <toml++/toml.h>
+#include <utility>
 
 #include "app/control/progress.h"
 #include "io/hdf5.h"
@@ -13,6 +18,47 @@ std::string cell_stem(const Scene& scene, size_t i) {
 }
 
 namespace {
+
+// A TOML document flattened in order: "gas.N" -> "1200", "image.1.size" -> "[ 96, 64 ]".
+void flatten(const toml::node& node, const std::string& key, std::vector<std::pair<std::string, std::string>>& out) {
+  if (const toml::table* t = node.as_table()) {
+    for (const auto& [k, v] : *t) flatten(v, key.empty() ? std::string(k.str()) : key + "." + std::string(k.str()), out);
+  } else if (const toml::array* a = node.as_array(); a && a->is_array_of_tables()) {
+    for (size_t i = 0; i < a->size(); ++i) flatten(*a->get(i), key + "." + std::to_string(i + 1), out);
+  } else {
+    std::ostringstream text;
+    if (const auto* x = node.as_floating_point()) {
+      char b[32];  // the shortest text that reads back as the number: 0.8, not 0.80000000000000004
+      text << std::string_view(b, std::to_chars(b, b + sizeof b, x->get()).ptr - b);
+    } else if (const toml::array* arr = node.as_array()) {
+      text << *arr;
+    } else {
+      node.visit([&](const auto& v) { text << v; });
+    }
+    out.emplace_back(key, text.str());
+  }
+}
+
+// The first key two resolved scenes disagree on: "gas.N = 800 in the file, 1200 now".
+std::string first_difference(const std::string& written, const std::string& now) {
+  std::vector<std::pair<std::string, std::string>> a, b;
+  try {
+    flatten(toml::parse(written), "", a);
+    flatten(toml::parse(now), "", b);
+  } catch (const std::exception&) {
+    return "";
+  }
+  const std::map<std::string, std::string> in_file(a.begin(), a.end());
+  for (const auto& [key, value] : b) {
+    const auto it = in_file.find(key);
+    if (it == in_file.end()) return key + " = " + value + " now, not in the file";
+    if (it->second != value) return key + " = " + it->second + " in the file, " + value + " now";
+  }
+  const std::map<std::string, std::string> in_now(b.begin(), b.end());
+  for (const auto& [key, value] : a)
+    if (!in_now.count(key)) return key + " = " + value + " in the file, not now";
+  return "";
+}
 
 // The scene a data file was written for ("" when it cannot be read).
 std::string scene_of(const std::filesystem::path& path) {
@@ -78,10 +124,13 @@ std::vector<sim::Checkpoint> plan_resume(const Scene& scene, const std::filesyst
     const std::string written_for = scene_of(f);
     if (written_for.empty())
       throw std::runtime_error("cannot resume from " + f.string() + ": it has no /parameters scene");
-    if (written_for != text)
-      throw std::runtime_error("cannot resume from " + f.string() +
-                               ": it was written for another scene (resume with the scene file and --set "
-                               "options it was begun with, or start again with --force)");
+    if (written_for != text) {
+      const std::string differs = first_difference(written_for, text);
+      throw std::runtime_error("cannot resume from " + f.string() + ": it was written for another scene" +
+                               (differs.empty() ? "" : " (" + differs + ")") +
+                               ": resume with the scene file and --set options it was begun with, or start "
+                               "again with --force");
+    }
   }
   log(quiet, "vibrobox: resuming from checkpoint " + std::to_string(progress.serial) + " of " + files[0].string() +
                  (progress.stage == RunProgress::kMovies ? " (making the movies)"

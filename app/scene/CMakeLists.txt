@@ -1,6 +1,7 @@
 # Scenes: the TOML reader with its checks, the resolved scene, and what it makes of the simulator.
 add_library(vibrobox_scene STATIC
   drive_reader.cpp
+  file_hint.cpp
   figure_names.cpp
   figure_style.cpp
   kernel_setup.cpp

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "app/scene/drive_reader.h"
+#include "app/scene/file_hint.h"
 #include "app/scene/figure_names.h"
 #include "app/scene/param_reader.h"
 #include "app/scene/text.h"
@@ -71,12 +72,19 @@ void erase(toml::table& t, const std::vector<std::string>& path, size_t from) {
   }
 }
 
+// Without the spaces and tabs around it: "--set 'gas.N = 300'" is gas.N=300.
+std::string trimmed(const std::string& s) {
+  const size_t a = s.find_first_not_of(" \t"), b = s.find_last_not_of(" \t");
+  return a == std::string::npos ? "" : s.substr(a, b - a + 1);
+}
+
 void apply_override(toml::table& root, const std::string& assignment) {
   const std::string where = "--set " + assignment;
   const auto eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0)
     throw SceneError(where + ": expected KEY=VALUE, e.g. gas.N=1200");
-  const std::string key = assignment.substr(0, eq), text = assignment.substr(eq + 1);
+  const std::string key = trimmed(assignment.substr(0, eq)), text = trimmed(assignment.substr(eq + 1));
+  if (key.empty()) throw SceneError(where + ": expected KEY=VALUE, e.g. gas.N=1200");
   toml::table parsed;
   try {
     parsed = toml::parse("v = " + text, std::string_view(where));
@@ -480,7 +488,7 @@ Scene read_scene(const toml::table& root, const std::string& file,
   s.file = file;
   Section top(&root, "", file);
   auto origins = std::make_shared<std::map<std::string, std::string>>();
-  for (const auto& o : overrides) (*origins)[o.substr(0, o.find('='))] = "--set " + o;
+  for (const auto& o : overrides) (*origins)[trimmed(o.substr(0, o.find('=')))] = "--set " + o;
   top.set_origins(origins);
   s.name = top.string("name", default_name(file));
   if (!std::regex_match(s.name, std::regex("[A-Za-z0-9._-]+")))
@@ -536,8 +544,11 @@ Scene parse_scene(const std::string& text, const std::string& file,
 }
 
 Scene load_scene(const std::string& path, const std::vector<std::string>& overrides) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) throw SceneError(no_such_file(path));
+  if (std::filesystem::is_directory(path, ec)) throw SceneError(path + ": a folder, not a scene file");
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw SceneError(path + ": cannot read the scene file");
+  if (!in) throw SceneError(path + ": cannot read the scene file (permissions?)");
   std::ostringstream text;
   text << in.rdbuf();
   return parse_scene(text.str(), path, overrides);

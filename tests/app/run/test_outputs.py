@@ -92,9 +92,11 @@ class Figures(unittest.TestCase):
         r = vibrobox("plot", self.data, "--figure", "fig6", "--out", self.tmp.name)
         self.assertEqual(r.returncode, 1)
         self.assertIn("takes 2 data files", r.stderr)
+        r = vibrobox("plot", self.data, "--figure", "fig4a", "--out", self.tmp.name, "--force")
+        self.assertEqual(r.returncode, 0, r.stderr)
         r = vibrobox("plot", self.data, "--figure", "fig4a", "--out", self.tmp.name)
         self.assertNotEqual(r.returncode, 0)
-        self.assertIn("--force", r.stderr)  # exists already
+        self.assertIn("--force", r.stderr)  # exists already (this test's own, not another's)
         r = vibrobox("plot", self.data, "--figure", "nope")
         self.assertNotEqual(r.returncode, 0)
 

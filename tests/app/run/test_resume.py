@@ -154,9 +154,9 @@ def contents(folder):
     return out
 
 
-def kill_at(scene, out, marker, sig=signal.SIGKILL):
+def kill_at(scene, out, marker, sig=signal.SIGKILL, extra=()):
     """Runs the scene and sends sig once stderr shows marker; returns (returncode, stderr)."""
-    p = subprocess.Popen([VIBROBOX, "run", scene, "--out", out], stderr=subprocess.PIPE, text=True, env=ENV)
+    p = subprocess.Popen([VIBROBOX, "run", scene, "--out", out, *extra], stderr=subprocess.PIPE, text=True, env=ENV)
     seen = []
     for line in p.stderr:
         seen.append(line)
@@ -293,14 +293,22 @@ class Resume(unittest.TestCase):
 
     def test_ctrl_c_or_sigterm_checkpoints_and_the_run_resumes(self):
         # SIGTERM is what Slurm sends at a job's time limit.
+        # The message prints the command that resumes the run, every --set with it, quoted for a
+        # shell; run as printed, it resumes (a --set that does not change the scene, with a space).
+        import shlex
         for sig, code_expected in [(signal.SIGINT, 130), (signal.SIGTERM, 143)]:
             with self.subTest(signal=sig):
-                out = os.path.join(self.tmp.name, "stopped-%d" % sig)
-                code, err = kill_at(self.scene, out, "run (cell 1):  40%", sig)
+                out = os.path.join(self.tmp.name, "stopped %d" % sig)
+                sets = ["--set", "checkpoint.every = 6000", "--set", "checkpoint.minutes=0"]
+                code, err = kill_at(self.scene, out, "run (cell 1):  40%", sig, sets)
                 self.assertEqual(code, code_expected, err)
-                self.assertIn("--resume", err)
+                lines = err.splitlines()
+                said = [lines[k + 1].strip() for k, line in enumerate(lines[:-1]) if line.endswith("continue with")]
+                self.assertEqual(len(said), 1, err)
+                words = shlex.split(said[0])
+                self.assertEqual(words, ["vibrobox", "run", self.scene, "--resume", "--out", out, *sets], said[0])
                 self.assert_partial_files_hold_a_checkpoint(out)
-                r = vibrobox("run", self.scene, "--out", out, "--resume")
+                r = subprocess.run([VIBROBOX, *words[1:]], capture_output=True, text=True, env=ENV)
                 self.assertEqual(r.returncode, 0, r.stderr)
                 self.assertIn("resuming from checkpoint", r.stderr)
                 self.assert_same_as_reference(out)
@@ -317,7 +325,10 @@ class Resume(unittest.TestCase):
         # Another scene.
         r = vibrobox("run", self.scene, "--out", out, "--resume", "--quiet", "--set", "gas.e=0.7")
         self.assertEqual(r.returncode, 1)
-        self.assertIn("was written for another scene", r.stderr)
+        self.assertIn("was written for another scene (cell.1.gas.e = 0.8 in the file, 0.7 now)", r.stderr)
+        r = vibrobox("run", self.scene, "--out", out, "--resume", "--quiet", "--set", "drive.law=sine")
+        self.assertEqual(r.returncode, 1)
+        self.assertIn("(cell.1.drive.law = 'sawtooth' in the file, 'sine' now)", r.stderr)
         self.assertTrue(before == contents(out), "a refusal changed the partial files")
         # The checkpoint interval is not part of the scene: changed, the run resumes.
         r = vibrobox("run", self.scene, "--out", out, "--resume", "--quiet", "--set", "checkpoint.every=5000")

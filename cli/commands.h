@@ -21,6 +21,9 @@ std::string usage_message(const CLI::App& root, const std::string& what);
 // name in its folder; a scene (.toml) says to run it first. Throws std::runtime_error.
 void check_data_input(const std::string& path);
 
+// A number option's check: "--dpi: 5000 not in [30, 1200]" (CLI11's Range prints 30.000000).
+CLI::Validator between(double lo, double hi);
+
 // An --out folder: refused (app::SceneError, exit 2) when it names something that is not a folder.
 void check_out_folder(const std::string& option, const std::string& path);
 

@@ -8,6 +8,7 @@
 
 #include "app/products/summary.h"
 #include "app/products/thumbs.h"
+#include "app/scene/param_reader.h"
 #include "cli/commands.h"
 
 namespace cli {
@@ -25,7 +26,7 @@ void parse_size(const std::string& size, app::ThumbOptions& o) {
   char x = 0, extra = 0;
   if (std::sscanf(size.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || x != 'x' || w < 16 || h < 16 || w > 16384 ||
       h > 16384)
-    throw std::runtime_error("--size " + size + ": expected WxH, each in [16, 16384], e.g. 320x180");
+    throw app::SceneError("--size " + size + ": expected WxH, each in [16, 16384], e.g. 320x180");
   o.width = w, o.height = h;
 }
 

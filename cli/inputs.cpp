@@ -6,6 +6,7 @@
 
 #include "app/scene/file_hint.h"
 #include "app/scene/param_reader.h"
+#include "app/scene/text.h"
 #include "cli/commands.h"
 
 namespace cli {
@@ -19,6 +20,23 @@ std::string usage_message(const CLI::App& root, const std::string& what) {
   return line + " (" + command + " --help)";
 }
 
+CLI::Validator between(double lo, double hi) {
+  const std::string range = "[" + app::fmt("%g", lo) + ", " + app::fmt("%g", hi) + "]";
+  return CLI::Validator(
+      [lo, hi, range](std::string& text) -> std::string {
+        double x = 0.0;
+        size_t used = 0;
+        try {
+          x = std::stod(text, &used);
+        } catch (const std::exception&) {
+          return text + " is not a number";
+        }
+        if (used != text.size()) return text + " is not a number";
+        return x >= lo && x <= hi ? "" : text + " not in " + range;
+      },
+      "in " + range);
+}
+
 void check_data_input(const std::string& path) {
   namespace fs = std::filesystem;
   std::error_code ec;
@@ -29,6 +47,7 @@ void check_data_input(const std::string& path) {
                              ".h5 unless the scene names itself otherwise or --out says)");
   }
   if (!fs::exists(path, ec)) throw std::runtime_error(app::no_such_file(path));
+  if (fs::is_directory(path, ec)) throw std::runtime_error(path + ": a folder, not a data file");
 }
 
 void check_out_folder(const std::string& option, const std::string& path) {

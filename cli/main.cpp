@@ -1,8 +1,10 @@
 // `vibrobox`: parses the command line, runs the one subcommand asked for, and turns every error
 // into one message on stderr and an exit code (2: a usage or scene error, 1: any other).
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cstdio>
 #include <exception>
+#include <string>
 #include <vector>
 
 #include "app/scene/param_reader.h"
@@ -16,6 +18,18 @@ int main(int argc, char** argv) {
   const std::vector<cli::Command> commands = {cli::add_run(root),    cli::add_check(root), cli::add_plot(root),
                                               cli::add_sweep(root),  cli::add_thumbs(root), cli::add_stats(root),
                                               cli::add_bench(root)};
+  if (argc > 1 && argv[1][0] != '-') {  // a command that is not one: say the nearest
+    std::vector<std::string> names;
+    for (const cli::Command& c : commands) names.push_back(c.app->get_name());
+    if (std::find(names.begin(), names.end(), argv[1]) == names.end()) {
+      std::string list;
+      for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+      const auto hint = app::nearest(argv[1], names);
+      std::fprintf(stderr, "vibrobox: %s: no such command%s; the commands: %s (vibrobox --help)\n", argv[1],
+                   hint ? (" (did you mean " + *hint + "?)").c_str() : "", list.c_str());
+      return 2;
+    }
+  }
   try {
     root.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

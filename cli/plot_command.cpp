@@ -157,8 +157,8 @@ Command add_plot(CLI::App& root) {
       ->check(CLI::IsMember(app::figure_preset_names().names()));
   c->add_option("--width", a->width, "the figure's width, e.g. 3.4in, 8.6cm, 86mm, 245pt (default: the style's)");
   c->add_option("--height", a->height, "the figure's height (default: from the style's aspect)");
-  c->add_option("--font-size", a->font, "text size in points (default: the style's)")->check(CLI::Range(4.0, 72.0));
-  c->add_option("--dpi", a->dpi, "png, mp4: pixels per inch (default: 300 for a column, 200 for a page, 192 for a slide)")->check(CLI::Range(30.0, 1200.0));
+  c->add_option("--font-size", a->font, "text size in points (default: the style's)")->check(between(4, 72));
+  c->add_option("--dpi", a->dpi, "png, mp4: pixels per inch (default: 300 for a column, 200 for a page, 192 for a slide)")->check(between(30, 1200));
   c->add_flag("--no-title", a->no_title, "no titles over the panels (for a caption instead)");
   return {c, [a] { return plot(*a); }};
 }

@@ -248,7 +248,7 @@ std::string describe(const SteadyVerdict& v, const ConvergenceCriteria& c) {
                                                      : "no convergence number (no bin saw " + num(c.min_count) +
                                                            " balls in every window)";
   const std::string items[3] = {
-      number + (number_ok ? " < " : " >= ") + num(c.threshold),
+      std::isfinite(w.number) ? number + (number_ok ? " < " : " >= ") + num(c.threshold) : number,
       num(w.effective_samples) + " effective samples per window " + (samples_ok ? ">= " : "< ") +
           num(c.min_effective_samples) + " (" + tau + ")",
       num(w.collisions_per_ball) + " collisions per ball " + (collisions_ok ? ">= " : "< ") +

@@ -19,17 +19,19 @@ std::string fmt(double x) {
 }
 
 // A rough gas's line under a bin's: T_rot, its split, T_tr and R; and the axes for the whole run.
-void print_rotation(const sim::StatsResult& r, int w, int c, bool whole, std::ostream& out) {
+// Each line says its bin and window, so that one found by grep says where it belongs.
+void print_rotation(const sim::StatsResult& r, int w, int c, const char* bin, bool whole, std::ostream& out) {
   const auto& p = r.profiles;
   auto at = [&](const char* name) { return fmt(p.at(name).at(w, c)); };
+  const std::string where = std::string(bin) + ", " + (whole ? "whole run" : "window " + std::to_string(w + 1));
   char line[256];
-  std::snprintf(line, sizeof line, "  %-10s           T_rot %s  T_rot+ %s  T_rot- %s  T_tr %s  R %s\n", "",
+  std::snprintf(line, sizeof line, "    T_rot %s  T_rot+ %s  T_rot- %s  T_tr %s  R %s  (%s)\n",
                 at("T_rot").c_str(), at("T_rot_plus").c_str(), at("T_rot_minus").c_str(), at("T_tr").c_str(),
-                at("R").c_str());
+                at("R").c_str(), where.c_str());
   out << line;
   if (!whole) return;
-  std::snprintf(line, sizeof line, "  %-10s           Trot_x %s  Trot_y %s  Trot_z %s\n", "", at("Trot_x").c_str(),
-                at("Trot_y").c_str(), at("Trot_z").c_str());
+  std::snprintf(line, sizeof line, "    Trot_x %s  Trot_y %s  Trot_z %s  (%s)\n", at("Trot_x").c_str(),
+                at("Trot_y").c_str(), at("Trot_z").c_str(), where.c_str());
   out << line;
 }
 
@@ -42,6 +44,9 @@ void print_verdict(const sim::StatsResult& r, int windows, std::ostream& out) {
                   "steady: unknown (the file holds no verdict; run it again to get one)\n",
                   r.convergence);
     out << line;
+  } else if (!std::isfinite(r.convergence)) {
+    out << "convergence: none (no bin had the balls in every window to compare them)\n"
+        << sim::describe(r.verdict, r.criteria) << "\n";
   } else {
     std::snprintf(line, sizeof line,
                   "convergence: %.3g (the largest, over n, T+ and T-, of the RMS over bins of the "
@@ -132,7 +137,7 @@ void print_stats_summary(const std::string& path, std::ostream& out) {
                     r.z[c], fmt(np.at(w, c)).c_str(), fmt(nm.at(w, c)).c_str(),
                     fmt(tp.at(w, c)).c_str(), fmt(tm.at(w, c)).c_str());
       out << line;
-      if (rough) print_rotation(r, w, c, whole, out);
+      if (rough) print_rotation(r, w, c, label[k], whole, out);
     }
   }
   if (rough)

@@ -226,7 +226,8 @@ void finish_outputs(CellRun& c, const Scene& scene, const std::string& tag, bool
   if (c.stats) {
     const sim::StatsResult result = c.stats->result();
     io::write_stats(c.writer->file(), result, {c.spec.drive.v_scale(), sampling_names().name(c.spec.run.sampling), frame_names().name(scene.stats.frame)});
-    log(quiet, "vibrobox: statistics" + tag + " from " + std::to_string(result.samples) + " snapshots; " +
+    log(quiet, "vibrobox: statistics" + tag + " from " + std::to_string(result.samples) +
+                   (result.samples == 1 ? " snapshot; " : " snapshots; ") +
                    sim::describe(result.verdict, result.criteria));
     if (const std::string overflow = pdf_overflow_line(result); !overflow.empty())
       log(quiet, "vibrobox: " + overflow);
@@ -367,8 +368,8 @@ void SceneRun::make_cells() {
                                stall_message(e, spec, false) + " (nothing was recorded yet)");
     }
     log(quiet_, "vibrobox: " + scene_.name + cell_tag(scene_, i) + ": N = " + std::to_string(spec.gas.n) +
-                    ", e = " + std::to_string(spec.gas.e) + ", drive " + sim::law_name(spec.drive.law) +
-                    ", V_e = " + std::to_string(spec.drive.v_scale()));
+                    ", e = " + fmt("%g", spec.gas.e) + ", drive " + sim::law_name(spec.drive.law) +
+                    ", V_e = " + fmt("%g", spec.drive.v_scale()));
   }
   for (auto& c : cells_) kernels_.push_back(&c->kernel);
   test_kill::watch({kernels_.begin(), kernels_.end()});
@@ -545,8 +546,9 @@ void SceneRun::put_in_place() {
     if (c->data_file) {
       (c->final_file ? c->final_file : c->data_file)->commit();
       data_files.push_back(c->data_file->final_path());
-      log(quiet_, "vibrobox: wrote " + data_files.back().string() + " (" + std::to_string(c->writer->frames()) +
-                      " frames)");
+      const auto frames = c->writer->frames();
+      log(quiet_, "vibrobox: wrote " + data_files.back().string() + " (" + std::to_string(frames) +
+                      (frames == 1 ? " frame)" : " frames)"));
     }
   for (auto& c : cells_)
     if (c->final_file) std::filesystem::remove(c->data_file->temp_path());

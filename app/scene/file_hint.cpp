@@ -1,6 +1,7 @@
 #include "app/scene/file_hint.h"
 
 #include <filesystem>
+#include <optional>
 #include <system_error>
 #include <vector>
 
@@ -17,7 +18,11 @@ std::string no_such_file(const std::string& path) {
   std::vector<std::string> names;
   for (const auto& entry : fs::directory_iterator(dir.empty() ? fs::path(".") : dir, ec))
     names.push_back(entry.path().filename().string());
-  const auto hint = nearest(p.filename().string(), names);
+  // The name without its extension (paper-study for paper-study.toml) first, then the nearest.
+  std::optional<std::string> hint;
+  for (const auto& n : names)
+    if (fs::path(n).stem() == p.filename() && fs::path(n).has_extension()) hint = n;
+  if (!hint) hint = nearest(p.filename().string(), names);
   return path + ": no such file" + (hint ? " (did you mean " + (dir / *hint).string() + "?)" : "");
 }
 

@@ -146,7 +146,8 @@ double Section::number(const std::string& key, double fallback, const Range& ran
   return optional_number(key, range).value_or(fallback);
 }
 
-std::optional<int64_t> Section::optional_integer(const std::string& key, int64_t lo, int64_t hi) {
+std::optional<int64_t> Section::optional_integer(const std::string& key, int64_t lo, int64_t hi,
+                                                 const std::string& hi_because) {
   const toml::node* n = lookup(key);
   if (!n) return std::nullopt;
   // An integral number written as a float (N = 1e3, --set gas.N=1e3) is that integer.
@@ -155,12 +156,16 @@ std::optional<int64_t> Section::optional_integer(const std::string& key, int64_t
   if (!n->is_integer() && !integral) fail(key, "expected an integer, got " + type_name(*n));
   const int64_t x = n->is_integer() ? n->as_integer()->get() : static_cast<int64_t>(*real);
   if (x < lo || x > hi)
-    fail(key, "must be an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    fail(key, "must be an integer " +
+                  (hi >= (int64_t{1} << 53) ? "≥ " + std::to_string(lo)
+                                            : "in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]") +
+                  (x > hi && !hi_because.empty() ? " (" + hi_because + ")" : ""));
   return x;
 }
 
-int64_t Section::integer(const std::string& key, int64_t fallback, int64_t lo, int64_t hi) {
-  return optional_integer(key, lo, hi).value_or(fallback);
+int64_t Section::integer(const std::string& key, int64_t fallback, int64_t lo, int64_t hi,
+                         const std::string& hi_because) {
+  return optional_integer(key, lo, hi, hi_because).value_or(fallback);
 }
 
 bool Section::boolean(const std::string& key, bool fallback) {

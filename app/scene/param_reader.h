@@ -52,8 +52,12 @@ class Section {
   bool from_set(const std::string& key) const;
   double number(const std::string& key, double fallback, const Range& range);
   std::optional<double> optional_number(const std::string& key, const Range& range);
-  int64_t integer(const std::string& key, int64_t fallback, int64_t lo, int64_t hi);
-  std::optional<int64_t> optional_integer(const std::string& key, int64_t lo, int64_t hi);
+  // hi_because: what sets hi, when another key does ("the most that fit in cell.size = ...").
+  // A bound of 2^53 or more is none a person would meet: the range is said as "≥ lo".
+  int64_t integer(const std::string& key, int64_t fallback, int64_t lo, int64_t hi,
+                  const std::string& hi_because = "");
+  std::optional<int64_t> optional_integer(const std::string& key, int64_t lo, int64_t hi,
+                                          const std::string& hi_because = "");
   bool boolean(const std::string& key, bool fallback);
   std::string string(const std::string& key, const std::string& fallback);
   std::string choice(const std::string& key, const std::string& fallback,

@@ -131,7 +131,9 @@ std::string default_name(const std::string& file) {
 
 void read_gas(Section& gas, Section& drive, sim::GasParams& g, sim::DriveParams& d) {
   const int64_t cap = sim::max_balls(g.box);
-  g.n = static_cast<int>(gas.integer("N", 1200 < cap ? 1200 : cap, 1, cap));
+  const std::string fits = "the most balls that fit in cell.size = [" + fmt("%g", g.box.x()) + ", " +
+                           fmt("%g", g.box.y()) + ", " + fmt("%g", g.box.z()) + "]: a larger cell takes more";
+  g.n = static_cast<int>(gas.integer("N", 1200 < cap ? 1200 : cap, 1, cap, fits));
   g.e = gas.number("e", 0.8, {0.0, 1.0, true, false});
   g.seed = static_cast<uint64_t>(gas.integer("seed", 1, 0, INT64_MAX));
   const double ve = d.v_scale();

@@ -11,6 +11,7 @@
 #include <sstream>
 #include <thread>
 
+#include "app/scene/file_hint.h"
 #include "app/scene/param_reader.h"
 #include "app/study/process.h"
 #include "app/scene/scene.h"
@@ -156,6 +157,8 @@ void read_cases(const toml::table& root, SweepFile& f) {
 
 // Parse: the file's keys, each checked, none unknown.
 void parse_sweep(SweepFile& f) {
+  std::error_code ec;
+  if (!std::filesystem::exists(f.path, ec)) throw SceneError(no_such_file(f.path));
   try {
     f.root = toml::parse_file(f.path);
   } catch (const toml::parse_error& e) {

@@ -156,10 +156,10 @@ class Cli(unittest.TestCase):
 
     def test_missing_file_and_bad_arguments(self):
         r = vibrobox("check", "/nonexistent/scene.toml")
-        self.assertNotEqual(r.returncode, 0)
-        self.assertIn("cannot read", r.stderr)
-        self.assertNotEqual(vibrobox("frobnicate").returncode, 0)
-        self.assertNotEqual(vibrobox("run").returncode, 0)
+        self.assertEqual(r.returncode, 2)
+        self.assertIn("/nonexistent/scene.toml: no such file (no folder /nonexistent)", r.stderr)
+        self.assertEqual(vibrobox("frobnicate").returncode, 2)
+        self.assertEqual(vibrobox("run").returncode, 2)
 
     def test_run_writes_outputs_and_refuses_to_overwrite(self):
         scene = os.path.join(SOURCE, "tests/data/minimal.toml")
@@ -644,6 +644,87 @@ class Thumbs(unittest.TestCase):
                 t[..., [0, 1, 2, 3]] = t[..., [1, 0, 3, 2]]  # each ball turned half a turn about x
                 q[...] = t
             self.assertTrue(changed("turned", turned) != reference, "the orientations not drawn from the file")
+
+
+class WrongInvocations(unittest.TestCase):
+    """What users get wrong, each once: a usage error exits 2, a run-time one 1; either way one
+    line on stderr that starts with `vibrobox:` and names the option, key or file, with what to do
+    (the allowed values, the nearest name, the command to run)."""
+
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = tempfile.TemporaryDirectory()
+        cls.data = os.path.join(cls.tmp.name, "run", "default.h5")
+        r = vibrobox("run", os.path.join(SOURCE, "tests/data/minimal.toml"), "--out", os.path.join(cls.tmp.name, "run"),
+                     "--quiet", "--set", "gas.N=300", "--set", "run.collisions=3000", "--set", "run.warmup=1000")
+        assert r.returncode == 0, r.stderr
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.tmp.cleanup()
+
+    def table(self):
+        scenes = os.path.join(SOURCE, "scenes")
+        fig4, data, out = os.path.join(scenes, "fig4.toml"), self.data, os.path.join(self.tmp.name, "new")
+        study = os.path.join(scenes, "paper-study.toml")
+        fig = ["plot", data, "--figure", "fig4a", "--out", out]
+        return [
+            # (arguments, exit code, what the message must name)
+            (fig + ["--format", "jpg"], 2, ["--format", "jpg", "png", "vibrobox plot --help"]),
+            (fig + ["--style", "Column"], 2, ["--style", "Column", "column"]),
+            (fig + ["--width", "100in", "--dpi", "1200"], 2, ["--width 100in", "--dpi 1200", "120000", "lower --dpi"]),
+            (fig + ["--width", "3parsecs"], 2, ["--width 3parsecs", "in, cm, mm or pt"]),
+            (fig + ["--dpi", "5000"], 2, ["--dpi", "5000", "[30, 1200]"]),
+            (fig + ["--dpi", "abc"], 2, ["--dpi", "abc is not a number"]),
+            (fig + ["--font-size", "2"], 2, ["--font-size", "[4, 72]"]),
+            (fig + ["--format", "pdf", "--dpi", "300"], 2, ["--dpi", "png and mp4"]),
+            (fig + ["--format", "mp4"], 1, ["--format mp4", "phase_pdf_vz"]),
+            (["plot", data, "--figure", "nope"], 2, ["--figure nope", "fig4a"]),
+            (["plot", data, "--figure", "fig6", "--out", out], 1, ["fig6", "takes 2 data files"]),
+            (["plot", data], 2, ["--figure is required"]),
+            (["plot", fig4, "--figure", "fig4a"], 1, [fig4, "is a scene", "vibrobox run " + fig4]),
+            (["plot", data + "5", "--figure", "fig4a"], 1, [data + "5", "no such file", "did you mean " + data]),
+            (["stats", fig4], 1, [fig4, "is a scene", "vibrobox run " + fig4]),
+            (["stats", os.path.join(self.tmp.name, "run", "Default.h5")], 1, ["no such file", "did you mean " + data]),
+            (["stats", self.tmp.name], 1, [self.tmp.name, "a folder, not a data file"]),
+            (["stats", data, "--frobnicate"], 2, ["--frobnicate", "vibrobox stats --help"]),
+            (["run", os.path.join(scenes, "fig4toml")], 2, ["fig4toml: no such file", "did you mean " + fig4]),
+            (["run", os.path.join(scenes, "Fig4.toml")], 2, ["Fig4.toml: no such file", "did you mean " + fig4]),
+            (["run", os.path.join(self.tmp.name, "nowhere", "fig4.toml")], 2, ["no such file", "no folder"]),
+            (["run", fig4, "--out", fig4], 2, ["--out " + fig4, "a file, not a folder"]),
+            (["run", study], 2, [study, "vibrobox sweep"]),
+            (["run"], 2, ["scene is required", "vibrobox run --help"]),
+            (["bogus"], 2, ["bogus: no such command", "run, check"]),
+            (["rnu", fig4], 2, ["rnu: no such command", "did you mean run?"]),
+            (["check", fig4, "--set", "gas.e"], 2, ["--set gas.e", "KEY=VALUE"]),
+            (["check", fig4, "--set", "gas.N=30000"], 2, ["gas.N = 30000", "[1, 21299]", "cell.size = [20, 20, 60]"]),
+            (["check", fig4, "--set", "run.collisions=-5"], 2, ["run.collisions = -5", "integer ≥ 0"]),
+            (["check", fig4, "--set", "gas.bogus=1"], 2, ["gas.bogus", "unknown key"]),
+            (["check", fig4, "--set", "drive.law=sinus"], 2, ["drive.law", "sinus", 'did you mean "sine"']),
+            (["check", study, "--set", "gas.N=5"], 2, ["--set", "sweep files"]),
+            (["check", os.path.join(SOURCE, "tests/data")], 2, ["a folder, not a scene file"]),
+            (["sweep", os.path.join(scenes, "paper-study")], 2, ["paper-study: no such file", "did you mean " + study]),
+            (["sweep", fig4], 2, [fig4, "base"]),
+            (["sweep", study, "--jobs", "0"], 2, ["--jobs", "0", "vibrobox sweep --help"]),
+            (["sweep", study, "--out", fig4], 2, ["--out " + fig4, "a file, not a folder"]),
+            (["thumbs", fig4, "--size", "10x10", "--out", out], 2, ["--size 10x10", "[16, 16384]"]),
+            (["thumbs", fig4, "--phase", "noon"], 2, ["--phase", "noon", "perigee"]),
+            (["thumbs", fig4, "--out", fig4], 2, ["--out " + fig4, "a file, not a folder"]),
+        ]
+
+    def test_each_wrong_invocation_exits_2_or_1_with_one_line_that_names_what_to_change(self):
+        table = self.table()
+        self.assertGreaterEqual(len(table), 25)
+        for args, code, named in table:
+            with self.subTest(args=" ".join(args)):
+                r = vibrobox(*args)
+                self.assertEqual(r.returncode, code, r.stderr)
+                lines = [line for line in r.stderr.splitlines() if not line.startswith("vibrobox: rendering with")]
+                self.assertEqual(len(lines), 1, r.stderr)
+                self.assertTrue(lines[0].startswith("vibrobox: "), lines[0])
+                for word in named:
+                    self.assertIn(word, lines[0])
+                self.assertFalse(os.path.exists(os.path.join(self.tmp.name, "new")), "a refused command wrote")
 
 
 if __name__ == "__main__":

@@ -165,6 +165,28 @@ TEST(Checkpoint, RefusesAStateOfAnotherSizeOrWithLinksOutOfRange) {
   EXPECT_THROW(b.kernel.restore(missing, "k."), std::runtime_error);
 }
 
+// The cell list's indices are refused one past either end of their range, not only far out:
+// a link or head is a ball (0 to N - 1) or none (-1), a ball's cell one of the grid's.
+TEST(Checkpoint, GridIndicesJustPastTheirRangeAreRefused) {
+  GasRun a("sawtooth", 0.9);
+  a.kernel.run({1000});
+  sim::Checkpoint good;
+  a.kernel.save(good, "k.");
+  const int64_t balls = static_cast<int64_t>(good.reals("k.r").size() / 3);
+  const int64_t cells = static_cast<int64_t>(good.ints("k.grid.head").size());
+  const std::pair<const char*, std::pair<int64_t, int64_t>> keys[] = {
+      {"k.grid.head", {-1, balls}}, {"k.grid.next", {-1, balls}}, {"k.grid.prev", {-1, balls}}, {"k.grid.cell", {0, cells}}};
+  for (const auto& [key, range] : keys)
+    for (const int64_t x : {range.first - 1, range.second}) {
+      sim::Checkpoint c = good;
+      std::vector<int64_t> v = c.ints(key);
+      v[v.size() / 2] = x;
+      c.put(key, v);
+      GasRun b("sawtooth", 0.9);
+      EXPECT_THROW(b.kernel.restore(c, "k."), std::runtime_error) << key << " = " << x;
+    }
+}
+
 // A state the kernel cannot be in (from a damaged or forged file) is refused, whatever the
 // arrays' sizes: NaN, a ball outside the cell, two balls overlapping, a time stamp ahead.
 TEST(Checkpoint, RefusesAStateTheKernelCannotBeIn) {

@@ -1,5 +1,6 @@
 #include "sim/rng.h"
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <numbers>
@@ -56,7 +57,7 @@ std::array<uint64_t, 6> Rng::save() const {
 }
 
 void Rng::restore(const std::array<uint64_t, 6>& saved) {
-  for (int i = 0; i < 4; ++i) s_[i] = saved[i];
+  std::copy(saved.begin(), saved.begin() + s_.size(), s_.begin());
   spare_ = std::bit_cast<double>(saved[4]);
   has_spare_ = saved[5] != 0;
 }

@@ -165,18 +165,31 @@ class Schemata:
         sys.exit("mutants: the schemata build did not settle")
 
 
+class Outcome:
+    """A test run's result: true when it passed; `why` says how it failed ("" when it passed)."""
+
+    def __init__(self, why=""):
+        self.why = why
+
+    def __bool__(self):
+        return not self.why
+
+
 def run(cmd, cwd, env, timeout, log):
-    """True when the command passes; False when it fails, crashes or runs past its time."""
+    """Passes (a true Outcome), or fails, crashes or runs past its time (the Outcome says which:
+    a kill by time is told apart, since a loaded machine can cause one)."""
     p = subprocess.Popen(cmd, cwd=cwd, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
                          start_new_session=True)
     try:
         out, _ = p.communicate(timeout=timeout)
         log.write(out[-4000:])
-        return p.returncode == 0
+        if p.returncode == 0:
+            return Outcome()
+        return Outcome("failed" if p.returncode > 0 else f"signal {-p.returncode}")
     except subprocess.TimeoutExpired:
         os.killpg(p.pid, signal.SIGKILL)
         p.communicate()
-        return False
+        return Outcome(f"past {timeout:.0f} s")
 
 
 class Judge:
@@ -310,8 +323,9 @@ class Judge:
         if gtests:
             limit = 3 * sum(self.seconds[t] for t in gtests) + 30
             cmd = [self.binary, "--gtest_filter=" + ":".join(gtests), "--gtest_fail_fast", "--gtest_brief=1"]
-            if not run(cmd, self.build_dir, env, limit, self.log):
-                return "killed", f"gtest ({len(gtests)} reach it)"
+            outcome = run(cmd, self.build_dir, env, limit, self.log)
+            if not outcome:
+                return "killed", f"gtest ({len(gtests)} reach it; {outcome.why})"
         # The other tests that reach it, each test's reaching methods in one run: those of the
         # mutant's folder first, then the fastest.
         folder = os.path.dirname(m["file"])
@@ -331,8 +345,9 @@ class Judge:
             cwd, run_env = self.where(test)
             run_env.update(VB_MUTANT=str(m["id"]))
             run_env.pop("VB_MUTANT_TRACE", None)
-            if not run(self.command(test), cwd, run_env, limit, self.log):
-                return "killed", f"ctest:{t} ({len(units)} of its methods reach it)"
+            outcome = run(self.command(test), cwd, run_env, limit, self.log)
+            if not outcome:
+                return "killed", f"ctest:{t} ({len(units)} of its methods reach it; {outcome.why})"
         if not gtests and not groups:
             return "survived", "no test reaches it"
         return "survived", f"{len(gtests)} gtest and {methods} Python test methods ({len(groups)} tests) reach it"

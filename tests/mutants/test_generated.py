@@ -140,5 +140,49 @@ class GeneratedMutants(unittest.TestCase):
         self.assertEqual(mutant_schemata.blame(path, 3), {4, 9})
 
 
+class Judging(unittest.TestCase):
+    """The judge's pieces that need no build: a test run's outcome (a pass, a failure, a kill by
+    time told apart) and a Python test file's methods listed as units, each run alone."""
+
+    def test_a_run_passes_fails_or_runs_past_its_time_and_says_which(self):
+        import mutants_generated
+        with tempfile.TemporaryFile() as log:
+            ok = mutants_generated.run(["true"], "/", dict(os.environ), 10, log)
+            failed = mutants_generated.run(["false"], "/", dict(os.environ), 10, log)
+            slow = mutants_generated.run(["sleep", "20"], "/", dict(os.environ), 0.5, log)
+            crashed = mutants_generated.run(["sh", "-c", "kill -SEGV $$"], "/", dict(os.environ), 10, log)
+        self.assertTrue(ok)
+        self.assertEqual((bool(failed), failed.why), (False, "failed"))
+        self.assertEqual((bool(slow), slow.why), (False, "past 0 s"))
+        self.assertEqual((bool(crashed), crashed.why), (False, "signal 11"))
+
+    def test_a_test_files_methods_are_listed_and_each_runs_alone(self):
+        import mutants_generated
+        with tempfile.TemporaryDirectory() as d:
+            script = os.path.join(d, "test_toy.py")
+            with open(script, "w") as f:
+                f.write("import os, unittest\n"
+                        "class A(unittest.TestCase):\n"
+                        "    def test_one(self): open(os.environ['MARK'], 'a').write('one ')\n"
+                        "    def test_two(self): self.fail('two')\n"
+                        "class B(A):\n"
+                        "    def test_three(self): pass\n"
+                        "if __name__ == '__main__':\n"
+                        "    unittest.main()\n")
+            mark = os.path.join(d, "mark")
+            env = dict(os.environ, MARK=mark)
+            listed = subprocess.run([sys.executable, "-c", mutants_generated.LIST_METHODS, script], cwd=d, env=env,
+                                    capture_output=True, text=True, check=True).stdout.split()
+            self.assertEqual(listed, ["A.test_one", "A.test_two", "B.test_one", "B.test_three", "B.test_two"])
+            self.assertFalse(os.path.exists(mark), "listing ran a test")
+            one = subprocess.run([sys.executable, script, "-f", "A.test_one"], cwd=d, env=env, capture_output=True)
+            self.assertEqual(one.returncode, 0)
+            self.assertEqual(open(mark).read(), "one ")
+            both = subprocess.run([sys.executable, script, "-f", "A.test_two", "A.test_one"], cwd=d, env=env,
+                                  capture_output=True)
+            self.assertNotEqual(both.returncode, 0)
+            self.assertEqual(open(mark).read(), "one ", "-f did not stop at the first failure")
+
+
 if __name__ == "__main__":
     unittest.main()

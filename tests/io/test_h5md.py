@@ -73,6 +73,29 @@ class H5mdLayout(unittest.TestCase):
             self.assertEqual(f["h5md/creator"].attrs["name"], "vibrobox")  # str: variable-length UTF-8
             self.assertIn("name", f["h5md/author"].attrs)
 
+    def test_every_time_series_is_chunked_by_whole_records_of_a_sensible_size(self):
+        """A chunk holds whole records along the time axis: 1024 of a scalar series (the
+        observables), as many of an array record as make 4096 values (at least one), so that a
+        reader of one frame reads a few KiB, and no chunk grows with the run's length."""
+        import numpy as np
+        seen = {"scalar": 0, "array": 0}
+        with h5py.File(self.path, "r") as f:
+            def visit(name, obj):
+                if not isinstance(obj, h5py.Dataset) or not obj.maxshape or obj.maxshape[0] is not None:
+                    return
+                chunk, record = obj.chunks, obj.shape[1:]
+                self.assertEqual(chunk[1:], record, name)  # whole records
+                size = int(np.prod(record, dtype=np.int64))
+                if not record:
+                    seen["scalar"] += 1
+                    self.assertEqual(chunk[0], 1024, name)
+                else:
+                    seen["array"] += 1
+                    self.assertEqual(chunk[0], max(1, 4096 // size), name)
+            f.visititems(visit)
+        self.assertGreater(seen["scalar"], 3)
+        self.assertGreater(seen["array"], 1)
+
     def test_parameters_hold_the_resolved_scene(self):
         with h5py.File(self.path, "r") as f:
             p = f["parameters"].attrs

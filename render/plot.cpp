@@ -146,7 +146,8 @@ void draw_legend(cairo_t* cr, const PanelLayout& l, double F) {
   const double col_w = (r.x1 - r.x0) / cols;
   for (size_t k = 0; k < l.entries.size(); ++k) {
     const LegendEntry& e = l.entries[k];
-    const double x = r.x0 + (k % cols) * col_w, y = r.y0 + 0.275 * F + line * (k / cols + 0.5);
+    const double x = r.x0 + (l.column_x.empty() ? (k % cols) * col_w : l.column_x[k % cols]),
+                 y = r.y0 + 0.275 * F + line * (k / cols + 0.5);
     cairo_set_source_rgb(cr, e.color[0], e.color[1], e.color[2]);
     cairo_set_line_width(cr, e.width * lw);
     set_dash(cr, e.dash, e.width * lw);

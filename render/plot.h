@@ -91,6 +91,7 @@ struct PanelLayout {
   std::optional<Rect> legend;
   std::vector<LegendEntry> entries;
   int legend_columns = 1;  // entry k in column k % columns, row k / columns
+  std::vector<double> column_x;  // each column's left edge from the box's; empty: equal columns
 };
 
 // The figure's legend under the panels: its band's height (0 without one), and each entry's

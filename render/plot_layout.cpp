@@ -75,21 +75,36 @@ std::pair<double, double> legend_size(cairo_t* cr, const std::vector<LegendEntry
   return {w + 2.2 * F + 1.3 * F, 1.3 * font * entries.size() + 0.55 * F};
 }
 
-// The legend under the x label, in as many columns as the cell's width holds; the plot area
-// gives up its rows. Where that leaves the area under 40% of the cell, the top right corner.
-void place_below(const Figure& f, const Rect& cell, double w, PanelLayout& out) {
+// The left edges of `cols` columns of the entries (row by row), each as wide as its widest
+// entry, and their total width last.
+std::vector<double> column_edges(cairo_t* cr, const std::vector<LegendEntry>& entries, int cols, double F) {
+  std::vector<double> widths(cols, 0.0);
+  for (size_t k = 0; k < entries.size(); ++k)
+    widths[k % cols] = std::max(widths[k % cols], markup_width(cr, entries[k].label, 0.9 * F) + 2.2 * F + 1.3 * F);
+  std::vector<double> edges{0.0};
+  for (double w : widths) edges.push_back(edges.back() + w);
+  return edges;
+}
+
+// The legend under the x label, in as many columns (each as wide as its entries) as the cell's
+// width holds, clear of the page's edge; the plot area gives up its rows. Where that leaves the
+// area under 40% of the cell, the top right corner.
+void place_below(cairo_t* cr, const Figure& f, const Rect& cell, double w, PanelLayout& out) {
   PlotArea& a = out.area;
-  const double F = f.font, n = static_cast<double>(out.entries.size());
-  const int cols = std::max(1, std::min(static_cast<int>(n), static_cast<int>((cell.x1 - cell.x0 - 0.8 * F) / w)));
-  const double rows = std::ceil(n / cols), h = 1.3 * 0.9 * F * rows + 0.55 * F;
-  if (a.y1 - a.y0 - h - 0.3 * F < 0.4 * (cell.y1 - cell.y0)) {
+  const double F = f.font, n = static_cast<double>(out.entries.size()), room = cell.x1 - cell.x0 - 0.8 * F;
+  int cols = static_cast<int>(n);
+  std::vector<double> edges = column_edges(cr, out.entries, cols, F);
+  while (cols > 1 && edges.back() > room) edges = column_edges(cr, out.entries, --cols, F);
+  const double rows = std::ceil(n / cols), h = 1.3 * 0.9 * F * rows + 0.55 * F, margin = 0.3 * F;
+  if (a.y1 - a.y0 - h - 2 * margin < 0.4 * (cell.y1 - cell.y0)) {
     out.legend = Rect{a.x1 - 0.45 * F - w, a.y0 + 0.45 * F, a.x1 - 0.45 * F, a.y0 + 0.45 * F + h};
     return;
   }
-  a.y1 -= h + 0.3 * F;
-  const double x0 = (cell.x0 + cell.x1 - cols * w) / 2;
-  out.legend = Rect{x0, cell.y1 - h, x0 + cols * w, cell.y1};
+  a.y1 -= h + 2 * margin;
+  const double x0 = (cell.x0 + cell.x1 - edges.back()) / 2;
+  out.legend = Rect{x0, cell.y1 - margin - h, x0 + edges.back(), cell.y1 - margin};
   out.legend_columns = cols;
+  out.column_x.assign(edges.begin(), edges.end() - 1);
 }
 
 PanelLayout layout_panel(cairo_t* cr, const Figure& f, int i, double legend_band) {
@@ -130,7 +145,7 @@ PanelLayout layout_panel(cairo_t* cr, const Figure& f, int i, double legend_band
   place_area(cr, f, p, cell, w + 0.6 * f.font, a);
   if (a.x1 - a.x0 < 0.65 * (cell.x1 - cell.x0)) {
     a = inside;
-    place_below(f, cell, w, out);
+    place_below(cr, f, cell, w, out);
     return out;
   }
   a.xt = fitted_ticks(cr, p.x, data_range(p, false), a.x1 - a.x0, f.font, true);

@@ -242,6 +242,35 @@ TEST(Figures, LegendsCoverNoCurveAtEveryStyle) {
   EXPECT_FALSE(f.titles);
 }
 
+// Every figure at every style: each legend lies inside the page, clear of its edges by its
+// frame's width at least, and takes at most a quarter of the page (a panel's, or the figure's own
+// legend under the panels); each plot area keeps room for its curves.
+TEST(Figures, LegendsLieInsideThePageAndTakeAtMostAQuarterOfItAtEveryStyle) {
+  for (const auto& name : app::figure_names()) {
+    const app::RunData& r = app::figure_needs_rough(name) ? rough_run() : paper_run();
+    const std::vector<app::RunData> runs(app::figure_inputs(name), r);
+    for (const auto preset : {app::FigurePreset::Column, app::FigurePreset::Page, app::FigurePreset::Slide}) {
+      const render::Figure f = app::make_figure(name, runs, app::style_of(preset));
+      const std::string where = name + " " + app::figure_preset_names().name(preset);
+      const double page = f.width * f.height, edge = 0.06 * f.font;
+      const auto layout = render::layout_figure(f);
+      for (size_t i = 0; i < f.panels.size(); ++i) {
+        const auto& a = layout[i].area;
+        EXPECT_GT((a.x1 - a.x0) * (a.y1 - a.y0), 0.3 * page / f.panels.size()) << where << " panel " << i;
+        if (!layout[i].legend) continue;
+        const render::Rect& l = *layout[i].legend;
+        EXPECT_GE(l.x0, edge) << where << " panel " << i;
+        EXPECT_GE(l.y0, edge) << where << " panel " << i;
+        EXPECT_LE(l.x1, f.width - edge) << where << " panel " << i;
+        EXPECT_LE(l.y1, f.height - edge) << where << " panel " << i;
+        EXPECT_LE((l.x1 - l.x0) * (l.y1 - l.y0), 0.25 * page) << where << " panel " << i;
+      }
+      const render::FigureLegend band = render::layout_legend(f);
+      EXPECT_LE(band.height, 0.25 * f.height) << where;
+    }
+  }
+}
+
 // The same run said to have V_e = 2: its speeds in V_e are halved, its T and P quartered.
 app::RunData fast_run(const app::RunData& r) {
   app::RunData fast = r;

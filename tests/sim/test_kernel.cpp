@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <stdexcept>
+#include <utility>
 #include <vector>
 
 #include "sim/drive.h"
@@ -22,6 +24,47 @@ sim::Kernel make(const std::string& law, int n, double e, uint64_t seed) {
 
 // A wall search that misses the upper wall (as the search envelope once did at a graze): the
 // always-on check stops the run at the ball's first frame outside, naming the ball.
+// The kernel's own check of a gas, at the ends of each range: e in (0, 1], each beta in [-1, 1],
+// inertia_q in (0, 1], at least one ball. (The scene reader refuses the same first; this is what
+// a program using sim/ directly meets.)
+TEST(Kernel, RefusesAGasJustPastTheEndsOfEachRangeAndTakesItsEnds) {
+  auto gas_with = [](auto change) {
+    sim::GasParams gas;
+    gas.n = 20;
+    change(gas);
+    sim::DriveParams drive;
+    drive.law = sim::law_from_name("sawtooth");
+    return std::make_pair(gas, drive);
+  };
+  auto builds = [](const std::pair<sim::GasParams, sim::DriveParams>& g) {
+    try {
+      sim::Kernel k(g.first, sim::make_wall_law(g.second, g.first.box.z()));
+      return true;
+    } catch (const std::invalid_argument&) {
+      return false;
+    }
+  };
+  const double above1 = std::nextafter(1.0, 2.0), below_m1 = std::nextafter(-1.0, -2.0);
+  EXPECT_FALSE(builds(gas_with([](sim::GasParams& g) { g.e = 0.0; })));
+  EXPECT_TRUE(builds(gas_with([](sim::GasParams& g) { g.e = 1e-3; })));
+  EXPECT_TRUE(builds(gas_with([](sim::GasParams& g) { g.e = 1.0; })));
+  EXPECT_FALSE(builds(gas_with([&](sim::GasParams& g) { g.e = above1; })));
+  EXPECT_FALSE(builds(gas_with([](sim::GasParams& g) { g.n = 0; })));
+  EXPECT_TRUE(builds(gas_with([](sim::GasParams& g) { g.n = 1; })));
+  for (int which = 0; which < 3; ++which) {
+    auto beta = [which](sim::GasParams& g) -> double& {
+      return which == 0 ? g.rough.beta : which == 1 ? g.rough.beta_wall : g.rough.beta_side;
+    };
+    EXPECT_TRUE(builds(gas_with([&](sim::GasParams& g) { beta(g) = -1.0; }))) << which;
+    EXPECT_TRUE(builds(gas_with([&](sim::GasParams& g) { beta(g) = 1.0; }))) << which;
+    EXPECT_FALSE(builds(gas_with([&](sim::GasParams& g) { beta(g) = below_m1; }))) << which;
+    EXPECT_FALSE(builds(gas_with([&](sim::GasParams& g) { beta(g) = above1; }))) << which;
+  }
+  EXPECT_FALSE(builds(gas_with([](sim::GasParams& g) { g.rough.q = 0.0; })));
+  EXPECT_TRUE(builds(gas_with([](sim::GasParams& g) { g.rough.q = 1.0; })));
+  EXPECT_FALSE(builds(gas_with([&](sim::GasParams& g) { g.rough.q = above1; })));
+}
+
 class MissesTheUpperWall final : public sim::FixedWalls {
  public:
   explicit MissesTheUpperWall(sim::WallContact c) : FixedWalls(c, 1.0) {}

@@ -167,14 +167,15 @@ namespace {
 using sim::Vec3;
 
 // A run of 60 high with pdfs at L/30 = 2 and L/10 = 6: 3 balls at z = 2, one of them at 10 V_e.
-app::RunData run_with_a_fast_ball() {
+// One ball of three at z = 2 beyond the pdfs' range (10 > 5 V_e), along the axis given (2: z).
+app::RunData run_with_a_fast_ball(int axis = 2) {
   sim::StatsConfig c;
   c.pdf_z = {2.0, 6.0};
   c.phase_bins = 2;
   sim::StatsAccumulator acc(c);
   const std::vector<Vec3> r = {Vec3(5, 5, 2.0), Vec3(6, 5, 2.1), Vec3(7, 5, 2.2), Vec3(5, 5, 6.0)};
-  const std::vector<Vec3> v = {Vec3(0, 0, 10.0), Vec3(0, 0, 1.0), Vec3(0, 0, -1.0),
-                               Vec3(0, 0, 0.5)};
+  std::vector<Vec3> v = {Vec3(0, 0, 1.0), Vec3(0, 0, 1.0), Vec3(0, 0, -1.0), Vec3(0, 0, 0.5)};
+  v[0][axis] = 10.0;
   for (int t = 0; t < 8; ++t) {
     sim::Frame f;
     f.time = t, f.phase = 0.1;
@@ -205,6 +206,15 @@ TEST(Figures, APdfWithOverflowSaysSoInItsLegend) {
                 "pdfs: 33.3% of the balls at z = 2 have |vz| beyond 5", 0),
             0u)
       << app::pdf_overflow_line(run.stats);
+}
+
+TEST(Figures, TheOverflowLineNamesTheWorstComponentWhicheverItIs) {
+  const char* names[3] = {"|vx|", "|vy|", "|vz|"};
+  for (int axis = 0; axis < 3; ++axis) {
+    const std::string line = app::pdf_overflow_line(run_with_a_fast_ball(axis).stats);
+    EXPECT_EQ(line.rfind(std::string("pdfs: 33.3% of the balls at z = 2 have ") + names[axis] + " beyond 5", 0), 0u)
+        << line;
+  }
 }
 
 }  // namespace

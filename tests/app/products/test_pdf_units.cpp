@@ -114,6 +114,10 @@ TEST(PdfUnits, Fig3aPlotsTheDriveAsSOverBAgainstTOverT) {
   }
   EXPECT_NEAR(p.series[2].y[200], 1.0, 1e-12);  // BP Sym's apogee at T / 2
   EXPECT_NEAR(p.series[2].y[0], -1.0, 1e-12);
+  // The legend: the non-symmetric laws say their alpha, the symmetric ones and the walls none.
+  const std::vector<std::string> labels = {"ST Sym", "ST Nsym (α = 0.25)", "BP Sym", "BP Nsym (α = 0.25)",
+                                           "thermal (static walls)"};
+  for (size_t k = 0; k < labels.size(); ++k) EXPECT_EQ(p.series[k].label, labels[k]);
 }
 
 }  // namespace

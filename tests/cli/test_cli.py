@@ -597,6 +597,48 @@ class Thumbs(unittest.TestCase):
             self.assertEqual(int(text["snapshot"]), count - 1)
             self.assertIn("last snapshot, no phase, t = ", read(os.path.join(d, "s.html")))
 
+    def test_a_thumbnail_is_the_picture_the_run_draws_of_the_same_moment(self):
+        """A scene's thumbnail is the picture its own [[image]] draws at the first perigee after
+        the warm-up, and a data file's that of its run's image at the snapshot's time, pixel for
+        pixel, with the look of a thumbnail (no labels, legend or overlay): smooth and rough (the
+        marking), in the paper's cell and in one that is not square."""
+        from PIL import Image
+        import numpy as np
+        look = 'size = [480, 360]\nlabels = false\nlegend = false\noverlay = false\n'
+        cases = {"smooth": "", "rough": "beta = 0.5\n"}
+        cells = {"smooth": "", "rough": "[cell]\nsize = [16, 24, 48]\n"}
+
+        def pixels(path):
+            with Image.open(path) as im:
+                return np.asarray(im.convert("RGB"))
+
+        for name, rough in cases.items():
+            with self.subTest(gas=name), tempfile.TemporaryDirectory() as d:
+                scene = os.path.join(d, "warm.toml")
+                with open(scene, "w") as f:
+                    f.write('name = "warm"\n[gas]\nN = 200\nseed = 4\n' + rough + '[run]\nwarmup = 1000\n'
+                            'collisions = 500\n' + cells[name] + '[[image]]\nname = "shot"\nphases = ["perigee"]\n' + look)
+                r = vibrobox("run", scene, "--out", os.path.join(d, "run"), "--quiet")
+                self.assertEqual(r.returncode, 0, r.stderr)
+                r = vibrobox("thumbs", scene, "--size", "480x360", "--out", os.path.join(d, "t1"), "--quiet")
+                self.assertEqual(r.returncode, 0, r.stderr)
+                (thumb,) = os.listdir(os.path.join(d, "t1"))
+                self.assertTrue(np.array_equal(pixels(os.path.join(d, "t1", thumb)),
+                                               pixels(os.path.join(d, "run", "shot-perigee.png"))), "a scene's thumbnail")
+                stored = os.path.join(d, "stored.toml")
+                with open(stored, "w") as f:
+                    f.write('name = "stored"\n[gas]\nN = 200\nseed = 4\n' + rough + '[run]\nwarmup = 0\ntime = 40.0\n'
+                            'sampling = "time"\nsnapshot_dt = 4.0\n' + cells[name] + '[data]\ntrajectory = true\n'
+                            '[[image]]\nname = "shot"\ntimes = [40.0]\n' + look)
+                r = vibrobox("run", stored, "--out", os.path.join(d, "run2"), "--quiet")
+                self.assertEqual(r.returncode, 0, r.stderr)
+                r = vibrobox("thumbs", os.path.join(d, "run2", "stored.h5"), "--size", "480x360", "--out",
+                             os.path.join(d, "t2"), "--quiet")
+                self.assertEqual(r.returncode, 0, r.stderr)
+                (thumb,) = os.listdir(os.path.join(d, "t2"))
+                self.assertTrue(np.array_equal(pixels(os.path.join(d, "t2", thumb)),
+                                               pixels(os.path.join(d, "run2", "shot-t40.png"))), "a data file's thumbnail")
+
     def test_a_data_file_is_drawn_as_stored_every_box_edge_and_a_rough_gas_orientations(self):
         """The thumbnail of a data file draws the stored snapshot: each edge of a cell that is not
         square, and a rough gas's stored orientations (its marking), change the picture when

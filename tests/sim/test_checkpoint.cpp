@@ -165,6 +165,33 @@ TEST(Checkpoint, RefusesAStateOfAnotherSizeOrWithLinksOutOfRange) {
   EXPECT_THROW(b.kernel.restore(missing, "k."), std::runtime_error);
 }
 
+// The frame subscribers' tables (their kinds and counters, their times) must each be of the
+// run's subscribers: a table of another length is refused even when the other one fits.
+TEST(Checkpoint, SubscriberTablesOfAnotherLengthAreRefusedEachOnItsOwn) {
+  GasRun a("sawtooth", 0.9);
+  a.kernel.run({1000});
+  sim::Checkpoint good;
+  a.kernel.save(good, "k.");
+  {
+    sim::Checkpoint c = good;
+    std::vector<int64_t> ints = c.ints("k.subscriptions");
+    ints.insert(ints.end(), ints.begin(), ints.begin() + 4);  // one subscriber more
+    c.put("k.subscriptions", ints);
+    GasRun b("sawtooth", 0.9);
+    EXPECT_THROW(b.kernel.restore(c, "k."), std::runtime_error);
+  }
+  {
+    sim::Checkpoint c = good;
+    std::vector<double> times = c.reals("k.subscription_times");
+    times.resize(times.size() - 2);  // one subscriber fewer
+    c.put("k.subscription_times", times);
+    GasRun b("sawtooth", 0.9);
+    EXPECT_THROW(b.kernel.restore(c, "k."), std::runtime_error);
+  }
+  GasRun b("sawtooth", 0.9);
+  EXPECT_NO_THROW(b.kernel.restore(good, "k."));
+}
+
 // The cell list's indices are refused one past either end of their range, not only far out:
 // a link or head is a ball (0 to N - 1) or none (-1), a ball's cell one of the grid's.
 TEST(Checkpoint, GridIndicesJustPastTheirRangeAreRefused) {

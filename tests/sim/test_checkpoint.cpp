@@ -165,6 +165,32 @@ TEST(Checkpoint, RefusesAStateOfAnotherSizeOrWithLinksOutOfRange) {
   EXPECT_THROW(b.kernel.restore(missing, "k."), std::runtime_error);
 }
 
+// The statistics' collision counts, one per snapshot, are refused when one is negative (in
+// order) or when they decrease (none negative): each fault on its own.
+TEST(Checkpoint, StatisticsCollisionCountsNegativeOrDecreasingAreRefusedEachOnItsOwn) {
+  GasRun a("sawtooth", 0.9);
+  a.kernel.run({3000});
+  sim::Checkpoint good;
+  a.stats.save(good, "stats.");
+  const std::vector<int64_t> counts = good.ints("stats.collisions");
+  ASSERT_GE(counts.size(), 3u);
+  auto refused = [&](std::vector<int64_t> changed) {
+    sim::Checkpoint c = good;
+    c.put("stats.collisions", changed);
+    GasRun b("sawtooth", 0.9);
+    EXPECT_THROW(b.stats.restore(c, "stats."), std::runtime_error);
+  };
+  std::vector<int64_t> negative = counts;
+  negative[0] = -1;  // still in order
+  refused(negative);
+  std::vector<int64_t> decreasing = counts;
+  std::swap(decreasing[1], decreasing[2]);  // none negative
+  ASSERT_NE(decreasing, counts);
+  refused(decreasing);
+  GasRun b("sawtooth", 0.9);
+  EXPECT_NO_THROW(b.stats.restore(good, "stats."));
+}
+
 // The frame subscribers' tables (their kinds and counters, their times) must each be of the
 // run's subscribers: a table of another length is refused even when the other one fits.
 TEST(Checkpoint, SubscriberTablesOfAnotherLengthAreRefusedEachOnItsOwn) {

@@ -12,6 +12,7 @@ add_executable(vibrobox_tests
   app/products/test_picture_units.cpp
   app/products/test_thumbs.cpp
   app/products/test_thumb_sheet.cpp
+  app/products/test_movie_frames.cpp
   app/scene/test_scene.cpp
   bench/test_bench_study.cpp
   app/control/test_warmup.cpp

@@ -84,6 +84,9 @@ class EncoderThread {
   std::thread worker_;
 };
 
+
+}  // namespace
+
 std::vector<double> frame_times(const MovieSpec& m, const sim::WallLaw& law, double t0) {
   std::vector<double> t;
   const int64_t n = m.frame_count();
@@ -98,8 +101,6 @@ std::vector<double> frame_times(const MovieSpec& m, const sim::WallLaw& law, dou
   }
   return t;
 }
-
-}  // namespace
 
 struct Movies::Movie {
   const MovieSpec* spec;

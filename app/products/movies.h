@@ -22,6 +22,10 @@
 
 namespace app {
 
+// The simulated times of a movie's frames from t0: every time_per_second / fps, or, stroboscopic,
+// one a period at the movie's phase, the first at or after t0.
+std::vector<double> frame_times(const MovieSpec& m, const sim::WallLaw& law, double t0);
+
 class Movies {
  public:
   // Plans the frames (counted from t0, the end of the warm-ups) and checks the outputs.

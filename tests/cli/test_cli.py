@@ -597,6 +597,30 @@ class Thumbs(unittest.TestCase):
             self.assertEqual(int(text["snapshot"]), count - 1)
             self.assertIn("last snapshot, no phase, t = ", read(os.path.join(d, "s.html")))
 
+    def test_after_run_counts_the_phases_from_the_runs_end_and_leaves_the_times_where_they_are(self):
+        """after = "run" draws an image's phases past the end of every cell's run; its times stay
+        at the simulated times they name, inside the run."""
+        from PIL import Image
+        import h5py
+        with tempfile.TemporaryDirectory() as d:
+            scene = os.path.join(d, "after.toml")
+            with open(scene, "w") as f:
+                f.write('name = "after"\n[gas]\nN = 200\n[run]\nwarmup = 0\ncollisions = 4000\n[data]\n'
+                        'trajectory = true\n[[image]]\nname = "shot"\nphases = ["perigee"]\ntimes = [12.0]\n'
+                        'after = "run"\nsize = [96, 64]\n')
+            r = vibrobox("run", scene, "--out", d, "--quiet")
+            self.assertEqual(r.returncode, 0, r.stderr)
+            with h5py.File(os.path.join(d, "after.h5"), "r") as f:
+                end = float(f["particles/all/position/time"][-1])
+            self.assertGreater(end, 12.0)
+            times = {}
+            for png in glob.glob(os.path.join(d, "shot-*.png")):
+                with Image.open(png) as im:
+                    times[os.path.basename(png)] = float(im.text["time"])
+            self.assertEqual(sorted(times), ["shot-perigee.png", "shot-t12.png"], times)
+            self.assertEqual(times["shot-t12.png"], 12.0)
+            self.assertGreaterEqual(times["shot-perigee.png"], end)
+
     def test_a_thumbnail_is_the_picture_the_run_draws_of_the_same_moment(self):
         """A scene's thumbnail is the picture its own [[image]] draws at the first perigee after
         the warm-up, and a data file's that of its run's image at the snapshot's time, pixel for

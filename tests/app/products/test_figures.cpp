@@ -281,6 +281,25 @@ TEST(Figures, LegendsLieInsideThePageAndTakeAtMostAQuarterOfItAtEveryStyle) {
   }
 }
 
+// Every figure: two curves of a panel that its legend names differently are drawn differently
+// (colour or dash), so that a reader tells each from the legend.
+TEST(Figures, CurvesNamedApartAreDrawnApart) {
+  for (const auto& name : app::figure_names()) {
+    const app::RunData& r = app::figure_needs_rough(name) ? rough_run() : paper_run();
+    const std::vector<app::RunData> runs(app::figure_inputs(name), r);
+    const render::Figure f = app::make_figure(name, runs, app::style_of(app::FigurePreset::Page));
+    for (size_t i = 0; i < f.panels.size(); ++i) {
+      const auto& series = f.panels[i].series;
+      for (size_t a = 0; a < series.size(); ++a)
+        for (size_t b = a + 1; b < series.size(); ++b) {
+          if (series[a].label.empty() || series[b].label.empty() || series[a].label == series[b].label) continue;
+          EXPECT_TRUE(series[a].color != series[b].color || series[a].dash != series[b].dash)
+              << name << " panel " << i << ": " << series[a].label << " and " << series[b].label;
+        }
+    }
+  }
+}
+
 // The same run said to have V_e = 2: its speeds in V_e are halved, its T and P quartered.
 app::RunData fast_run(const app::RunData& r) {
   app::RunData fast = r;

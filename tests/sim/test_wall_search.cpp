@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "sim/biparabolic.h"
+#include "sim/drive.h"
 #include "sim/piecewise_law.h"
 #include "sim/rng.h"
 #include "sim/sawtooth.h"
@@ -137,8 +138,13 @@ TEST(WallSearch, AtAHitFoundWhereAPieceBeginsTheWallMovesAsThatPieceSays) {
 }
 
 TEST(WallLaws, ThePhaseIsInZeroToOneAtEveryTimeEvenJustBelowAWholePeriod) {
-  for (int which = 0; which < 3; ++which) {
-    const auto law = make_law(which, WallContact{0.5, 19.5}, 0.5, 4.0, 0.5);
+  for (int which = 0; which < 5; ++which) {
+    // The moving laws, then the static and thermal walls (whose phase counts periods too: the
+    // phase statistics and stroboscopic movies use it).
+    sim::DriveParams d;
+    d.law = sim::law_from_name(which == 3 ? "static" : "thermal");
+    d.period = 4.0;
+    const auto law = which < 3 ? make_law(which, WallContact{0.5, 19.5}, 0.5, 4.0, 0.5) : sim::make_wall_law(d, 20.0);
     for (double t : {0.0, -1e-300, -1e-20, -1e-17, -4.0, std::nextafter(4.0, 0.0), std::nextafter(4e6, 0.0),
                      std::nextafter(-8.0, 0.0), 1e15, -3.999999999999999}) {
       const double f = law->phase(t);

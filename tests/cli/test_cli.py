@@ -313,6 +313,34 @@ class Cli(unittest.TestCase):
             self.assertIn("steady: unknown", r.stdout)
             self.assertIn("older vibrobox", r.stdout)
 
+    def test_the_paper_scenes_verdict_names_a_length_that_is_steady(self):
+        """fig4.toml as shipped (the paper's 100 collisions per ball) is not steady, says what failed
+        and the length that would pass; run at that length, it is steady (issue 28)."""
+        import re
+        import h5py
+        fig4 = os.path.join(SOURCE, "scenes/fig4.toml")
+        with tempfile.TemporaryDirectory() as tmp:
+            r = vibrobox("run", fig4, "--out", tmp)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            verdict = [line for line in r.stderr.splitlines() if "steady" in line]
+            self.assertEqual(len(verdict), 1, r.stderr)
+            self.assertIn("not steady: failed: ", verdict[0])
+            self.assertIn("effective samples per window < 100", verdict[0].split("; passed:")[0])
+            self.assertIn("99.9 collisions per ball >= 50", verdict[0].split("; passed:")[1])
+            m = re.search(r"Next: about \S+ collisions per ball .*--set run\.collisions_per_ball=(\d+), or "
+                          r"run\.until_converged", verdict[0])
+            self.assertIsNotNone(m, verdict[0])
+            length = int(m.group(1))
+            self.assertGreater(length, 100)
+            r = vibrobox("run", fig4, "--out", tmp, "--force", "--set", f"run.collisions_per_ball={length}")
+            self.assertEqual(r.returncode, 0, r.stderr)
+            self.assertIn("; steady: convergence", r.stderr)
+            with h5py.File(os.path.join(tmp, "fig4.h5")) as f:
+                self.assertEqual(f["stats"].attrs["steady"], 1)
+                self.assertGreaterEqual(f["stats"].attrs["effective_samples"], 100)
+                # The length asked for, after the paper's warm-up of 100 per ball (first to last snapshot).
+                self.assertAlmostEqual(f["stats"].attrs["collisions_per_ball"], length - 0.1, places=6)
+
     def test_images_at_perigee_and_apogee(self):
         scene = '''
 name = "pic"

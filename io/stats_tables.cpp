@@ -179,6 +179,7 @@ StatsResult read_stats(hid_t file, StatsMeta* meta) {
   };
   check_axis(r.z, "z");
   check_axis(r.z_pair, "z_pair");
+  check_axis(r.window_edges, "window_edges");
   if (r.z.size() < 2 || r.z_pair.size() + 1 != r.z.size()) throw h5::Error("HDF5: /stats/z and z_pair do not match");
   // A rough gas's file also has the rotational profiles (all of them, or it is not one).
   std::vector<std::string> names = profile_names();
@@ -190,6 +191,9 @@ StatsResult read_stats(hid_t file, StatsMeta* meta) {
     if (r.profiles[name].cols != static_cast<int>(r.z.size()))
       throw h5::Error("HDF5: /stats/" + name + " does not match /stats/z");
   }
+  // The windows' edges: one more than the windows (a profile's rows less its whole-run row).
+  if (!r.window_edges.empty() && static_cast<int>(r.window_edges.size()) != r.profiles.at("n").rows)
+    throw h5::Error("HDF5: /stats/window_edges does not match the profiles' windows");
   size_t c = 0;  // r.pdf's order: v_z, v_x, v_y
   for (const char* name : {"pdf_vz", "pdf_vx", "pdf_vy"}) {
     if (h5::exists(s, name)) r.pdf.at(c) = read_pdf(s, name);

@@ -32,7 +32,8 @@ class CellGrid {
 
   // Offsets from a cell to its 27 neighbours (itself included).
   const std::array<int, 27>& neighbours() const { return neighbours_; }
-  // Offsets to the 9 cells that become neighbours after a move along axis by dir (+1 or -1).
+  // Offsets from a cell to the 9 cells that become neighbours as a ball moves into it along axis
+  // by dir (+1 or -1): its layer one further on.
   const std::array<int, 9>& new_layer(int axis, int dir) const {
     return layers_[2 * axis + (dir > 0)];
   }

@@ -37,11 +37,12 @@ std::vector<Vec3> lattice_positions(const Vec3& box, double z0, int n, Rng& rng)
   return sites;
 }
 
-// Random sequential addition with a hash grid of unit cells for the overlap test.
+// Random sequential addition with a hash grid for the overlap test, of cells at least the spacing
+// wide (so that a ball within the spacing is in one of the 27 cells around).
 bool rsa_positions(const Vec3& box, double z0, int n, Rng& rng, std::vector<Vec3>& out) {
-  // Unit cells, or in a huge box cells large enough that there are at most max(8 n, 2^22).
+  // Cells of the spacing, or in a huge box cells large enough that there are at most max(8 n, 2^22).
   const double volume = box.x() * box.y() * box.z(), cap = std::max(8.0 * n, 4194304.0);
-  const double size = volume > cap ? std::max(1.0, std::cbrt(volume / cap)) + kSpacing : 1.0;
+  const double size = volume > cap ? std::max(1.0, std::cbrt(volume / cap)) + kSpacing : kSpacing;
   std::array<int, 3> dims{};
   for (int a = 0; a < 3; ++a) dims[a] = std::max(1, static_cast<int>(std::floor(box[a] / size)));
   auto cell_index = [&](const Vec3& r, int a) {
@@ -53,8 +54,12 @@ bool rsa_positions(const Vec3& box, double z0, int n, Rng& rng, std::vector<Vec3
   const long max_tries = 1000L * n + 1000;
   for (long tries = 0; static_cast<int>(out.size()) < n; ++tries) {
     if (tries > max_tries) return false;
-    const Vec3 r(0.5 + rng.uniform() * (box.x() - 1.0), 0.5 + rng.uniform() * (box.y() - 1.0),
-                 z0 + 0.5 + rng.uniform() * (box.z() - 1.0));
+    // Drawn z, then y, then x (the order GCC gave the arguments of a constructor before it was
+    // written out: C++ leaves it open, and seeds keep their gases).
+    const double z = z0 + 0.5 + rng.uniform() * (box.z() - 1.0);
+    const double y = 0.5 + rng.uniform() * (box.y() - 1.0);
+    const double x = 0.5 + rng.uniform() * (box.x() - 1.0);
+    const Vec3 r(x, y, z);
     const int cx = cell_index(r, 0), cy = cell_index(r, 1), cz = cell_index(r, 2);
     bool free = true;
     for (int dz = -1; dz <= 1 && free; ++dz)

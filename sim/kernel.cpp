@@ -37,6 +37,14 @@ CellGrid make_grid(const Vec3& box, double reach, int balls) {
   return CellGrid(Vec3(0.0, 0.0, -reach), extent, size);
 }
 
+// Three standard normals as a vector, drawn z, then y, then x. Written out because C++ leaves the
+// order of a call's arguments open: Vec3(normal(), normal(), normal()) drew them right to left
+// under GCC and would left to right under Clang. This is GCC's order, so seeds keep their gases.
+Vec3 normal_vector(Rng& rng) {
+  const double z = rng.normal(), y = rng.normal(), x = rng.normal();
+  return Vec3(x, y, z);
+}
+
 }  // namespace
 
 Kernel::Kernel(const GasParams& gas, std::unique_ptr<WallLaw> law)
@@ -79,7 +87,7 @@ void Kernel::place_balls(const GasParams& gas) {
     Ball& b = balls_[i];
     b.r = positions[i];
     b.t = now_;
-    b.v = Vec3(rng_.normal(), rng_.normal(), rng_.normal()) * sigma;
+    b.v = normal_vector(rng_) * sigma;
     b.count = 0;
   }
   // Rough gases: angular velocities at the same temperature, each component of variance T / I
@@ -87,7 +95,7 @@ void Kernel::place_balls(const GasParams& gas) {
   if (gas.rough.any()) {
     const double spin_sigma = std::sqrt(gas.t_init / gas.rough.inertia());
     omega_.resize(gas.n);
-    for (Vec3& w : omega_) w = Vec3(rng_.normal(), rng_.normal(), rng_.normal()) * spin_sigma;
+    for (Vec3& w : omega_) w = normal_vector(rng_) * spin_sigma;
     orient_.assign(gas.n, Eigen::Quaterniond::Identity());
     orient_t_.assign(gas.n, now_);
   }
@@ -412,7 +420,7 @@ void Kernel::spin_at_wall(int i, Side side) {
   if (thermal_) {
     // A thermal wall re-emits the spin as the translation: each component N(0, T_w / I).
     const double sigma = std::sqrt(thermal_->temperature(side) / gas_.rough.inertia());
-    omega_[i] = Vec3(rng_.normal(), rng_.normal(), rng_.normal()) * sigma;
+    omega_[i] = normal_vector(rng_) * sigma;
   } else if (gas_.rough.beta_wall > -1.0) {
     rough_wall(balls_[i].v, omega_[i], Vec3(0, 0, side == Side::Lower ? 1.0 : -1.0), gas_.rough.beta_wall,
                gas_.rough.q);

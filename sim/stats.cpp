@@ -57,8 +57,10 @@ constexpr uint32_t kWx = 6, kWxOverflow = 7;
 constexpr int kFluxPhases = 20;
 
 double flux_error(const double* f, const double* q, const double* n, const double* phase,
-                  const double* r, int m, double span, int blocks) {
+                  const std::vector<double>& r, int m, double span, int blocks) {
   const int nd = m - 1, nb = std::min(nd, blocks), np = std::clamp(nd / 20, 1, kFluxPhases);
+  // One drive term per step between snapshots, no more: the caller's invariant, checked always.
+  if (static_cast<int>(r.size()) != nd) throw std::logic_error("flux_error: the drive's terms do not match the steps");
   const double h = span / nd;
   std::vector<int> bin(m);
   for (int k = 0; k < m; ++k) bin[k] = std::clamp(static_cast<int>(phase[k] * np), 0, np - 1);
@@ -349,7 +351,7 @@ void StatsAccumulator::fill_profiles(StatsResult& out, int r, int a, int b) cons
           const size_t at = static_cast<size_t>(c) * m;
           const auto& x = series[pair];
           t.error[r * cols + c] = flux_error(x[0].data() + at, x[1].data() + at, x[2].data() + at,
-                                             phases_.data() + a, drive.data(), m, span, nblocks);
+                                             phases_.data() + a, drive, m, span, nblocks);
         }
       }
     }

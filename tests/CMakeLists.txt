@@ -21,11 +21,13 @@ add_executable(vibrobox_tests
   sim/test_autocorrelation.cpp
   sim/test_checkpoint.cpp
   sim/test_checkpoint_ranges.cpp
+  sim/test_cell_grid.cpp
   sim/test_convergence.cpp
   sim/test_verdict_terms.cpp
   sim/test_convergence_physics.cpp
   sim/test_event_queue.cpp
   sim/test_extremes.cpp
+  sim/test_initial_positions.cpp
   sim/test_inside.cpp
   sim/test_initial_equipartition.cpp
   sim/test_kernel.cpp

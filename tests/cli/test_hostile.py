@@ -93,7 +93,8 @@ class Hostile(unittest.TestCase):
             refused += [(c, n) for c in commands[:3] for n in ["nan_axis.h5", "missing_stats.h5", "negative_counts.h5",
                                                                "wrong_shape_z.h5", "wrong_type_profile.h5",
                                                                "negative_overflow.h5", "wrong_shape_overflow.h5",
-                                                               "infinite_speed_axis.h5"]]
+                                                               "infinite_speed_axis.h5", "short_window_edges.h5",
+                                                               "unordered_window_edges.h5"]]
             refused += [(commands[3], n) for n in ["nan_positions.h5", "missing_positions.h5", "wrong_shape_positions.h5"]]
             for cmd, name in refused:
                 r = subprocess.run([VIBROBOX, cmd[0], os.path.join(corpus, name)] + cmd[1:],

@@ -81,6 +81,9 @@ def main(good, out):
     edit("wrong_type_profile.h5", replace("stats/T_plus", np.array([b"a", b"b"])))
     edit("wrong_shape_positions.h5", replace("particles/all/position/value", np.zeros((2, 5))))
     edit("nan_axis.h5", replace("stats/z", np.full(59, np.nan)))
+    edges = f_shape(good, "stats/window_edges")[0]
+    edit("short_window_edges.h5", replace("stats/window_edges", np.arange(edges - 1, dtype=float)))
+    edit("unordered_window_edges.h5", replace("stats/window_edges", np.arange(edges, dtype=float)[::-1].copy()))
     edit("infinite_speed_axis.h5", replace("stats/pdf_vz/v", np.full(f_shape(good, "stats/pdf_vz/v"), np.inf)))
     edit("negative_counts.h5", replace("stats/pdf_vz/count", -np.ones(f_shape(good, "stats/pdf_vz/count"))))
     edit("negative_overflow.h5", replace("stats/pdf_vz/overflow", -np.ones(f_shape(good, "stats/pdf_vz/overflow"))))

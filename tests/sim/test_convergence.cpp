@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -432,6 +433,9 @@ TEST(VerdictCalibration, SuggestedLengthScalesTheShortestCheckToWhatPasses) {
   EXPECT_DOUBLE_EQ(sim::suggested_length(v, c), 86.0);
   // Every series uncertain: times 1.25 x 3.
   v.whole.unresolved = 1.0;
+  EXPECT_DOUBLE_EQ(sim::suggested_length(v, c), 240.0);
+  // Not known (a file of an older vibrobox): taken as every series uncertain.
+  v.whole.unresolved = std::numeric_limits<double>::quiet_NaN();
   EXPECT_DOUBLE_EQ(sim::suggested_length(v, c), 240.0);
   v.whole.unresolved = 0.05;
   v.steady = true;

@@ -61,4 +61,45 @@ TEST(VerdictTerms, ATermCountsAtMinCountBallsInEveryWindowAndItsSeriesAreTheWind
   EXPECT_EQ(visited, (std::set<std::pair<int, int>>{{0, 0}, {1, 0}}));
 }
 
+// Collisions per ball of the first m snapshots, exactly: (collisions at m - 1 less at 0) / balls,
+// none of no snapshot or of more than were taken; the shortest run with terms is 2 snapshots.
+TEST(VerdictTerms, CollisionsPerBallAreExactAndTwoSnapshotsAreTheFewestWithTerms) {
+  sim::StatsConfig config;
+  config.height = 11.0;
+  config.bins = 2;
+  config.windows = 2;
+  config.blocks = 2;
+  sim::StatsAccumulator acc(config);
+  sim::ConvergenceCriteria criteria;
+  criteria.min_count = 5;
+  auto terms = [&](int64_t m) {
+    int visited = 0;
+    acc.for_each_term(m, criteria, [&](int, int, std::span<const double>, std::span<const double>,
+                                       const std::vector<int>&) { ++visited; });
+    return visited;
+  };
+  EXPECT_EQ(acc.collisions_per_ball(0), 0.0);
+  EXPECT_EQ(acc.collisions_per_ball(1), 0.0);
+  const int balls = 5;
+  for (int k = 0; k < 6; ++k) {
+    std::vector<Vec3> r, v;
+    for (int i = 0; i < balls; ++i) r.emplace_back(1, 1 + i, 2.0), v.emplace_back(0, 0, 1.0);
+    sim::Frame f;
+    f.time = k, f.phase = 0.25 * k - std::floor(0.25 * k), f.collisions = 7 + 10 * k + k * k;
+    f.positions = r, f.velocities = v;
+    acc.add(f);
+  }
+  for (int m = 1; m <= 6; ++m) {
+    const int k = m - 1;
+    EXPECT_DOUBLE_EQ(acc.collisions_per_ball(m), (10.0 * k + k * k) / balls) << m;
+  }
+  EXPECT_EQ(acc.collisions_per_ball(0), 0.0);
+  EXPECT_EQ(acc.collisions_per_ball(7), 0.0);
+  EXPECT_EQ(acc.collisions_per_ball(-1), 0.0);
+  // n and T+ of bin 0 (5 balls, all rising, in every window); nothing of one snapshot.
+  EXPECT_EQ(terms(1), 0);
+  EXPECT_EQ(terms(2), 2);
+  EXPECT_EQ(terms(6), 2);
+}
+
 }  // namespace

@@ -414,4 +414,22 @@ TEST(Watchdog, AZenoMessageCountsEachKindOfEventAndTheSideWallOnlyWhenHit) {
   EXPECT_NE(lower.find("ball 7 at the lower wall"), std::string::npos) << lower;
 }
 
+// A corner: z-wall and side-wall hits each at least a quarter of the other, and more wall hits
+// than ball-ball collisions; exactly at each bound and one past it.
+TEST(Watchdog, ACornerIsEachWallAtLeastAQuarterOfTheOtherAndMoreWallsThanCollisions) {
+  auto cornered = [](uint64_t wall, uint64_t side, uint64_t collisions) {
+    sim::Stall s;
+    s.kind = sim::Stall::Kind::Zeno;
+    s.wall_hits = wall, s.side_hits = side, s.collisions = collisions;
+    return s.cornered();
+  };
+  EXPECT_TRUE(cornered(100, 25, 0));
+  EXPECT_FALSE(cornered(100, 24, 0));
+  EXPECT_TRUE(cornered(25, 100, 0));
+  EXPECT_FALSE(cornered(24, 100, 0));
+  EXPECT_TRUE(cornered(60, 40, 59));
+  EXPECT_FALSE(cornered(60, 40, 60));
+  EXPECT_FALSE(cornered(0, 0, 0));
+}
+
 }  // namespace

@@ -160,6 +160,23 @@ TEST(Figures, APdfFigureWithoutPdfsSaysSo) {
   EXPECT_FALSE(f.panels[0].note.empty());
 }
 
+// The message a wrong number of data files gets, exactly: one file is "1 data file".
+TEST(Figures, AFigureGivenTheWrongNumberOfRunsSaysHowManyItTakes) {
+  const app::RunData r = make_run(false);
+  auto message = [](const std::string& name, const std::vector<app::RunData>& runs) {
+    try {
+      app::make_figure(name, runs);
+    } catch (const std::runtime_error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(message("fig4a", {r, r}), "figure fig4a takes 1 data file, got 2");
+  EXPECT_EQ(message("fig4c", {}), "figure fig4c takes 1 data file, got 0");
+  EXPECT_EQ(message("fig6", {r}), "figure fig6 takes 2 data files, got 1");
+  EXPECT_EQ(message("fig6", {r, r, r}), "figure fig6 takes 2 data files, got 3");
+}
+
 }  // namespace
 
 namespace {

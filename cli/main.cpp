@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "app/scene/param_reader.h"
+#include "app/scene/text.h"
 #include "cli/commands.h"
 #include "vibrobox/version.h"
 
@@ -22,8 +23,7 @@ int main(int argc, char** argv) {
     std::vector<std::string> names;
     for (const cli::Command& c : commands) names.push_back(c.app->get_name());
     if (std::find(names.begin(), names.end(), argv[1]) == names.end()) {
-      std::string list;
-      for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+      const std::string list = app::join(names, ", ");
       const auto hint = app::nearest(argv[1], names);
       std::fprintf(stderr, "vibrobox: %s: no such command%s; the commands: %s (vibrobox --help)\n", argv[1],
                    hint ? (" (did you mean " + *hint + "?)").c_str() : "", list.c_str());

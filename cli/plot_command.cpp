@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -58,7 +59,7 @@ app::FigureStyle figure_style(const PlotArgs& a, bool animated) {
 // A PNG or a movie frame is drawn on one cairo image: at most 32767 pixels a side.
 void check_raster_size(const PlotArgs& a, int width, int height) {
   constexpr int kMost = 32767;
-  if (a.format == "pdf" || a.format == "svg" || (width <= kMost && height <= kMost)) return;
+  if (a.format == "pdf" || a.format == "svg" || a.format == "csv" || (width <= kMost && height <= kMost)) return;
   throw app::SceneError("--width " + (a.width.empty() ? "(the style's)" : a.width) + " at --dpi " +
                         (a.dpi ? app::fmt("%g", *a.dpi) : "(the style's)") + ": " + std::to_string(width) + " x " +
                         std::to_string(height) + " pixels, over the 32767 a side an image can have: lower --dpi, "
@@ -77,23 +78,22 @@ fs::path out_dir(const PlotArgs& a) {
   return dir;
 }
 
-// The phase animation, its cycle repeated --cycles times.
-int plot_animation(const PlotArgs& a, const std::vector<app::RunData>& runs) {
-  if (runs.size() != 1) throw std::runtime_error("figure " + a.figure + " takes 1 data file");
+// The phase animation, its cycle repeated --cycles times, to stem.mp4.
+void plot_animation(const PlotArgs& a, const std::vector<app::RunData>& runs, const std::string& stem) {
+  if (runs.size() != 1) throw std::runtime_error("figure " + a.figure + " takes 1 data file, got " + std::to_string(runs.size()));
   const auto frames = app::make_animation(a.figure, runs[0], figure_style(a, true));
   const int w = frames[0].pixel_width(), h = frames[0].pixel_height();
   check_raster_size(a, w, h);
   if (w % 2 || h % 2)
     throw app::SceneError("--format mp4: the frames are " + std::to_string(w) + " x " + std::to_string(h) +
                           " pixels; H.264 needs an even width and height (change --width, --height or --dpi)");
-  io::OutputFile file(out_dir(a) / (a.figure + ".mp4"), a.force);
+  io::OutputFile file(out_dir(a) / (stem + ".mp4"), a.force);
   render::VideoEncoder video(file.temp_path().string(), {w, h, a.fps, 20, "veryfast"});
   for (int c = 0; c < a.cycles; ++c)
     for (const auto& f : frames) video.add(render::rasterize(f));
   video.finish();
   file.commit();
   std::printf("%s\n", file.final_path().string().c_str());
-  return 0;
 }
 
 // The figure names, still and animated.
@@ -108,32 +108,56 @@ void check_figure(const std::string& figure) {
   const std::vector<std::string> all = all_figures();
   if (std::find(all.begin(), all.end(), figure) != all.end()) return;
   const auto hint = app::nearest(figure, all);
-  std::string list;
-  for (const auto& n : all) list += (list.empty() ? "" : ", ") + n;
   throw app::SceneError("--figure " + figure + ": no such figure" + (hint ? " (did you mean " + *hint + "?)" : "") +
-                        "; the figures: " + list);
+                        "; the figures: " + app::join(all, ", "));
 }
 
-int plot(const PlotArgs& a) {
-  check_figure(a.figure);
-  for (const auto& f : a.files) check_data_input(f);
-  check_out_folder("--out", a.out_dir);
+// The figure of a.files to stem.<format> in out_dir(a).
+void draw(const PlotArgs& a, const std::string& stem) {
   std::vector<app::RunData> runs;
   for (const auto& f : a.files) runs.push_back(app::read_run_data(f));
   const bool animated = is_animated(a.figure);
   if (animated != (a.format == "mp4"))
     throw std::runtime_error(animated ? "figure " + a.figure + " is a movie: use --format mp4"
                                       : "--format mp4 is for the phase animations (" +
-                                            app::animated_figure_names()[0] + ", " +
-                                            app::animated_figure_names()[1] + ")");
-  if (animated) return plot_animation(a, runs);
+                                            app::join(app::animated_figure_names(), ", ") + ")");
+  if (animated) return plot_animation(a, runs, stem);
   const render::Figure fig = app::make_figure(a.figure, runs, figure_style(a, false));  // refuses unfit inputs first
   app::warn_if_empty(fig, a.figure);
   check_raster_size(a, fig.pixel_width(), fig.pixel_height());
-  io::OutputFile file(out_dir(a) / (a.figure + "." + a.format), a.force);
+  io::OutputFile file(out_dir(a) / (stem + "." + a.format), a.force);
   render::save_figure(fig, file.temp_path().string(), a.format);
   file.commit();
   std::printf("%s\n", file.final_path().string().c_str());
+}
+
+// A figure of one run given several files: one for each, <file's stem>-<figure>, beside its file
+// (or in --out). Two that would write one file, or one that exists without --force, are refused
+// before any is drawn.
+void draw_each(const PlotArgs& a) {
+  std::map<fs::path, std::string> target;
+  std::vector<PlotArgs> each;
+  for (const auto& f : a.files) {
+    PlotArgs one = a;
+    one.files = {f};
+    const fs::path dir = one.out_dir.empty() ? fs::path(f).parent_path() : fs::path(one.out_dir);
+    const fs::path to = dir / (fs::path(f).stem().string() + "-" + a.figure + "." + a.format);
+    if (target.count(to))
+      throw app::SceneError(target[to] + " and " + f + " would both write " + to.string() +
+                            ": give them other names, or plot them apart with --out");
+    if (!a.force && fs::exists(to)) throw std::runtime_error(to.string() + " exists; use --force to overwrite it");
+    target[to] = f;
+    each.push_back(one);
+  }
+  for (const PlotArgs& one : each) draw(one, fs::path(one.files[0]).stem().string() + "-" + a.figure);
+}
+
+int plot(const PlotArgs& a) {
+  check_figure(a.figure);
+  for (const auto& f : a.files) check_data_input(f);
+  check_out_folder("--out", a.out_dir);
+  if (app::figure_inputs(a.figure) == 1 && a.files.size() > 1) draw_each(a);
+  else draw(a, a.figure);
   return 0;
 }
 
@@ -142,12 +166,10 @@ int plot(const PlotArgs& a) {
 Command add_plot(CLI::App& root) {
   auto a = std::make_shared<PlotArgs>();
   CLI::App* c = root.add_subcommand("plot", "draw a figure from data files, without simulating");
-  c->add_option("files", a->files, "data files (.h5)")->required();
-  std::string names;
-  for (const auto& n : all_figures()) names += (names.empty() ? "" : ", ") + n;
-  c->add_option("--figure", a->figure, "figure: " + names)->required();
-  c->add_option("--format", a->format, "png, pdf, svg; mp4 for the phase animations")
-      ->check(CLI::IsMember({"png", "pdf", "svg", "mp4"}));
+  c->add_option("files", a->files, "data files (.h5); several for a figure of one run: one figure each")->required();
+  c->add_option("--figure", a->figure, "figure: " + app::join(all_figures(), ", "))->required();
+  c->add_option("--format", a->format, "png, pdf, svg; csv: the plotted numbers, for another tool; mp4 for the phase animations")
+      ->check(CLI::IsMember({"png", "pdf", "svg", "csv", "mp4"}));
   c->add_option("--cycles", a->cycles, "mp4: drive cycles shown")->check(CLI::Range(1, 1000));
   c->add_option("--fps", a->fps, "mp4: frames per second")->check(CLI::Range(1, 120));
   c->add_option("--out", a->out_dir, "output folder (default: the first file's)");

@@ -19,6 +19,7 @@ add_library(vibrobox_render STATIC
   framing.cpp
   markup.cpp
   plot.cpp
+  plot_data.cpp
   plot_layout.cpp
   ticks.cpp
   colormap.cpp

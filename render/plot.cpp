@@ -6,9 +6,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 
 #include "render/cairo_handle.h"
 #include "render/markup.h"
+#include "render/plot_data.h"
 #include "render/plot_layout.h"
 #include "render/render_error.h"
 #include "vibrobox/version.h"
@@ -70,13 +72,18 @@ void draw_labels(cairo_t* cr, const Figure& f, const PanelLayout& l, const Panel
   cairo_save(cr);
   cairo_translate(cr, left + 0.35 * F + 0.85 * F, (a.y0 + a.y1) / 2);
   cairo_rotate(cr, -M_PI / 2);
-  draw_markup(cr, p.y.label, 0, 0, fitting_size(cr, p.y.label, F, a.y1 - a.y0 + 2 * F), 0.5);
+  // Up to a font size past each end of the axis; with a tag above it, no higher than the axis.
+  const double y_room = a.y1 - a.y0 + (p.tag.empty() ? 2 * F : 0.0);
+  draw_markup(cr, p.y.label, 0, 0, fitting_size(cr, p.y.label, F, y_room), 0.5);
   cairo_restore(cr);
-  if (!f.titles || p.title.empty()) return;
-  // Centred on the plot area where it fits there, else on the panel's cell.
-  const double size = fitting_size(cr, p.title, F, cell_w - 0.4 * F);
+  // The tag at the line's left, then the title: centred on the plot area where it fits there,
+  // else on the rest of the panel's cell.
+  const double tag_w = p.tag.empty() ? 0.0 : markup_width(cr, p.tag, F) + 0.5 * F;
+  if (!p.tag.empty()) draw_markup(cr, p.tag, left + 0.35 * F, a.y0 - 0.55 * F, F, 0.0);
+  if (!title_shown(f, p)) return;
+  const double size = fitting_size(cr, p.title, F, cell_w - 0.4 * F - tag_w);
   const double half = markup_width(cr, p.title, size) / 2;
-  const double x = std::clamp((a.x0 + a.x1) / 2, left + 0.2 * F + half, left + cell_w - 0.2 * F - half);
+  const double x = std::clamp((a.x0 + a.x1) / 2, left + 0.2 * F + tag_w + half, left + cell_w - 0.2 * F - half);
   draw_markup(cr, p.title, x, a.y0 - 0.55 * F, size, 0.5);
 }
 
@@ -250,10 +257,17 @@ void save_figure(const Figure& f, const std::string& path, const std::string& fo
                     {{"Software", vibrobox::kSoftware}}, 1);
     return;
   }
+  if (format == "csv") {
+    std::ofstream out(path);
+    write_figure_csv(f, out);
+    out.close();
+    if (!out) throw RenderError("cannot write " + path);
+    return;
+  }
   cairo_surface_t* s = nullptr;
   if (format == "pdf") s = cairo_pdf_surface_create(path.c_str(), f.width, f.height);
   else if (format == "svg") s = cairo_svg_surface_create(path.c_str(), f.width, f.height);
-  else throw RenderError("unknown figure format '" + format + "' (png, pdf or svg)");
+  else throw RenderError("unknown figure format '" + format + "' (png, pdf, svg or csv)");
   CairoSurface surface(s, "cannot write " + path);
   {
     CairoContext cr(surface);

@@ -48,6 +48,8 @@ enum class LegendPlace { Auto, Outside, TopRight, Slot };
 
 struct Panel {
   std::string title;
+  bool heading = false;  // the title names the panel's column: drawn even without titles
+  std::string tag;       // e.g. "(a)", at the left of the title's line, whatever the titles
   Axis x, y;
   std::vector<Series> series;
   bool legend = true;
@@ -70,6 +72,9 @@ struct Figure {
   int pixel_width() const;           // of the PNG: width * dpi / 72, rounded
   int pixel_height() const;
 };
+
+// Whether a panel's title is drawn: it has one, and the figure draws titles or it is a heading.
+inline bool title_shown(const Figure& f, const Panel& p) { return !p.title.empty() && (f.titles || p.heading); }
 
 // A rectangle in points, y down.
 struct Rect {
@@ -107,7 +112,7 @@ PlotArea plot_area(const Figure& figure, int panel);
 // Draws in points (a PNG surface is scaled by dpi / 72 first).
 void draw_figure(cairo_t* cr, const Figure& figure);
 Image rasterize(const Figure& figure);
-// format: "png", "pdf" or "svg". Throws RenderError.
+// format: "png", "pdf", "svg", or "csv" (its numbers, render/plot_data.h). Throws RenderError.
 void save_figure(const Figure& figure, const std::string& path, const std::string& format);
 
 // A series' errors as drawn (a band's edges, or the bars' ends): for each point that can be

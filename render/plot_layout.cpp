@@ -63,7 +63,7 @@ void place_area(cairo_t* cr, const Figure& f, const Panel& p, const Rect& cell, 
   const double right_tick = a.xt.labels.empty() ? 0 : markup_width(cr, a.xt.labels.back(), F) / 2;
   a.x0 = cell.x0 + 0.35 * F + 1.1 * F + 0.5 * F + widest_label(cr, a.yt, F) + 0.45 * F;
   a.x1 = cell.x1 - std::max(0.8 * F, right_tick + 0.2 * F) - legend_w;
-  a.y0 = cell.y0 + (f.titles && !p.title.empty() ? 1.7 * F : 0.7 * F);
+  a.y0 = cell.y0 + (title_shown(f, p) || !p.tag.empty() ? 1.7 * F : 0.7 * F);
   a.y1 = cell.y1 - (1.35 * F + 1.55 * F + 0.3 * F);
 }
 

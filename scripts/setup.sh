@@ -4,7 +4,7 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config git clang libclang-rt-14-dev
   libeigen3-dev libhdf5-dev libtomlplusplus-dev libcli11-dev libgtest-dev
-  python3 python3-h5py python3-numpy python3-mdanalysis python3-pil python3-clang-14
+  python3 python3-h5py python3-numpy python3-mdanalysis python3-pil python3-clang-14 python3-matplotlib
   libgl-dev libosmesa6 libegl1 libegl-mesa0 libpng-dev libcairo2-dev libavcodec-dev libavformat-dev libswscale-dev libavutil-dev
   ffmpeg poppler-utils fonts-dejavu-core chromium
   slurm-wlm munge

@@ -2,6 +2,7 @@
 add_executable(vibrobox_tests
   render/test_plot.cpp
   render/test_plot_layout.cpp
+  render/test_plot_data.cpp
   render/test_camera.cpp
   render/test_framing.cpp
   render/test_renderer.cpp

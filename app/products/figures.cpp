@@ -21,6 +21,20 @@ const std::vector<std::string> kFig3Names = {"L/10", "3L/10", "L/2", "7L/10", "9
 const std::vector<double> kFig4 = {1.0 / 30, 1.0 / 10, 1.0 / 6, 7.0 / 30, 3.0 / 10, 11.0 / 30, 13.0 / 30, 1.0 / 2};
 const std::vector<std::string> kFig4Names = {"L/30", "L/10", "L/6", "7L/30", "3L/10", "11L/30", "13L/30", "L/2"};
 
+// A figure of several panels for a caption: each tagged (a), (b), ... row by row; its columns
+// headed by their runs' names (drawn even without titles); a figure of one column names its run
+// once, over the first panel.
+void head_and_tag(render::Figure& f) {
+  if (f.panels.size() < 2) return;
+  for (size_t i = 0; i < f.panels.size(); ++i) f.panels[i].tag = std::string("(") + char('a' + i % 26) + ")";
+  for (size_t i = 0; i < f.panels.size(); ++i) {
+    render::Panel& p = f.panels[i];
+    const bool top = static_cast<int>(i) < f.cols;
+    if (!top) p.title.clear();
+    p.heading = top && f.cols > 1;
+  }
+}
+
 }  // namespace
 
 // fig6's and profiles' three rows for one run: N, T, P along z.
@@ -60,6 +74,26 @@ std::vector<render::LegendEntry> pdf_legend(const std::vector<render::Panel>& pa
   return out;
 }
 
+namespace {
+
+// The rotation figure's three rows: T_tr and T_rot, and their ratio R, along z in each window;
+// T_rot's axes and its split by the sign of vz over the whole run.
+void add_rotation_panels(const RunData& r, render::Figure& f) {
+  const double v2 = speed_unit(r) * speed_unit(r);
+  f.rows = 3;
+  f.panels.push_back(window_panel(r, {{"T_tr", "T_{tr}", 3}, {"T_rot", "T_{rot}", 0}}, "T / m V_e^{2}", v2));
+  f.panels.push_back(window_panel(r, {{"R", "R", 5}}, "R = T_{rot} / T_{tr}", 1.0));
+  f.panels.push_back(profile_panel(r,
+                                   {{"Trot_x", "T_{rot,x}", 2},
+                                    {"Trot_y", "T_{rot,y}", 7},
+                                    {"Trot_z", "T_{rot,z}", 6},
+                                    {"T_rot_plus", "T_{rot,+}", 0},
+                                    {"T_rot_minus", "T_{rot,−}", 1}},
+                                   "T_{rot} / m V_e^{2}", v2));
+}
+
+}  // namespace
+
 render::Figure make_figure(const std::string& name, const std::vector<RunData>& runs, const FigureStyle& style) {
   const int need = figure_inputs(name);
   if (static_cast<int>(runs.size()) != need)
@@ -80,32 +114,23 @@ render::Figure make_figure(const std::string& name, const std::vector<RunData>& 
     render::share_axes(f.panels);  // compared on the same axes
     f.legend = pdf_legend(f.panels);
   } else if (name == "fig6") {
-    // The paper's Fig. 6: each run a column, the 4 windows in every panel.
+    // The paper's Fig. 6: each run a column, headed by its name; the 4 windows in every panel;
+    // a row's quantity on one scale in both columns.
     f.cols = 2, f.rows = 3;
-    for (int row = 0; row < 3; ++row)
-      for (const RunData& run : runs) f.panels.push_back(zrow_panel(run, row, true));
+    for (int row = 0; row < 3; ++row) {
+      std::vector<render::Panel> pair;
+      for (const RunData& run : runs) pair.push_back(zrow_panel(run, row, true));
+      render::share_axes(pair);
+      for (render::Panel& p : pair) f.panels.push_back(std::move(p));
+    }
     f.legend = zrow_legend(true);
   } else if (name == "rotation" || name == "pdf_wx") {
     if (!r.stats.profiles.count("T_rot"))
       throw std::runtime_error(r.path + ": figure " + name +
                                " draws a rough gas's spins, and this file is of a smooth gas "
                                "(gas.beta = -1)");
-    if (name == "pdf_wx") {
-      f.panels.push_back(spin_pdf_panel(r, kFig3, kFig3Names));
-    } else {
-      // T_tr and T_rot, and their ratio R, along z in each window; the axes and the split by the
-      // sign of vz over the whole run.
-      f.rows = 3;
-      f.panels.push_back(window_panel(r, {{"T_tr", "T_{tr}", 3}, {"T_rot", "T_{rot}", 0}}, "T / m V_e^{2}", v2));
-      f.panels.push_back(window_panel(r, {{"R", "R", 5}}, "R = T_{rot} / T_{tr}", 1.0));
-      f.panels.push_back(profile_panel(r,
-                                       {{"Trot_x", "T_{rot,x}", 2},
-                                        {"Trot_y", "T_{rot,y}", 7},
-                                        {"Trot_z", "T_{rot,z}", 6},
-                                        {"T_rot_plus", "T_{rot,+}", 0},
-                                        {"T_rot_minus", "T_{rot,−}", 1}},
-                                       "T_{rot} / m V_e^{2}", v2));
-    }
+    if (name == "pdf_wx") f.panels.push_back(spin_pdf_panel(r, kFig3, kFig3Names));
+    else add_rotation_panels(r, f);
   } else if (name == "profiles") {
     // One run's N, N+-, T+-, P+- along z over the whole run, stacked.
     f.rows = 3;
@@ -116,6 +141,7 @@ render::Figure make_figure(const std::string& name, const std::vector<RunData>& 
   }
   if (!f.legend.empty())
     for (auto& p : f.panels) p.legend = false;
+  head_and_tag(f);
   apply_style(style, f);
   return f;
 }

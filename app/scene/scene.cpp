@@ -21,8 +21,14 @@ namespace {
 
 constexpr double kInf = sim::kInf;
 
+// Whether a key component is a 1-based index (digits only): image.1.size.
+bool is_index(const std::string& s) {
+  return !s.empty() && s.size() < 10 && std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; });
+}
+
 // Puts value at the dotted path under t, creating tables on the way; an array of tables takes a
-// 1-based index as the next component (cell.2.gas.N).
+// 1-based index as the next component (cell.2.gas.N), and the index one past its end adds a
+// table to it (image.1.size in a scene without [[image]] makes its first).
 void assign(toml::table& t, const std::vector<std::string>& path, size_t from, const toml::node& value,
             const std::string& where) {
   const std::string& head = path[from];
@@ -32,6 +38,7 @@ void assign(toml::table& t, const std::vector<std::string>& path, size_t from, c
     return;
   }
   toml::node* n = t.get(head);
+  if (!n && is_index(path[from + 1])) n = t.insert(head, toml::array{}).first->second.as_array();
   if (!n) n = t.insert(head, toml::table{}).first->second.as_table();
   if (toml::array* a = n->as_array()) {
     size_t k = 0;
@@ -40,8 +47,11 @@ void assign(toml::table& t, const std::vector<std::string>& path, size_t from, c
     } catch (const std::exception&) {
       throw SceneError(where + ": " + head + " is a list of tables: give an index, " + head + ".1...");
     }
+    const bool tables = std::all_of(a->begin(), a->end(), [](const toml::node& x) { return x.is_table(); });
+    if (k == a->size() + 1 && tables) a->push_back(toml::table{});
     if (k < 1 || k > a->size() || !a->get(k - 1)->is_table())
-      throw SceneError(where + ": " + head + " has " + std::to_string(a->size()) + " tables, not " + path[from + 1]);
+      throw SceneError(where + ": " + head + " has " + std::to_string(a->size()) + (a->size() == 1 ? " table" : " tables") + ", not " + path[from + 1] +
+                       (tables ? " (" + head + "." + std::to_string(a->size() + 1) + " adds one)" : ""));
     if (from + 2 == path.size()) throw SceneError(where + ": cannot replace a whole table");
     assign(*a->get(k - 1)->as_table(), path, from + 2, value, where);
     return;
@@ -473,7 +483,7 @@ void read_figure_style(Section& p, const std::string& format, FigureStyle& out) 
 
 void read_plot(Section& p, PlotSpec& out, size_t cells, bool rough) {
   out.figure = p.choice("figure", "fig4a", figure_names());
-  out.format = p.choice("format", "png", {"png", "pdf", "svg"});
+  out.format = p.choice("format", "png", {"png", "pdf", "svg", "csv"});
   out.name = p.string("name", out.figure);
   if (!std::regex_match(out.name, std::regex("[A-Za-z0-9._-]+")))
     p.fail("name", "use letters, digits, '.', '_' and '-' only");

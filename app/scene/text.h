@@ -1,9 +1,10 @@
-// One number through a printf format ("%.2f", "%g"), as a string: for labels and messages; text
-// made safe for HTML.
+// One number through a printf format ("%.2f", "%g"), as a string: for labels and messages; names
+// joined; text made safe for HTML.
 #pragma once
 
 #include <cstdio>
 #include <string>
+#include <vector>
 
 namespace app {
 
@@ -11,6 +12,13 @@ inline std::string fmt(const char* format, double x) {
   char buf[64];
   std::snprintf(buf, sizeof buf, format, x);
   return buf;
+}
+
+// The names with the separator between them: join({"a", "b"}, ", ") is "a, b".
+inline std::string join(const std::vector<std::string>& names, const std::string& separator) {
+  std::string out;
+  for (size_t i = 0; i < names.size(); ++i) out += (i ? separator : "") + names[i];
+  return out;
 }
 
 // The characters HTML gives a meaning escaped: & < > " '.

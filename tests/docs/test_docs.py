@@ -7,6 +7,7 @@ import glob
 import os
 import re
 import subprocess
+import sys
 import tempfile
 import unittest
 
@@ -44,8 +45,11 @@ class Docs(unittest.TestCase):
             for title, block, makes in found:
                 with self.subTest(recipe=title):
                     self.assertTrue(makes, title + ": says no file it makes")
+                    # python3 in a recipe is the interpreter running this test (Debian's, with
+                    # h5py and matplotlib), whatever else PATH holds.
+                    env = dict(os.environ, PATH=os.path.dirname(sys.executable) + os.pathsep + os.environ["PATH"])
                     r = subprocess.run(["bash", "-euo", "pipefail", "-c", block], cwd=tmp, capture_output=True,
-                                       text=True)
+                                       text=True, env=env)
                     self.assertEqual(r.returncode, 0, title + "\n" + r.stderr[-3000:])
                     for f in makes:
                         path = os.path.join(tmp, f)

@@ -360,9 +360,30 @@ class RoughSpheres(unittest.TestCase):
                 total = wx["count"][()].sum(axis=2) + wx["overflow"][()].sum(axis=2)
                 np.testing.assert_allclose(wx["value"][()].sum(axis=2) * dw,
                                            wx["count"][()].sum(axis=2) / total, rtol=1e-12)
-            summary = subprocess.run([VIBROBOX, "stats", path], check=True, capture_output=True, text=True).stdout
-            self.assertIn("T_rot", summary)
-            self.assertIn("R ", summary)
+                # `vibrobox stats`: a line of the rotational numbers under each place's, naming its
+                # place and window, as /stats holds them (to the 3 decimals printed).
+                summary = subprocess.run([VIBROBOX, "stats", path], check=True, capture_output=True, text=True).stdout
+                lines = re.findall(r"T_rot\s+(\S+)\s+T_rot\+\s+(\S+)\s+T_rot-\s+(\S+)\s+T_tr\s+(\S+)\s+R\s+(\S+)"
+                                   r"\s+\((lower wall|centre|upper wall), (window \d|whole run)\)", summary)
+                self.assertEqual(len(lines), 15, summary)  # 3 places x (4 windows + whole run)
+                bins = st["z"].shape[0]
+                column = {"lower wall": 0, "centre": bins // 2, "upper wall": bins - 1}
+                for i, (*values, place, window) in enumerate(lines):
+                    row = i // 3
+                    self.assertEqual(place, ("lower wall", "centre", "upper wall")[i % 3])
+                    self.assertEqual(window, "whole run" if row == 4 else "window %d" % (row + 1))
+                    for name, text in zip(("T_rot", "T_rot_plus", "T_rot_minus", "T_tr", "R"), values):
+                        stored = st[name][row][column[place]]
+                        if np.isnan(stored):
+                            self.assertEqual(text, "-")
+                        else:
+                            self.assertAlmostEqual(float(text), stored, delta=5e-4, msg=(place, window, name))
+                axes = re.findall(r"Trot_x\s+(\S+)\s+Trot_y\s+(\S+)\s+Trot_z\s+(\S+)\s+\((lower wall|centre|upper wall), "
+                                  r"whole run\)", summary)
+                self.assertEqual(len(axes), 3, summary)
+                for *values, place in axes:
+                    for name, text in zip(("Trot_x", "Trot_y", "Trot_z"), values):
+                        self.assertAlmostEqual(float(text), st[name][4][column[place]], delta=5e-4, msg=(place, name))
 
     def test_a_ball_caught_in_a_rough_corner_stops_the_run_naming_beta_side(self):
         with tempfile.TemporaryDirectory() as tmp:

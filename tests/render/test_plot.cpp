@@ -227,7 +227,7 @@ TEST(Plot, CairoFailuresBecomeRenderErrors) {
   EXPECT_THROW(render::rasterize(huge), render::RenderError);
   render::Figure f;
   f.panels.emplace_back();
-  for (const char* format : {"png", "pdf", "svg"}) {
+  for (const char* format : {"png", "pdf", "svg", "csv"}) {
     try {
       render::save_figure(f, "/nonexistent-vibrobox-folder/figure." + std::string(format), format);
       ADD_FAILURE() << format << ": no error";

@@ -9,6 +9,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <string>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "sim/checkpoint.h"
@@ -95,6 +97,49 @@ std::vector<uint64_t> bits_of(const sim::StatsResult& r) {
   return out;
 }
 
+// A saw-tooth gas's checkpoint (its kernel under "k.", its statistics under "stats.") after
+// `collisions` ball-ball collisions.
+sim::Checkpoint saved_after(int64_t collisions) {
+  GasRun a("sawtooth", 0.9);
+  a.kernel.run({collisions});
+  sim::Checkpoint c;
+  a.kernel.save(c, "k.");
+  a.stats.save(c, "stats.");
+  return c;
+}
+
+// Whether a fresh gas refuses `good` with the array `key` (integers or reals) changed by
+// `change`: its kernel for a "k." key, its statistics for a "stats." one.
+template <typename Value, typename Change>
+bool refuses(const sim::Checkpoint& good, const std::string& key, Change change) {
+  sim::Checkpoint c = good;
+  std::vector<Value> v;
+  if constexpr (std::is_same_v<Value, double>) v = c.reals(key);
+  else v = c.ints(key);
+  change(v);
+  c.put(key, v);
+  GasRun b("sawtooth", 0.9);
+  try {
+    if (key.rfind("stats.", 0) == 0) b.stats.restore(c, "stats.");
+    else b.kernel.restore(c, "k.");
+  } catch (const std::runtime_error&) {
+    return true;
+  }
+  return false;
+}
+
+// Whether a fresh gas takes `good` as it is (kernel and statistics).
+bool takes(const sim::Checkpoint& good) {
+  GasRun b("sawtooth", 0.9);
+  try {
+    b.kernel.restore(good, "k.");
+    b.stats.restore(good, "stats.");
+  } catch (const std::runtime_error&) {
+    return false;
+  }
+  return true;
+}
+
 class CheckpointResume : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(CheckpointResume, ContinuesBitForBitThroughAnHdf5File) {
@@ -168,101 +213,52 @@ TEST(Checkpoint, RefusesAStateOfAnotherSizeOrWithLinksOutOfRange) {
 // The statistics' collision counts, one per snapshot, are refused when one is negative (in
 // order) or when they decrease (none negative): each fault on its own.
 TEST(Checkpoint, StatisticsCollisionCountsNegativeOrDecreasingAreRefusedEachOnItsOwn) {
-  GasRun a("sawtooth", 0.9);
-  a.kernel.run({3000});
-  sim::Checkpoint good;
-  a.stats.save(good, "stats.");
+  const sim::Checkpoint good = saved_after(3000);
   const std::vector<int64_t> counts = good.ints("stats.collisions");
   ASSERT_GE(counts.size(), 3u);
-  auto refused = [&](std::vector<int64_t> changed) {
-    sim::Checkpoint c = good;
-    c.put("stats.collisions", changed);
-    GasRun b("sawtooth", 0.9);
-    EXPECT_THROW(b.stats.restore(c, "stats."), std::runtime_error);
-  };
-  std::vector<int64_t> negative = counts;
-  negative[0] = -1;  // still in order
-  refused(negative);
-  std::vector<int64_t> decreasing = counts;
-  std::swap(decreasing[1], decreasing[2]);  // none negative
-  ASSERT_NE(decreasing, counts);
-  refused(decreasing);
-  GasRun b("sawtooth", 0.9);
-  EXPECT_NO_THROW(b.stats.restore(good, "stats."));
+  EXPECT_TRUE(refuses<int64_t>(good, "stats.collisions", [](auto& c) { c[0] = -1; }));  // still in order
+  EXPECT_TRUE(refuses<int64_t>(good, "stats.collisions", [&](auto& c) {
+    std::swap(c[1], c[2]);  // none negative
+    ASSERT_NE(c, counts);
+  }));
+  EXPECT_TRUE(takes(good));
 }
 
 // The frame subscribers' tables (their kinds and counters, their times) must each be of the
 // run's subscribers: a table of another length is refused even when the other one fits.
 TEST(Checkpoint, SubscriberTablesOfAnotherLengthAreRefusedEachOnItsOwn) {
-  GasRun a("sawtooth", 0.9);
-  a.kernel.run({1000});
-  sim::Checkpoint good;
-  a.kernel.save(good, "k.");
-  {
-    sim::Checkpoint c = good;
-    std::vector<int64_t> ints = c.ints("k.subscriptions");
-    ints.insert(ints.end(), ints.begin(), ints.begin() + 4);  // one subscriber more
-    c.put("k.subscriptions", ints);
-    GasRun b("sawtooth", 0.9);
-    EXPECT_THROW(b.kernel.restore(c, "k."), std::runtime_error);
-  }
-  {
-    sim::Checkpoint c = good;
-    std::vector<double> times = c.reals("k.subscription_times");
-    times.resize(times.size() - 2);  // one subscriber fewer
-    c.put("k.subscription_times", times);
-    GasRun b("sawtooth", 0.9);
-    EXPECT_THROW(b.kernel.restore(c, "k."), std::runtime_error);
-  }
-  GasRun b("sawtooth", 0.9);
-  EXPECT_NO_THROW(b.kernel.restore(good, "k."));
+  const sim::Checkpoint good = saved_after(1000);
+  // One subscriber more; one fewer.
+  EXPECT_TRUE(refuses<int64_t>(good, "k.subscriptions", [](auto& s) { s.insert(s.end(), s.begin(), s.begin() + 4); }));
+  EXPECT_TRUE(refuses<double>(good, "k.subscription_times", [](auto& t) { t.resize(t.size() - 2); }));
+  EXPECT_TRUE(takes(good));
 }
 
 // The cell list's indices are refused one past either end of their range, not only far out:
 // a link or head is a ball (0 to N - 1) or none (-1), a ball's cell one of the grid's.
 TEST(Checkpoint, GridIndicesJustPastTheirRangeAreRefused) {
-  GasRun a("sawtooth", 0.9);
-  a.kernel.run({1000});
-  sim::Checkpoint good;
-  a.kernel.save(good, "k.");
+  const sim::Checkpoint good = saved_after(1000);
   const int64_t balls = static_cast<int64_t>(good.reals("k.r").size() / 3);
   const int64_t cells = static_cast<int64_t>(good.ints("k.grid.head").size());
   const std::pair<const char*, std::pair<int64_t, int64_t>> keys[] = {
       {"k.grid.head", {-1, balls}}, {"k.grid.next", {-1, balls}}, {"k.grid.prev", {-1, balls}}, {"k.grid.cell", {0, cells}}};
   for (const auto& [key, range] : keys)
-    for (const int64_t x : {range.first - 1, range.second}) {
-      sim::Checkpoint c = good;
-      std::vector<int64_t> v = c.ints(key);
-      v[v.size() / 2] = x;
-      c.put(key, v);
-      GasRun b("sawtooth", 0.9);
-      EXPECT_THROW(b.kernel.restore(c, "k."), std::runtime_error) << key << " = " << x;
-    }
+    for (const int64_t x : {range.first - 1, range.second})
+      EXPECT_TRUE(refuses<int64_t>(good, key, [x](auto& v) { v[v.size() / 2] = x; })) << key << " = " << x;
+  EXPECT_TRUE(takes(good));
 }
 
 // A state the kernel cannot be in (from a damaged or forged file) is refused, whatever the
 // arrays' sizes: NaN, a ball outside the cell, two balls overlapping, a time stamp ahead.
 TEST(Checkpoint, RefusesAStateTheKernelCannotBeIn) {
-  GasRun a("sawtooth", 0.9);
-  a.kernel.run({1000});
-  sim::Checkpoint good;
-  a.kernel.save(good, "k.");
-  auto refused = [&](const std::string& key, auto change) {
-    sim::Checkpoint c = good;
-    std::vector<double> x = c.reals(key);
-    change(x);
-    c.put(key, x);
-    GasRun b("sawtooth", 0.9);
-    EXPECT_THROW(b.kernel.restore(c, "k."), std::runtime_error) << key;
-  };
-  refused("k.v", [](std::vector<double>& v) { v[4] = std::nan(""); });
-  refused("k.r", [](std::vector<double>& r) { r[0] = -3.0; });                     // x outside
-  refused("k.r", [](std::vector<double>& r) { for (int k = 0; k < 3; ++k) r[3 + k] = r[k]; });  // 1 on 0
-  refused("k.t", [&](std::vector<double>& t) { t[7] = good.reals("k.clock")[0] + 1.0; });
-  refused("k.clock", [](std::vector<double>& c) { c[0] = std::numeric_limits<double>::infinity(); });
-  // The untouched state is taken.
-  GasRun b("sawtooth", 0.9);
-  EXPECT_NO_THROW(b.kernel.restore(good, "k."));
+  const sim::Checkpoint good = saved_after(1000);
+  const double clock = good.reals("k.clock")[0];
+  EXPECT_TRUE(refuses<double>(good, "k.v", [](auto& v) { v[4] = std::nan(""); }));
+  EXPECT_TRUE(refuses<double>(good, "k.r", [](auto& r) { r[0] = -3.0; }));  // x outside
+  EXPECT_TRUE(refuses<double>(good, "k.r", [](auto& r) { for (int k = 0; k < 3; ++k) r[3 + k] = r[k]; }));  // 1 on 0
+  EXPECT_TRUE(refuses<double>(good, "k.t", [clock](auto& t) { t[7] = clock + 1.0; }));
+  EXPECT_TRUE(refuses<double>(good, "k.clock", [](auto& c) { c[0] = std::numeric_limits<double>::infinity(); }));
+  EXPECT_TRUE(takes(good));  // the untouched state is taken
 }
 
 // Integer arrays go into the file in 32 bits where every value fits, in 64 where one does not,

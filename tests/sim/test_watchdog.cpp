@@ -414,6 +414,20 @@ TEST(Watchdog, AZenoMessageCountsEachKindOfEventAndTheSideWallOnlyWhenHit) {
   EXPECT_NE(lower.find("ball 7 at the lower wall"), std::string::npos) << lower;
 }
 
+// A ride stall built by hand: its message gives the hops, the cap's reason, and the last hop in
+// time and in periods of the drive (6e-6 / 4 = 1.5e-6), at 3 digits.
+TEST(Watchdog, ARideMessageGivesTheLastHopInTimeAndInPeriods) {
+  sim::Stall s;
+  s.kind = sim::Stall::Kind::Ride;
+  s.ball = 1818, s.wall = 1, s.time = 2.78, s.period = 4.0, s.hop = 6e-6, s.ride_hops = 4.0e5;
+  s.events = 262144;
+  const std::string d = sim::describe(s);
+  EXPECT_NE(d.find("ball 1818 on the upper wall made 262144 resting-contact hops in a row"), std::string::npos) << d;
+  EXPECT_NE(d.find("needs at most 4e+05), the last 6e-06 long (1.5e-06 periods)"), std::string::npos) << d;
+  s.period = 0.5;
+  EXPECT_NE(sim::describe(s).find("(1.2e-05 periods)"), std::string::npos) << sim::describe(s);
+}
+
 // A corner: z-wall and side-wall hits each at least a quarter of the other, and more wall hits
 // than ball-ball collisions; exactly at each bound and one past it.
 TEST(Watchdog, ACornerIsEachWallAtLeastAQuarterOfTheOtherAndMoreWallsThanCollisions) {

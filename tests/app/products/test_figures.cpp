@@ -11,6 +11,7 @@
 #include <cmath>
 #include <string>
 #include <memory>
+#include <optional>
 
 #include "app/products/figure_panels.h"
 #include "app/products/figures.h"
@@ -324,6 +325,47 @@ app::RunData fast_run(const app::RunData& r) {
   return fast;
 }
 
+// A figure of several panels has each tagged (a), (b), ... row by row; a figure of two runs heads
+// its columns with their names, drawn with or without titles, and no title repeats; fig6 draws
+// a row's quantity on one scale in both columns, whatever the runs' ranges.
+TEST(Figures, PanelsAreTaggedColumnsHeadedByTheirRunsAndFig6sRowsShareAScale) {
+  app::RunData a = paper_run(), b = fast_run(paper_run());
+  b.title = "thermal, N = 1200, e = 0.8";
+  for (const bool titles : {true, false}) {
+    app::FigureStyle style = app::style_of(app::FigurePreset::Column);
+    style.title = titles;
+    const render::Figure f6 = app::make_figure("fig6", {a, b}, style);
+    ASSERT_EQ(f6.panels.size(), 6u);
+    EXPECT_EQ(f6.titles, titles);
+    const char* tags[] = {"(a)", "(b)", "(c)", "(d)", "(e)", "(f)"};
+    for (int i = 0; i < 6; ++i) {
+      const render::Panel& p = f6.panels[i];
+      EXPECT_EQ(p.tag, tags[i]);
+      EXPECT_EQ(p.title, i == 0 ? a.title : (i == 1 ? b.title : "")) << i;
+      EXPECT_EQ(render::title_shown(f6, p), i < 2) << i;
+    }
+    for (int row = 0; row < 3; ++row) {
+      const render::Panel &l = f6.panels[2 * row], &r = f6.panels[2 * row + 1];
+      ASSERT_TRUE(l.y.lo && l.y.hi && r.y.lo && r.y.hi) << row;
+      EXPECT_EQ(*l.y.lo, *r.y.lo) << row;
+      EXPECT_EQ(*l.y.hi, *r.y.hi) << row;
+      // The union of both columns' data (b's T and P are a's over 4: the scale is a's).
+      EXPECT_LE(*l.y.lo, std::min(render::data_range(l, true).first, render::data_range(r, true).first));
+      EXPECT_GE(*l.y.hi, std::max(render::data_range(l, true).second, render::data_range(r, true).second));
+    }
+  }
+  // One run's stacked rows: its name once, over the first panel (and not without titles).
+  const render::Figure p = app::make_figure("profiles", {a});
+  ASSERT_EQ(p.panels.size(), 3u);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_EQ(p.panels[i].tag, std::string("(") + char('a' + i) + ")");
+    EXPECT_EQ(p.panels[i].title, i == 0 ? a.title : "");
+    EXPECT_FALSE(p.panels[i].heading);
+  }
+  // A figure of one panel has no tag.
+  EXPECT_EQ(app::make_figure("fig4a", {a}).panels.at(0).tag, "");
+}
+
 TEST(Figures, ProfilesHaveUnitsAndErrorBandsAndFig6ItsFourWindows) {
   const app::RunData& r = paper_run();
   const render::Figure f6 = app::make_figure("fig6", {r, r});
@@ -413,6 +455,69 @@ TEST(Figures, RotationDrawsTtrTrotAndTheirRatioInEachWindowAndTheAxesOverTheRun)
     EXPECT_NE(std::string(e.what()).find("smooth gas"), std::string::npos) << e.what();
   }
   EXPECT_THROW(app::make_figure("pdf_wx", {paper_run()}), std::runtime_error);
+}
+
+// The colours docs/figures.md names: N and T_tr black, the + quantities and T_rot red, the -
+// ones blue, R green, T_rot's axes teal, yellow and purple; in every window of every profile figure.
+TEST(Figures, EveryCurveHasTheColourTheDocsName) {
+  const render::Rgb black{0.0f, 0.0f, 0.0f}, red{0.85f, 0.10f, 0.10f}, blue{0.10f, 0.25f, 0.85f},
+      green{0.10f, 0.60f, 0.10f}, teal{0.00f, 0.60f, 0.60f}, yellow{0.85f, 0.70f, 0.00f},
+      purple{0.55f, 0.10f, 0.65f};
+  auto named = [&](const std::string& label) -> std::optional<render::Rgb> {
+    auto starts = [&](const char* s) { return label.rfind(s, 0) == 0; };
+    if (starts("N window") || label == "N" || starts("T_{tr}")) return black;
+    if (label.find("_{+}") != std::string::npos || label.find(",+}") != std::string::npos) return red;
+    if (label.find("_{−}") != std::string::npos || label.find(",−}") != std::string::npos) return blue;
+    if (starts("T_{rot} window")) return red;
+    if (starts("R window")) return green;
+    if (label == "T_{rot,x}") return teal;
+    if (label == "T_{rot,y}") return yellow;
+    if (label == "T_{rot,z}") return purple;
+    return std::nullopt;
+  };
+  int checked = 0;
+  for (const char* name : {"fig4b", "fig4c", "fig6", "profiles", "rotation"}) {
+    const app::RunData& r = app::figure_needs_rough(name) ? rough_run() : paper_run();
+    const render::Figure f = app::make_figure(name, std::vector<app::RunData>(app::figure_inputs(name), r));
+    for (const auto& p : f.panels)
+      for (const auto& s : p.series)
+        if (const auto c = named(s.label)) {
+          EXPECT_EQ(s.color, *c) << name << ": " << s.label;
+          ++checked;
+        }
+  }
+  EXPECT_GE(checked, 8 + 8 + 2 * 28 + 7 + 17);
+}
+
+// A pdf figure takes each of its positions from the table's position within half a bin of it
+// (a file's positions are bin centres): 0.4 of a bin off, every curve is drawn; 0.6 off, none.
+TEST(Figures, PdfFiguresFindTheirPositionsWithinHalfABin) {
+  for (const char* name : {"fig4a", "fig3b", "pdf_wx"}) {
+    const bool spin = std::string(name) == "pdf_wx";
+    const app::RunData& r = spin ? rough_run() : paper_run();
+    const double bin = r.stats.z[1] - r.stats.z[0];
+    const size_t drawn = app::make_figure(name, {r}).panels.at(0).series.size();
+    EXPECT_GE(drawn, 3u) << name;
+    for (const double off : {0.4, -0.4, 0.6, -0.6}) {
+      app::RunData moved = r;
+      for (sim::PdfTable* p : {&moved.stats.pdf[0], &moved.stats.pdf[1], &moved.stats.pdf_wx})
+        for (double& z : p->z) z += off * bin;
+      const render::Panel panel = app::make_figure(name, {moved}).panels.at(0);
+      EXPECT_EQ(panel.series.size(), std::abs(off) < 0.5 ? drawn : 0u) << name << " " << off;
+    }
+  }
+}
+
+// pdf_wx says "no data" exactly when it has no spin pdf to draw (a file without its positions).
+TEST(Figures, PdfWxSaysSoWhenItHasNoSpinPdfAndOnlyThen) {
+  const render::Figure f = app::make_figure("pdf_wx", {rough_run()});
+  EXPECT_TRUE(render::has_data(f.panels.at(0)));
+  EXPECT_EQ(f.panels[0].note, "");
+  app::RunData none = rough_run();
+  none.stats.pdf_wx = sim::PdfTable{};
+  const render::Figure g = app::make_figure("pdf_wx", {none});
+  EXPECT_FALSE(render::has_data(g.panels.at(0)));
+  EXPECT_EQ(g.panels[0].note, "no omega_x pdf at these z in this file");
 }
 
 TEST(Figures, PdfWxDrawsTheSpinPdfsAtFig3sPositionsAndTheCentresGaussian) {

@@ -100,6 +100,97 @@ class Figures(unittest.TestCase):
         r = vibrobox("plot", self.data, "--figure", "nope")
         self.assertNotEqual(r.returncode, 0)
 
+    def test_csv_holds_every_plotted_point_in_the_axes_units(self):
+        """fig4c as CSV at V_e != 1: each window's T+ and T- are the file's pair profiles over V_e^2,
+        at the file's z_pair, with their errors, to the last bit; fig6's six panels are all there."""
+        import csv
+        import h5py
+        with tempfile.TemporaryDirectory() as tmp:
+            # The scene's own [[plot]] of it, added from the command line.
+            r = vibrobox("run", os.path.join(SOURCE, "tests/data/minimal.toml"), "--out", tmp, "--quiet",
+                         "--set", "drive.amplitude=1.5", "--set", "run.collisions=6000", "--set", "run.warmup=0",
+                         "--set", "plot.1.figure=fig4c", "--set", "plot.1.format=csv", "--set", "plot.1.name=run-fig4c")
+            self.assertEqual(r.returncode, 0, r.stderr)
+            data = os.path.join(tmp, "default.h5")
+            r = vibrobox("plot", data, "--figure", "fig4c", "--format", "csv", "--out", tmp)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            self.assertEqual(r.stdout.strip(), os.path.join(tmp, "fig4c.csv"))
+            with open(os.path.join(tmp, "fig4c.csv"), "rb") as f, open(os.path.join(tmp, "run-fig4c.csv"), "rb") as g:
+                self.assertEqual(f.read(), g.read())
+            with open(os.path.join(tmp, "fig4c.csv"), newline="") as f:
+                rows = list(csv.DictReader(f))
+            self.assertEqual(list(rows[0]), ["panel", "tag", "title", "x_label", "y_label", "series", "colour", "dash",
+                                             "x", "y", "err"])
+            with h5py.File(data) as f:
+                s = f["stats"]
+                ve = float(s.attrs["V_e"])
+                self.assertNotAlmostEqual(ve, 1.0)
+                z = list(s["z_pair"][()])
+                want = {}
+                for name, label in (("T_plus", "T_{+}"), ("T_minus", "T_{−}")):
+                    for w in range(4):
+                        want[f"{label} window {w + 1}"] = (s[name + "_pair"][w], s[name + "_pair_err"][w])
+            self.assertEqual(set(r["series"] for r in rows), set(want))
+            for series, (value, err) in want.items():
+                got = [r for r in rows if r["series"] == series]
+                self.assertEqual([float(r["x"]) for r in got], z, series)
+                for r, v, e in zip(got, value, err):
+                    self.assertEqual(r["panel"], "0")
+                    self.assertEqual(r["y_label"], "T_{±} / m V_e^{2}")
+                    # The figure's division, read back to the bit (17 digits).
+                    self.assertEqual(float(r["y"]), float(v) / (ve * ve), series)
+                    self.assertEqual(float(r["err"]), float(e) / (ve * ve), series)
+                self.assertEqual(got[0]["colour"], "#d91a1a" if "+" in series else "#1a40d9", series)  # red +, blue -
+            self.assertEqual({r["dash"] for r in rows if r["series"].endswith("window 1")}, {""})
+            self.assertEqual({r["dash"] for r in rows if r["series"].endswith("window 2")}, {"5 3"})
+            # A figure of two runs: every panel, tagged, its titles quoted (they hold commas).
+            r = vibrobox("plot", data, data, "--figure", "fig6", "--format", "csv", "--out", tmp)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            with open(os.path.join(tmp, "fig6.csv"), newline="") as f:
+                rows = list(csv.DictReader(f))
+            self.assertEqual(sorted({(r["panel"], r["tag"]) for r in rows}),
+                             [(str(i), "(" + "abcdef"[i] + ")") for i in range(6)])
+            self.assertIn(", N = 1200", rows[0]["title"])
+
+    def test_a_figure_of_one_run_given_several_files_draws_one_for_each(self):
+        import shutil
+        with tempfile.TemporaryDirectory() as tmp:
+            a, b = os.path.join(tmp, "a"), os.path.join(tmp, "b")
+            os.makedirs(a), os.makedirs(b)
+            first, second = os.path.join(a, "first.h5"), os.path.join(b, "second.h5")
+            shutil.copy(self.data, first), shutil.copy(self.data, second)
+            # Beside each file, named after it; the data's own figure, pixel for pixel.
+            r = vibrobox("plot", first, second, "--figure", "fig4c")
+            self.assertEqual(r.returncode, 0, r.stderr)
+            made = [os.path.join(a, "first-fig4c.png"), os.path.join(b, "second-fig4c.png")]
+            self.assertEqual(r.stdout.split(), made)
+            r = vibrobox("plot", self.data, "--figure", "fig4c", "--out", tmp)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            with Image.open(os.path.join(tmp, "fig4c.png")) as one:
+                for path in made:
+                    with Image.open(path) as im:
+                        self.assertEqual(list(im.getdata()), list(one.getdata()), path)
+            # Into one folder with --out; two files of one name there are refused before any is drawn.
+            out = os.path.join(tmp, "figs")
+            r = vibrobox("plot", first, second, "--figure", "fig4b", "--format", "svg", "--out", out)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            self.assertEqual(sorted(os.listdir(out)), ["first-fig4b.svg", "second-fig4b.svg"])
+            shutil.copy(self.data, os.path.join(b, "first.h5"))
+            r = vibrobox("plot", first, os.path.join(b, "first.h5"), "--figure", "fig4a", "--out", out)
+            self.assertEqual(r.returncode, 2, r.stderr)
+            self.assertIn("would both write " + os.path.join(out, "first-fig4a.png"), r.stderr)
+            self.assertEqual(sorted(os.listdir(out)), ["first-fig4b.svg", "second-fig4b.svg"])
+            # One that exists: refused before the others are drawn, unless --force.
+            r = vibrobox("plot", second, first, "--figure", "fig4b", "--format", "svg", "--out", out)
+            self.assertEqual(r.returncode, 1, r.stderr)
+            self.assertIn("second-fig4b.svg exists; use --force", r.stderr)
+            r = vibrobox("plot", second, first, "--figure", "fig4b", "--format", "svg", "--out", out, "--force")
+            self.assertEqual(r.returncode, 0, r.stderr)
+            # A figure of two runs still takes exactly two.
+            r = vibrobox("plot", first, second, self.data, "--figure", "fig6", "--out", out)
+            self.assertEqual(r.returncode, 1)
+            self.assertIn("figure fig6 takes 2 data files, got 3", r.stderr)
+
 
 class PhaseAnimations(unittest.TestCase):
     def test_phase_movies_have_the_asked_frames_and_duration(self):
@@ -153,6 +244,8 @@ class Movies(unittest.TestCase):
                 f.write(MOVIE.format(duration=2.0))
             r = vibrobox("run", path, "--out", tmp)
             self.assertEqual(r.returncode, 0, r.stderr)
+            # The log says what it wrote, and how many frames.
+            self.assertIn("vibrobox: wrote " + os.path.join(tmp, "clip.mp4") + " (20 frames)", r.stderr)
             stream, duration = ffprobe(os.path.join(tmp, "clip.mp4"))
             self.assertEqual(stream["codec_name"], "h264")
             self.assertEqual(stream["pix_fmt"], "yuv420p")
@@ -169,6 +262,11 @@ class Movies(unittest.TestCase):
             coloured = [p for p in pixels if max(p) - min(p) > 60]
             self.assertGreater(len(coloured), 50)
             self.assertEqual(sorted(os.listdir(tmp)), ["clip.mp4", "clip.toml", "f.png"])
+            # --quiet: the same movie, and nothing on stderr.
+            r = vibrobox("run", path, "--out", tmp, "--force", "--quiet")
+            self.assertEqual(r.returncode, 0, r.stderr)
+            self.assertEqual(r.stderr, "")
+            self.assertEqual(int(ffprobe(os.path.join(tmp, "clip.mp4"))[0]["nb_read_frames"]), 20)
 
     def test_a_movie_scene_keeps_no_trajectory_unless_it_asks(self):
         import h5py

@@ -365,6 +365,32 @@ TEST(Scene, AnUnknownTableOfASetNamesTheSet) {
   }
 }
 
+// --set KEY.N+1.x adds a table to a list of N (a first where the scene has none); further on, or
+// into what is not a list of tables, is refused, saying how many there are and which index adds.
+TEST(Scene, ASetOnePastAListsEndAddsATableAndFurtherIsRefused) {
+  const app::Scene a = app::parse_scene("[[movie]]\nfps = 24\n", "a.toml", {"image.1.size=[640,480]"});
+  ASSERT_EQ(a.images.size(), 1u);
+  EXPECT_EQ(a.images[0].width, 640);
+  EXPECT_EQ(a.images[0].height, 480);
+  ASSERT_EQ(a.movies.size(), 1u);
+  const app::Scene b = app::parse_scene("[[movie]]\nfps = 24\n", "b.toml", {"movie.2.fps=12", "movie.1.fps=25"});
+  ASSERT_EQ(b.movies.size(), 2u);
+  EXPECT_EQ(b.movies[0].fps, 25);
+  EXPECT_EQ(b.movies[1].fps, 12);
+  auto refusal = [](const std::string& text, const std::string& set) {
+    try {
+      app::parse_scene(text, "c.toml", {set});
+    } catch (const app::SceneError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_EQ(refusal("[[movie]]\nfps = 24\n", "movie.3.fps=12"),
+            "--set movie.3.fps=12: movie has 1 table, not 3 (movie.2 adds one)");
+  EXPECT_EQ(refusal("", "image.2.size=[640,480]"), "--set image.2.size=[640,480]: image has 0 tables, not 2 (image.1 adds one)");
+  EXPECT_EQ(refusal("", "image.0.size=[640,480]"), "--set image.0.size=[640,480]: image has 0 tables, not 0 (image.1 adds one)");
+}
+
 // An image's phases after the warm-ups (the default) or after the runs; times take no `after`.
 TEST(Scene, ImagePhasesAfterTheWarmUpOrTheRun) {
   const app::Scene a = app::parse_scene("[[image]]\nphases = [\"perigee\"]\n", "a.toml");

@@ -102,6 +102,30 @@ class Hostile(unittest.TestCase):
                 self.assertIn(r.returncode, (1, 2), (cmd[0], name, r.stderr))
                 self.assertIn(name, r.stderr, (cmd[0], name))
 
+    def test_the_verdicts_counts_are_read_up_to_1000_and_whole(self):
+        # /stats' steady_checks and steady_checks_held are counts in [0, 1000]: read at either
+        # end, refused one past it or between two whole numbers, naming the attribute.
+        import h5py
+        with tempfile.TemporaryDirectory() as tmp:
+            r = subprocess.run([VIBROBOX, "run", os.path.join(SOURCE, "tests/data/minimal.toml"), "--out", tmp,
+                                "--quiet", "--set", "run.collisions=3000", "--set", "run.warmup=0",
+                                "--set", "data.trajectory=false"], capture_output=True, text=True)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            path = os.path.join(tmp, "default.h5")
+            for name in ("steady_checks", "steady_checks_held"):
+                for value, ok in ((1000.0, True), (0.0, True), (1001.0, False), (-1.0, False), (2.5, False)):
+                    with h5py.File(path, "r+") as f:
+                        kept = f["stats"].attrs[name]
+                        f["stats"].attrs[name] = value
+                    r = subprocess.run([VIBROBOX, "stats", path], capture_output=True, text=True, timeout=60)
+                    with h5py.File(path, "r+") as f:
+                        f["stats"].attrs[name] = kept
+                    if ok:
+                        self.assertEqual(r.returncode, 0, (name, value, r.stderr))
+                    else:
+                        self.assertEqual(r.returncode, 1, (name, value, r.stderr))
+                        self.assertIn(name + " is not a count in [0, 1000]", r.stderr)
+
     def test_files_from_before_the_overflow_was_kept_still_read(self):
         # Data files without /stats/pdf_*/overflow (vibrobox before it counted the balls beyond
         # the speed range): read as no overflow, drawn and summarised.

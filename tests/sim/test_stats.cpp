@@ -247,6 +247,34 @@ TEST(Stats, RoughGasAddsRotationalTemperaturesTheirSplitAndTheOmegaPdf) {
   EXPECT_THROW(acc.add(s.frame(5)), std::invalid_argument);  // a rough gas's frame lacks its spins
 }
 
+// A ball with vz = 0 is in neither split, for its spin as for its translation: with one ball
+// up, one at vz = 0 and one down in a bin, the + and - sums hold one ball each, and the sum rule
+// N+ T_rot+ + N- T_rot- + (the still ball's I w^2 / 3) = N T_rot holds exactly.
+TEST(Stats, ABallWithNoVerticalSpeedIsInNeitherSplitOfItsSpinNorOfItsTranslation) {
+  sim::StatsConfig c = small_config();
+  c.inertia = 0.1;
+  sim::StatsAccumulator acc(c);
+  Snapshot s{{Vec3(1, 1, 0.6), Vec3(2, 1, 0.8), Vec3(3, 1, 1.0)}, {Vec3(0, 0, 1), Vec3(0.5, 0, 0), Vec3(0, 0, -2)}};
+  const std::vector<Vec3> w = {Vec3(1, 0, 0), Vec3(0, 3, 0), Vec3(0, 0, 2)};
+  for (int k = 0; k < 4; ++k) {
+    sim::Frame f = s.frame(k);
+    f.angular_velocities = w;
+    acc.add(f);
+  }
+  const sim::StatsResult r = acc.result();
+  auto at = [&](const char* name) { return r.profiles.at(name).at(2, 0); };
+  EXPECT_DOUBLE_EQ(at("n"), 3.0);
+  EXPECT_DOUBLE_EQ(at("N_plus"), 1.0);
+  EXPECT_DOUBLE_EQ(at("N_minus"), 1.0);
+  EXPECT_DOUBLE_EQ(at("T_plus"), 1.0);
+  EXPECT_DOUBLE_EQ(at("T_minus"), 4.0);
+  EXPECT_DOUBLE_EQ(at("T_rot_plus"), 0.1 * 1.0 / 3);
+  EXPECT_DOUBLE_EQ(at("T_rot_minus"), 0.1 * 4.0 / 3);
+  EXPECT_DOUBLE_EQ(at("T_rot"), 0.1 * 14.0 / 9);
+  EXPECT_NEAR(at("N_plus") * at("T_rot_plus") + at("N_minus") * at("T_rot_minus") + 0.1 * 9.0 / 3,
+              at("n") * at("T_rot"), 1e-15);
+}
+
 TEST(Stats, CellFrameSubtractsTheWallSpeedAndBinsInTheCellFrame) {
   sim::StatsConfig c = small_config();
   c.cell_frame = true;

@@ -30,7 +30,8 @@ struct PlotArgs {
   // The figure's style as given; absent: the preset's (a page; a slide for the movies).
   std::string style, width, height;
   std::optional<double> font, dpi;
-  bool no_title = false;
+  bool no_title = false, no_letters = false;
+  bool data = false;  // the plotted numbers beside the figure, as CSV
 };
 
 // A --width or --height: a positive length with its unit.
@@ -53,6 +54,7 @@ app::FigureStyle figure_style(const PlotArgs& a, bool animated) {
     throw app::SceneError("--dpi applies to --format png and mp4 only, not to " + a.format);
   s.dpi = a.dpi;
   s.title = !a.no_title;
+  s.letters = !a.no_letters;
   return s;
 }
 
@@ -125,10 +127,12 @@ void draw(const PlotArgs& a, const std::string& stem) {
   const render::Figure fig = app::make_figure(a.figure, runs, figure_style(a, false));  // refuses unfit inputs first
   app::warn_if_empty(fig, a.figure);
   check_raster_size(a, fig.pixel_width(), fig.pixel_height());
-  io::OutputFile file(out_dir(a) / (stem + "." + a.format), a.force);
-  render::save_figure(fig, file.temp_path().string(), a.format);
-  file.commit();
-  std::printf("%s\n", file.final_path().string().c_str());
+  for (const std::string& format : a.data ? std::vector<std::string>{a.format, "csv"} : std::vector<std::string>{a.format}) {
+    io::OutputFile file(out_dir(a) / (stem + "." + format), a.force);
+    render::save_figure(fig, file.temp_path().string(), format);
+    file.commit();
+    std::printf("%s\n", file.final_path().string().c_str());
+  }
 }
 
 // A figure of one run given several files: one for each, <file's stem>-<figure>, beside its file
@@ -154,6 +158,9 @@ void draw_each(const PlotArgs& a) {
 
 int plot(const PlotArgs& a) {
   check_figure(a.figure);
+  if (a.data && (a.format == "csv" || a.format == "mp4"))
+    throw app::SceneError("--data writes a still figure's numbers beside it: with --format " + a.format +
+                          (a.format == "csv" ? ", the figure is its numbers already" : ", there is no still figure"));
   for (const auto& f : a.files) check_data_input(f);
   check_out_folder("--out", a.out_dir);
   if (app::figure_inputs(a.figure) == 1 && a.files.size() > 1) draw_each(a);
@@ -182,6 +189,8 @@ Command add_plot(CLI::App& root) {
   c->add_option("--font-size", a->font, "text size in points (default: the style's)")->check(between(4, 72));
   c->add_option("--dpi", a->dpi, "png, mp4: pixels per inch (default: 300 for a column, 200 for a page, 192 for a slide)")->check(between(30, 1200));
   c->add_flag("--no-title", a->no_title, "no titles over the panels (for a caption instead)");
+  c->add_flag("--no-letters", a->no_letters, "no (a), (b), ... on the panels of a figure of several");
+  c->add_flag("--data", a->data, "also write the plotted numbers beside the figure, as <name>.csv (a row per point)");
   return {c, [a] { return plot(*a); }};
 }
 

@@ -65,6 +65,8 @@ void apply_style(const FigureStyle& style, render::Figure& f) {
   if (style.height) f.height = *style.height;
   f.dpi = style.dpi.value_or(p.dpi);
   f.titles = style.title;
+  if (!style.letters)
+    for (render::Panel& p : f.panels) p.tag.clear();
 }
 
 }  // namespace app

@@ -20,6 +20,7 @@ struct FigureStyle {
   std::optional<double> font;           // points
   std::optional<double> dpi;            // PNG only
   bool title = true;
+  bool letters = true;  // (a), (b), ... on the panels of a figure of several
 
   bool operator==(const FigureStyle&) const = default;
 };

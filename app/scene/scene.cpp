@@ -479,6 +479,7 @@ void read_figure_style(Section& p, const std::string& format, FigureStyle& out) 
   if (format == "png") out.dpi = p.optional_number("dpi", {30.0, 1200.0});
   else p.applies_not("dpi", "applies to format = \"png\" only");
   out.title = p.boolean("title", true);
+  out.letters = p.boolean("letters", true);
 }
 
 void read_plot(Section& p, PlotSpec& out, size_t cells, bool rough) {

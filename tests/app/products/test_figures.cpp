@@ -362,8 +362,14 @@ TEST(Figures, PanelsAreTaggedColumnsHeadedByTheirRunsAndFig6sRowsShareAScale) {
     EXPECT_EQ(p.panels[i].title, i == 0 ? a.title : "");
     EXPECT_FALSE(p.panels[i].heading);
   }
-  // A figure of one panel has no tag.
+  // A figure of one panel has no tag; letters off, none has, and the column headings stay.
   EXPECT_EQ(app::make_figure("fig4a", {a}).panels.at(0).tag, "");
+  app::FigureStyle plain = app::style_of(app::FigurePreset::Column);
+  plain.letters = false, plain.title = false;
+  const render::Figure bare = app::make_figure("fig6", {a, b}, plain);
+  for (const render::Panel& q : bare.panels) EXPECT_EQ(q.tag, "");
+  EXPECT_TRUE(render::title_shown(bare, bare.panels[0]));
+  EXPECT_EQ(bare.panels[1].title, b.title);
 }
 
 TEST(Figures, ProfilesHaveUnitsAndErrorBandsAndFig6ItsFourWindows) {

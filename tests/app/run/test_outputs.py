@@ -151,6 +151,19 @@ class Figures(unittest.TestCase):
             self.assertEqual(sorted({(r["panel"], r["tag"]) for r in rows}),
                              [(str(i), "(" + "abcdef"[i] + ")") for i in range(6)])
             self.assertIn(", N = 1200", rows[0]["title"])
+            # --data: the figure, and beside it the same numbers as --format csv writes alone.
+            r = vibrobox("plot", data, data, "--figure", "fig6", "--data", "--no-letters", "--out", tmp, "--force")
+            self.assertEqual(r.returncode, 0, r.stderr)
+            self.assertEqual(r.stdout.split(), [os.path.join(tmp, "fig6.png"), os.path.join(tmp, "fig6.csv")])
+            with open(os.path.join(tmp, "fig6.csv"), newline="") as f:
+                bare = list(csv.DictReader(f))
+            self.assertEqual({r["tag"] for r in bare}, {""})  # --no-letters
+            self.assertEqual([{k: v for k, v in r.items() if k != "tag"} for r in bare],
+                             [{k: v for k, v in r.items() if k != "tag"} for r in rows])
+            for fmt in ("csv", "mp4"):
+                r = vibrobox("plot", data, "--figure", "fig4c", "--format", fmt, "--data", "--out", tmp, "--force")
+                self.assertEqual(r.returncode, 2, r.stderr)
+                self.assertIn("vibrobox: --data writes a still figure's numbers beside it", r.stderr)
 
     def test_a_figure_of_one_run_given_several_files_draws_one_for_each(self):
         import shutil

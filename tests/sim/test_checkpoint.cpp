@@ -99,7 +99,7 @@ std::vector<uint64_t> bits_of(const sim::StatsResult& r) {
 
 // A saw-tooth gas's checkpoint (its kernel under "k.", its statistics under "stats.") after
 // `collisions` ball-ball collisions.
-sim::Checkpoint saved_after(int64_t collisions) {
+sim::Checkpoint saved_after(uint64_t collisions) {
   GasRun a("sawtooth", 0.9);
   a.kernel.run({collisions});
   sim::Checkpoint c;

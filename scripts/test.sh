@@ -28,11 +28,15 @@ export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 # movie scene and once in `thumbs`, after all their output was written. Pictures are the same.
 export LP_NUM_THREADS=0
 # It still did once more (2026-12-18, the movie scene of python.outputs, after every file was
-# written): when a test fails and the log holds the tracer's own fatal error (not a leak report,
-# which says "detected memory leaks"), the failed tests run once more; any other failure, or one
-# that fails again, fails the run.
+# written), and on 2026-12-22 at every exit of one `thumbs` of python.cli (EGL surfaceless): when
+# tests fail, the log holds the tracer's own fatal error and no leak report ("detected memory
+# leaks"), the failed tests run once more without the leak check, whose tracer is what failed
+# (every other check of ASan and UBSan stays on); any other failure, or one that fails again,
+# fails the run.
 if ! (cd build-asan && ctest --output-on-failure -j "$(nproc)" --timeout 1200); then
-  grep -q "LeakSanitizer has encountered a fatal error" build-asan/Testing/Temporary/LastTest.log || exit 1
-  echo "== LeakSanitizer's tracer crashed at an exit (above): the failed tests once more =="
-  (cd build-asan && ctest --rerun-failed --output-on-failure --timeout 1200)
+  log=build-asan/Testing/Temporary/LastTest.log
+  grep -q "LeakSanitizer has encountered a fatal error" "$log" || exit 1
+  if grep -q "detected memory leaks" "$log"; then exit 1; fi
+  echo "== LeakSanitizer's tracer crashed at an exit (above): the failed tests once more, without the leak check =="
+  (cd build-asan && ASAN_OPTIONS="${ASAN_OPTIONS/detect_leaks=1/detect_leaks=0}" ctest --rerun-failed --output-on-failure --timeout 1200)
 fi

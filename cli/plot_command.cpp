@@ -8,6 +8,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "app/products/figures.h"
@@ -140,20 +141,21 @@ void draw(const PlotArgs& a, const std::string& stem) {
 // before any is drawn.
 void draw_each(const PlotArgs& a) {
   std::map<fs::path, std::string> target;
-  std::vector<PlotArgs> each;
+  std::vector<std::pair<PlotArgs, std::string>> each;  // one file's arguments, and its figure's stem
   for (const auto& f : a.files) {
     PlotArgs one = a;
     one.files = {f};
+    const std::string stem = fs::path(f).stem().string() + "-" + a.figure;
     const fs::path dir = one.out_dir.empty() ? fs::path(f).parent_path() : fs::path(one.out_dir);
-    const fs::path to = dir / (fs::path(f).stem().string() + "-" + a.figure + "." + a.format);
+    const fs::path to = dir / (stem + "." + a.format);
     if (target.count(to))
       throw app::SceneError(target[to] + " and " + f + " would both write " + to.string() +
                             ": give them other names, or plot them apart with --out");
     if (!a.force && fs::exists(to)) throw std::runtime_error(to.string() + " exists; use --force to overwrite it");
     target[to] = f;
-    each.push_back(one);
+    each.emplace_back(one, stem);
   }
-  for (const PlotArgs& one : each) draw(one, fs::path(one.files[0]).stem().string() + "-" + a.figure);
+  for (const auto& [one, stem] : each) draw(one, stem);
 }
 
 int plot(const PlotArgs& a) {

@@ -26,9 +26,9 @@ const std::vector<std::string> kFig4Names = {"L/30", "L/10", "L/6", "7L/30", "3L
 // once, over the first panel.
 void head_and_tag(render::Figure& f) {
   if (f.panels.size() < 2) return;
-  for (size_t i = 0; i < f.panels.size(); ++i) f.panels[i].tag = std::string("(") + char('a' + i % 26) + ")";
   for (size_t i = 0; i < f.panels.size(); ++i) {
     render::Panel& p = f.panels[i];
+    p.tag = std::string("(") + char('a' + i % 26) + ")";
     const bool top = static_cast<int>(i) < f.cols;
     if (!top) p.title.clear();
     p.heading = top && f.cols > 1;

@@ -29,7 +29,7 @@ struct PlotArgs {
   int cycles = 4, fps = 12;
   bool force = false;
   // The figure's style as given; absent: the preset's (a page; a slide for the movies).
-  std::string style, width, height;
+  std::string style, width, height, xlim, ylim;
   std::optional<double> font, dpi;
   bool no_title = false, no_letters = false;
   bool data = false;  // the plotted numbers beside the figure, as CSV
@@ -44,6 +44,16 @@ std::optional<double> length_option(const std::string& option, const std::string
   return v;
 }
 
+// A --xlim or --ylim: "A:B", that the figure can take.
+app::AxisLimits limits_option(const std::string& option, const std::string& text, const std::string& figure) {
+  if (text.empty()) return {};
+  const auto l = app::parse_limits(text);
+  if (!l) throw app::SceneError(option + " " + text + ": expected " + app::limits_form());
+  const std::string refused = app::limits_refused(figure, option == "--ylim", *l);
+  if (!refused.empty()) throw app::SceneError(option + " " + text + ": " + refused);
+  return *l;
+}
+
 app::FigureStyle figure_style(const PlotArgs& a, bool animated) {
   app::FigureStyle s;
   s.preset = animated ? app::FigurePreset::Slide : app::FigurePreset::Page;
@@ -56,6 +66,8 @@ app::FigureStyle figure_style(const PlotArgs& a, bool animated) {
   s.dpi = a.dpi;
   s.title = !a.no_title;
   s.letters = !a.no_letters;
+  s.xlim = limits_option("--xlim", a.xlim, a.figure);
+  s.ylim = limits_option("--ylim", a.ylim, a.figure);
   return s;
 }
 
@@ -160,6 +172,7 @@ void draw_each(const PlotArgs& a) {
 
 int plot(const PlotArgs& a) {
   check_figure(a.figure);
+  figure_style(a, is_animated(a.figure));  // its options refused before any file is read
   if (a.data && (a.format == "csv" || a.format == "mp4"))
     throw app::SceneError("--data writes a still figure's numbers beside it: with --format " + a.format +
                           (a.format == "csv" ? ", the figure is its numbers already" : ", there is no still figure"));
@@ -190,6 +203,8 @@ Command add_plot(CLI::App& root) {
   c->add_option("--height", a->height, "the figure's height (default: from the style's aspect)");
   c->add_option("--font-size", a->font, "text size in points (default: the style's)")->check(between(4, 72));
   c->add_option("--dpi", a->dpi, "png, mp4: pixels per inch (default: 300 for a column, 200 for a page, 192 for a slide)")->check(between(30, 1200));
+  c->add_option("--xlim", a->xlim, "every panel's x range, A:B (A: or :B leaves an end to the data)");
+  c->add_option("--ylim", a->ylim, "every panel's y range, A:B (> 0 on a log axis; not for fig6, profiles, rotation)");
   c->add_flag("--no-title", a->no_title, "no titles over the panels (for a caption instead)");
   c->add_flag("--no-letters", a->no_letters, "no (a), (b), ... on the panels of a figure of several");
   c->add_flag("--data", a->data, "also write the plotted numbers beside the figure, as <name>.csv (a row per point)");

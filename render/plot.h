@@ -31,6 +31,7 @@ struct Axis {
   std::string label;
   bool log = false;
   std::optional<double> lo, hi;  // fixed range; otherwise from the data
+  std::optional<double> floor;   // the data's range is not taken below this (a log pdf's 1e-4)
 };
 
 // One line of a legend: a swatch (colour, dash) and its text.

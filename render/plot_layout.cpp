@@ -12,11 +12,15 @@ namespace render {
 namespace {
 
 Ticks axis_ticks(const Axis& a, std::pair<double, double> range, int target = 6) {
+  if (a.floor) range.first = std::max(range.first, *a.floor), range.second = std::max(range.second, *a.floor);
   double lo = a.lo.value_or(range.first), hi = a.hi.value_or(range.second);
   // No data: a default range, kept around a bound that was given.
   if (!std::isfinite(lo) && !std::isfinite(hi)) lo = a.log ? 0.1 : 0.0, hi = 1.0;
   else if (!std::isfinite(hi)) hi = a.log ? lo * 1e4 : lo + 1.0;
   else if (!std::isfinite(lo)) lo = a.log ? hi * 1e-4 : hi - 1.0;
+  // A fixed end beyond all the data: a decade (or a unit) on the open side.
+  if (!(lo < hi) && a.lo && !a.hi) hi = a.log ? lo * 10 : lo + 1.0;
+  if (!(lo < hi) && a.hi && !a.lo) lo = a.log ? hi / 10 : hi - 1.0;
   Ticks t = a.log ? log_ticks(lo, hi) : linear_ticks(lo, hi, target);
   if (a.lo) t.lo = *a.lo;
   if (a.hi) t.hi = *a.hi;
@@ -165,10 +169,9 @@ std::pair<double, double> data_range(const Panel& p, bool y_axis) {
       if (!usable(s.x[k], p.x.log) || !usable(s.y[k], p.y.log)) continue;
       const double v = y_axis ? s.y[k] : s.x[k];
       double a = v, b = v;
-      if (y_axis && k < s.err.size() && std::isfinite(s.err[k])) {
-        a = v - s.err[k], b = v + s.err[k];
-        if (log && a <= 0) a = v;
-      }
+      // A linear axis holds the error bars; a log one the values (an error bar reaching into
+      // the next decade would leave it empty), the bars clipped at the frame.
+      if (y_axis && !log && k < s.err.size() && std::isfinite(s.err[k])) a = v - s.err[k], b = v + s.err[k];
       lo = std::min(lo, a), hi = std::max(hi, b);
     }
   return {lo, hi};

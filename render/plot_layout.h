@@ -8,7 +8,8 @@
 
 namespace render {
 
-// A panel's data range along x or y (y with its error bars): the drawable points only.
+// A panel's data range along x or y (a linear y with its error bars, a log y its values): the
+// drawable points only.
 std::pair<double, double> data_range(const Panel& p, bool y_axis);
 
 // For frames of a movie (one panel each, fixed axes): the legend slot their curves, all together,

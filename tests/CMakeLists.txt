@@ -8,6 +8,7 @@ add_executable(vibrobox_tests
   render/test_renderer.cpp
   render/test_backend_choice.cpp
   app/products/test_figures.cpp
+  app/products/test_figure_limits.cpp
   app/products/test_figure_units.cpp
   app/products/test_pdf_units.cpp
   app/products/test_picture_units.cpp

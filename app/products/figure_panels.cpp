@@ -89,6 +89,17 @@ const char* const kPressureLabel = "P_{±} / m V_e^{2} per bin";
 const render::Rgb& paper_colour(int k) { return kColours[k % 8]; }
 const std::vector<double>& window_dash(int w) { return kDashes[w % 4]; }
 
+render::Rgb window_colour(const render::Rgb& c, int w) {
+  // Window 1 mixed 60% with white, then 40%, 20%, the last window the colour itself.
+  static const float kWhite[] = {0.6f, 0.4f, 0.2f, 0.0f};
+  const float f = kWhite[w % 4];
+  return {c[0] + f * (1.0f - c[0]), c[1] + f * (1.0f - c[1]), c[2] + f * (1.0f - c[2])};
+}
+
+render::LegendEntry window_entry(int w) {
+  return {"window " + std::to_string(w + 1), window_colour(kColours[3], w), 1.3, window_dash(w)};
+}
+
 double speed_unit(const RunData& r) { return r.meta.v_e > 0 ? r.meta.v_e : 1.0; }
 
 std::vector<Quantity> number_quantities() { return {{"n", "N", 3}, {"N_plus", "N_{+}", 0}, {"N_minus", "N_{−}", 1}}; }
@@ -114,7 +125,7 @@ render::Panel pdf_panel(const RunData& r, int component, const std::vector<doubl
     panel.series.push_back(std::move(s));
   }
   if (panel.series.empty()) panel.note = "no pdf at these z in this file";
-  if (log) panel.y.lo = 1e-4;
+  if (log) panel.y.floor = 1e-4;  // below: a few balls in a bin, noise
   return panel;
 }
 
@@ -126,7 +137,7 @@ render::Panel spin_pdf_panel(const RunData& r, const std::vector<double>& fracti
   panel.x.label = "ω_x D / V_e";
   panel.y.label = "(V_e / D) p(ω_x | z)";
   panel.y.log = true;
-  panel.y.lo = 1e-4;
+  panel.y.floor = 1e-4;
   const double ve = speed_unit(r), bin = r.stats.z.size() > 1 ? r.stats.z[1] - r.stats.z[0] : 1.0;
   int centre = -1;
   for (size_t i = 0; i < fractions.size(); ++i) {
@@ -176,17 +187,16 @@ render::Panel window_panel(const RunData& r, const std::vector<Quantity>& quanti
     windows = std::min(4, t.rows - 1);
     for (int w = 0; w < windows; ++w) {
       render::Series s = z_series(r, t, w, scale);
-      s.color = kColours[q.colour];
-      s.dash = kDashes[w];
+      s.color = window_colour(kColours[q.colour], w);
+      s.dash = window_dash(w);
       s.width = 1.3;
       s.label = q.label + " window " + std::to_string(w + 1);
       panel.series.push_back(std::move(s));
     }
     panel.legend_entries.push_back({q.label, kColours[q.colour], 1.6, {}});
   }
-  // The line styles once, in grey: which window is which.
-  for (int w = 0; w < windows; ++w)
-    panel.legend_entries.push_back({"window " + std::to_string(w + 1), {0.35f, 0.35f, 0.35f}, 1.3, kDashes[w]});
+  // The windows' styles once, in black's shades: which window is which.
+  for (int w = 0; w < windows; ++w) panel.legend_entries.push_back(window_entry(w));
   return panel;
 }
 

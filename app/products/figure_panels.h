@@ -15,6 +15,12 @@ namespace app {
 const render::Rgb& paper_colour(int k);
 // The line styles of the 4 windows: solid, dashed, dotted, dash-dot.
 const std::vector<double>& window_dash(int w);
+// Window w's shade of a colour: the earlier the window, the lighter (mixed 60%, 40%, 20% with
+// white; the last window the colour itself), so that the windows are told apart by lightness
+// as well as dash where a column's dashes are short.
+render::Rgb window_colour(const render::Rgb& colour, int w);
+// Window w's line in a legend: its dash, in black's shade for that window.
+render::LegendEntry window_entry(int w);
 
 // A quantity drawn along z: its /stats name, its legend label and its colour.
 struct Quantity {

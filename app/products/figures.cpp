@@ -53,7 +53,7 @@ std::vector<render::LegendEntry> zrow_legend(bool windows) {
                                           {"N_{+}, T_{+}, P_{+}", paper_colour(0), 1.6, {}},
                                           {"N_{−}, T_{−}, P_{−}", paper_colour(1), 1.6, {}}};
   for (int w = 0; windows && w < 4; ++w)
-    out.push_back({"window " + std::to_string(w + 1), {0.35f, 0.35f, 0.35f}, 1.3, window_dash(w)});
+    out.push_back(window_entry(w));
   return out;
 }
 
@@ -208,6 +208,7 @@ std::vector<render::Figure> make_animation(const std::string& name, const RunDat
   for (int j = 0; j < k; ++j) {
     panels.push_back(name == "phase_pdf_vz" ? phase_pdf_panel(r, j) : phase_profile_panel(r, j));
     panels.back().title = r.title + ", phase " + fmt("%.3f", r.stats.phase[j]);
+    apply_limits(style, panels.back());
   }
   render::Figure look;
   apply_style(style, look);

@@ -1,6 +1,7 @@
 #include "app/scene/figure_style.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -23,6 +24,14 @@ Preset preset_of(FigurePreset p) {
     case FigurePreset::Slide: return {10.0 * 72, 0.5625, 16, 192};
   }
   return {7.0 * 72, 0.62, 10, 200};
+}
+
+// The user's ends over the figure's own (shared or fixed); a figure's end on the wrong side of
+// the user's other end is dropped, to follow the data.
+void limit(render::Axis& a, const AxisLimits& l) {
+  if (l.lo) a.lo = l.lo;
+  if (l.hi) a.hi = l.hi;
+  if (a.lo && a.hi && !(*a.lo < *a.hi)) (l.lo ? a.hi : a.lo).reset();
 }
 
 }  // namespace
@@ -55,6 +64,52 @@ std::string length_text(double points) {
   return buf;
 }
 
+const char* limits_form() {
+  return "\"A:B\", numbers with A < B (leave an end out to follow the data: \"1e-5:\", \":4\")";
+}
+
+std::string limits_text(const AxisLimits& l) {
+  auto end = [](const std::optional<double>& v) {
+    char buf[40] = "";
+    if (v) std::snprintf(buf, sizeof buf, "%.17g", *v);
+    return std::string(buf);
+  };
+  return end(l.lo) + ":" + end(l.hi);
+}
+
+std::optional<AxisLimits> parse_limits(const std::string& text) {
+  const size_t colon = text.find(':');
+  if (colon == std::string::npos || text.find(':', colon + 1) != std::string::npos) return std::nullopt;
+  // One end: empty (the data's), or a whole finite number.
+  auto end = [](const std::string& t, std::optional<double>& out) {
+    if (t.empty()) return true;
+    if (std::isspace(static_cast<unsigned char>(t[0]))) return false;
+    char* stop = nullptr;
+    const double v = std::strtod(t.c_str(), &stop);
+    if (stop != t.c_str() + t.size() || !std::isfinite(v)) return false;
+    out = v;
+    return true;
+  };
+  AxisLimits l;
+  if (!end(text.substr(0, colon), l.lo) || !end(text.substr(colon + 1), l.hi)) return std::nullopt;
+  if (!l.lo && !l.hi) return std::nullopt;
+  if (l.lo && l.hi && !(*l.lo < *l.hi)) return std::nullopt;
+  return l;
+}
+
+std::string limits_refused(const std::string& figure, bool y, const AxisLimits& l) {
+  if (y && !figure_one_y_quantity(figure))
+    return figure + "'s rows plot different quantities on y: one y range cannot fit them (it takes an x range)";
+  if (y && figure_log_y(figure) && ((l.lo && *l.lo <= 0) || (l.hi && *l.hi <= 0)))
+    return figure + "'s y axis is logarithmic: its ends must be > 0";
+  return "";
+}
+
+void apply_limits(const FigureStyle& style, render::Panel& panel) {
+  limit(panel.x, style.xlim);
+  limit(panel.y, style.ylim);
+}
+
 void apply_style(const FigureStyle& style, render::Figure& f) {
   const Preset p = preset_of(style.preset);
   f.font = style.font.value_or(p.font);
@@ -65,8 +120,10 @@ void apply_style(const FigureStyle& style, render::Figure& f) {
   if (style.height) f.height = *style.height;
   f.dpi = style.dpi.value_or(p.dpi);
   f.titles = style.title;
-  if (!style.letters)
-    for (render::Panel& p : f.panels) p.tag.clear();
+  for (render::Panel& p : f.panels) {
+    if (!style.letters) p.tag.clear();
+    apply_limits(style, p);
+  }
 }
 
 }  // namespace app

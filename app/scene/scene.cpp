@@ -482,6 +482,16 @@ void read_figure_style(Section& p, const std::string& format, FigureStyle& out) 
   out.letters = p.boolean("letters", true);
 }
 
+// xlim or ylim of a [[plot]]: "A:B", for a figure that can take it.
+AxisLimits read_limits(Section& p, const std::string& key, const std::string& figure) {
+  if (!p.has(key)) return {};
+  const auto l = parse_limits(p.string(key, ""));
+  if (!l) p.fail(key, std::string("expected ") + limits_form());
+  const std::string refused = limits_refused(figure, key == "ylim", *l);
+  if (!refused.empty()) p.fail(key, refused);
+  return *l;
+}
+
 void read_plot(Section& p, PlotSpec& out, size_t cells, bool rough) {
   out.figure = p.choice("figure", "fig4a", figure_names());
   out.format = p.choice("format", "png", {"png", "pdf", "svg", "csv"});
@@ -494,6 +504,8 @@ void read_plot(Section& p, PlotSpec& out, size_t cells, bool rough) {
     p.fail("figure", "draws the spins of a rough gas: every cell needs gas.beta (or beta_wall, "
                      "beta_side) above -1");
   read_figure_style(p, out.format, out.style);
+  out.style.xlim = read_limits(p, "xlim", out.figure);
+  out.style.ylim = read_limits(p, "ylim", out.figure);
 }
 Scene read_scene(const toml::table& root, const std::string& file,
                  const std::vector<std::string>& overrides) {
@@ -633,7 +645,10 @@ toml::array size_array(const sim::Vec3& b) { return toml::array{b.x(), b.y(), b.
 // A [[plot]]: what it draws and, of its style, the preset and what the scene changed of it.
 toml::table plot_table(const PlotSpec& p) {
   toml::table t{{"figure", p.figure}, {"format", p.format}, {"name", p.name},
-                {"style", figure_preset_names().name(p.style.preset)}, {"title", p.style.title}};
+                {"style", figure_preset_names().name(p.style.preset)}, {"title", p.style.title},
+                {"letters", p.style.letters}};
+  if (p.style.xlim.lo || p.style.xlim.hi) t.insert("xlim", limits_text(p.style.xlim));
+  if (p.style.ylim.lo || p.style.ylim.hi) t.insert("ylim", limits_text(p.style.ylim));
   if (p.style.width) t.insert("width", length_text(*p.style.width));
   if (p.style.height) t.insert("height", length_text(*p.style.height));
   if (p.style.font) t.insert("font_size", *p.style.font);

@@ -124,7 +124,7 @@ struct PlotSpec {
   std::string figure;
   std::string format = "png";
   std::string name;  // file stem, default the figure's name
-  FigureStyle style;  // style (a preset), width, height, font_size, dpi (PNG), title
+  FigureStyle style;  // style (a preset), width, height, font_size, dpi (PNG), title, letters, xlim, ylim
 
   bool operator==(const PlotSpec&) const = default;
 };

@@ -25,9 +25,14 @@ TEST(Ticks, LinearRangeSnapsOutward) {
   const render::Ticks t = render::linear_ticks(-2.7, 5.3);
   EXPECT_LE(t.lo, -2.7);
   EXPECT_GE(t.hi, 5.3);
-  EXPECT_DOUBLE_EQ(t.lo, -4.0);
-  EXPECT_DOUBLE_EQ(t.hi, 6.0);
-  EXPECT_EQ(t.labels.front(), "\u22124");
+  // Step 2, cut in 4: the ends at the minor ticks just outside, the majors inside them.
+  EXPECT_DOUBLE_EQ(t.lo, -3.0);
+  EXPECT_DOUBLE_EQ(t.hi, 5.5);
+  ASSERT_EQ(t.major.size(), 4u);
+  EXPECT_DOUBLE_EQ(t.major.front(), -2.0);
+  EXPECT_DOUBLE_EQ(t.major.back(), 4.0);
+  EXPECT_EQ(t.labels.front(), "\u22122");
+  EXPECT_EQ(t.minor.size(), 18u - 4u);  // -3, -2.5, ..., 5.5 but the majors
 }
 
 TEST(Ticks, TinyAndHugeRanges) {
@@ -55,13 +60,24 @@ TEST(Ticks, SingleValueAndReversedAndNonFinite) {
 }
 
 TEST(Ticks, LogDecadesWithMinors) {
+  // The lower end at 2e-4 (the 1-2-5 value just under 3e-4), the upper at the decade 1.
   const render::Ticks t = render::log_ticks(3e-4, 0.8);
-  EXPECT_DOUBLE_EQ(t.lo, 1e-4);
+  EXPECT_DOUBLE_EQ(t.lo, 2e-4);
   EXPECT_DOUBLE_EQ(t.hi, 1.0);
-  ASSERT_EQ(t.major.size(), 5u);
-  EXPECT_EQ(t.labels[0], "10^{\u22124}");  // a minus sign, not a hyphen
+  ASSERT_EQ(t.major.size(), 4u);
+  EXPECT_EQ(t.labels[0], "10^{\u22123}");  // a minus sign, not a hyphen
   EXPECT_EQ(t.labels.back(), "10^{0}");
-  EXPECT_EQ(t.minor.size(), 4u * 8u);  // 2..9 in each decade
+  EXPECT_EQ(t.minor.size(), 4u * 8u);  // 2..9 in each decade, from 2e-4
+  // A peak just over a decade ends at 2 times it, not at the next decade; 2.5 at 5.
+  EXPECT_DOUBLE_EQ(render::log_ticks(1e-4, 1.02).hi, 2.0);
+  EXPECT_DOUBLE_EQ(render::log_ticks(1e-4, 2.5).hi, 5.0);
+  EXPECT_DOUBLE_EQ(render::log_ticks(1e-4, 6.0).hi, 10.0);
+  EXPECT_DOUBLE_EQ(render::log_ticks(6e-4, 1.0).lo, 5e-4);
+  // Where 1-2-5 ends would label one decade only, the ends are decades: [0.3, 0.8] on [0.1, 1].
+  const render::Ticks narrow = render::log_ticks(0.3, 0.8);
+  EXPECT_DOUBLE_EQ(narrow.lo, 0.1);
+  EXPECT_DOUBLE_EQ(narrow.hi, 1.0);
+  EXPECT_EQ(narrow.major.size(), 2u);
   // Many decades: labelled every few, no minor 2..9.
   const render::Ticks wide = render::log_ticks(1e-30, 1e10);
   EXPECT_LE(wide.major.size(), 9u);

@@ -176,11 +176,17 @@ class FigureFilesAtOtherUnits(unittest.TestCase):
 
     def test_pdf_speeds_are_plotted_in_ve(self):
         x = ticks(self.plot("fig4a"), "x")
-        reach = self.vmax / self.v_e  # the speed range in V_e: the axis spans it, to a tick step
+        # The axis ends at the speeds drawn (in V_e): above the fastest of the slowest position's
+        # balls, and no further than a quarter step past the fastest of any position's.
+        with h5py.File(self.data, "r") as f:
+            v = f["stats/pdf_vz/v"][()] / self.v_e
+            count = f["stats/pdf_vz/count"][()][-1]  # the whole run, [position][bin]
+        reach = [max(abs(v[count[k] > 0])) for k in range(count.shape[0]) if count[k].any()]
         step = x[1] - x[0]
-        self.assertGreaterEqual(max(x) + step, reach, x)
-        self.assertLessEqual(max(x) - step, reach, x)
-        self.assertAlmostEqual(min(x), -max(x), delta=step)
+        self.assertLessEqual(max(x), max(reach) + step / 4, (x, reach))
+        self.assertGreaterEqual(max(x) + step, min(reach), (x, reach))
+        self.assertLess(max(reach), self.vmax / self.v_e)  # the data end inside the range: a real test
+        self.assertAlmostEqual(min(x), -max(x), delta=2 * step)
 
     def test_temperatures_are_plotted_in_m_ve2_along_z_over_d(self):
         pdf = self.plot("fig4c")

@@ -7,9 +7,11 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 
 #include <cmath>
 #include <string>
+#include <map>
 #include <memory>
 #include <optional>
 
@@ -488,11 +490,58 @@ TEST(Figures, EveryCurveHasTheColourTheDocsName) {
     for (const auto& p : f.panels)
       for (const auto& s : p.series)
         if (const auto c = named(s.label)) {
-          EXPECT_EQ(s.color, *c) << name << ": " << s.label;
+          // Window k (1-based) of a curve: its colour mixed with white, 60%, 40%, 20%, 0%.
+          const size_t at = s.label.find(" window ");
+          const float white = at == std::string::npos ? 0.0f : std::array{0.6f, 0.4f, 0.2f, 0.0f}.at(std::stoi(s.label.substr(at + 8)) - 1);
+          for (int k = 0; k < 3; ++k)
+            EXPECT_FLOAT_EQ(s.color[k], (*c)[k] + white * (1.0f - (*c)[k])) << name << ": " << s.label;
           ++checked;
         }
   }
   EXPECT_GE(checked, 8 + 8 + 2 * 28 + 7 + 17);
+}
+
+// Relative luminance (sRGB components taken as linear: a ranking, not a colorimeter).
+double luminance(const render::Rgb& c) { return 0.2126 * c[0] + 0.7152 * c[1] + 0.0722 * c[2]; }
+
+// At a column's size the four windows are told apart by lightness as well as dash: in every
+// window figure each quantity's windows differ in dash and step in luminance by at least 0.1
+// (window 1 the lightest, the last the colour itself), and the legend's window lines show the same
+// dash and shade order.
+TEST(Figures, WindowsDifferInLightnessAsWellAsDash) {
+  int checked = 0;
+  for (const char* name : {"fig4b", "fig4c", "fig6", "rotation"}) {
+    const app::RunData& r = app::figure_needs_rough(name) ? rough_run() : paper_run();
+    const render::Figure f = app::make_figure(name, std::vector<app::RunData>(app::figure_inputs(name), r));
+    for (const auto& p : f.panels) {
+      std::map<std::string, std::vector<const render::Series*>> by_quantity;
+      for (const auto& s : p.series) {
+        const size_t at = s.label.find(" window ");
+        if (at != std::string::npos) by_quantity[s.label.substr(0, at)].push_back(&s);
+      }
+      for (const auto& [q, windows] : by_quantity) {
+        ASSERT_EQ(windows.size(), 4u) << name << " " << q;
+        for (size_t w = 1; w < windows.size(); ++w) {
+          EXPECT_LE(luminance(windows[w]->color), luminance(windows[w - 1]->color) - 0.1) << name << " " << q << " " << w;
+          for (size_t v = 0; v < w; ++v) EXPECT_NE(windows[w]->dash, windows[v]->dash) << name << " " << q;
+        }
+        ++checked;
+      }
+    }
+    // The legend's window lines: one per window, in the series' dashes, lightest first.
+    std::vector<render::LegendEntry> legend = f.legend;
+    for (const auto& p : f.panels) legend.insert(legend.end(), p.legend_entries.begin(), p.legend_entries.end());
+    std::vector<const render::LegendEntry*> lines;
+    for (const auto& e : legend)
+      if (e.label.rfind("window ", 0) == 0) lines.push_back(&e);
+    ASSERT_GE(lines.size(), 4u) << name;
+    for (size_t w = 0; w < 4; ++w) {
+      EXPECT_EQ(lines[w]->label, "window " + std::to_string(w + 1));
+      EXPECT_EQ(lines[w]->dash, app::window_dash(static_cast<int>(w)));
+      if (w) EXPECT_LE(luminance(lines[w]->color), luminance(lines[w - 1]->color) - 0.1) << name;
+    }
+  }
+  EXPECT_GE(checked, 2 + 2 + 2 * 5 + 3);
 }
 
 // A pdf figure takes each of its positions from the table's position within half a bin of it

@@ -140,7 +140,13 @@ class Figures(unittest.TestCase):
                     # The figure's division, read back to the bit (17 digits).
                     self.assertEqual(float(r["y"]), float(v) / (ve * ve), series)
                     self.assertEqual(float(r["err"]), float(e) / (ve * ve), series)
-                self.assertEqual(got[0]["colour"], "#d91a1a" if "+" in series else "#1a40d9", series)  # red +, blue -
+                # Red +, blue -, window k mixed with white (60%, 40%, 20%, 0%: docs/figures.md).
+                base = (0.85, 0.10, 0.10) if "+" in series else (0.10, 0.25, 0.85)
+                white = (0.6, 0.4, 0.2, 0.0)[int(series.rsplit(" ", 1)[1]) - 1]
+                shade = [(c + white * (1 - c)) * 255 for c in base]
+                drawn = [int(got[0]["colour"][k:k + 2], 16) for k in (1, 3, 5)]
+                for d, w in zip(drawn, shade):
+                    self.assertLessEqual(abs(d - w), 0.51, (series, got[0]["colour"]))  # float rounding
             self.assertEqual({r["dash"] for r in rows if r["series"].endswith("window 1")}, {""})
             self.assertEqual({r["dash"] for r in rows if r["series"].endswith("window 2")}, {"5 3"})
             # A figure of two runs: every panel, tagged, its titles quoted (they hold commas).

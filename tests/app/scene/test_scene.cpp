@@ -324,6 +324,24 @@ TEST(Scene, EveryShippedSceneReadsBackFromItsResolvedTextAsTheSameValue) {
   EXPECT_GE(n, 5);
 }
 
+// A [[plot]]'s letters and axis ranges are read, and kept by the resolved scene (a resume, a
+// study's case) exactly.
+TEST(Scene, PlotLettersAndRangesReadBackFromTheResolvedScene) {
+  const std::string text = "[[plot]]\nfigure = \"fig4a\"\nletters = false\nxlim = \"-3.3:5.1\"\nylim = \"1e-5:\"\n"
+                           "[[plot]]\nfigure = \"fig4b\"\nylim = \":0.1\"\n";
+  const app::Scene a = app::parse_scene(text, "x.toml");
+  ASSERT_EQ(a.plots.size(), 2u);
+  EXPECT_FALSE(a.plots[0].style.letters);
+  EXPECT_EQ(a.plots[0].style.xlim, (app::AxisLimits{-3.3, 5.1}));
+  EXPECT_EQ(a.plots[0].style.ylim, (app::AxisLimits{1e-5, std::nullopt}));
+  EXPECT_EQ(a.plots[1].style.ylim, (app::AxisLimits{std::nullopt, 0.1}));
+  EXPECT_TRUE(a.plots[1].style.letters);
+  EXPECT_FALSE(a.plots[1].style.xlim.lo || a.plots[1].style.xlim.hi);
+  const app::Scene b = app::parse_scene(a.resolved_toml(), "x.toml");
+  EXPECT_TRUE(a.plots == b.plots);
+  EXPECT_EQ(app::parse_limits(app::limits_text({0.1, 1.0 / 3})), (app::AxisLimits{0.1, 1.0 / 3}));
+}
+
 // The command line's conveniences (issue 19): KEY=none unsets a key, in the scene's tables and in
 // every cell's; integral numbers are integers; synonyms are suggested; no empty allowed value.
 TEST(Scene, NoneUnsetsAKeyEverywhere) {

@@ -4,6 +4,7 @@ add_library(vibrobox_io STATIC
   checkpoint_file.cpp
   data_file.cpp
   h5md.cpp
+  h5md_reader.cpp
   hdf5.cpp
   output_file.cpp
   stats_tables.cpp

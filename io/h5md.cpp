@@ -1,5 +1,7 @@
 #include "io/h5md.h"
 
+#include "io/h5md_reader.h"
+
 #include <optional>
 
 
@@ -155,51 +157,11 @@ void H5mdWriter::write(const Frame& frame) {
 
 void H5mdWriter::copy_frames(const std::string& path, uint64_t frames) {
   const h5::Handle from = h5::open_file(path);
-  const hid_t f = from.id();
-  const bool traj = header_.trajectory;
-  const std::string clock = traj ? "/particles/all/position" : "/observables/wall_offset";
-  const h5::RecordReader time(f, clock + "/time"), offset(f, "/observables/wall_offset/value"),
-      phase(f, "/observables/drive_phase/value"), collisions(f, "/observables/collisions/value"),
-      wall_events(f, "/observables/wall_events/value");
-  std::unique_ptr<h5::RecordReader> position, velocity, spin, orientation;
-  std::vector<Vec3> r, v, spins;
-  std::vector<double> q;
-  std::vector<Eigen::Quaterniond> turned;
-  if (traj && header_.rough) {
-    spin = std::make_unique<h5::RecordReader>(f, "/particles/all/angular_velocity/value");
-    orientation = std::make_unique<h5::RecordReader>(f, "/particles/all/orientation/value");
-    spins.resize(header_.n), q.resize(4 * header_.n), turned.resize(header_.n);
-  }
-  if (traj) {
-    position = std::make_unique<h5::RecordReader>(f, "/particles/all/position/value");
-    velocity = std::make_unique<h5::RecordReader>(f, "/particles/all/velocity/value");
-    if (position->record_size() != 3 * static_cast<hsize_t>(header_.n) ||
-        velocity->record_size() != position->record_size())
-      throw h5::Error("HDF5: " + path + " holds another number of balls");
-    r.resize(header_.n), v.resize(header_.n);
-  }
-  for (uint64_t i = 0; i < frames; ++i) {
-    Frame frame;
-    int64_t c = 0, w = 0;
-    time.read(i, H5T_NATIVE_DOUBLE, &frame.time);
-    offset.read(i, H5T_NATIVE_DOUBLE, &frame.wall_offset);
-    phase.read(i, H5T_NATIVE_DOUBLE, &frame.phase);
-    collisions.read(i, H5T_NATIVE_INT64, &c);
-    wall_events.read(i, H5T_NATIVE_INT64, &w);
-    frame.collisions = static_cast<uint64_t>(c), frame.wall_events = static_cast<uint64_t>(w);
-    if (traj) {
-      position->read(i, H5T_NATIVE_DOUBLE, r.data());
-      velocity->read(i, H5T_NATIVE_DOUBLE, v.data());
-      frame.positions = r, frame.velocities = v;
-    }
-    if (spin) {
-      spin->read(i, H5T_NATIVE_DOUBLE, spins.data());
-      orientation->read(i, H5T_NATIVE_DOUBLE, q.data());
-      for (int k = 0; k < header_.n; ++k) turned[k] = Eigen::Quaterniond(q[4 * k], q[4 * k + 1], q[4 * k + 2], q[4 * k + 3]);
-      frame.angular_velocities = spins, frame.orientations = turned;
-    }
-    write(frame);
-  }
+  H5mdReader in(from.id());
+  if (header_.trajectory && in.balls() != static_cast<size_t>(header_.n))
+    throw h5::Error("HDF5: " + path + " holds another number of balls");
+  if (in.size() < frames) throw h5::Error("HDF5: " + path + " holds fewer frames than its checkpoint counts");
+  for (uint64_t i = 0; i < frames; ++i) write(in.read(i));
 }
 
 H5mdWriter::~H5mdWriter() = default;

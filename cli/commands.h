@@ -32,6 +32,7 @@ Command add_check(CLI::App& root);   // validate a scene or sweep file
 Command add_plot(CLI::App& root);    // a figure from data files
 Command add_sweep(CLI::App& root);   // a study: local, Slurm, status, assembly
 Command add_thumbs(CLI::App& root);  // thumbnails in a batch
+Command add_render(CLI::App& root);  // movies and images of stored runs
 Command add_stats(CLI::App& root);   // the statistics of a data file, as text
 Command add_bench(CLI::App& root);   // benchmark figures
 

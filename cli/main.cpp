@@ -17,7 +17,7 @@ int main(int argc, char** argv) {
   root.set_version_flag("--version", vibrobox::kSoftware);
   root.require_subcommand(1);
   const std::vector<cli::Command> commands = {cli::add_run(root),    cli::add_check(root), cli::add_plot(root),
-                                              cli::add_sweep(root),  cli::add_thumbs(root), cli::add_stats(root),
+                                              cli::add_sweep(root),  cli::add_thumbs(root), cli::add_render(root), cli::add_stats(root),
                                               cli::add_bench(root)};
   if (argc > 1 && argv[1][0] != '-') {  // a command that is not one: say the nearest
     std::vector<std::string> names;

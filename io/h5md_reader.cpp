@@ -46,6 +46,12 @@ H5mdReader::H5mdReader(hid_t f) {
 
 H5mdReader::~H5mdReader() = default;
 
+std::vector<double> H5mdReader::phases() const {
+  std::vector<double> out(times_.size());
+  for (size_t i = 0; i < out.size(); ++i) phase_->read(i, H5T_NATIVE_DOUBLE, &out[i]);
+  return out;
+}
+
 const sim::Frame& H5mdReader::read(size_t i) {
   sim::Frame& f = frame_;
   int64_t c = 0, w = 0;

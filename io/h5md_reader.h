@@ -25,6 +25,9 @@ class H5mdReader {
   // Every frame's simulated time, in order.
   const std::vector<double>& times() const { return times_; }
 
+  // Every frame's drive phase, read alone.
+  std::vector<double> phases() const;
+
   // Frame i, a view into this reader valid until the next read. Orientations are read as stored
   // (w, x, y, z), not normalised.
   const sim::Frame& read(size_t i);

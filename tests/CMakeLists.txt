@@ -69,7 +69,7 @@ else()
 endif()
 foreach(path cli/test_cli cli/test_extremes io/test_h5md cli/test_hostile app/run/test_outputs
              app/run/test_resume app/run/test_resume_table app/study/test_sweep render/test_backends
-             app/products/test_figure_files docs/test_docs)
+             app/products/test_figure_files app/products/test_render_data docs/test_docs)
   get_filename_component(file ${path} NAME)
   string(REPLACE "test_" "" name ${file})
   add_test(NAME python.${name}

@@ -4,6 +4,7 @@ add_library(vibrobox_control STATIC
   progress.cpp
   warmup.cpp
   run_control.cpp
+  stop_signal.cpp
   test_kill.cpp
 )
 target_link_libraries(vibrobox_control PUBLIC vibrobox_scene)

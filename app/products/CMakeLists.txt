@@ -8,6 +8,8 @@ add_library(vibrobox_products STATIC
   picture.cpp
   summary.cpp
   thumb_sheet.cpp
+  stored_render.cpp
+  stored_run.cpp
   thumbs.cpp
 )
 target_link_libraries(vibrobox_products PUBLIC vibrobox_control vibrobox_render vibrobox_io)

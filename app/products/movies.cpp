@@ -7,11 +7,13 @@
 #include <condition_variable>
 #include <cstdio>
 #include <deque>
+#include <limits>
 #include <mutex>
 #include <thread>
 
 #include "io/output_file.h"
 #include "app/products/picture.h"
+#include "app/scene/text.h"
 #include "app/control/progress.h"
 #include "render/renderer.h"
 #include "render/video.h"
@@ -89,15 +91,18 @@ class EncoderThread {
 
 std::vector<double> frame_times(const MovieSpec& m, const sim::WallLaw& law, double t0) {
   std::vector<double> t;
-  const int64_t n = m.frame_count();
-  const double T = law.period();
+  const double T = law.period(), start = m.from.value_or(t0);
+  // With `to`, every frame up to it (a hair of a step over, for the sums' rounding); else the
+  // duration's.
+  const int64_t n = m.to ? std::numeric_limits<int64_t>::max() : m.frame_count();
+  auto more = [&](double at) { return static_cast<int64_t>(t.size()) < n && (!m.to || at <= *m.to + 1e-9 * T); };
   if (m.frames == MovieFrames::Stroboscopic) {
-    double first = (std::floor(t0 / T) + m.phase) * T;
-    if (first < t0) first += T;
-    for (int64_t k = 0; k < n; ++k) t.push_back(first + k * T);
+    double first = (std::floor(start / T) + m.phase) * T;
+    if (first < start) first += T;
+    for (int64_t k = 0; more(first + k * T); ++k) t.push_back(first + k * T);
   } else {
     const double dt = m.time_per_second / m.fps;
-    for (int64_t k = 0; k < n; ++k) t.push_back(t0 + k * dt);
+    for (int64_t k = 0; more(start + k * dt); ++k) t.push_back(start + k * dt);
   }
   return t;
 }
@@ -122,8 +127,15 @@ Movies::Movies(const Scene& scene, const std::vector<sim::Kernel*>& kernels, dou
   for (size_t i = 0; i < scene.movies.size(); ++i) {
     const MovieSpec& m = scene.movies[i];
     auto movie = std::make_unique<Movie>(Movie{&m, nullptr, nullptr, 0, 0});
+    if (m.from && *m.from < t0 - 1e-9 * kernels[0]->law().period())
+      throw std::runtime_error("movie " + m.name + ": from = " + fmt("%g", *m.from) +
+                               " is before the end of the warm-up (t = " + fmt("%g", t0) + "): a later from, or a shorter run.warmup");
+    const std::vector<double> times = frame_times(m, kernels[0]->law(), t0);
+    if (times.empty())
+      throw std::runtime_error("movie " + m.name + ": no frame from t = " + fmt("%g", m.from.value_or(t0)) + " to " +
+                               fmt("%g", m.to.value_or(t0)) + ": a later to");
     movie->file = std::make_unique<io::OutputFile>(dir / (m.name + ".mp4"), force);
-    for (double t : frame_times(m, kernels[0]->law(), t0)) schedule_.emplace_back(t, i);
+    for (double t : times) schedule_.emplace_back(t, i);
     movies_.push_back(std::move(movie));
   }
   std::stable_sort(schedule_.begin(), schedule_.end());

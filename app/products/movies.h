@@ -22,8 +22,9 @@
 
 namespace app {
 
-// The simulated times of a movie's frames from t0: every time_per_second / fps, or, stroboscopic,
-// one a period at the movie's phase, the first at or after t0.
+// The simulated times of a movie's frames from its `from` (default t0): every time_per_second /
+// fps, or, stroboscopic, one a period at the movie's phase, the first at or after the start; as
+// many as its duration holds, or every one up to its `to`.
 std::vector<double> frame_times(const MovieSpec& m, const sim::WallLaw& law, double t0);
 
 class Movies {

@@ -27,7 +27,7 @@ Eigen::Quaterniond stored_orientation(const double* q, const std::string& what) 
 }
 
 render::Picture picture_of(const Scene& scene, const ImageSpec& look,
-                           const std::vector<sim::Kernel*>& kernels,
+                           const std::vector<const sim::WallLaw*>& laws,
                            const std::vector<CellState>& cells, const std::string& moment) {
   render::Picture p;
   p.width = look.width, p.height = look.height, p.samples = look.samples;
@@ -49,7 +49,7 @@ render::Picture picture_of(const Scene& scene, const ImageSpec& look,
     v.box = scene.cells[i].gas.box;
     v.wall_offset = c.offset;
     v.wall_speed = c.direction;
-    v.reach = kernels[i]->law().reach();
+    v.reach = laws[i]->reach();
     v.positions = c.r;
     v.velocities = c.v;
     v.angular_velocities = c.w;
@@ -73,12 +73,20 @@ render::Picture picture_of(const Scene& scene, const ImageSpec& look,
                        fmt("%g", c0.drive.v_scale()));
     }
     // The phase indicator: the drive over one period, a dot at the present.
-    const sim::WallLaw& law = kernels[0]->law();
+    const sim::WallLaw& law = *laws[0];
     const double reach = law.reach() > 0 ? law.reach() : 1.0;
     for (int k = 0; k <= 64; ++k) p.drive_curve.push_back(law.offset(k / 64.0 * law.period()) / reach);
     p.phase = k0.phase;
   }
   return p;
+}
+
+render::Picture picture_of(const Scene& scene, const ImageSpec& look,
+                           const std::vector<sim::Kernel*>& kernels,
+                           const std::vector<CellState>& cells, const std::string& moment) {
+  std::vector<const sim::WallLaw*> laws;
+  for (const sim::Kernel* k : kernels) laws.push_back(&k->law());
+  return picture_of(scene, look, laws, cells, moment);
 }
 
 render::Picture picture_of(const Scene& scene, const ImageSpec& look,

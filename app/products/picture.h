@@ -28,7 +28,11 @@ CellState state_of(const sim::Frame& f, const sim::WallLaw& law);
 // starting with `what`, unless it is a unit one.
 Eigen::Quaterniond stored_orientation(const double* wxyz, const std::string& what);
 
-// moment: "perigee", "apogee", or "" (shown after the phase in the text).
+// moment: "perigee", "apogee", or "" (shown after the phase in the text). laws: each cell's
+// wall law (its kernel's, or a stored run's as its scene gives it).
+render::Picture picture_of(const Scene& scene, const ImageSpec& look,
+                           const std::vector<const sim::WallLaw*>& laws,
+                           const std::vector<CellState>& cells, const std::string& moment);
 render::Picture picture_of(const Scene& scene, const ImageSpec& look,
                            const std::vector<sim::Kernel*>& kernels,
                            const std::vector<CellState>& cells, const std::string& moment);

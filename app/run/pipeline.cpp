@@ -27,6 +27,7 @@
 #include "app/control/warmup.h"
 #include "app/products/summary.h"
 #include "app/scene/text.h"
+#include "app/control/stop_signal.h"
 #include "io/h5md.h"
 #include "io/stats_tables.h"
 #include "vibrobox/version.h"
@@ -34,32 +35,10 @@
 namespace app {
 namespace {
 
-std::atomic<bool> interrupted{false};
-std::atomic<int> stop_signal{0};
+// The stop signals' flag (app/control/stop_signal.h), set while a run holds its guard.
+const std::atomic<bool>& interrupted = StopSignalGuard::stopped();
 
-extern "C" void on_stop_signal(int sig) {
-  stop_signal = sig;
-  interrupted = true;
-}
-
-// Ctrl-C (SIGINT) and SIGTERM (what Slurm sends at a job's time limit, before SIGKILL) stop the
-// run between two chunks of work (kChunkWork: well under a second), with a checkpoint; the previous handlers come back at the end.
-struct StopSignalGuard {
-  void (*previous_int)(int);
-  void (*previous_term)(int);
-  StopSignalGuard()
-      : previous_int(std::signal(SIGINT, on_stop_signal)), previous_term(std::signal(SIGTERM, on_stop_signal)) {
-    interrupted = false;
-    stop_signal = 0;
-  }
-  ~StopSignalGuard() {
-    std::signal(SIGINT, previous_int);
-    std::signal(SIGTERM, previous_term);
-  }
-};
-
-// The exit code of a run stopped by a signal: 128 + its number (130 for Ctrl-C, 143 for SIGTERM).
-int stopped_code() { return 128 + (stop_signal ? stop_signal.load() : SIGINT); }
+int stopped_code() { return StopSignalGuard::exit_code(); }
 
 constexpr uint64_t kMaxChunk = 1 << 20;  // collisions between two convergence checks at most
 

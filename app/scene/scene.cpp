@@ -1,6 +1,9 @@
 #include "app/scene/scene.h"
 
 #include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -437,6 +440,24 @@ void read_look(Section& im, const Scene& s, ImageSpec& out, int width, int heigh
   out.overlay = im.boolean("overlay", true);
 }
 
+// A movie's from or to: a simulated time (a number >= 0) or drive periods ("12.5T").
+std::optional<double> read_instant(Section& m, const std::string& key, double period) {
+  if (!m.has(key)) return std::nullopt;
+  const toml::node* n = m.get(key);
+  const char* form = "expected a simulated time >= 0 (a number) or drive periods (a string: \"12.5T\")";
+  if (n->is_number()) {
+    const double t = m.number(key, 0.0, {0.0, kInf});
+    return t;
+  }
+  const std::string text = m.string(key, "");
+  char* end = nullptr;
+  const double periods = std::strtod(text.c_str(), &end);
+  if (text.empty() || std::isspace(static_cast<unsigned char>(text[0])) || std::string(end) != "T" ||
+      !std::isfinite(periods) || periods < 0)
+    m.fail(key, form);
+  return periods * period;
+}
+
 void read_movie(Section& m, const Scene& s, int index, MovieSpec& out) {
   const bool paper = s.quality == "paper";
   out.name = m.string("name", index == 0 ? s.name : s.name + "-" + std::to_string(index + 1));
@@ -444,6 +465,10 @@ void read_movie(Section& m, const Scene& s, int index, MovieSpec& out) {
     m.fail("name", "use letters, digits, '.', '_' and '-' only");
   out.duration = m.number("duration", 10.0, {0.0, 3600.0, true, false});
   out.fps = static_cast<int>(m.integer("fps", 30, 1, 240));
+  out.from = read_instant(m, "from", s.drive.period);
+  out.to = read_instant(m, "to", s.drive.period);
+  if (out.to && m.has("duration")) m.fail("to", "ends the movie, as duration does: give one of them, not both");
+  if (out.to && out.from && !(*out.to > *out.from)) m.fail("to", "must be after from = " + fmt("%g", *out.from));
   out.frames = movie_frames_names().value(m.choice("frames", "time", movie_frames_names().names()));
   out.time_per_second = s.drive.period;
   if (out.frames == MovieFrames::Time) {
@@ -459,7 +484,7 @@ void read_movie(Section& m, const Scene& s, int index, MovieSpec& out) {
   out.crf = static_cast<int>(m.integer("crf", paper ? 18 : 23, 0, 51));
   out.preset = m.choice("preset", paper ? "slow" : "veryfast",
                         {"ultrafast", "superfast", "veryfast", "faster", "fast", "medium", "slow", "slower", "veryslow"});
-  if (out.frame_count() < 1) m.fail("duration", "the movie has no frame at this fps");
+  if (!out.to && out.frame_count() < 1) m.fail("duration", "the movie has no frame at this fps");
 }
 
 // A length key ("3.4in"): absent, or a positive number with its unit.
@@ -704,7 +729,9 @@ std::string Scene::resolved_toml() const {
       mt.erase("phases");
       mt.erase("after");
       mt.insert_or_assign("name", m.name);
-      mt.insert("duration", m.duration);
+      if (m.to) mt.insert("to", *m.to);
+      else mt.insert("duration", m.duration);
+      if (m.from) mt.insert("from", *m.from);
       mt.insert("fps", m.fps);
       mt.insert("frames", movie_frames_names().name(m.frames));
       if (m.frames == MovieFrames::Time) mt.insert("time_per_second", m.time_per_second);

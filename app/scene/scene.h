@@ -111,6 +111,10 @@ struct MovieSpec {
   MovieFrames frames = MovieFrames::Time;
   double time_per_second = 4.0;  // simulated time per second of video ("time" frames); default T
   double phase = 0.0;            // drive phase of the stroboscopic frames
+  // The movie's time range (simulated time; "12T" in a scene is 12 drive periods): from its
+  // first frame (default: the end of the warm-up, or a stored run's first snapshot) to its last
+  // (`to`, instead of a duration: as many frames as fit).
+  std::optional<double> from, to;
   ImageSpec look;                // size, camera, colours, overlays (its phases/times unused)
   int crf = 23;
   std::string preset = "veryfast";

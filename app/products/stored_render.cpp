@@ -64,6 +64,11 @@ std::vector<double> snapshot_frames(const MovieSpec& m, size_t k, const std::vec
   for (double t : times)
     if ((!m.from || t >= *m.from - tol) && (!m.to || t <= *m.to + tol) && static_cast<int64_t>(out.size()) < most)
       out.push_back(t);
+  if (most != std::numeric_limits<int64_t>::max() && static_cast<int64_t>(out.size()) < most)
+    throw std::runtime_error("movie " + m.name + " of one frame per snapshot asks " + std::to_string(most) +
+                             " frames (duration x fps), and the file holds " + std::to_string(out.size()) +
+                             " in its range: movie." + std::to_string(k + 1) + ".duration = " +
+                             fmt("%.6g", out.size() / double(m.fps)) + " at most, a --to instead, or a longer run");
   return out;
 }
 

@@ -811,6 +811,14 @@ class WrongInvocations(unittest.TestCase):
             (["thumbs", fig4, "--size", "10x10", "--out", out], 2, ["--size 10x10", "[16, 16384]"]),
             (["thumbs", fig4, "--phase", "noon"], 2, ["--phase", "noon", "perigee"]),
             (["thumbs", fig4, "--out", fig4], 2, ["--out " + fig4, "a file, not a folder"]),
+            (["render", data, "--set", "gas.N=5"], 2, ["--set gas.N=5", "image., movie. and render. keys"]),
+            (["render", data, "--from", "soon"], 2, ["--from soon", "drive periods"]),
+            (["render", data, "--image", "--preview", "2"], 2, ["--preview", "not to --image"]),
+            (["render", data, "--movie", "--image"], 2, ["--image", "--movie", "vibrobox render --help"]),
+            (["render", data, "--out", fig4], 2, ["--out " + fig4, "a file, not a folder"]),
+            (["render", data + "5"], 1, [data + "5", "no such file", "did you mean " + data]),
+            (["render", fig4], 1, [fig4, "is a scene", "vibrobox run " + fig4]),
+            (["render", data, "--set", "movie.1.duration=900"], 1, ["asks 27000 frames", "movie.1.duration", "--to"]),
         ]
 
     def test_each_wrong_invocation_exits_2_or_1_with_one_line_that_names_what_to_change(self):

@@ -1,8 +1,10 @@
 """`vibrobox render DATA.h5`: movies and images of a stored run, drawn frame for frame as the
 simulated run draws the same states; no frame invented, and only the drawing keys changed."""
 import os
+import signal
 import subprocess
 import tempfile
+import time
 import unittest
 
 import numpy as np
@@ -182,6 +184,37 @@ class RenderData(unittest.TestCase):
         r = vibrobox("render", files[1], "--out", os.path.join(out, "one"), "--quiet")
         self.assertEqual(r.returncode, 0, r.stderr)
         self.assertFalse(set(frame_md5s(os.path.join(out, "one", "clip.mp4"))) & set(made))
+
+    def test_a_simulated_movie_from_before_its_warm_up_is_refused(self):
+        scene = os.path.join(self.dir, "early.toml")
+        with open(scene, "w") as f:
+            movie = OTHER_MOVIE.split("[[image]]")[0]
+            f.write((BASE + movie).replace('name = "m"', 'name = "early"').replace("warmup = 0", "warmup = 3000"))
+        r = vibrobox("run", scene, "--out", os.path.join(self.dir, "early"), "--quiet")
+        self.assertEqual(r.returncode, 1, r.stderr)
+        self.assertIn("movie other: from = 0.5 is before the end of the warm-up", r.stderr)
+        self.assertFalse(os.path.exists(os.path.join(self.dir, "early", "other.mp4")))
+
+    def test_ctrl_c_stops_between_two_frames_and_keeps_no_partial_movie(self):
+        scene = os.path.join(self.dir, "long.toml")
+        with open(scene, "w") as f:
+            f.write(BASE.replace('name = "m"', 'name = "long"').replace("time = 2.2", "time = 40.0"))
+        self.assertEqual(vibrobox("run", scene, "--out", os.path.join(self.dir, "long"), "--quiet").returncode, 0)
+        out = os.path.join(self.dir, "long", "render")
+        p = subprocess.Popen([VIBROBOX, "render", os.path.join(self.dir, "long", "long.h5"), "--set",
+                              "movie.1.size=[1920,1080]", "--set", "movie.1.samples=4", "--out", out],
+                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        # Signalled once it is encoding (its first progress line), it ends within a second.
+        for line in p.stderr:
+            if line.startswith("movie:"):
+                break
+        p.send_signal(signal.SIGINT)
+        start = time.monotonic()
+        _, err = p.communicate(timeout=30)
+        self.assertLess(time.monotonic() - start, 1.0)
+        self.assertEqual(p.returncode, 130, err)
+        self.assertIn("not kept", err)
+        self.assertEqual(os.listdir(out), [])  # no movie, no temporary file
 
 
 if __name__ == "__main__":

@@ -324,6 +324,22 @@ TEST(Scene, EveryShippedSceneReadsBackFromItsResolvedTextAsTheSameValue) {
   EXPECT_GE(n, 5);
 }
 
+// A movie's from and to: a simulated time or drive periods ("10T" of T = 2.5), to instead of a
+// duration, after from; kept by the resolved scene.
+TEST(Scene, MovieFromAndToAreTimesOrPeriods) {
+  const std::string head = "[drive]\nperiod = 2.5\n[[movie]]\n";
+  const app::Scene a = app::parse_scene(head + "from = \"10T\"\nto = 40.5\n", "x.toml");
+  EXPECT_DOUBLE_EQ(*a.movies[0].from, 25.0);
+  EXPECT_DOUBLE_EQ(*a.movies[0].to, 40.5);
+  EXPECT_TRUE(a.movies == app::parse_scene(a.resolved_toml(), "x.toml").movies);
+  const app::Scene b = app::parse_scene(head + "from = 3\n", "x.toml");
+  EXPECT_DOUBLE_EQ(*b.movies[0].from, 3.0);
+  EXPECT_FALSE(b.movies[0].to);
+  for (const char* bad : {"to = 5\nduration = 2\n", "from = 9\nto = 9\n", "from = \"ten\"\n", "from = \"-1T\"\n",
+                          "to = -2\n", "from = true\n", "from = \"3 T\"\n"})
+    EXPECT_THROW(app::parse_scene(head + bad, "x.toml"), app::SceneError) << bad;
+}
+
 // A [[plot]]'s letters and axis ranges are read, and kept by the resolved scene (a resume, a
 // study's case) exactly.
 TEST(Scene, PlotLettersAndRangesReadBackFromTheResolvedScene) {

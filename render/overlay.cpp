@@ -257,7 +257,7 @@ std::vector<std::string> legend_ticks(const Style& s) {
   char buf[32];
   const double lo = s.color_by == ColorBy::Vz || s.color_by == ColorBy::SpinX ? -s.color_range : 0.0;
   for (int k = 0; k <= 4; ++k) {
-    std::snprintf(buf, sizeof buf, "%g", lo + (s.color_range - lo) * k / 4);
+    std::snprintf(buf, sizeof buf, "%g", (lo + (s.color_range - lo) * k / 4) / s.color_unit);
     std::string tick = buf;
     if (tick[0] == '-') tick.replace(0, 1, "\u2212");  // a minus sign, not a hyphen
     out.push_back(tick);

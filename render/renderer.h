@@ -50,6 +50,7 @@ struct Style {
   // are at least 9 pixels across (orthographic views).
   bool marking = true;
   std::string legend_title = "V_z / V_e";
+  double color_unit = 1.0;  // the legend's ticks are the values over this (V_e), in its title's units
 };
 
 struct Picture {

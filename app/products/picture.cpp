@@ -20,6 +20,44 @@ CellState state_of(const sim::Frame& f, const sim::WallLaw& law) {
   return c;
 }
 
+namespace {
+
+// Whether every cell's walls move by the same law (so that one inset shows them all).
+bool one_moving_law(const Scene& scene) {
+  const sim::DriveParams& d = scene.cells[0].drive;
+  for (const CellScene& c : scene.cells)
+    if (!sim::moves(c.drive.law) || c.drive.law != d.law || c.drive.asymmetry != d.asymmetry) return false;
+  return true;
+}
+
+// The text (bottom left) and the phase inset. The time in drive periods, the simulated time
+// beside it; a phase, a perigee or apogee, and the inset only where the walls move (not static or
+// thermal ones), the inset only when every cell's walls follow one law.
+void add_text(const Scene& scene, const std::vector<const sim::WallLaw*>& laws, const std::vector<CellState>& cells,
+              const std::string& moment, render::Picture& p) {
+  const CellScene& c0 = scene.cells[0];
+  const CellState& k0 = cells[0];
+  const sim::WallLaw& law = *laws[0];
+  const bool moving = sim::moves(c0.drive.law);
+  const std::string when = !moving || moment.empty() || moment[0] == 't' ? "" : " (" + moment + ")";
+  const std::string time = moving ? "t / T = " + fmt("%.2f", k0.time / law.period()) + ", t = " + fmt("%.2f", k0.time)
+                                  : "t = " + fmt("%.2f", k0.time);
+  if (cells.size() > 1) {
+    p.text.push_back(time + when);
+  } else {
+    p.text.push_back(time + (moving ? "   phase " + fmt("%.2f", k0.phase) : "") + when);
+    p.text.push_back("e = " + fmt("%g", c0.gas.e) + "   " + sim::law_name(c0.drive.law) + "   V_e = " +
+                     fmt("%g", c0.drive.v_scale()));
+  }
+  if (!one_moving_law(scene)) return;
+  // The phase indicator: the drive over one period, a dot at the present.
+  const double reach = law.reach() > 0 ? law.reach() : 1.0;
+  for (int k = 0; k <= 64; ++k) p.drive_curve.push_back(law.offset(k / 64.0 * law.period()) / reach);
+  p.phase = k0.phase;
+}
+
+}  // namespace
+
 Eigen::Quaterniond stored_orientation(const double* q, const std::string& what) {
   const Eigen::Quaterniond o(q[0], q[1], q[2], q[3]);
   if (!(std::abs(o.norm() - 1.0) < 1e-6)) throw std::runtime_error(what + " is not a unit quaternion");
@@ -38,10 +76,12 @@ render::Picture picture_of(const Scene& scene, const ImageSpec& look,
   p.style.labels = look.labels;
   p.style.legend = look.legend;
   const render::ColorBy by = look.color;
-  p.style.legend_title = by == render::ColorBy::Vz      ? "V_z"
-                         : by == render::ColorBy::Spin  ? "|ω| D"
-                         : by == render::ColorBy::SpinX ? "ω_x D"
-                                                        : "|V|";
+  // Speeds in V_e, spins in V_e / D (D = 1): the first cell's V_e.
+  p.style.legend_title = by == render::ColorBy::Vz      ? "V_z / V_e"
+                         : by == render::ColorBy::Spin  ? "|ω| D / V_e"
+                         : by == render::ColorBy::SpinX ? "ω_x D / V_e"
+                                                        : "|V| / V_e";
+  p.style.color_unit = scene.cells.empty() ? 1.0 : scene.cells[0].drive.v_scale();
   p.style.marking = look.marking.value_or(false);
   for (size_t i = 0; i < cells.size(); ++i) {
     const CellState& c = cells[i];
@@ -55,29 +95,14 @@ render::Picture picture_of(const Scene& scene, const ImageSpec& look,
     v.angular_velocities = c.w;
     v.orientations = c.q;
     v.label = scene.cells[i].label;
-    // Several cells: each says its own drive and phase above it.
+    // Several cells: each says its own drive and, where its walls move, its phase above it.
     if (look.overlay && cells.size() > 1)
       v.caption = sim::law_name(scene.cells[i].drive.law) + "   e = " + fmt("%g", scene.cells[i].gas.e) +
-                  "   N = " + std::to_string(scene.cells[i].gas.n) + "   phase " + fmt("%.2f", c.phase);
+                  "   N = " + std::to_string(scene.cells[i].gas.n) +
+                  (sim::moves(scene.cells[i].drive.law) ? "   phase " + fmt("%.2f", c.phase) : "");
     p.cells.push_back(v);
   }
-  if (look.overlay && !cells.empty()) {
-    const CellScene& c0 = scene.cells[0];
-    const CellState& k0 = cells[0];
-    const std::string when = moment.empty() || moment[0] == 't' ? "" : " (" + moment + ")";
-    if (cells.size() > 1) {
-      p.text.push_back("t = " + fmt("%.2f", k0.time) + when);
-    } else {
-      p.text.push_back("t = " + fmt("%.2f", k0.time) + "   phase " + fmt("%.2f", k0.phase) + when);
-      p.text.push_back("e = " + fmt("%g", c0.gas.e) + "   " + sim::law_name(c0.drive.law) + "   V_e = " +
-                       fmt("%g", c0.drive.v_scale()));
-    }
-    // The phase indicator: the drive over one period, a dot at the present.
-    const sim::WallLaw& law = *laws[0];
-    const double reach = law.reach() > 0 ? law.reach() : 1.0;
-    for (int k = 0; k <= 64; ++k) p.drive_curve.push_back(law.offset(k / 64.0 * law.period()) / reach);
-    p.phase = k0.phase;
-  }
+  if (look.overlay && !cells.empty()) add_text(scene, laws, cells, moment, p);
   return p;
 }
 

@@ -170,47 +170,47 @@ bool write_movie(StoredRun& run, render::Renderer& renderer, const MovieSpec& m,
 
 // The snapshot an image's phase draws: the first (after = "warmup") or last (after = "run") whose
 // drive phase is within kSnapshotTolerance of a period of it.
-size_t phase_snapshot(StoredRun& run, const ImageSpec& im, double phase, const std::string& moment) {
-  const std::vector<double> phases = run.reader(0).phases();
+size_t phase_snapshot(StoredRun& run, size_t cell, const ImageSpec& im, double phase, const std::string& moment) {
+  const std::vector<double> phases = run.reader(cell).phases();
   std::optional<size_t> pick;
   for (size_t i = 0; i < phases.size(); ++i)
     if (phase_distance(phases[i], phase) <= kSnapshotTolerance && (!pick || im.after_run)) pick = i;
   if (!pick)
-    throw std::runtime_error(run.files()[0] + ": no snapshot within " + fmt("%g", kSnapshotTolerance) +
+    throw std::runtime_error(run.files()[cell] + ": no snapshot within " + fmt("%g", kSnapshotTolerance) +
                              " of a period of " + moment + " (phase " + fmt("%.3g", phase) + ") for image " + im.name +
                              ": draw it at a time the file holds (image.K.times), or run the scene again with snapshots "
                              "at more phases of the drive (run.sampling = \"time\", a smaller run.snapshot_dt)");
   return *pick;
 }
 
+// An image's moments: at a phase, each cell's own snapshot nearest it (cells simulated apart
+// sample apart); at a time, every cell's snapshot at that time.
 void write_images(StoredRun& run, render::Renderer& renderer, const RenderRequest& r) {
-  const auto& stored = run.times();
   for (const ImageSpec& im : run.scene().images) {
-    std::vector<std::pair<std::string, size_t>> moments;
+    std::vector<std::pair<std::string, std::vector<size_t>>> moments;
     for (const Moment p : im.phases) {
-      const double phase = p == Moment::Perigee ? 0.0 : run.laws()[0]->apogee_phase();
-      moments.emplace_back(moment_names().name(p), phase_snapshot(run, im, phase, moment_names().name(p)));
+      const std::string name = moment_names().name(p);
+      std::vector<size_t> at;
+      for (size_t c = 0; c < run.cells(); ++c)
+        at.push_back(phase_snapshot(run, c, im, p == Moment::Perigee ? 0.0 : run.laws()[c]->apogee_phase(), name));
+      moments.emplace_back(name, at);
     }
-    const auto match = match_times(stored, im.times, 1e-6 * std::max(stored_spacing(stored), 1e-300));
-    for (size_t j = 0; j < im.times.size(); ++j) {
-      if (!match[j])
-        throw std::runtime_error(run.files()[0] + ": no snapshot at t = " + fmt("%.6g", im.times[j]) + " for image " +
-                                 im.name + " (it holds " + std::to_string(stored.size()) + " from t = " +
-                                 fmt("%.6g", stored.front()) + " to " + fmt("%.6g", stored.back()) + ", one every " +
-                                 fmt("%.6g", stored_spacing(stored)) + "): a time it holds in image.K.times");
-      moments.emplace_back("t" + fmt("%g", im.times[j]), *match[j]);
-    }
-    for (const auto& [moment, index] : moments) {
-      // Every cell at the first file's snapshot time.
-      const std::vector<double> at = {stored[index]};
-      std::vector<size_t> cells;
+    for (double t : im.times) {
+      std::vector<size_t> at;
       for (size_t c = 0; c < run.cells(); ++c) {
-        const auto m = match_times(run.reader(c).times(), at, 1e-6 * std::max(stored_spacing(stored), 1e-300));
-        if (!m[0]) throw std::runtime_error(run.files()[c] + ": no snapshot at t = " + fmt("%.6g", at[0]) + ", where " + run.files()[0] + " has one");
-        cells.push_back(*m[0]);
+        const auto& stored = run.reader(c).times();
+        const auto m = match_times(stored, {t}, 1e-6 * std::max(stored_spacing(stored), 1e-300));
+        if (!m[0])
+          throw std::runtime_error(run.files()[c] + ": no snapshot at t = " + fmt("%.6g", t) + " for image " + im.name +
+                                   " (it holds " + std::to_string(stored.size()) + " from t = " + fmt("%.6g", stored.front()) +
+                                   " to " + fmt("%.6g", stored.back()) + ", one every " + fmt("%.6g", stored_spacing(stored)) +
+                                   "): a time it holds in image.K.times");
+        at.push_back(*m[0]);
       }
-      write_picture(run, renderer, im, cells, moment, r.out_dir / (im.name + "-" + moment + ".png"), r);
+      moments.emplace_back("t" + fmt("%g", t), at);
     }
+    for (const auto& [moment, at] : moments)
+      write_picture(run, renderer, im, at, moment, r.out_dir / (im.name + "-" + moment + ".png"), r);
   }
 }
 
@@ -261,7 +261,7 @@ int render_stored(const RenderRequest& request) {
     return 0;
   }
   for (size_t k = 0; k < scene.movies.size(); ++k)
-    if (!write_movie(run, renderer, scene.movies[k], k, r, overrides)) {
+    if (!write_movie(run, renderer, scene.movies[k], k, r, r.overrides)) {  // what the user set
       if (!r.quiet) std::fprintf(stderr, "\nvibrobox: stopped; the movie being made is not kept\n");
       return StopSignalGuard::exit_code();
     }

@@ -440,6 +440,23 @@ void read_look(Section& im, const Scene& s, ImageSpec& out, int width, int heigh
   out.overlay = im.boolean("overlay", true);
 }
 
+// H.264's largest level (6.2, ITU-T H.264 Table A-1): at most 139 264 macroblocks (16 x 16 pixels)
+// a frame and 16 711 680 a second; a movie beyond it is one most players refuse.
+void check_h264_level(Section& m, const MovieSpec& out) {
+  constexpr int64_t kFrame = 139264, kSecond = 16711680;
+  const int64_t blocks = int64_t{(out.look.width + 15) / 16} * ((out.look.height + 15) / 16);
+  if (blocks > kFrame)
+    m.fail("size", std::to_string(out.look.width) + " x " + std::to_string(out.look.height) + " is " +
+                       std::to_string(blocks) + " macroblocks a frame, over the " + std::to_string(kFrame) +
+                       " of H.264's largest level (6.2), which players open: at most 8192 x 4352 or 7680 x 4640, "
+                       "e.g. [7680, 4320]");
+  if (blocks * out.fps > kSecond)
+    m.fail("fps", std::to_string(out.fps) + " frames a second of " + std::to_string(out.look.width) + " x " +
+                      std::to_string(out.look.height) + " is " + std::to_string(blocks * out.fps) +
+                      " macroblocks a second, over the " + std::to_string(kSecond) + " of H.264's largest level (6.2): "
+                      "at most " + std::to_string(kSecond / blocks) + " fps at this size");
+}
+
 // A movie's from or to: a simulated time (a number >= 0) or drive periods ("12.5T").
 std::optional<double> read_instant(Section& m, const std::string& key, double period) {
   if (!m.has(key)) return std::nullopt;
@@ -481,6 +498,7 @@ void read_movie(Section& m, const Scene& s, int index, MovieSpec& out) {
   read_look(m, s, out.look, paper ? 1920 : 1280, paper ? 1080 : 720);
   if (out.look.width % 2 || out.look.height % 2)
     m.fail("size", "H.264 (yuv420p) needs an even width and height");
+  check_h264_level(m, out);
   out.crf = static_cast<int>(m.integer("crf", paper ? 18 : 23, 0, 51));
   out.preset = m.choice("preset", paper ? "slow" : "veryfast",
                         {"ultrafast", "superfast", "veryfast", "faster", "fast", "medium", "slow", "slower", "veryslow"});
@@ -681,6 +699,24 @@ toml::table plot_table(const PlotSpec& p) {
   return t;
 }
 
+// A [[movie]]: its look as an image's (without the image's moments), its frames and encoding.
+toml::table movie_table(const MovieSpec& m) {
+  toml::table mt = image_table(m.look);
+  mt.erase("phases");
+  mt.erase("after");
+  mt.insert_or_assign("name", m.name);
+  if (m.to) mt.insert("to", *m.to);
+  else mt.insert("duration", m.duration);
+  if (m.from) mt.insert("from", *m.from);
+  mt.insert("fps", m.fps);
+  mt.insert("frames", movie_frames_names().name(m.frames));
+  if (m.frames == MovieFrames::Time) mt.insert("time_per_second", m.time_per_second);
+  else mt.insert("phase", m.phase);
+  mt.insert("crf", m.crf);
+  mt.insert("preset", m.preset);
+  return mt;
+}
+
 toml::table binning_table(const StatsSettings& st) {
   return toml::table{{"bins", st.bins},
                      {"pdf_z", numbers(st.pdf_z)},
@@ -724,22 +760,7 @@ std::string Scene::resolved_toml() const {
   }
   if (!movies.empty()) {
     toml::array a;
-    for (const auto& m : movies) {
-      toml::table mt = image_table(m.look);
-      mt.erase("phases");
-      mt.erase("after");
-      mt.insert_or_assign("name", m.name);
-      if (m.to) mt.insert("to", *m.to);
-      else mt.insert("duration", m.duration);
-      if (m.from) mt.insert("from", *m.from);
-      mt.insert("fps", m.fps);
-      mt.insert("frames", movie_frames_names().name(m.frames));
-      if (m.frames == MovieFrames::Time) mt.insert("time_per_second", m.time_per_second);
-      else mt.insert("phase", m.phase);
-      mt.insert("crf", m.crf);
-      mt.insert("preset", m.preset);
-      a.push_back(mt);
-    }
+    for (const auto& m : movies) a.push_back(movie_table(m));
     t.insert("movie", a);
   }
   if (!plots.empty()) {

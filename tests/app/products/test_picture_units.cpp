@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -13,6 +14,7 @@
 #include "app/scene/kernel_setup.h"
 #include "app/scene/scene.h"
 #include "render/overlay.h"
+#include "sim/drive.h"
 
 namespace {
 
@@ -69,17 +71,66 @@ TEST(PictureUnits, ThePhaseInsetIsSOverBOverOnePeriod) {
 }
 
 TEST(PictureUnits, TheTextSaysTheScenesVeAndTheLegendSpansTwoVeInTheUnitsOfItsTitle) {
-  const Pictured p = picture_at(0.0, -1.5, 1.0);
+  const Pictured p = picture_at(6.0, -1.5, 1.0);
   ASSERT_EQ(p.picture.text.size(), 2u);
+  // The time in drive periods (T = 2.4), the simulated time beside it, the phase and moment.
+  EXPECT_EQ(p.picture.text[0], "t / T = 2.50, t = 6.00   phase 2.50 (perigee)");
   EXPECT_EQ(p.picture.text[1], "e = 0.8   sawtooth   V_e = 2.5");
-  EXPECT_EQ(p.picture.style.legend_title, "V_z");
-  EXPECT_NEAR(p.picture.style.color_range, 5.0, 1e-12);  // 2 V_e
-  const std::vector<std::string> ticks = {"\u22125", "\u22122.5", "0", "2.5", "5"};
+  EXPECT_EQ(p.picture.style.legend_title, "V_z / V_e");
+  EXPECT_NEAR(p.picture.style.color_range, 5.0, 1e-12);  // 2 V_e, in the scene's units
+  // Ticked in V_e: the range over V_e = 2.5.
+  const std::vector<std::string> ticks = {"\u22122", "\u22121", "0", "1", "2"};
   EXPECT_EQ(render::legend_ticks(p.picture.style), ticks);
   render::Style speed = p.picture.style;
   speed.color_by = render::ColorBy::Speed;  // a sequential map starts at 0
-  const std::vector<std::string> from_zero = {"0", "1.25", "2.5", "3.75", "5"};
+  const std::vector<std::string> from_zero = {"0", "0.5", "1", "1.5", "2"};
   EXPECT_EQ(render::legend_ticks(speed), from_zero);
+}
+
+// The text of a scene as read, for one state of its cells (at t, phase t / T).
+render::Picture picture_of_text(const std::string& text, double t) {
+  const app::Scene s = app::parse_scene(text, "x.toml");
+  std::vector<std::unique_ptr<sim::WallLaw>> laws;
+  std::vector<const sim::WallLaw*> views;
+  std::vector<app::CellState> cells;
+  static const std::vector<sim::Vec3> r = {sim::Vec3(5, 5, 5), sim::Vec3(9, 9, 30)}, v = {sim::Vec3(0, 0, 1), sim::Vec3(1, 0, 0)};
+  for (const auto& c : s.cells) {
+    laws.push_back(sim::make_wall_law(c.drive, c.gas.box.z()));
+    views.push_back(laws.back().get());
+    app::CellState st;
+    st.r = r, st.v = v, st.time = t, st.phase = std::fmod(t / c.drive.period, 1.0);
+    cells.push_back(st);
+  }
+  return app::picture_of(s, s.images.at(0), views, cells, "apogee");
+}
+
+// Thermal and static walls have no phase: the text gives the time alone, no phase, no apogee,
+// and no inset; a spin legend is in V_e / D.
+TEST(PictureUnits, WallsThatDoNotMoveShowNoPhase) {
+  for (const char* law : {"thermal", "static"}) {
+    const render::Picture p = picture_of_text(std::string("[gas]\nN = 2\nbeta = 0.5\n[drive]\nlaw = \"") + law +
+                                                  "\"\n[[image]]\ncolor = \"spin\"\n", 7.25);
+    ASSERT_EQ(p.text.size(), 2u) << law;
+    EXPECT_EQ(p.text[0], "t = 7.25") << law;
+    EXPECT_TRUE(p.drive_curve.empty()) << law;
+    EXPECT_LT(p.phase, 0.0) << law;
+    EXPECT_EQ(p.style.legend_title, "|ω| D / V_e") << law;
+  }
+}
+
+// Several cells: each caption names its drive and, where its walls move, its phase; the shared
+// line says the time; the inset only where every cell follows one law.
+TEST(PictureUnits, EachCellSaysItsOwnPhaseOnlyWhereItsWallsMove) {
+  const std::string two = "[[cell]]\n[cell.gas]\nN = 2\n[[cell]]\n[cell.gas]\nN = 2\n[cell.drive]\nlaw = \"";
+  const render::Picture mixed = picture_of_text(two + "thermal\"\n[[image]]\n", 3.0);
+  ASSERT_EQ(mixed.cells.size(), 2u);
+  EXPECT_NE(mixed.cells[0].caption.find("phase 0.75"), std::string::npos) << mixed.cells[0].caption;
+  EXPECT_EQ(mixed.cells[1].caption.find("phase"), std::string::npos) << mixed.cells[1].caption;
+  EXPECT_EQ(mixed.text.at(0), "t / T = 0.75, t = 3.00 (apogee)");
+  EXPECT_TRUE(mixed.drive_curve.empty());  // two laws: no one inset
+  const render::Picture same = picture_of_text(two + "sawtooth\"\n[[image]]\n", 3.0);
+  EXPECT_EQ(same.drive_curve.size(), 65u);
+  EXPECT_NEAR(same.phase, 0.75, 1e-12);
 }
 
 }  // namespace

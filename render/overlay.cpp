@@ -99,6 +99,33 @@ void cell_label(cairo_t* cr, const Picture& p, const Framing& f, int i) {
   }
 }
 
+// The z arrow and scale bar at a cell's lower left, on a white box over the balls.
+void corner(cairo_t* cr, const Picture& p, const Framing& f, int i, double h) {
+  const CornerMarks m = corner_marks(p, i);
+  const Viewport& vp = f.viewports[i];
+  const double pad = h * 0.2, x0 = vp.x + pad, y1 = vp.y + vp.h - pad, size = h * 0.5;
+  set_font(cr, size, false);
+  const double z_w = m.z_arrow ? h * 1.4 : 0.0;
+  const double bar_w = m.scale.empty() ? 0.0 : m.scale_pixels + pad + markup_width(cr, m.scale, size);
+  cairo_set_source_rgba(cr, 1, 1, 1, 0.85);
+  cairo_rectangle(cr, x0 - pad * 0.5, y1 - h + pad * 0.5, z_w + bar_w + pad, h - pad);
+  cairo_fill(cr);
+  cairo_set_source_rgb(cr, 0.1, 0.1, 0.12);
+  const double mid = y1 - h / 2 + pad * 0.25;
+  if (m.z_arrow) {
+    arrow(cr, x0 + h * 0.45, mid, h * 0.7, m.z.x(), m.z.y());
+    draw_markup(cr, "z", x0 + h * 0.95, mid + size * 0.35, size, 0.0);
+  }
+  if (!m.scale.empty()) {
+    const double bx = x0 + z_w;
+    cairo_set_line_width(cr, std::max(1.5, h * 0.08));
+    cairo_move_to(cr, bx, mid), cairo_line_to(cr, bx + m.scale_pixels, mid);
+    for (double x : {bx, bx + m.scale_pixels}) cairo_move_to(cr, x, mid - h * 0.15), cairo_line_to(cr, x, mid + h * 0.15);
+    cairo_stroke(cr);
+    draw_markup(cr, m.scale, bx + m.scale_pixels + pad, mid + size * 0.35, size, 0.0);
+  }
+}
+
 // The size of the bottom band's parts: a tenth of the picture's height, or of its width in a
 // portrait picture (a legend as tall as a tenth of a tall thin picture would not fit across).
 double bottom_scale(const Picture& p) { return 0.10 * std::min(p.height, p.width); }
@@ -271,6 +298,33 @@ BottomLayout bottom_layout(const Picture& p) {
   return layout(cr.get(), p);
 }
 
+double scale_bar_length(double per_d, double most) {
+  if (!(per_d > 0) || !(most > 0)) return 0.0;
+  const double reach = most / per_d, p = std::pow(10.0, std::floor(std::log10(reach)));
+  for (double m : {5.0, 2.0, 1.0})
+    if (m * p <= reach * (1 + 1e-12)) return m * p;
+  return p;
+}
+
+CornerMarks corner_marks(const Picture& p, int i) {
+  CornerMarks m;
+  if (!p.style.labels) return m;
+  const Framing f = frame_cells(p);
+  const Viewport& vp = f.viewports.at(i);
+  const Camera cam = Renderer::cell_camera(p, i);
+  const Eigen::Vector2d a = project(cam, Eigen::Vector3d(0, 0, 0), vp.w, vp.h);
+  const Eigen::Vector2d d = project(cam, Eigen::Vector3d(0, 0, 1), vp.w, vp.h) - a;
+  if (d.norm() > 0) m.z = d.normalized();
+  m.z_arrow = std::abs(m.z.x()) > std::abs(m.z.y());
+  if (p.style.scale_bar && cam.ortho) {
+    const double length = scale_bar_length(1.0 / cam.pixel_size, 0.18 * vp.w);
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%g D", length);
+    m.scale = buf, m.scale_pixels = length / cam.pixel_size;
+  }
+  return m;
+}
+
 void draw_overlays(Image& img, const Picture& p) {
   if (p.cells.empty()) return;
   const Framing f = frame_cells(p);
@@ -278,6 +332,10 @@ void draw_overlays(Image& img, const Picture& p) {
     for (int i = 0; i < static_cast<int>(p.cells.size()); ++i) {
       const Viewport& vp = f.viewports[i];
       draw_band(img, p, vp.y - f.label_band, vp.y, [&](cairo_t* cr, const Picture&) { cell_label(cr, p, f, i); });
+      const CornerMarks m = corner_marks(p, i);
+      const int h = std::max(14, static_cast<int>(std::lround(0.05 * std::min(p.width, p.height))));
+      if (m.z_arrow || !m.scale.empty())
+        draw_band(img, p, vp.y + vp.h - h, vp.y + vp.h, [&](cairo_t* cr, const Picture&) { corner(cr, p, f, i, h); });
     }
   draw_band(img, p, p.height - f.bottom_band, p.height, bottom_band);
 }

@@ -12,9 +12,9 @@ namespace render {
 
 void draw_overlays(Image& image, const Picture& picture);
 
-// The colour legend's five tick labels, in the units of the quantity the colour shows (the
-// legend's title names it: V_z, |V|, |ω| D): from -color_range (0 for a sequential map) to
-// color_range, minus signs typeset.
+// The colour legend's five tick labels, in the units its title names (V_z / V_e, |V| / V_e,
+// |ω| D / V_e): from -color_range (0 for a sequential map) to color_range, over color_unit,
+// minus signs typeset.
 std::vector<std::string> legend_ticks(const Style& style);
 
 // Where the bottom band puts its parts, left to right (pixels): the text lines end at
@@ -28,5 +28,20 @@ struct BottomLayout {
   double legend_left = 0, legend_x0 = 0, legend_x1 = 0;
 };
 BottomLayout bottom_layout(const Picture& picture);
+
+// A scale bar's length in D: the largest 1, 2 or 5 times a power of ten that spans at most
+// `most` pixels at `per_d` pixels per D.
+double scale_bar_length(double per_d, double most);
+
+// What a cell's lower-left corner says (the strings as drawn): "z" with an arrow along z when z
+// lies across the frame (more horizontal than vertical on screen), and the scale bar's "<L> D"
+// where the picture asks for one and the view is orthographic.
+struct CornerMarks {
+  bool z_arrow = false;
+  Eigen::Vector2d z{0, -1};  // z's direction on screen (y down)
+  std::string scale;         // "10 D", or empty
+  double scale_pixels = 0;
+};
+CornerMarks corner_marks(const Picture& picture, int cell);
 
 }  // namespace render

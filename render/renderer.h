@@ -51,6 +51,8 @@ struct Style {
   bool marking = true;
   std::string legend_title = "V_z / V_e";
   double color_unit = 1.0;  // the legend's ticks are the values over this (V_e), in its title's units
+  // A bar of a round length in D at each cell's lower left (orthographic views: one scale).
+  bool scale_bar = false;
 };
 
 struct Picture {

@@ -5,6 +5,7 @@ add_executable(vibrobox_tests
   render/test_plot_data.cpp
   render/test_camera.cpp
   render/test_framing.cpp
+  render/test_overlay_marks.cpp
   render/test_renderer.cpp
   render/test_backend_choice.cpp
   app/products/test_figures.cpp

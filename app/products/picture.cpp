@@ -75,6 +75,7 @@ render::Picture picture_of(const Scene& scene, const ImageSpec& look,
   p.style.lighting = look.lighting;
   p.style.labels = look.labels;
   p.style.legend = look.legend;
+  p.style.scale_bar = look.scale_bar;
   const render::ColorBy by = look.color;
   // Speeds in V_e, spins in V_e / D (D = 1): the first cell's V_e.
   p.style.legend_title = by == render::ColorBy::Vz      ? "V_z / V_e"

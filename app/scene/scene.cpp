@@ -51,6 +51,9 @@ void assign(toml::table& t, const std::vector<std::string>& path, size_t from, c
       throw SceneError(where + ": " + head + " is a list of tables: give an index, " + head + ".1...");
     }
     const bool tables = std::all_of(a->begin(), a->end(), [](const toml::node& x) { return x.is_table(); });
+    if (k == 0)
+      throw SceneError(where + ": " + head + " counts from 1: " + head + ".1 is the first" +
+                       (a->empty() ? " (and adds one: the scene has none)" : ""));
     if (k == a->size() + 1 && tables) a->push_back(toml::table{});
     if (k < 1 || k > a->size() || !a->get(k - 1)->is_table())
       throw SceneError(where + ": " + head + " has " + std::to_string(a->size()) + (a->size() == 1 ? " table" : " tables") + ", not " + path[from + 1] +
@@ -438,6 +441,7 @@ void read_look(Section& im, const Scene& s, ImageSpec& out, int width, int heigh
   out.labels = im.boolean("labels", true);
   out.legend = im.boolean("legend", true);
   out.overlay = im.boolean("overlay", true);
+  out.scale_bar = im.boolean("scale_bar", false);
 }
 
 // H.264's largest level (6.2, ITU-T H.264 Table A-1): at most 139 264 macroblocks (16 x 16 pixels)
@@ -666,7 +670,7 @@ toml::table image_table(const ImageSpec& im) {
                 {"projection", im.camera.perspective ? "perspective" : "orthographic"},
                 {"color", color_names().name(im.color)}, {"samples", im.samples},
                 {"lighting", im.lighting},  {"labels", im.labels},
-                {"legend", im.legend},      {"overlay", im.overlay}};
+                {"legend", im.legend},      {"overlay", im.overlay}, {"scale_bar", im.scale_bar}};
   if (!im.phases.empty()) t.insert("after", im.after_run ? "run" : "warmup");
   if (!im.times.empty()) t.insert("times", numbers(im.times));
   if (im.camera.perspective) t.insert("fov", im.camera.fov_deg);

@@ -96,6 +96,7 @@ struct ImageSpec {
   double color_range = 2.0;
   int samples = 1;  // 1: analytic edge antialiasing; 2-4: multisampling
   bool lighting = true, labels = true, legend = true, overlay = true;
+  bool scale_bar = false;  // a bar of a round length in D at each cell's lower left (orthographic)
   // Rough gases only (none for smooth ones): whether the balls carry their turning marking.
   std::optional<bool> marking;
 

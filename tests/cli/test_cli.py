@@ -780,6 +780,8 @@ class WrongInvocations(unittest.TestCase):
              ["--ylim 0:9", "profiles", "different quantities", "x range"]),
             (["check", fig4, "--set", "plot.3.ylim=-1:1"], 2, ["plot.3.ylim", "-1:1", "logarithmic"]),
             (["check", fig4, "--set", "plot.3.xlim=3"], 2, ["plot.3.xlim", "expected a string"]),
+            (["check", fig4, "--set", "image.0.size=[640,480]"], 2, ["--set image.0.size", "counts from 1", "image.1"]),
+            (["check", fig4, "--set", "plot.9.format=pdf"], 2, ["--set plot.9.format", "has 6 tables, not 9", "plot.7 adds one"]),
             (["plot", data, "--figure", "nope"], 2, ["--figure nope", "fig4a"]),
             (["plot", data, "--figure", "fig6", "--out", out], 1, ["fig6", "takes 2 data files"]),
             (["plot", data], 2, ["--figure is required"]),

@@ -138,6 +138,11 @@ class RenderData(unittest.TestCase):
         r = vibrobox("render", os.path.join(self.dir, "bare", "bare.h5"), "--set", "movie.1.size=[160,120]", "--quiet")
         self.assertEqual(r.returncode, 0, r.stderr)
         self.assertEqual(len(frame_md5s(os.path.join(out, "bare.mp4"))), 22)  # t = 0.1 ... 2.2
+        # --snapshots over a range: the snapshots in it, both ends included.
+        r = vibrobox("render", self.data, "--snapshots", "--from", "0.5", "--to", "1.0", "--set", "movie.1.name=range",
+                     "--out", out, "--quiet")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertEqual(len(frame_md5s(os.path.join(out, "range.mp4"))), 6)  # t = 0.5 ... 1.0
         # And an image at perigee: the first snapshot within 0.05 of a period of phase 0.
         r = vibrobox("render", os.path.join(self.dir, "bare", "bare.h5"), "--image", "--force", "--quiet")
         self.assertEqual(r.returncode, 0, r.stderr)

@@ -422,7 +422,7 @@ TEST(Scene, ASetOnePastAListsEndAddsATableAndFurtherIsRefused) {
   EXPECT_EQ(refusal("[[movie]]\nfps = 24\n", "movie.3.fps=12"),
             "--set movie.3.fps=12: movie has 1 table, not 3 (movie.2 adds one)");
   EXPECT_EQ(refusal("", "image.2.size=[640,480]"), "--set image.2.size=[640,480]: image has 0 tables, not 2 (image.1 adds one)");
-  EXPECT_EQ(refusal("", "image.0.size=[640,480]"), "--set image.0.size=[640,480]: image has 0 tables, not 0 (image.1 adds one)");
+  EXPECT_EQ(refusal("", "image.0.size=[640,480]"), "--set image.0.size=[640,480]: image counts from 1: image.1 is the first (and adds one: the scene has none)");
 }
 
 // An image's phases after the warm-ups (the default) or after the runs; times take no `after`.

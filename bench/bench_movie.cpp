@@ -6,10 +6,44 @@
 #include <filesystem>
 #include <vector>
 
+#include "app/products/stored_render.h"
 #include "app/run/pipeline.h"
+#include "io/data_file.h"
+#include "io/h5md_reader.h"
 #include "bench/bench.h"
 
 namespace bench {
+
+// The paper movie (1080p, N = 4500, 5 s) drawn again from a stored run (`vibrobox render`): its
+// snapshots taken at the movie's frame times, then read, drawn and encoded; no simulation.
+void stored_movie(std::ostream& out, const std::filesystem::path& dir) {
+  const std::string text =
+      "name = \"stored\"\n[gas]\nN = 4500\n[run]\nquality = \"paper\"\nwarmup = 90000\nsampling = \"time\"\n"
+      "snapshot_dt = 0.13333333333333333\ntime = 21.0\n[data]\nstats = false\ntrajectory = true\n"
+      "[[movie]]\nduration = 5.0\nfps = 30\ntime_per_second = 4.0\ncamera = \"side\"\n";
+  app::Scene scene = app::parse_scene(text, "stored.toml");
+  scene.movies.clear();  // the run keeps the snapshots only
+  const auto run_dir = dir / "stored";
+  app::run_scene(scene, {run_dir, true, true});
+  app::RenderRequest r;
+  r.files = {(run_dir / "stored.h5").string()};
+  r.snapshots = true;  // a frame per snapshot, every T / 30: the paper movie's pace
+  r.overrides = {"movie.1.camera=\"side\""};  // the scene's quality gives 1080p, crf 18, "slow"
+  r.out_dir = dir / "render";
+  r.force = r.quiet = true;
+  const h5::Handle file = io::open_data_file(r.files[0]);
+  const double frames = static_cast<double>(io::H5mdReader(file.id()).size());
+  std::vector<double> fps;
+  for (int k = 0; k < 3; ++k) {
+    const auto t0 = std::chrono::steady_clock::now();
+    app::render_stored(r);
+    fps.push_back(frames / std::max(1e-9, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()));
+  }
+  std::sort(fps.begin(), fps.end());
+  char line[128];
+  std::snprintf(line, sizeof line, "movie.1080p_N4500_stored: %.3g frames/s\n", fps[1]);
+  out << line << std::flush;
+}
 
 void movie(std::ostream& out, const Options&) {
   struct Case {
@@ -43,6 +77,7 @@ void movie(std::ostream& out, const Options&) {
     std::snprintf(line, sizeof line, "%s: %.3g frames/s\n", c.name, fps[fps.size() / 2]);
     out << line << std::flush;
   }
+  stored_movie(out, dir);
   std::filesystem::remove_all(dir);
 }
 

@@ -71,6 +71,9 @@ void arrow(cairo_t* cr, double x, double y, double length, double dx, double dy)
   cairo_fill(cr);
 }
 
+void drive_inset(cairo_t* cr, const std::vector<double>& curve, double phase, double x0, double y0, double w, double h,
+                 double line, double dot);
+
 // Cell i's label (bold) in the band above its viewport, with the arrow of the wall's motion, and
 // under it the cell's caption (law, e, phase) where it has one.
 void cell_label(cairo_t* cr, const Picture& p, const Framing& f, int i) {
@@ -86,6 +89,11 @@ void cell_label(cairo_t* cr, const Picture& p, const Framing& f, int i) {
   if (caption) {
     set_font(cr, band * 0.25, false);
     draw_markup(cr, c.caption, cx, top + band * 0.84, band * 0.25, 0.5);
+    // The cell's own drive, right of its caption, where its walls move.
+    if (c.phase >= 0 && c.drive_curve.size() >= 2) {
+      const double w = band * 0.9, h = band * 0.3, x0 = cx + markup_width(cr, c.caption, band * 0.25) / 2 + band * 0.25;
+      drive_inset(cr, c.drive_curve, c.phase, x0, top + band * 0.84 - h * 0.85, w, h, 1.0, std::max(1.5, band * 0.04));
+    }
   }
   const int dir = c.wall_speed > 0 ? 1 : (c.wall_speed < 0 ? -1 : 0);
   if (dir != 0) {
@@ -222,28 +230,34 @@ void text_lines(cairo_t* cr, const Picture& p) {
   }
 }
 
-// A small plot of the drive over one period with a dot at the present phase, right of the text.
-void phase_indicator(cairo_t* cr, const Picture& p, double x0) {
-  const double band = bottom_scale(p), w = band * 1.6, h = band * 0.6;
-  const double y0 = p.height - band * 0.8;
+// A small plot of the drive over one period, in the box (x0, y0, w, h), a dot at the phase.
+void drive_inset(cairo_t* cr, const std::vector<double>& curve, double phase, double x0, double y0, double w, double h,
+                 double line, double dot) {
   cairo_set_source_rgb(cr, 0.6, 0.6, 0.6);
   cairo_set_line_width(cr, 1.0);
   cairo_rectangle(cr, x0, y0, w, h);
   cairo_stroke(cr);
-  const size_t n = p.drive_curve.size();
+  const size_t n = curve.size();
   cairo_set_source_rgb(cr, 0.25, 0.25, 0.3);
-  cairo_set_line_width(cr, std::max(1.0, band * 0.025));
+  cairo_set_line_width(cr, line);
   for (size_t k = 0; k < n; ++k) {
-    const double x = x0 + w * k / (n - 1), y = y0 + h * (0.5 - 0.42 * p.drive_curve[k]);
+    const double x = x0 + w * k / (n - 1), y = y0 + h * (0.5 - 0.42 * curve[k]);
     if (k == 0) cairo_move_to(cr, x, y); else cairo_line_to(cr, x, y);
   }
   cairo_stroke(cr);
-  const double f = p.phase * (n - 1);
+  const double f = phase * (n - 1);
   const size_t k = std::min(n - 2, static_cast<size_t>(f));
-  const double s = p.drive_curve[k] + (f - k) * (p.drive_curve[k + 1] - p.drive_curve[k]);
+  const double s = curve[k] + (f - k) * (curve[k + 1] - curve[k]);
   cairo_set_source_rgb(cr, 0.75, 0.2, 0.1);
-  cairo_arc(cr, x0 + w * p.phase, y0 + h * (0.5 - 0.42 * s), std::max(2.0, band * 0.06), 0, 2 * M_PI);
+  cairo_arc(cr, x0 + w * phase, y0 + h * (0.5 - 0.42 * s), dot, 0, 2 * M_PI);
   cairo_fill(cr);
+}
+
+// The picture's inset, right of the text in the bottom band.
+void phase_indicator(cairo_t* cr, const Picture& p, double x0) {
+  const double band = bottom_scale(p);
+  drive_inset(cr, p.drive_curve, p.phase, x0, p.height - band * 0.8, band * 1.6, band * 0.6, std::max(1.0, band * 0.025),
+              std::max(2.0, band * 0.06));
 }
 
 // Text at the left, then the phase inset, then the legend, none over another: the legend

@@ -31,6 +31,10 @@ struct CellView {
   std::span<const Eigen::Quaterniond> orientations;
   std::string label;    // drawn above the cell
   std::string caption;  // under the label (law, e, phase) in a picture of several cells
+  // With a caption: the cell's drive over one period in [-1, 1] and its phase, drawn as a small
+  // inset right of the caption (phase >= 0; none for walls that do not move).
+  std::vector<double> drive_curve;
+  double phase = -1.0;
 };
 
 // What a ball's colour says: its V_z (diverging map), its speed (sequential), its spin |w|

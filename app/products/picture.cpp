@@ -22,17 +22,17 @@ CellState state_of(const sim::Frame& f, const sim::WallLaw& law) {
 
 namespace {
 
-// Whether every cell's walls move by the same law (so that one inset shows them all).
-bool one_moving_law(const Scene& scene) {
-  const sim::DriveParams& d = scene.cells[0].drive;
-  for (const CellScene& c : scene.cells)
-    if (!sim::moves(c.drive.law) || c.drive.law != d.law || c.drive.asymmetry != d.asymmetry) return false;
-  return true;
+// A law's offset over one period, 65 points, in units of its reach ([-1, 1]).
+std::vector<double> drive_curve(const sim::WallLaw& law) {
+  const double reach = law.reach() > 0 ? law.reach() : 1.0;
+  std::vector<double> out;
+  for (int k = 0; k <= 64; ++k) out.push_back(law.offset(k / 64.0 * law.period()) / reach);
+  return out;
 }
 
 // The text (bottom left) and the phase inset. The time in drive periods, the simulated time
 // beside it; a phase, a perigee or apogee, and the inset only where the walls move (not static or
-// thermal ones), the inset only when every cell's walls follow one law.
+// thermal ones); in a picture of several cells each has its own inset by its caption instead.
 void add_text(const Scene& scene, const std::vector<const sim::WallLaw*>& laws, const std::vector<CellState>& cells,
               const std::string& moment, render::Picture& p) {
   const CellScene& c0 = scene.cells[0];
@@ -49,10 +49,9 @@ void add_text(const Scene& scene, const std::vector<const sim::WallLaw*>& laws, 
     p.text.push_back("e = " + fmt("%g", c0.gas.e) + "   " + sim::law_name(c0.drive.law) + "   V_e = " +
                      fmt("%g", c0.drive.v_scale()));
   }
-  if (!one_moving_law(scene)) return;
+  if (!moving || cells.size() > 1) return;
   // The phase indicator: the drive over one period, a dot at the present.
-  const double reach = law.reach() > 0 ? law.reach() : 1.0;
-  for (int k = 0; k <= 64; ++k) p.drive_curve.push_back(law.offset(k / 64.0 * law.period()) / reach);
+  p.drive_curve = drive_curve(law);
   p.phase = k0.phase;
 }
 
@@ -101,6 +100,10 @@ render::Picture picture_of(const Scene& scene, const ImageSpec& look,
       v.caption = sim::law_name(scene.cells[i].drive.law) + "   e = " + fmt("%g", scene.cells[i].gas.e) +
                   "   N = " + std::to_string(scene.cells[i].gas.n) +
                   (sim::moves(scene.cells[i].drive.law) ? "   phase " + fmt("%.2f", c.phase) : "");
+    if (look.overlay && cells.size() > 1 && sim::moves(scene.cells[i].drive.law)) {
+      v.drive_curve = drive_curve(*laws[i]);
+      v.phase = c.phase;
+    }
     p.cells.push_back(v);
   }
   if (look.overlay && !cells.empty()) add_text(scene, laws, cells, moment, p);

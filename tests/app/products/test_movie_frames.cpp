@@ -62,6 +62,12 @@ TEST(MovieFrames, FromAndToSetTheRange) {
   m.from.reset();  // from the start given, to the same end: (14.2 - 7.25) / 0.6 -> 12 frames
   m.to = 14.2 - 1e-3;
   EXPECT_EQ(app::frame_times(m, *law, 7.25).size(), 12u);
+  // A to that the frames reach only within rounding: 0.1 + 6 x 0.1 = 0.7000000000000001 > 0.7.
+  app::MovieSpec r;
+  r.fps = 10, r.time_per_second = 1.0, r.from = 0.1, r.to = 0.7;
+  t = app::frame_times(r, *law, 0.0);
+  ASSERT_EQ(t.size(), 7u);
+  EXPECT_GT(t.back(), 0.7);  // the rounding the bound forgives
   // Stroboscopic at phase 0.25 of T = 4 (t = 1, 5, 9, ...) from 10 up to to = 30: 13 ... 29, 5 frames.
   app::MovieSpec s;
   s.frames = app::MovieFrames::Stroboscopic;

@@ -118,8 +118,8 @@ TEST(PictureUnits, WallsThatDoNotMoveShowNoPhase) {
   }
 }
 
-// Several cells: each caption names its drive and, where its walls move, its phase; the shared
-// line says the time; the inset only where every cell follows one law.
+// Several cells: each caption names its drive and, where its walls move, its phase and its own
+// inset of its law; the shared line says the time, with no inset of its own.
 TEST(PictureUnits, EachCellSaysItsOwnPhaseOnlyWhereItsWallsMove) {
   const std::string two = "[[cell]]\n[cell.gas]\nN = 2\n[[cell]]\n[cell.gas]\nN = 2\n[cell.drive]\nlaw = \"";
   const render::Picture mixed = picture_of_text(two + "thermal\"\n[[image]]\n", 3.0);
@@ -127,10 +127,17 @@ TEST(PictureUnits, EachCellSaysItsOwnPhaseOnlyWhereItsWallsMove) {
   EXPECT_NE(mixed.cells[0].caption.find("phase 0.75"), std::string::npos) << mixed.cells[0].caption;
   EXPECT_EQ(mixed.cells[1].caption.find("phase"), std::string::npos) << mixed.cells[1].caption;
   EXPECT_EQ(mixed.text.at(0), "t / T = 0.75, t = 3.00 (apogee)");
-  EXPECT_TRUE(mixed.drive_curve.empty());  // two laws: no one inset
-  const render::Picture same = picture_of_text(two + "sawtooth\"\n[[image]]\n", 3.0);
-  EXPECT_EQ(same.drive_curve.size(), 65u);
-  EXPECT_NEAR(same.phase, 0.75, 1e-12);
+  EXPECT_TRUE(mixed.drive_curve.empty());
+  EXPECT_EQ(mixed.cells[0].drive_curve.size(), 65u);
+  EXPECT_NEAR(mixed.cells[0].drive_curve[16], 0.0, 1e-12);  // the saw-tooth: -1 at 0, 0 at T/4, 1 at T/2
+  EXPECT_NEAR(mixed.cells[0].drive_curve[32], 1.0, 1e-12);
+  EXPECT_NEAR(mixed.cells[0].phase, 0.75, 1e-12);
+  EXPECT_TRUE(mixed.cells[1].drive_curve.empty());  // thermal walls: none
+  EXPECT_LT(mixed.cells[1].phase, 0.0);
+  // Each cell its own law: a bi-parabola beside a saw-tooth.
+  const render::Picture two_laws = picture_of_text(two + "biparabolic\"\n[[image]]\n", 3.0);
+  EXPECT_NE(two_laws.cells[0].drive_curve, two_laws.cells[1].drive_curve);
+  EXPECT_TRUE(two_laws.drive_curve.empty());
 }
 
 }  // namespace

@@ -340,6 +340,16 @@ TEST(Scene, MovieFromAndToAreTimesOrPeriods) {
     EXPECT_THROW(app::parse_scene(head + bad, "x.toml"), app::SceneError) << bad;
 }
 
+// H.264 level 6.2's bounds, to the macroblock: 8192 x 4352 (139 264 blocks) at 120 fps (16 711 680
+// a second) is taken; a row of blocks more, or a frame a second more, is refused.
+TEST(Scene, MovieSizesStopAtH264sLargestLevel) {
+  EXPECT_NO_THROW(app::parse_scene("[[movie]]\nsize = [8192, 4352]\nfps = 120\n", "x.toml"));
+  EXPECT_NO_THROW(app::parse_scene("[[movie]]\nsize = [8178, 4338]\nfps = 120\n", "x.toml"));  // rounded up to blocks
+  EXPECT_THROW(app::parse_scene("[[movie]]\nsize = [8192, 4368]\nfps = 1\n", "x.toml"), app::SceneError);
+  EXPECT_THROW(app::parse_scene("[[movie]]\nsize = [8192, 4352]\nfps = 121\n", "x.toml"), app::SceneError);
+  EXPECT_THROW(app::parse_scene("[[movie]]\nsize = [8194, 4352]\nfps = 1\n", "x.toml"), app::SceneError);
+}
+
 // A [[plot]]'s letters and axis ranges are read, and kept by the resolved scene (a resume, a
 // study's case) exactly.
 TEST(Scene, PlotLettersAndRangesReadBackFromTheResolvedScene) {

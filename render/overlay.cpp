@@ -108,9 +108,7 @@ void cell_label(cairo_t* cr, const Picture& p, const Framing& f, int i) {
 }
 
 // The z arrow and scale bar at a cell's lower left, on a white box over the balls.
-void corner(cairo_t* cr, const Picture& p, const Framing& f, int i, double h) {
-  const CornerMarks m = corner_marks(p, i);
-  const Viewport& vp = f.viewports[i];
+void corner(cairo_t* cr, const CornerMarks& m, const Viewport& vp, double h) {
   const double pad = h * 0.2, x0 = vp.x + pad, y1 = vp.y + vp.h - pad, size = h * 0.5;
   set_font(cr, size, false);
   const double z_w = m.z_arrow ? h * 1.4 : 0.0;
@@ -320,11 +318,12 @@ double scale_bar_length(double per_d, double most) {
   return p;
 }
 
-CornerMarks corner_marks(const Picture& p, int i) {
+namespace {
+
+// Cell i's marks in its viewport of the framing.
+CornerMarks marks_in(const Picture& p, const Viewport& vp, int i) {
   CornerMarks m;
   if (!p.style.labels) return m;
-  const Framing f = frame_cells(p);
-  const Viewport& vp = f.viewports.at(i);
   const Camera cam = Renderer::cell_camera(p, i);
   const Eigen::Vector2d a = project(cam, Eigen::Vector3d(0, 0, 0), vp.w, vp.h);
   const Eigen::Vector2d d = project(cam, Eigen::Vector3d(0, 0, 1), vp.w, vp.h) - a;
@@ -339,6 +338,10 @@ CornerMarks corner_marks(const Picture& p, int i) {
   return m;
 }
 
+}  // namespace
+
+CornerMarks corner_marks(const Picture& p, int i) { return marks_in(p, frame_cells(p).viewports.at(i), i); }
+
 void draw_overlays(Image& img, const Picture& p) {
   if (p.cells.empty()) return;
   const Framing f = frame_cells(p);
@@ -346,10 +349,10 @@ void draw_overlays(Image& img, const Picture& p) {
     for (int i = 0; i < static_cast<int>(p.cells.size()); ++i) {
       const Viewport& vp = f.viewports[i];
       draw_band(img, p, vp.y - f.label_band, vp.y, [&](cairo_t* cr, const Picture&) { cell_label(cr, p, f, i); });
-      const CornerMarks m = corner_marks(p, i);
+      const CornerMarks m = marks_in(p, vp, i);
       const int h = std::max(14, static_cast<int>(std::lround(0.05 * std::min(p.width, p.height))));
       if (m.z_arrow || !m.scale.empty())
-        draw_band(img, p, vp.y + vp.h - h, vp.y + vp.h, [&](cairo_t* cr, const Picture&) { corner(cr, p, f, i, h); });
+        draw_band(img, p, vp.y + vp.h - h, vp.y + vp.h, [&](cairo_t* cr, const Picture&) { corner(cr, m, vp, h); });
     }
   draw_band(img, p, p.height - f.bottom_band, p.height, bottom_band);
 }

@@ -23,29 +23,23 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// --from / --to: a simulated time >= 0, or drive periods ("12.5T"), as movie.K.from / to take.
-std::string instant_value(const std::string& option, const std::string& text) {
-  const bool periods = !text.empty() && text.back() == 'T';
-  const std::string number = periods ? text.substr(0, text.size() - 1) : text;
-  char* end = nullptr;
-  const double v = std::strtod(number.c_str(), &end);
-  if (number.empty() || std::isspace(static_cast<unsigned char>(number[0])) || *end || !std::isfinite(v) || v < 0)
-    throw SceneError(option + " " + text + ": expected a simulated time >= 0 (12.5) or drive periods (10T)");
-  return periods ? "\"" + text + "\"" : number;
-}
-
-// The overrides, with --from and --to set on every movie of the scene (or the one added).
-std::vector<std::string> overrides_of(const RenderRequest& r, size_t movies) {
-  std::vector<std::string> out = r.overrides;
-  for (size_t k = 1; k <= std::max<size_t>(movies, 1); ++k) {
-    if (r.from) out.push_back("movie." + std::to_string(k) + ".from=" + instant_value("--from", *r.from));
-    if (r.to) {
-      // --to ends the movie instead of its duration.
-      out.push_back("movie." + std::to_string(k) + ".duration=none");
-      out.push_back("movie." + std::to_string(k) + ".to=" + instant_value("--to", *r.to));
-    }
+// --from / --to on every movie (the scene's, or the one added): a time or drive periods of the
+// first cell's drive; --to ends a movie instead of its duration.
+void set_range(const RenderRequest& r, Scene& scene) {
+  const double period = scene.cells.at(0).drive.period;
+  auto instant = [&](const char* option, const std::string& text) {
+    const auto t = parse_instant(text, period);
+    if (!t) throw SceneError(std::string(option) + " " + text + ": expected a simulated time >= 0 (12.5) or drive periods (10T)");
+    return *t;
+  };
+  const std::optional<double> from = r.from ? std::optional(instant("--from", *r.from)) : std::nullopt;
+  const std::optional<double> to = r.to ? std::optional(instant("--to", *r.to)) : std::nullopt;
+  for (MovieSpec& m : scene.movies) {
+    if (from) m.from = from;
+    if (to) m.to = to;
+    if (m.from && m.to && !(*m.to > *m.from))
+      throw SceneError("--to " + *r.to + ": movie " + m.name + " starts at from = " + fmt("%g", *m.from) + ", after it");
   }
-  return out;
 }
 
 bool overridden(const std::vector<std::string>& overrides, const std::string& key) {
@@ -141,9 +135,8 @@ void write_picture(StoredRun& run, render::Renderer& renderer, const ImageSpec& 
 }
 
 // Returns false when stopped by a signal (the movie's temporary file removed).
-bool write_movie(StoredRun& run, render::Renderer& renderer, const MovieSpec& m, size_t k, const RenderRequest& r,
-                 const std::vector<std::string>& overrides) {
-  const auto frames = movie_frames(run, m, k, r.snapshots || run.added(), overrides);
+bool write_movie(StoredRun& run, render::Renderer& renderer, const MovieSpec& m, size_t k, const RenderRequest& r) {
+  const auto frames = movie_frames(run, m, k, r.snapshots || run.added(), r.overrides);
   if (r.preview) {
     if (*r.preview < 1 || *r.preview > static_cast<int64_t>(frames.size()))
       throw SceneError("--preview " + std::to_string(*r.preview) + ": movie " + m.name + " has " +
@@ -245,12 +238,9 @@ int render_stored(const RenderRequest& request) {
   if (r.images && (r.from || r.to || r.preview || r.snapshots))
     throw SceneError(std::string(r.from ? "--from" : r.to ? "--to" : r.preview ? "--preview" : "--snapshots") +
                      " applies to movies, not to --image (an image's moments are image.K.times and phases)");
-  const std::string kind = r.images ? "image" : "movie";
-  // The movies counted first, for --from and --to to set each.
-  const size_t movies = r.images ? 0 : StoredRun(r.files, r.overrides, kind).scene().movies.size();
-  const std::vector<std::string> overrides = r.images ? r.overrides : overrides_of(r, movies);
-  StoredRun run(r.files, overrides, kind);
+  StoredRun run(r.files, r.overrides, r.images ? "image" : "movie");
   Scene& scene = run.scene();
+  if (r.from || r.to) set_range(r, scene);
   fs::create_directories(r.out_dir);
   StopSignalGuard guard;
   auto context = render::make_context(scene.render.backend);
@@ -261,7 +251,7 @@ int render_stored(const RenderRequest& request) {
     return 0;
   }
   for (size_t k = 0; k < scene.movies.size(); ++k)
-    if (!write_movie(run, renderer, scene.movies[k], k, r, r.overrides)) {  // what the user set
+    if (!write_movie(run, renderer, scene.movies[k], k, r)) {
       if (!r.quiet) std::fprintf(stderr, "\nvibrobox: stopped; the movie being made is not kept\n");
       return StopSignalGuard::exit_code();
     }

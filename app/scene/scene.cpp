@@ -470,13 +470,11 @@ std::optional<double> read_instant(Section& m, const std::string& key, double pe
     const double t = m.number(key, 0.0, {0.0, kInf});
     return t;
   }
+  // A string is periods: "12.5T".
   const std::string text = m.string(key, "");
-  char* end = nullptr;
-  const double periods = std::strtod(text.c_str(), &end);
-  if (text.empty() || std::isspace(static_cast<unsigned char>(text[0])) || std::string(end) != "T" ||
-      !std::isfinite(periods) || periods < 0)
-    m.fail(key, form);
-  return periods * period;
+  const auto t = text.ends_with('T') ? parse_instant(text, period) : std::nullopt;
+  if (!t) m.fail(key, form);
+  return t;
 }
 
 void read_movie(Section& m, const Scene& s, int index, MovieSpec& out) {

@@ -1,7 +1,7 @@
 // Milliseconds per rendered frame, readback and overlays included, analytic edge antialiasing, on
 // states taken from real runs: 1280x720 with N = 1200 and 1920x1080 with N = 4500, and a rough gas
 // (beta = 0.5) at 1080p with its marking, coloured by spin; on each OpenGL backend this machine has
-// (EGL: a GPU, else surfaceless; OSMesa).
+// (egl: a GPU, where there is one; llvmpipe: Mesa's software device through EGL; OSMesa).
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -72,8 +72,9 @@ void render_cases(std::ostream& out, render::GlContext& context, const char* bac
 }  // namespace
 
 void render(std::ostream& out, const Options&) {
-  const std::pair<render::Backend, const char*> backends[] = {{render::Backend::Egl, "egl"},
-                                                              {render::Backend::Osmesa, "osmesa"}};
+  // egl: a GPU only (not available without one); llvmpipe: Mesa's software device through EGL.
+  const std::pair<render::Backend, const char*> backends[] = {
+      {render::Backend::Egl, "egl"}, {render::Backend::Llvmpipe, "llvmpipe"}, {render::Backend::Osmesa, "osmesa"}};
   for (const auto& [backend, name] : backends) {
     std::unique_ptr<render::GlContext> context;
     try {

@@ -16,7 +16,7 @@ namespace {
 
 struct ThumbArgs {
   std::vector<std::string> inputs;
-  std::string size = "320x180", out_dir, phase, backend = "auto", camera = "auto", sheet;
+  std::string size = "320x180", out_dir, phase, backend = "auto", camera = "auto", sheet, device;
   app::ThumbOptions options;
 };
 
@@ -36,6 +36,13 @@ int thumbs(const ThumbArgs& a) {
   parse_size(a.size, o);
   if (!a.phase.empty()) o.phase = app::moment_names().value(a.phase);
   o.backend = app::backend_names().value(a.backend);
+  if (!a.device.empty()) {
+    const auto d = render::parse_device_request(a.device);
+    if (!d) throw app::SceneError("--device " + a.device + ": expected an EGL device's index (0, 1, ...) or its DRM node (/dev/dri/renderD128)");
+    if (o.backend == render::Backend::Osmesa || o.backend == render::Backend::Llvmpipe)
+      throw app::SceneError("--device chooses a GPU, and --backend " + a.backend + " draws in software");
+    o.device = *d;
+  }
   o.camera = app::camera_names().value(a.camera);
   o.sheet = a.sheet;
   if (!a.out_dir.empty()) o.out_dir = a.out_dir;
@@ -56,8 +63,11 @@ Command add_thumbs(CLI::App& root) {
       ->check(CLI::IsMember(app::moment_names().names()));
   c->add_option("--set", a->options.overrides,
                 "override a key of every scene input, as `run --set` does: KEY=VALUE (repeatable)");
-  c->add_option("--backend", a->backend, "OpenGL: auto (a GPU through EGL, EGL surfaceless, OSMesa), egl, osmesa")
+  c->add_option("--backend", a->backend,
+                "OpenGL: auto (a GPU through EGL, else software), egl (a GPU, or an error), llvmpipe, osmesa")
       ->check(CLI::IsMember(app::backend_names().names()));
+  c->add_option("--device", a->device, "the GPU: an EGL device's index or its DRM node (default: VIBROBOX_EGL_DEVICE, "
+                "else the first of CUDA_VISIBLE_DEVICES)");
   c->add_option("--camera", a->camera, "auto (as images: lying in a wide thumbnail, standing in a tall one), front, side, oblique")
       ->check(CLI::IsMember({"auto", "front", "side", "oblique"}));
   c->add_option("--sheet", a->sheet, "also a contact sheet of them all with captions: FILE.png, and FILE.html beside it");

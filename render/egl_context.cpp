@@ -8,6 +8,8 @@
 
 #include <cstdint>
 #include <cstdlib>
+#include <map>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -25,9 +27,11 @@ using EGLDeviceEXT = void*;
 using EGLint = int32_t;
 using EGLBoolean = unsigned;
 using EGLenum = unsigned;
+using EGLAttrib = intptr_t;
 constexpr EGLint kNone = 0x3038, kSurfaceType = 0x3033, kRenderableType = 0x3040, kOpenglBit = 0x0008,
                  kDontCare = -1, kVendor = 0x3053, kExtensions = 0x3055, kMajor = 0x3098, kMinor = 0x30FB,
-                 kProfileMask = 0x30FD, kCoreProfileBit = 0x1, kRendererExt = 0x335F, kDrmDeviceFile = 0x3233;
+                 kProfileMask = 0x30FD, kCoreProfileBit = 0x1, kRendererExt = 0x335F, kDrmDeviceFile = 0x3233,
+                 kDrmRenderNodeFile = 0x3377, kCudaDevice = 0x323A;
 constexpr EGLenum kOpenglApi = 0x30A2, kPlatformDevice = 0x313F, kPlatformSurfaceless = 0x31DD;
 
 struct Egl {
@@ -42,9 +46,11 @@ struct Egl {
   EGLContext (*create_context)(EGLDisplay, EGLConfig, EGLContext, const EGLint*) = nullptr;
   EGLBoolean (*destroy_context)(EGLDisplay, EGLContext) = nullptr;
   EGLBoolean (*make_current)(EGLDisplay, EGLSurface, EGLSurface, EGLContext) = nullptr;
+  EGLContext (*current_context)() = nullptr;
   EGLDisplay (*platform_display)(EGLenum, void*, const EGLint*) = nullptr;
   EGLBoolean (*query_devices)(EGLint, EGLDeviceEXT*, EGLint*) = nullptr;
   const char* (*device_string)(EGLDeviceEXT, EGLint) = nullptr;
+  EGLBoolean (*device_attrib)(EGLDeviceEXT, EGLint, EGLAttrib*) = nullptr;
 };
 
 template <class F>
@@ -76,11 +82,13 @@ const Egl& egl() {
     bind(e.lib, e.create_context, "eglCreateContext");
     bind(e.lib, e.destroy_context, "eglDestroyContext");
     bind(e.lib, e.make_current, "eglMakeCurrent");
-    if (!e.get_proc || !e.initialize || !e.create_context || !e.make_current || !e.choose_config)
+    bind(e.lib, e.current_context, "eglGetCurrentContext");
+    if (!e.get_proc || !e.initialize || !e.create_context || !e.make_current || !e.choose_config || !e.current_context)
       throw RenderError("this libEGL lacks the EGL 1.4 entry points");
     extension(e, e.platform_display, "eglGetPlatformDisplayEXT");
     extension(e, e.query_devices, "eglQueryDevicesEXT");
     extension(e, e.device_string, "eglQueryDeviceStringEXT");
+    extension(e, e.device_attrib, "eglQueryDeviceAttribEXT");
     if (!e.platform_display) throw RenderError("this libEGL has no EGL_EXT_platform_base");
     return e;
   }();
@@ -97,14 +105,38 @@ void* get_proc(const char* name) { return egl().get_proc(name); }
 
 // Keeps every library loaded so far loaded for good (RTLD_NODELETE): Mesa's driver, which EGL
 // loads for a display, is not made to be unloaded and loaded again, and memory it keeps until
-// exit would otherwise be reported by the leak checker from an unloaded, unnamed module.
+// exit would otherwise be reported by the leak checker from an unloaded, unnamed module. The
+// names are gathered first and opened after the walk: dlopen inside dl_iterate_phdr's callback
+// would run under the loader's lock.
 void pin_loaded_libraries() {
+  std::vector<std::string> names;
   dl_iterate_phdr(
-      [](dl_phdr_info* info, size_t, void*) {
-        if (info->dlpi_name && *info->dlpi_name) dlopen(info->dlpi_name, RTLD_NOW | RTLD_NOLOAD | RTLD_NODELETE);
+      [](dl_phdr_info* info, size_t, void* out) {
+        if (info->dlpi_name && *info->dlpi_name) static_cast<std::vector<std::string>*>(out)->push_back(info->dlpi_name);
         return 0;
       },
-      nullptr);
+      &names);
+  for (const std::string& n : names) dlopen(n.c_str(), RTLD_NOW | RTLD_NOLOAD | RTLD_NODELETE);
+}
+
+// EGL displays are shared: eglGetPlatformDisplay gives every context of one device the same
+// display, and eglTerminate ends it for all. So each is initialised by its first live context
+// and terminated by its last.
+std::mutex display_mutex;
+std::map<EGLDisplay, int> display_users;
+
+bool acquire_display(EGLDisplay d, EGLint* major, EGLint* minor) {
+  std::lock_guard<std::mutex> lock(display_mutex);
+  if (display_users[d] == 0 && !egl().initialize(d, major, minor)) return display_users.erase(d), false;
+  ++display_users[d];
+  return true;
+}
+
+void release_display(EGLDisplay d) {
+  std::lock_guard<std::mutex> lock(display_mutex);
+  if (--display_users[d] > 0) return;
+  display_users.erase(d);
+  egl().terminate(d);
 }
 
 // Whether a space-separated extension list names ext.
@@ -121,8 +153,10 @@ class EglContext final : public GlContext {
       : display_(display), kind_(kind), platform_(std::move(platform)) {
     const Egl& e = egl();
     EGLint major = 0, minor = 0;
-    if (!display_ || !e.initialize(display_, &major, &minor))
+    if (!display_ || !acquire_display(display_, &major, &minor)) {
+      display_ = nullptr;
       throw RenderError(platform_ + ": no display (" + hex(e.get_error()) + ")");
+    }
     if (!e.bind_api(kOpenglApi)) fail("binds no desktop OpenGL");
     const EGLint config_attribs[] = {kSurfaceType, kDontCare, kRenderableType, kOpenglBit, kNone};
     EGLConfig config = nullptr;
@@ -140,12 +174,13 @@ class EglContext final : public GlContext {
   ~EglContext() override {
     const Egl& e = egl();
     if (context_) {
-      e.make_current(display_, nullptr, nullptr, nullptr);
+      // Released only where it is the current one: another live context may be.
+      if (e.current_context() == context_) e.make_current(display_, nullptr, nullptr, nullptr);
       e.destroy_context(display_, context_);
     }
-    // Terminated: the driver's threads (llvmpipe's) end here, not in a race with the exit. Its
-    // library stays loaded (pinned); the next context initialises the display again.
-    if (display_) e.terminate(display_);
+    // Terminated with its last context: the driver's threads (llvmpipe's) end here, not in a race
+    // with the exit. Its library stays loaded (pinned); the next context initialises it again.
+    if (display_) release_display(display_);
   }
   const GlFunctions& gl() const override { return gl_; }
   std::string description() const override {
@@ -153,13 +188,18 @@ class EglContext final : public GlContext {
            ", " + renderer() + "; " + renderer_kind(renderer());
   }
   Platform platform() const override { return kind_; }
-  std::string renderer() const { return reinterpret_cast<const char*>(gl_.GetString(GL_RENDERER)); }
+  std::string name() const override { return platform_; }
+  void make_current() const override {
+    if (egl().current_context() != context_ && !egl().make_current(display_, nullptr, nullptr, context_))
+      throw RenderError(platform_ + " could not make its context current (" + hex(egl().get_error()) + ")");
+  }
+  std::string renderer() const override { return reinterpret_cast<const char*>(gl_.GetString(GL_RENDERER)); }
 
  private:
   [[noreturn]] void fail(const std::string& what) {
     const EGLint code = egl().get_error();
     if (context_) egl().destroy_context(display_, context_);
-    egl().terminate(display_);
+    release_display(display_);
     display_ = nullptr, context_ = nullptr;
     throw RenderError(platform_ + " " + what + " (" + hex(code) + ")");
   }
@@ -199,6 +239,12 @@ std::vector<EglDeviceInfo> egl_devices() {
     if (has_word(info.extensions.c_str(), "EGL_EXT_device_query_name"))
       info.vendor = device_string(d, kVendor), info.renderer = device_string(d, kRendererExt);
     if (has_word(info.extensions.c_str(), "EGL_EXT_device_drm")) info.drm_file = device_string(d, kDrmDeviceFile);
+    if (has_word(info.extensions.c_str(), "EGL_EXT_device_drm_render_node"))
+      info.render_node = device_string(d, kDrmRenderNodeFile);
+    EGLAttrib cuda = -1;
+    if (has_word(info.extensions.c_str(), "EGL_NV_device_cuda") && egl().device_attrib &&
+        egl().device_attrib(d, kCudaDevice, &cuda))
+      info.cuda = static_cast<int>(cuda);
     out.push_back(std::move(info));
   }
   return out;
@@ -210,12 +256,8 @@ std::unique_ptr<GlContext> make_egl_device_context(int index) {
     throw RenderError("EGL device " + std::to_string(index) + ": no such device");
   const std::string name = platform_name(Platform::EglDevice, index, static_cast<int>(devices.size()),
                                          device_name(egl_devices()[index]));
-  auto c = std::make_unique<EglContext>(egl().platform_display(kPlatformDevice, devices[index], nullptr),
-                                        Platform::EglDevice, name);
-  // A device that renders in software is not a GPU, whatever its extensions say.
-  const std::string soft = software_rasterizer(c->renderer());
-  if (!soft.empty()) throw RenderError(name + " renders with " + soft + ", in software: not a GPU");
-  return c;
+  return std::make_unique<EglContext>(egl().platform_display(kPlatformDevice, devices[index], nullptr),
+                                      Platform::EglDevice, name);
 }
 
 std::unique_ptr<GlContext> make_egl_surfaceless_context() {

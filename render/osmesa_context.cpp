@@ -40,18 +40,17 @@ class OsmesaContext final : public GlContext {
       throw RenderError(std::string("OSMesa: cannot open ") + (name && *name ? name : "libOSMesa.so.8") +
                         " (Debian: apt-get install libosmesa6; Mesa 25.1 and later have none: use EGL)");
     auto create = reinterpret_cast<CreateFn>(dlsym(lib_, "OSMesaCreateContextAttribs"));
-    auto make_current = reinterpret_cast<MakeCurrentFn>(dlsym(lib_, "OSMesaMakeCurrent"));
+    make_current_ = reinterpret_cast<MakeCurrentFn>(dlsym(lib_, "OSMesaMakeCurrent"));
     destroy_ = reinterpret_cast<DestroyFn>(dlsym(lib_, "OSMesaDestroyContext"));
     g_getproc = reinterpret_cast<GetProcFn>(dlsym(lib_, "OSMesaGetProcAddress"));
-    if (!create || !make_current || !destroy_ || !g_getproc)
+    if (!create || !make_current_ || !destroy_ || !g_getproc)
       throw RenderError("this libOSMesa lacks OSMesaCreateContextAttribs (need Mesa 11 or later)");
     const int attribs[] = {kFormat,      GL_RGBA, kDepthBits,    0, kStencilBits,  0, kAccumBits, 0,
                            kProfile,     kCoreProfile, kMajorVersion, 3, kMinorVersion, 3, 0};
     ctx_ = create(attribs, nullptr);
     if (!ctx_) throw RenderError("OSMesa could not create an OpenGL 3.3 core context");
     // We draw into framebuffer objects; the default buffer is a single pixel.
-    if (!make_current(ctx_, pixel_.data(), GL_UNSIGNED_BYTE, 1, 1))
-      throw RenderError("OSMesa could not make its context current");
+    make_current();
     gl_.load(get_proc);
   }
   ~OsmesaContext() override {
@@ -65,12 +64,19 @@ class OsmesaContext final : public GlContext {
            renderer + "; " + renderer_kind(renderer);
   }
   Platform platform() const override { return Platform::Osmesa; }
+  std::string name() const override { return "OSMesa"; }
+  void make_current() const override {
+    if (!make_current_(ctx_, pixel_.data(), GL_UNSIGNED_BYTE, 1, 1))
+      throw RenderError("OSMesa could not make its context current");
+  }
+  std::string renderer() const override { return reinterpret_cast<const char*>(gl_.GetString(GL_RENDERER)); }
 
  private:
   void* lib_ = nullptr;
   OSMesaContext ctx_ = nullptr;
   DestroyFn destroy_ = nullptr;
-  std::vector<unsigned char> pixel_ = std::vector<unsigned char>(4);
+  MakeCurrentFn make_current_ = nullptr;
+  mutable std::vector<unsigned char> pixel_ = std::vector<unsigned char>(4);
   GlFunctions gl_;
 };
 

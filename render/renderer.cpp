@@ -77,6 +77,7 @@ void cell_edges(const CellView& c, std::vector<float>& out) {
 }  // namespace
 
 Renderer::Renderer(GlContext& context) : context_(context), gpu_(std::make_unique<Gpu>()) {
+  context_.make_current();  // another context of this thread may have been current
   const GlFunctions& gl = context_.gl();
   gpu_->sphere = build_program(gl, shaders::sphere_vert, shaders::sphere_frag, "sphere");
   gpu_->sphere_marked = build_program(gl, with_define(shaders::sphere_vert, "MARKING").c_str(),
@@ -110,6 +111,7 @@ Renderer::Renderer(GlContext& context) : context_(context), gpu_(std::make_uniqu
 }
 
 Renderer::~Renderer() {
+  context_.make_current();
   const GlFunctions& gl = context_.gl();
   gl.DeleteProgram(gpu_->sphere);
   gl.DeleteProgram(gpu_->sphere_marked);
@@ -213,6 +215,7 @@ void Renderer::draw_cell(const Picture& p, int i) {
 }
 
 Image Renderer::render(const Picture& p) {
+  context_.make_current();
   const GlFunctions& gl = context_.gl();
   if (p.width < 1 || p.height < 1 || p.width > context_.max_size() || p.height > context_.max_size())
     throw RenderError("image size " + std::to_string(p.width) + "x" + std::to_string(p.height) +
@@ -226,6 +229,8 @@ Image Renderer::render(const Picture& p) {
   gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   gl.Enable(GL_DEPTH_TEST);
   gl.DepthFunc(GL_LESS);
+  // No dithering: on by default in GL, and a GPU may dither 8-bit targets where llvmpipe does not.
+  gl.Disable(GL_DITHER);
   // Edge coverage: as a sample mask with multisampling, else blended (alpha kept at 1).
   if (samples > 1) {
     gl.Enable(GL_SAMPLE_ALPHA_TO_COVERAGE);

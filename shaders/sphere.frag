@@ -46,11 +46,13 @@ void main() {
   float dist = sqrt(max(miss2, 0.0));
   float px = ortho == 1 ? pixel_size : pixel_size * max(b, 1e-6);
   float coverage = clamp(0.5 + (radius - dist) / px, 0.0, 1.0);
-  if (coverage <= 0.0) discard;
+#ifndef MARKING
+  if (coverage <= 0.0) discard;  // no derivatives below: discarded at once
+#endif
   // Nearest hit; on the antialiased rim outside the silhouette, the silhouette point.
   float t = b - sqrt(max(radius * radius - miss2, 0.0));
   vec3 hit = o + t * d;
-  vec3 n = normalize(hit - v_center);
+  vec3 n = normalize(hit - v_center);  // (outside the silhouette, where it is discarded, any)
   vec4 clip = projection * vec4(hit, 1.0);
   gl_FragDepth = 0.5 * (clip.z / clip.w) + 0.5;
   vec3 c = v_color;
@@ -65,5 +67,10 @@ void main() {
     float specular = pow(max(dot(n, h), 0.0), 48.0);
     c = base * (0.32 + 0.68 * diffuse) + vec3(0.28 * specular);
   }
+#ifdef MARKING
+  // Discarded only now: the marking's fwidth needs every fragment of its 2x2 quad still running
+  // (derivatives after a discard are undefined in non-uniform control flow).
+  if (coverage <= 0.0) discard;
+#endif
   frag_color = vec4(c, coverage);
 }

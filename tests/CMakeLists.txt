@@ -79,11 +79,13 @@ foreach(path cli/test_cli cli/test_extremes io/test_h5md cli/test_hostile app/ru
     ENVIRONMENT "VIBROBOX=$<TARGET_FILE:vibrobox>;SOURCE=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1;VIBROBOX_SANITIZED=${sanitized}")
 endforeach()
 
-# The renderer's tests on each OpenGL backend (the discovered run above takes auto: EGL here).
-foreach(backend egl osmesa)
-  add_test(NAME render.${backend} COMMAND vibrobox_tests --gtest_filter=Renderer.*:Overlay.*)
-  set_tests_properties(render.${backend} PROPERTIES TIMEOUT 300 ENVIRONMENT "VIBROBOX_TEST_BACKEND=${backend}")
-endforeach()
+# The renderer's tests again on OSMesa (the discovered run above takes llvmpipe through EGL: its
+# reference images are llvmpipe's), and the context test on auto (here EGL surfaceless, in
+# software, saying so; on a GPU host the GPU).
+add_test(NAME render.osmesa COMMAND vibrobox_tests --gtest_filter=Renderer.*:Overlay.*)
+set_tests_properties(render.osmesa PROPERTIES TIMEOUT 300 ENVIRONMENT "VIBROBOX_TEST_BACKEND=osmesa")
+add_test(NAME render.auto COMMAND vibrobox_tests --gtest_filter=Renderer.TheContextNamesItsBackendAndWhetherItIsSoftware)
+set_tests_properties(render.auto PROPERTIES TIMEOUT 120 ENVIRONMENT "VIBROBOX_TEST_BACKEND=auto")
 
 # The include graph against the README's table of layers (needs nothing built).
 add_test(NAME python.layers COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_layers.py -v)

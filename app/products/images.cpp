@@ -140,9 +140,9 @@ bool ImageJobs::finish(const std::vector<sim::Kernel*>& kernels, bool quiet, con
         const double margin = 1e-9 * kernels[i]->law().period();
         if (!run_until(*kernels[i], std::max(job->time, kernels[i]->time()) + margin, interrupted, i)) return false;
       }
-  std::unique_ptr<render::GlContext> context = render::make_context(scene_.render.backend);
+  std::unique_ptr<render::GlContext> context = render::make_context(scene_.render.backend, scene_.render.device);
   render::Renderer renderer(*context);
-  if (!quiet) std::fprintf(stderr, "vibrobox: rendering with %s\n", context->description().c_str());
+  if (!quiet) render::log_context(*context);
   std::string seeds;
   for (const auto& c : scene_.cells) seeds += (seeds.empty() ? "" : ",") + std::to_string(c.gas.seed);
   const render::TextChunks text = {{"Software", vibrobox::kSoftware}, {"scene", scene_.resolved_toml()}, {"seed", seeds}};

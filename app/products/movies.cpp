@@ -178,9 +178,9 @@ void Movies::finish(bool quiet) {
 bool Movies::make(const std::atomic<bool>& interrupted, bool quiet, const std::function<bool()>& checkpoint_due,
                   const std::function<void()>& write_checkpoint) {
   if (movies_.empty()) return true;
-  auto context = render::make_context(scene_.render.backend);
+  auto context = render::make_context(scene_.render.backend, scene_.render.device);
   render::Renderer renderer(*context);
-  if (!quiet) std::fprintf(stderr, "vibrobox: rendering with %s\n", context->description().c_str());
+  if (!quiet) render::log_context(*context);
   Progress progress("movie", static_cast<double>(schedule_.size()), quiet);
   progress.update(static_cast<double>(done_));
   try {

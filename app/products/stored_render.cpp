@@ -243,9 +243,9 @@ int render_stored(const RenderRequest& request) {
   if (r.from || r.to) set_range(r, scene);
   fs::create_directories(r.out_dir);
   StopSignalGuard guard;
-  auto context = render::make_context(scene.render.backend);
+  auto context = render::make_context(scene.render.backend, scene.render.device);
   render::Renderer renderer(*context);
-  if (!r.quiet) std::fprintf(stderr, "vibrobox: rendering with %s\n", context->description().c_str());
+  if (!r.quiet) render::log_context(*context);
   if (r.images) {
     write_images(run, renderer, r);
     return 0;

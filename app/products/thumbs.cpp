@@ -317,9 +317,9 @@ std::vector<std::optional<Scene>> read_scenes(const std::vector<std::string>& in
 int make_thumbnails(const std::vector<std::string>& inputs, const ThumbOptions& o) {
   const std::vector<std::optional<Scene>> scenes = read_scenes(inputs, o);
   std::filesystem::create_directories(o.out_dir);
-  auto context = render::make_context(o.backend);
+  auto context = render::make_context(o.backend, o.device);
   render::Renderer renderer(*context);
-  if (!o.quiet) std::fprintf(stderr, "vibrobox: rendering with %s\n", context->description().c_str());
+  if (!o.quiet) render::log_context(*context);
   const std::vector<std::string> names = thumb_names(inputs);
   std::vector<Thumb> done;
   const auto start = std::chrono::steady_clock::now();

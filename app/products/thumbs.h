@@ -26,6 +26,7 @@ struct ThumbOptions {
   render::CameraPreset camera = render::CameraPreset::Auto;
   std::filesystem::path sheet;  // a contact sheet FILE.png (and FILE.html); empty: none
   render::Backend backend = render::Backend::Auto;
+  render::DeviceRequest device;  // --device: an EGL device's index or DRM node
   bool force = false, quiet = false;
 };
 

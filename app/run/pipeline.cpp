@@ -5,6 +5,7 @@
 #include <cmath>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -29,6 +30,7 @@
 #include "app/scene/text.h"
 #include "app/control/stop_signal.h"
 #include "io/h5md.h"
+#include "render/gl_context.h"
 #include "io/stats_tables.h"
 #include "vibrobox/version.h"
 
@@ -50,6 +52,15 @@ sim::SamplingRule snapshot_rule(const RunSettings& run) {
 
 std::string cell_tag(const Scene& scene, size_t i) {
   return scene.cells.size() > 1 ? " (cell " + std::to_string(i + 1) + ")" : "";
+}
+
+// A backend that can refuse to start (one asked by name, or a device asked) is started once
+// before the run, so that a scene of pictures stops at once rather than after its simulation.
+void check_backend(const Scene& scene) {
+  if (scene.images.empty() && scene.movies.empty()) return;
+  const char* device = std::getenv("VIBROBOX_EGL_DEVICE");
+  if (scene.render.backend == render::Backend::Auto && !scene.render.device.asked() && !(device && *device)) return;
+  render::make_context(scene.render.backend, scene.render.device);
 }
 
 void warm_up(CellRun& c, const std::string& tag, bool quiet) {
@@ -315,6 +326,7 @@ SceneRun::SceneRun(const Scene& scene, const RunOptions& options)
 int SceneRun::run() {
   std::filesystem::create_directories(dir_);
   check_resources(scene_, dir_);
+  check_backend(scene_);
   StopSignalGuard guard;
   make_cells();
   log_choices();

@@ -180,6 +180,20 @@ void warn_if_locked(Section& r, const sim::DriveParams& drive, const RunSettings
     warnings.push_back(warning);
 }
 
+// [render]: the backend, and the EGL device by index (an integer) or DRM node (a string).
+void read_render(Section& r, RenderSettings& render) {
+  render.backend = backend_names().value(r.choice("backend", "auto", backend_names().names()));
+  const toml::node* device = r.get("device");
+  if (!device) return;
+  const std::string text = device->is_string() ? r.string("device", "")
+                                               : std::to_string(r.integer("device", 0, 0, 1 << 20));
+  const auto request = render::parse_device_request(text);
+  if (!request) r.fail("device", "must be an EGL device's index (0, 1, ...) or its DRM node (\"/dev/dri/renderD128\")");
+  if (render.backend == render::Backend::Osmesa || render.backend == render::Backend::Llvmpipe)
+    r.fail("device", "chooses a GPU, and render.backend = \"" + backend_names().name(render.backend) + "\" draws in software");
+  render.device = *request;
+}
+
 // run.warmup: "auto" by default where the walls give energy (moving or thermal) and balls
 // collide; an integer counts collisions. run.warmup_cap goes with "auto".
 void read_warmup(Section& r, int64_t n, const sim::DriveParams& drive, RunSettings& run) {
@@ -591,7 +605,7 @@ Scene read_scene(const toml::table& root, const std::string& file,
   Section& checkpoint = top.table("checkpoint");
   s.checkpoint.every = static_cast<uint64_t>(checkpoint.integer("every", 0, 0, int64_t{1} << 53));
   s.checkpoint.minutes = checkpoint.number("minutes", 10.0, {0.0, 1e6});
-  s.render.backend = backend_names().value(top.table("render").choice("backend", "auto", backend_names().names()));
+  read_render(top.table("render"), s.render);
   if (s.run.until_converged && !s.data.stats)
     top.table("run").fail("until_converged", "needs the statistics (data.stats = true)");
   if (!s.plots.empty() && !s.data.stats) top.table("data").fail("stats", "the scene's [[plot]]s need the statistics");

@@ -61,6 +61,7 @@ struct CheckpointSettings {
 // so, as [checkpoint], not part of the resolved scene.
 struct RenderSettings {
   render::Backend backend = render::Backend::Auto;
+  render::DeviceRequest device;  // render.device; none asked: VIBROBOX_EGL_DEVICE, else CUDA's first
 
   bool operator==(const RenderSettings&) const = default;
 };

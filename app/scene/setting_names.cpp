@@ -40,7 +40,10 @@ const NameTable<render::CameraPreset>& camera_names() {
 
 const NameTable<render::Backend>& backend_names() {
   static const NameTable<render::Backend> t(
-      {{render::Backend::Auto, "auto"}, {render::Backend::Egl, "egl"}, {render::Backend::Osmesa, "osmesa"}});
+      {{render::Backend::Auto, "auto"},
+                                                  {render::Backend::Egl, "egl"},
+                                                  {render::Backend::Llvmpipe, "llvmpipe"},
+                                                  {render::Backend::Osmesa, "osmesa"}});
   return t;
 }
 

@@ -830,7 +830,7 @@ class WrongInvocations(unittest.TestCase):
             with self.subTest(args=" ".join(args)):
                 r = vibrobox(*args)
                 self.assertEqual(r.returncode, code, r.stderr)
-                lines = [line for line in r.stderr.splitlines() if not line.startswith("vibrobox: rendering with")]
+                lines = [line for line in r.stderr.splitlines() if not line.startswith("vibrobox: rendering ")]
                 self.assertEqual(len(lines), 1, r.stderr)
                 self.assertTrue(lines[0].startswith("vibrobox: "), lines[0])
                 for word in named:

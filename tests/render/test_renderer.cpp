@@ -22,12 +22,15 @@ using Eigen::Vector3d;
 render::GlContext& context() {
   static std::unique_ptr<render::GlContext> c = [] {
     unsetenv("DISPLAY");
-    // CTest runs these tests on each backend (render.osmesa, render.egl); alone, the default.
+    // The pixels are held to references made with llvmpipe: by default Mesa's software device
+    // through EGL, whatever GPU the machine has; CTest runs them again on OSMesa (render.osmesa),
+    // and the context test on auto (render.auto).
     const char* b = std::getenv("VIBROBOX_TEST_BACKEND");
-    const std::string backend = b ? b : "auto";
-    return render::make_context(backend == "egl"      ? render::Backend::Egl
-                                : backend == "osmesa" ? render::Backend::Osmesa
-                                                      : render::Backend::Auto);
+    const std::string backend = b ? b : "llvmpipe";
+    return render::make_context(backend == "egl"        ? render::Backend::Egl
+                                : backend == "llvmpipe" ? render::Backend::Llvmpipe
+                                : backend == "osmesa"   ? render::Backend::Osmesa
+                                                        : render::Backend::Auto);
   }();
   return *c;
 }
@@ -78,6 +81,25 @@ TEST(Renderer, BallsAtTheirProjectedCentresBackgroundElsewhere) {
     const Eigen::Vector2d q = render::project(cam, empty, 320, 480);
     EXPECT_TRUE(near_color(img.pixel(int(q.x()), int(q.y())), {1, 1, 1})) << empty.transpose();
   }
+}
+
+// Two contexts of one display live in one thread (the tests' own and a run's, or two renderers):
+// each renderer makes its context current before it draws, and the one ended first neither
+// terminates the display the other shares nor leaves the thread without its context.
+TEST(Renderer, TwoContextsInOneThreadDrawTheSamePictureWhicheverEndsFirst) {
+  HandScene s{{Vector3d(10, 5, 10), Vector3d(10, 15, 45), Vector3d(3, 10, 30)}, {}};
+  const render::Picture p = s.picture(160, 240);
+  render::Renderer mine(context());
+  const std::vector<uint8_t> before = mine.render(p).rgba;
+  const char* b = std::getenv("VIBROBOX_TEST_BACKEND");
+  const render::Backend backend = b && std::string(b) == "osmesa" ? render::Backend::Osmesa : render::Backend::Llvmpipe;
+  {
+    auto other = render::make_context(backend);
+    render::Renderer theirs(*other);
+    EXPECT_EQ(theirs.render(p).rgba, before);
+    EXPECT_EQ(mine.render(p).rgba, before);  // drawn on mine again, with theirs alive
+  }
+  EXPECT_EQ(mine.render(p).rgba, before);  // and after theirs has ended
 }
 
 // A ball is as wide on screen as its diameter projects: the row through its centre is the
@@ -360,10 +382,11 @@ TEST(Renderer, SpinColoursFollowTheAngularVelocities) {
 TEST(Renderer, TheContextNamesItsBackendAndWhetherItIsSoftware) {
   const std::string d = context().description();
   const char* b = std::getenv("VIBROBOX_TEST_BACKEND");
-  const std::string asked = b ? b : "auto";
+  const std::string asked = b ? b : "llvmpipe";
   EXPECT_NE(d.find("OpenGL "), std::string::npos) << d;
   const std::string kind = d.substr(d.rfind("; ") + 2);
   EXPECT_EQ(kind, d.find("llvmpipe") != std::string::npos ? "software renderer (llvmpipe)" : "GPU") << d;
+  EXPECT_EQ(d.rfind(context().name() + " (", 0) == 0 || d.rfind(context().name() + ": ", 0) == 0, true) << d;
   if (asked == "osmesa") {
     EXPECT_EQ(context().platform(), render::Platform::Osmesa);
     EXPECT_EQ(d.rfind("OSMesa: OpenGL ", 0), 0u) << d;
@@ -376,13 +399,22 @@ TEST(Renderer, TheContextNamesItsBackendAndWhetherItIsSoftware) {
     EXPECT_EQ(context().platform(), render::Platform::Osmesa) << e.what();  // auto past a missing EGL
     return;
   }
+  if (asked == "llvmpipe") {  // Mesa's software device, whatever GPUs the machine has
+    EXPECT_EQ(d.rfind("EGL device ", 0), 0u) << d;
+    EXPECT_NE(d.find("[Mesa's software device]"), std::string::npos) << d;
+    EXPECT_EQ(kind, "software renderer (llvmpipe)") << d;
+    EXPECT_TRUE(context().fallback.empty()) << context().fallback;  // software asked: no fall back
+    return;
+  }
   const auto plan = render::backend_plan(asked == "egl" ? render::Backend::Egl : render::Backend::Auto, devices);
-  EXPECT_EQ(context().platform(), plan.at(0).platform) << d;
-  if (plan[0].platform == render::Platform::EglSurfaceless) {
+  EXPECT_EQ(context().platform(), plan.tries.at(0).platform) << d;
+  if (plan.tries[0].platform == render::Platform::EglSurfaceless) {
     EXPECT_EQ(d.rfind("EGL surfaceless (", 0), 0u) << d;
-    EXPECT_EQ(kind, "software renderer (llvmpipe)") << d;  // Mesa's surfaceless platform: llvmpipe
+    // Where surfaceless draws in software (this machine), auto says it fell back, and why.
+    if (kind != "GPU") EXPECT_NE(context().fallback.find("EGL surfaceless renders with llvmpipe"), std::string::npos);
   } else {
-    EXPECT_EQ(d.rfind("EGL device " + std::to_string(plan[0].device) + " of ", 0), 0u) << d;
+    EXPECT_EQ(d.rfind("EGL device " + std::to_string(plan.tries[0].device) + " of ", 0), 0u) << d;
     EXPECT_EQ(kind, "GPU") << d;
+    EXPECT_TRUE(context().fallback.empty()) << context().fallback;
   }
 }

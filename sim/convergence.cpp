@@ -73,6 +73,10 @@ TermWindows term_windows(std::span<const double> raw, std::span<const double> re
   return out;
 }
 
+static int finite_count(const std::vector<double>& x) {
+  return static_cast<int>(std::count_if(x.begin(), x.end(), [](double v) { return std::isfinite(v); }));
+}
+
 void judge(const std::vector<std::vector<TermWindows>>& terms, const std::vector<std::string>& names,
            const ConvergenceCriteria& cr, ConvergenceCheck& out) {
   std::vector<std::vector<double>> per_window;
@@ -90,10 +94,11 @@ void judge(const std::vector<std::vector<TermWindows>>& terms, const std::vector
       taus.push_back(t.tau);
       uncertain += t.uncertain, ++all;
     }
-    // The number: the largest of the quantities' RMS scatter and trend.
+    // The number: the largest of the quantities' RMS scatter and trend (scaled to its limit).
     const int dof = terms[q].empty() ? 0 : static_cast<int>(terms[q].front().mean.size()) - 1;
     for (const bool is_trend : {false, true}) {
-      const double r = is_trend ? rms_per_dof(trend, 1) : rms_per_dof(scatter, dof);
+      const double r = is_trend ? rms_per_dof(trend, 1) * cr.threshold / trend_limit(finite_count(trend), cr.threshold, cr.trend_share)
+                                : rms_per_dof(scatter, dof);
       if (std::isfinite(r) && !(r <= out.number)) {
         out.number = r;
         out.worst = std::string(is_trend ? "trend of " : "scatter of ") + names[q];
@@ -106,12 +111,21 @@ void judge(const std::vector<std::vector<TermWindows>>& terms, const std::vector
   out.tau_int = quantile(taus, 1.0 - cr.effective_quantile);
 }
 
-double chi2_upper_1pc(int k) {
+double chi2_upper(int k, double z) {
   // Wilson-Hilferty: (chi^2_k / k)^(1/3) is nearly normal, of mean 1 - 2/(9k), variance 2/(9k).
-  constexpr double z = 2.3263478740408408;  // the normal's upper 1% point
   const double a = 2.0 / (9.0 * k);
   const double c = 1.0 - a + z * std::sqrt(a);
   return k * c * c * c;
+}
+
+double chi2_upper_1pc(int k) { return chi2_upper(k, 2.3263478740408408); }  // the normal's upper 1% point
+
+double trend_limit(int terms, double threshold, double trend_share) {
+  if (terms < 1) return threshold;
+  // The RMS a steady run's trend passes in 0.1% of runs: chi^2 of `terms` degrees, per degree.
+  constexpr double z = 3.0902323061678132;  // the normal's upper 0.1% point
+  const double steady = std::sqrt(chi2_upper(terms, z) / terms);
+  return std::clamp(steady, trend_share * threshold, threshold);
 }
 
 double window_chi2(std::span<const double> means, std::span<const double> errors) {

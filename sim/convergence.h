@@ -23,8 +23,15 @@ namespace sim {
 
 class StatsAccumulator;
 
-// Upper 1% point of chi^2 with k degrees of freedom (Wilson-Hilferty: within 1% for k >= 1).
+// Upper point of chi^2 with k degrees of freedom where a normal's upper point is z (Wilson-
+// Hilferty: within 1% for k >= 1 at 1%, for k >= 10 at 0.1%); the upper 1% point.
+double chi2_upper(int k, double z);
 double chi2_upper_1pc(int k);
+
+// The limit of a quantity's trend RMS over `terms` bins: the threshold, tightened to the RMS a
+// steady run exceeds in 0.1% of runs (sqrt of chi^2_terms's upper 0.1% point over terms) where
+// there are bins enough for that, but never below trend_share of the threshold.
+double trend_limit(int terms, double threshold, double trend_share);
 
 // chi^2 of window means about their error-weighted mean, with windows - 1 degrees of freedom:
 // sum_w (x_w - xbar)^2 / s_w^2, xbar = sum_w (x_w / s_w^2) / sum_w (1 / s_w^2). NaN unless there
@@ -50,6 +57,10 @@ double effective_samples(const std::vector<std::vector<double>>& per_window, dou
 // What a verdict asks for. The defaults are the project's (scenes/README.md, "Statistics").
 struct ConvergenceCriteria {
   double threshold = 1.5;               // the convergence number must be below this
+  // The least share of the threshold a trend's RMS is held to (trend_limit): a drift one way
+  // concentrates in the trend's one degree of freedom; the steady runs measured give trends of
+  // at most 1.16 (scenes/README.md, "How often it errs").
+  double trend_share = 0.9;
   double min_effective_samples = 100;   // in every window
   double min_collisions_per_ball = 50;  // ball-ball collisions per ball, first to last snapshot
   int checks = 3;                       // the verdict holds at this many lengths of the run:
@@ -78,7 +89,8 @@ TermWindows term_windows(std::span<const double> raw, std::span<const double> re
 struct ConvergenceCheck {
   int64_t samples = 0;  // snapshots, from the first
   // The convergence number: the largest, over n, T+ and T-, of rms_per_dof over the bins of
-  // their windows' scatter (window_chi2) and of their trend (window_trend).
+  // their windows' scatter (window_chi2) and of their trend (window_trend), the trend's scaled
+  // by threshold / trend_limit (so that it fails where it passes its own limit).
   double number = std::numeric_limits<double>::quiet_NaN();
   std::string worst;  // which of them it is, e.g. "trend of T_plus"
   // Effectively independent samples per window (effective_samples(): the quantile over the

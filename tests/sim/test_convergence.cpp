@@ -2,6 +2,8 @@
 // hand-made snapshots through the statistics accumulator: a steady series and a drifting one.
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include <cmath>
 #include <limits>
 #include <random>
@@ -110,6 +112,25 @@ TEST(Convergence, Chi2UpperOnePercentPoint) {
   const std::pair<int, double> table[] = {
       {1, 6.634897}, {2, 9.210340}, {5, 15.086272}, {10, 23.209251}, {30, 50.892181}};
   for (const auto& [k, q] : table) EXPECT_NEAR(sim::chi2_upper_1pc(k) / q, 1.0, 0.01) << k;
+  // The 99.9% points (the same tables) for 10, 30 and 60 degrees, as trend_limit takes them.
+  const std::pair<int, double> tail[] = {{10, 29.588}, {30, 59.703}, {60, 99.607}};
+  for (const auto& [k, q] : tail) EXPECT_NEAR(sim::chi2_upper(k, 3.0902323061678132) / q, 1.0, 0.01) << k;
+}
+
+TEST(Convergence, TheTrendLimitTightensWithTheBinsDownToItsShare) {
+  // 10 bins: a steady trend passes sqrt(29.59 / 10) = 1.72 in 0.1% of runs, over 1.5: 1.5.
+  EXPECT_DOUBLE_EQ(sim::trend_limit(10, 1.5, 0.9), 1.5);
+  // 60 bins: sqrt(99.61 / 60) = 1.288, under 0.9 x 1.5: 1.35.
+  EXPECT_DOUBLE_EQ(sim::trend_limit(60, 1.5, 0.9), 1.35);
+  // 30 bins: sqrt(59.70 / 30) = 1.411, between.
+  EXPECT_NEAR(sim::trend_limit(30, 1.5, 0.9), std::sqrt(59.703 / 30), 0.01);
+  // The threshold of run.until_converged moves both ends: at 1.2, 1.288 is over it (1.2); at 2,
+  // 1.288 is under 0.9 x 2 = 1.8 (1.8); at 1.4 with a share of 0.8, between (1.288).
+  EXPECT_DOUBLE_EQ(sim::trend_limit(60, 1.2, 0.9), 1.2);
+  EXPECT_DOUBLE_EQ(sim::trend_limit(60, 2.0, 0.9), 1.8);
+  EXPECT_DOUBLE_EQ(sim::trend_limit(60, 1.4, 0.8), std::sqrt(sim::chi2_upper(60, 3.0902323061678132) / 60));
+  EXPECT_NEAR(sim::trend_limit(60, 1.4, 0.8), std::sqrt(99.607 / 60), 0.01);
+  EXPECT_DOUBLE_EQ(sim::trend_limit(0, 1.5, 0.9), 1.5);
 }
 
 TEST(Convergence, CheckLengthsAndWhatPasses) {
@@ -404,17 +425,25 @@ TEST(VerdictCalibration, AStationaryRunOf150EffectiveSamplesIsSteadyIn95PercentO
     EXPECT_NEAR(v.whole.effective_samples / 187.5, 1.0, 0.3) << s;
   }
   EXPECT_GE(steady, 38);
+  std::printf("stationary: steady in %d of 40\n", steady);
 }
 
-TEST(VerdictCalibration, ADriftOfTwoAndAHalfWindowErrorsIsNotSteadyIn95PercentOfSeeds) {
-  // (Measured: 2 window errors, first to last snapshot, are caught in 37 of 40 seeds; 1 in none.)
+TEST(VerdictCalibration, ADriftOfTwoWindowErrorsIsNotSteadyIn95PercentOfSeeds) {
   const sim::ConvergenceCriteria c;
   int steady = 0;
   for (int s = 0; s < 40; ++s)
-    steady += calibration::synthetic_verdict(kCalibrationSnapshots, kCalibrationTau, 2.5 * window_error(),
-                                             200 + s, c)
+    steady += calibration::synthetic_verdict(kCalibrationSnapshots, kCalibrationTau, 2.0 * window_error(), 200 + s, c)
                   .steady;
   EXPECT_LE(steady, 2);
+  // The trend held to the scatter's limit instead (its share 1) misses more of them.
+  sim::ConvergenceCriteria full = c;
+  full.trend_share = 1.0;
+  int steady_full = 0;
+  for (int s = 0; s < 40; ++s)
+    steady_full +=
+        calibration::synthetic_verdict(kCalibrationSnapshots, kCalibrationTau, 2.0 * window_error(), 200 + s, full).steady;
+  EXPECT_GT(steady_full, steady);
+  std::printf("drift of 2 window errors: steady in %d of 40 (trend limit at the threshold: %d)\n", steady, steady_full);
 }
 
 TEST(VerdictCalibration, SuggestedLengthScalesTheShortestCheckToWhatPasses) {

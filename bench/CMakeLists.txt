@@ -16,3 +16,8 @@ add_library(vibrobox_bench STATIC
 )
 target_include_directories(vibrobox_bench PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(vibrobox_bench PUBLIC vibrobox_run vibrobox_study)
+
+# The cache model (issue 32): the kernel's cache lines per event, today and under proposed
+# layouts. Built on its own (cmake --build build --target vibrobox_cache_model).
+add_executable(vibrobox_cache_model EXCLUDE_FROM_ALL cache_model.cpp)
+target_link_libraries(vibrobox_cache_model PRIVATE vibrobox_sim_traced)

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sim/line_trace.h"
+
 namespace sim {
 
 CellGrid::CellGrid(const Vec3& origin, const Vec3& extent, double min_size) : origin_(origin) {
@@ -61,7 +63,10 @@ void CellGrid::clear(int balls) {
 }
 
 void CellGrid::insert(int ball, int cell) {
+  trace::touch(trace::Array::CellHead, cell), trace::touch(trace::Array::CellNext, ball);
+  trace::touch(trace::Array::CellPrev, ball), trace::touch(trace::Array::CellOf, ball);
   const int h = head_[cell];
+  if (h >= 0) trace::touch(trace::Array::CellPrev, h);
   next_[ball] = h;
   prev_[ball] = -1;
   if (h >= 0) prev_[h] = ball;
@@ -70,7 +75,11 @@ void CellGrid::insert(int ball, int cell) {
 }
 
 void CellGrid::remove(int ball) {
+  trace::touch(trace::Array::CellPrev, ball), trace::touch(trace::Array::CellNext, ball);
   const int p = prev_[ball], n = next_[ball];
+  if (p >= 0) trace::touch(trace::Array::CellNext, p);
+  else trace::touch(trace::Array::CellOf, ball), trace::touch(trace::Array::CellHead, cell_[ball]);
+  if (n >= 0) trace::touch(trace::Array::CellPrev, n);
   if (p >= 0) next_[p] = n; else head_[cell_[ball]] = n;
   if (n >= 0) prev_[n] = p;
 }

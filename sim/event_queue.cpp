@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "sim/line_trace.h"
 #include "sim/types.h"
 
 namespace sim {
@@ -17,9 +18,12 @@ void TournamentTree::reset(int n) {
 
 void TournamentTree::update(int i, double key) {
   int k = leaves_ + i;
+  trace::touch(trace::Array::QueueNode, k);
   node_[k].key = key;
   // Replay the matches on the path to the root; ties go to the left child.
   for (k >>= 1; k >= 1; k >>= 1) {
+    trace::touch(trace::Array::QueueNode, 2 * k), trace::touch(trace::Array::QueueNode, 2 * k + 1);
+    trace::touch(trace::Array::QueueNode, k);
     const Node& a = node_[2 * k];
     const Node& b = node_[2 * k + 1];
     const Node winner = b.key < a.key ? b : a;

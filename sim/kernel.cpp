@@ -8,6 +8,7 @@
 #include <string>
 
 #include "sim/initial_state.h"
+#include "sim/line_trace.h"
 #include "sim/thermal_wall.h"
 
 namespace sim {
@@ -148,12 +149,14 @@ void Kernel::place(std::span<const Vec3> positions, std::span<const Vec3> veloci
 double Kernel::time() const { return epoch_ + now_; }
 
 void Kernel::advance(int i) {
+  trace::touch(trace::Array::Ball, i);
   Ball& b = balls_[i];
   b.r += b.v * (now_ - b.t);
   b.t = now_;
 }
 
 bool Kernel::valid(const Candidate& c) const {
+  if (c.kind == Kind::Pair) trace::touch(trace::Array::Ball, c.partner);
   return c.kind != Kind::Pair || balls_[c.partner].count == c.partner_count;
 }
 
@@ -215,6 +218,7 @@ RunEnd Kernel::run(const StopRule& stop) {
       break;
     }
     // The earliest time-sampled frame due, if any, comes before the next event.
+    trace::touch(trace::Array::QueueNode, 1);
     const int i = queue_.top();
     const double t_event = queue_.top_key();  // the root's copy: no load of the leaf
     if (next_sample_ >= 0 && next_sample_time_ <= t_event && next_sample_time_ <= stop_time_) {
@@ -294,6 +298,7 @@ void Kernel::stalled(Stall::Kind kind, int i, double hop) {
 }
 
 void Kernel::dispatch(int i) {
+  trace::touch(trace::Array::CrossTime, i), trace::touch(trace::Array::Candidate, i);
   if (cross_t_[i] <= cand_[i].t) {
     cross(i);
     return;
@@ -334,6 +339,8 @@ void Kernel::pair_collision(int i, int j) {
   const Vec3 n = dr / std::sqrt(d2);
   // The TC model: elastic if either ball collided less than tc ago.
   double e = gas_.e;
+  trace::touch(trace::Array::LastCollision, i), trace::touch(trace::Array::LastCollision, j);
+  trace::touch(trace::Array::Ride, i), trace::touch(trace::Array::Ride, j);
   if (e < 1.0 && (now_ - last_collision_[i] < gas_.tc || now_ - last_collision_[j] < gas_.tc)) {
     e = 1.0;
     ++counters_.tc_elastic;
@@ -408,6 +415,7 @@ void Kernel::wall_event(int i, const Candidate& c) {
     }
     if (wall_observer_) wall_observer_(i, side, time(), b.v);
   }
+  trace::touch(trace::Array::Ride, i);
   ride_[i] = ride;
   ++b.count;
   ++wall_events_;
@@ -430,6 +438,7 @@ void Kernel::spin_at_wall(int i, Side side) {
 void Kernel::cross(int i) {
   ++counters_.crossings;
   advance(i);
+  trace::touch(trace::Array::CrossDir, i);
   const int axis = cross_dir_[i] >> 1;
   const int dir = (cross_dir_[i] & 1) ? 1 : -1;
   const int cell = grid_.cell(i) + dir * grid_.stride(axis);

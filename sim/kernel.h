@@ -99,6 +99,7 @@ class Kernel {
   const KernelCounters& counters() const { return counters_; }
   int size() const { return static_cast<int>(balls_.size()); }
   const WallLaw& law() const { return *law_; }
+  const CellGrid& grid() const { return grid_; }  // the cell lists (diagnostics, the cache model)
 
   // The current state, every ball brought to the present.
   Frame frame();

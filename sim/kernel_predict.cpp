@@ -4,16 +4,22 @@
 #include <algorithm>
 
 #include "sim/kernel.h"
+#include "sim/line_trace.h"
 #include "sim/roots.h"
 
 namespace sim {
+
+using trace::Array;
+using trace::touch;
 
 void Kernel::scan_cells(int i, const Vec3& ri, const int* offsets, int n_offsets,
                         Candidate& best) {
   const Vec3 vi = balls_[i].v;
   const int cell = grid_.cell(i);
   for (int k = 0; k < n_offsets; ++k) {
+    touch(Array::CellHead, cell + offsets[k]);
     for (int j = grid_.head(cell + offsets[k]); j >= 0; j = grid_.next(j)) {
+      touch(Array::Ball, j), touch(Array::CellNext, j);
       if (j == i) continue;
       const Ball& b = balls_[j];
       const Vec3 dr = ri - (b.r + b.v * (now_ - b.t));
@@ -38,22 +44,26 @@ void Kernel::full_scan(int i) {
   scan_cells(i, b.r, grid_.neighbours().data(), 27, best);
   predict_crossing(i);
   predict_z_wall(i, best);
+  touch(Array::Candidate, i);
   cand_[i] = best;
 }
 
 void Kernel::layer_scan(int i, int axis, int dir) {
   ++counters_.layer_scans;
+  touch(Array::Candidate, i);
   Candidate best = cand_[i];
   scan_cells(i, balls_[i].r, grid_.new_layer(axis, dir).data(), 9, best);
   predict_crossing(i);
   // A z-wall candidate is the earliest hit on that wall; otherwise search up to the new horizon.
   if (best.kind != Kind::ZWall) predict_z_wall(i, best);
+  touch(Array::Candidate, i);
   cand_[i] = best;
 }
 
 void Kernel::predict_crossing(int i) {
   const Ball& b = balls_[i];
   const int cell = grid_.cell(i);
+  touch(Array::Ball, i), touch(Array::CellOf, i), touch(Array::CellCoords, cell);
   double best = kInf;
   int8_t dir = -1;
   for (int axis = 0; axis < 3; ++axis) {
@@ -61,6 +71,7 @@ void Kernel::predict_crossing(int i) {
     const int idx = grid_.index(cell, axis);
     const double v = b.v[axis];
     const bool up = v > 0.0;
+    touch(Array::Slab, 4096 * axis + idx);
     const double edge = up ? grid_.crossing_hi(axis, idx) : grid_.crossing_lo(axis, idx);
     double t = (edge - b.r[axis]) / v;
     t = v == 0.0 ? kInf : (t > 0.0 ? t : 0.0);
@@ -68,6 +79,7 @@ void Kernel::predict_crossing(int i) {
     best = earlier ? t : best;
     dir = earlier ? static_cast<int8_t>(2 * axis + up) : dir;
   }
+  touch(Array::CrossTime, i), touch(Array::CrossDir, i);
   cross_t_[i] = now_ + best;
   cross_dir_[i] = dir;
 }
@@ -75,6 +87,7 @@ void Kernel::predict_crossing(int i) {
 void Kernel::predict_z_wall(int i, Candidate& best) {
   const Ball& b = balls_[i];
   const int iz = grid_.index(grid_.cell(i), 2);
+  touch(Array::NearZ, iz);
   const double horizon = std::min(best.t, cross_t_[i]);
   for (Side side : {Side::Lower, Side::Upper}) {
     if (!(side == Side::Lower ? near_lo_[iz] : near_hi_[iz])) continue;

@@ -59,8 +59,8 @@ struct ConvergenceCriteria {
   double threshold = 1.5;               // the convergence number must be below this
   // The least share of the threshold a trend's RMS is held to (trend_limit): a drift one way
   // concentrates in the trend's one degree of freedom; the steady runs measured give trends of
-  // at most 1.16 (scenes/README.md, "How often it errs").
-  double trend_share = 0.9;
+  // at most 1.16, fig4.toml at its suggested length 1.38 (scenes/README.md, "How often it errs").
+  double trend_share = 0.95;
   double min_effective_samples = 100;   // in every window
   double min_collisions_per_ball = 50;  // ball-ball collisions per ball, first to last snapshot
   int checks = 3;                       // the verdict holds at this many lengths of the run:

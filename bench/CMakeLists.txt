@@ -18,6 +18,6 @@ target_include_directories(vibrobox_bench PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/ge
 target_link_libraries(vibrobox_bench PUBLIC vibrobox_run vibrobox_study)
 
 # The cache model (issue 32): the kernel's cache lines per event, today and under proposed
-# layouts. Built on its own (cmake --build build --target vibrobox_cache_model).
-add_executable(vibrobox_cache_model EXCLUDE_FROM_ALL cache_model.cpp)
+# layouts (tests/CMakeLists.txt runs a short one, so that the traced build keeps building).
+add_executable(vibrobox_cache_model cache_model.cpp)
 target_link_libraries(vibrobox_cache_model PRIVATE vibrobox_sim_traced)

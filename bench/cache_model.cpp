@@ -3,7 +3,8 @@
 // the kernel's arrays and with the layouts proposed, before any is written. The kernel is the
 // sim library built with VIBROBOX_LINE_TRACE (sim/line_trace.h: each event's reads and writes,
 // by array and element); this maps the elements to lines under each layout. Prints lines for
-// bench/RESULTS.md. Run: build/bench/vibrobox_cache_model [N ...] (default 4500 450000).
+// bench/RESULTS.md. Run: build/bench/vibrobox_cache_model [--events K] [N ...] (default 400000
+// events measured, after half as many; N 4500 and 450000). CTest runs a short one.
 #include <algorithm>
 #include <array>
 #include <chrono>
@@ -124,7 +125,7 @@ std::vector<uint64_t> distinct(const std::vector<Access>& accesses, uint64_t (*m
   return out;
 }
 
-void model(int n) {
+void model(int n, int measured) {
   // The benchmark's cases: static walls, e = 1, at the packing fraction of N = 4500 in 20x20x60.
   const double scale = std::cbrt(n / 4500.0);
   sim::GasParams gas;
@@ -141,7 +142,7 @@ void model(int n) {
                                  {"hot record + cell bricks", bricked}};
   std::array<double, kArrays> per_array{}, per_array_misses{};
   Lru by_array(262144);
-  const int warm = 200000, measured = 400000;
+  const int warm = measured / 2;
   uint64_t c0 = 0;
   for (int e = 0; e < warm + measured; ++e) {
     if (e == warm) c0 = k.collisions();
@@ -190,7 +191,17 @@ void model(int n) {
 
 int main(int argc, char** argv) {
   std::vector<int> ns;
-  for (int i = 1; i < argc; ++i) ns.push_back(std::atoi(argv[i]));
+  int events = 400000;
+  for (int i = 1; i < argc; ++i) {
+    if (std::string(argv[i]) == "--events" && i + 1 < argc) events = std::atoi(argv[++i]);
+    else ns.push_back(std::atoi(argv[i]));
+  }
   if (ns.empty()) ns = {4500, 450000};
-  for (int n : ns) model(n);
+  for (int n : ns) {
+    if (n < 2 || events < 1) {
+      std::fprintf(stderr, "vibrobox_cache_model: N must be at least 2 and --events at least 1\n");
+      return 2;
+    }
+    model(n, events);
+  }
 }

@@ -29,7 +29,7 @@ target_link_libraries(vibrobox_sim PUBLIC Eigen3::Eigen)
 # The same library with each event's reads and writes recorded (sim/line_trace.h), for the cache
 # model of bench/cache_model.cpp only: never linked into vibrobox.
 get_target_property(sim_sources vibrobox_sim SOURCES)
-add_library(vibrobox_sim_traced STATIC EXCLUDE_FROM_ALL ${sim_sources})
+add_library(vibrobox_sim_traced STATIC ${sim_sources})
 target_compile_definitions(vibrobox_sim_traced PUBLIC VIBROBOX_LINE_TRACE)
 target_include_directories(vibrobox_sim_traced PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(vibrobox_sim_traced PUBLIC Eigen3::Eigen)

@@ -123,3 +123,9 @@ add_test(NAME soak.scenes
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/soak/soak.py run --vibrobox $<TARGET_FILE:vibrobox>
                  --count ${VIBROBOX_SOAK_COUNT} --seed 1 --corpus ${CMAKE_CURRENT_SOURCE_DIR}/data/soak --timeout 120)
 set_tests_properties(soak.scenes PROPERTIES TIMEOUT 900)
+
+# The cache model's traced kernel (bench/cache_model.cpp), briefly: every layout's line, with
+# lines and misses per event, and events per collision.
+add_test(NAME bench.cache_model COMMAND vibrobox_cache_model --events 3000 600)
+set_tests_properties(bench.cache_model PROPERTIES TIMEOUT 120 PASS_REGULAR_EXPRESSION
+  "N600: [2-6]\\.[0-9]+ events per collision.*N600 today: [0-9.]+ lines/event.*N600 hot record: .*N600 hot record \\+ paired queue: .*N600 hot record \\+ cell bricks: [0-9.]+ lines/event.*by array")

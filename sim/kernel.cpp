@@ -55,6 +55,7 @@ Kernel::Kernel(const GasParams& gas, std::unique_ptr<WallLaw> law)
   for (double beta : {gas.rough.beta, gas.rough.beta_wall, gas.rough.beta_side})
     if (!(beta >= -1.0 && beta <= 1.0)) throw std::invalid_argument("tangential restitution beta must be in [-1, 1]");
   if (!(gas.rough.q > 0.0 && gas.rough.q <= 1.0)) throw std::invalid_argument("inertia_q must be in (0, 1]");
+  if (!std::isfinite(gas.gravity)) throw std::invalid_argument("gravity must be finite");
   thermal_ = dynamic_cast<const ThermalWalls*>(law_.get());
   // Local time starts within the first period; epoch_ holds the whole periods.
   const double period = law_->period();
@@ -67,7 +68,7 @@ Kernel::Kernel(const GasParams& gas, std::unique_ptr<WallLaw> law)
   const double v_ref = std::max({std::sqrt(gas.t_init), 4.0 * law_->reach() / period, 1e-300});
   stall_dt_ = 1e-12 / v_ref;
   // The most hops a ride may make: a few times what the wall's speed range allows at this guard.
-  ride_cap_ = ride_cap(law_->speed_range(), gas.wall_rest_speed);
+  ride_cap_ = ride_cap(ride_range(), gas.wall_rest_speed);
   // Which z layers of cells a moving wall can reach.
   const int nz = grid_.real_cells(2) + 2;
   near_lo_.assign(nz, 0);
@@ -148,10 +149,22 @@ void Kernel::place(std::span<const Vec3> positions, std::span<const Vec3> veloci
 
 double Kernel::time() const { return epoch_ + now_; }
 
+double Kernel::ride_range() const {
+  // A ball riding a wall in hops follows the change of the wall's speed over a period, and under
+  // gravity also what gravity takes from it meanwhile.
+  return law_->speed_range() + std::abs(gas_.gravity) * law_->period();
+}
+
 void Kernel::advance(int i) {
   trace::touch(trace::Array::Ball, i);
   Ball& b = balls_[i];
-  b.r += b.v * (now_ - b.t);
+  const double dt = now_ - b.t;
+  if (gas_.gravity == 0.0) {
+    b.r += b.v * dt;
+  } else {
+    b.r = flown(b, dt);
+    b.v = speed_after(b, dt);
+  }
   b.t = now_;
 }
 
@@ -284,7 +297,7 @@ void Kernel::stalled(Stall::Kind kind, int i, double hop) {
     s.collisions = streak_collisions_, s.wall_hits = streak_walls_, s.side_hits = streak_sides_;
   } else if (kind == Stall::Kind::Ride) {
     s.events = ride_cap_, s.period = law_->period(), s.hop = hop;
-    s.ride_hops = ride_hops(law_->speed_range(), gas_.wall_rest_speed);
+    s.ride_hops = ride_hops(ride_range(), gas_.wall_rest_speed);
   } else {
     s.events = since_collision_;
   }
@@ -464,7 +477,7 @@ Frame Kernel::frame() {
   frame_v_.resize(n);
   for (int i = 0; i < n; ++i) {
     frame_r_[i] = position_now(i);
-    frame_v_[i] = balls_[i].v;
+    frame_v_[i] = velocity_now(i);
     check_inside(i, frame_r_[i], s);
   }
   if (rough()) {
@@ -508,7 +521,14 @@ void Kernel::rebase(double t) {
 
 double Kernel::kinetic_energy() const {
   double e = 0.0;
-  for (const Ball& b : balls_) e += 0.5 * b.v.squaredNorm();
+  for (int i = 0; i < size(); ++i) e += 0.5 * velocity_now(i).squaredNorm();
+  return e;
+}
+
+double Kernel::potential_energy() const {
+  double e = 0.0;
+  if (gas_.gravity != 0.0)
+    for (int i = 0; i < size(); ++i) e -= gas_.gravity * position_now(i).z();
   return e;
 }
 
@@ -520,7 +540,7 @@ double Kernel::rotational_energy() const {
 
 Vec3 Kernel::momentum() const {
   Vec3 p = Vec3::Zero();
-  for (const Ball& b : balls_) p += b.v;
+  for (int i = 0; i < size(); ++i) p += velocity_now(i);
   return p;
 }
 

@@ -45,6 +45,10 @@ struct GasParams {
   double wall_rest_speed = 1e-3;
   // Rough spheres (sim/rough.h): off with every beta at -1, and then no angular state is kept.
   Roughness rough;
+  // Gravity: a constant acceleration along the cell's axis (negative: towards the lower wall).
+  // Free flights become parabolas; ball-ball times are unchanged (both balls fall alike), wall
+  // and cell-crossing times are the roots of a parabola against the wall or the cell's edge.
+  double gravity = 0.0;
 
   bool operator==(const GasParams&) const = default;
 };
@@ -104,6 +108,7 @@ class Kernel {
   // The current state, every ball brought to the present.
   Frame frame();
   double kinetic_energy() const;     // of translation
+  double potential_energy() const;   // in gravity: -g sum z (0 without it)
   double rotational_energy() const;  // 1/2 I w^2 summed (0 for a smooth gas)
   Vec3 momentum() const;
   // Smallest centre distance over all pairs (cell lists), and whether every ball is inside.
@@ -145,7 +150,19 @@ class Kernel {
 
   void place_balls(const GasParams& gas);
   void reset_events();
-  Vec3 position_now(int i) const { return balls_[i].r + balls_[i].v * (now_ - balls_[i].t); }
+  // Ball i brought to now along its flight (a line, or a parabola under gravity).
+  Vec3 position_now(int i) const { return flown(balls_[i], now_ - balls_[i].t); }
+  Vec3 velocity_now(int i) const { return speed_after(balls_[i], now_ - balls_[i].t); }
+  Vec3 flown(const Ball& b, double dt) const {
+    Vec3 r = b.r + b.v * dt;
+    if (gas_.gravity != 0.0) r.z() = b.r.z() + (b.v.z() + 0.5 * gas_.gravity * dt) * dt;
+    return r;
+  }
+  Vec3 speed_after(const Ball& b, double dt) const {
+    Vec3 v = b.v;
+    if (gas_.gravity != 0.0) v.z() += gas_.gravity * dt;
+    return v;
+  }
   void advance(int i);
   bool valid(const Candidate& c) const;
   void push(int i) { queue_.update(i, std::min(cand_[i].t, cross_t_[i])); }
@@ -155,6 +172,7 @@ class Kernel {
   void layer_scan(int i, int axis, int dir);
   void scan_cells(int i, const Vec3& ri, const int* offsets, int n_offsets, Candidate& best);
   void predict_crossing(int i);
+  double fall_crossing(int i, bool& up) const;  // under gravity: the z crossing's time from now
   void predict_z_wall(int i, Candidate& best);
 
   // Events.
@@ -165,6 +183,7 @@ class Kernel {
   void emit(Subscription& s);
   void update_schedule();    // the next frame due by time, and by collisions, over all subscribers
   void validate_restored();  // throws std::runtime_error for a state the kernel cannot be in
+  double ride_range() const;  // the speed a ride's hops follow over a period (sim/stall.h)
   void rebase(double t);  // shifts every local time so that t falls within the first period
   // Throws std::logic_error naming ball i if r is outside the cell, the wall offset being s.
   void check_inside(int i, const Vec3& r, double s) const;

@@ -2,6 +2,7 @@
 // cell crossing. A full scan looks at the 27 cells around the ball; after a crossing with a still
 // valid candidate only the 9 cells that just came into range are new.
 #include <algorithm>
+#include <cmath>
 
 #include "sim/kernel.h"
 #include "sim/line_trace.h"
@@ -22,8 +23,10 @@ void Kernel::scan_cells(int i, const Vec3& ri, const int* offsets, int n_offsets
       touch(Array::Ball, j), touch(Array::CellNext, j);
       if (j == i) continue;
       const Ball& b = balls_[j];
-      const Vec3 dr = ri - (b.r + b.v * (now_ - b.t));
-      const double tau = pair_collision_time(dr, vi - b.v);
+      // Under gravity both balls fall alike: their relative motion is still a straight line.
+      const double dt = now_ - b.t;
+      const Vec3 dr = ri - flown(b, dt);
+      const double tau = pair_collision_time(dr, vi - speed_after(b, dt));
       if (now_ + tau < best.t) best = {now_ + tau, j, b.count, Kind::Pair};
     }
   }
@@ -75,13 +78,29 @@ void Kernel::predict_crossing(int i) {
     const double edge = up ? grid_.crossing_hi(axis, idx) : grid_.crossing_lo(axis, idx);
     double t = (edge - b.r[axis]) / v;
     t = v == 0.0 ? kInf : (t > 0.0 ? t : 0.0);
+    bool rising = up;
+    if (axis == 2 && gas_.gravity != 0.0) t = fall_crossing(i, rising);
     const bool earlier = t < best;
     best = earlier ? t : best;
-    dir = earlier ? static_cast<int8_t>(2 * axis + up) : dir;
+    dir = earlier ? static_cast<int8_t>(2 * axis + rising) : dir;
   }
   touch(Array::CrossTime, i), touch(Array::CrossDir, i);
   cross_t_[i] = now_ + best;
   cross_dir_[i] = dir;
+}
+
+double Kernel::fall_crossing(int i, bool& up) const {
+  // Under gravity the height is a parabola: the first time its gap to either edge of the cell's
+  // slab closes (a rising ball may turn and fall back through the lower edge). The outer slabs'
+  // far edges lie at infinity.
+  const Ball& b = balls_[i];
+  const int idx = grid_.index(grid_.cell(i), 2);
+  const double g = gas_.gravity, z = b.r.z(), vz = b.v.z();
+  const double hi = grid_.crossing_hi(2, idx), lo = grid_.crossing_lo(2, idx);
+  const double rise = std::isfinite(hi) ? first_contact(hi - z, -vz, -0.5 * g, kInf) : kInf;
+  const double fall = std::isfinite(lo) ? first_contact(z - lo, vz, 0.5 * g, kInf) : kInf;
+  up = rise <= fall;
+  return std::min(rise, fall);
 }
 
 void Kernel::predict_z_wall(int i, Candidate& best) {
@@ -91,7 +110,7 @@ void Kernel::predict_z_wall(int i, Candidate& best) {
   const double horizon = std::min(best.t, cross_t_[i]);
   for (Side side : {Side::Lower, Side::Upper}) {
     if (!(side == Side::Lower ? near_lo_[iz] : near_hi_[iz])) continue;
-    const double t = law_->next_hit(b.r.z(), b.v.z(), now_, horizon, side);
+    const double t = law_->hit_time(b.r.z(), b.v.z(), gas_.gravity, now_, horizon, side);
     if (t < best.t) best = {t, static_cast<int32_t>(side), 0, Kind::ZWall};
   }
 }

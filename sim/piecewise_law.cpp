@@ -68,9 +68,9 @@ double PiecewiseLaw::into_piece(double t_hit, int k, double t_piece, double len)
   return t_hit;
 }
 
-double PiecewiseLaw::next_hit(double z, double vz, double t, double horizon, Side side) const {
+double PiecewiseLaw::hit_time(double z, double vz, double gz, double t, double horizon, Side side) const {
   // No root lies beyond the time the ball's line leaves the band the wall sweeps.
-  const Envelope band = envelope(z, vz, t, side);
+  const Envelope band = envelope(z, vz, gz, t, side);
   if (band.search == kInf) return kInf;
   // Past reach_end the ball's line is out of the wall's reach (the slack beyond is for rounding).
   const double reach_end = std::min(horizon, band.reach_end);
@@ -80,7 +80,7 @@ double PiecewiseLaw::next_hit(double z, double vz, double t, double horizon, Sid
   // No root before the ball's line enters the band the wall sweeps: the pieces are walked from a
   // period before at most (a contact at the band's edge may be a kink's, found with the piece
   // before it), not period by period across the distance a slow ball has to come.
-  const double entry = band_entry(z, vz, t, side);
+  const double entry = band_entry(z, vz, gz, t, side);
   if (entry > horizon) return kInf;
   // The wall sweeps the whole band once a period: a ball in it is touched within a period, or
   // gets out of the band first (then the envelope's horizon comes sooner). None found by then
@@ -101,15 +101,18 @@ double PiecewiseLaw::next_hit(double z, double vz, double t, double horizon, Sid
     const double len = (p.u1 - p.u0) * period_;
     const double t_end = t_piece + len;
     const double tb = std::min(t_end, horizon);
-    // Wall offset and speed, and the ball's height, at the start of the window.
+    // Wall offset and speed, and the ball's height and speed, at the start of the window.
     const double dt = ta - t_piece;
     const double s = p.s0 + p.w0 * dt + 0.5 * p.a * dt * dt;
     const double w = p.w0 + p.a * dt;
-    const double zb = z + vz * (ta - t);
-    // Gap g(u) = c + b u + a u^2 for u in [0, tb - ta].
+    const double fly = ta - t;
+    const double zb = gz == 0.0 ? z + vz * fly : z + (vz + 0.5 * gz * fly) * fly;
+    const double vb = gz == 0.0 ? vz : vz + gz * fly;
+    // Gap g(u) = c + b u + a u^2 for u in [0, tb - ta]: a is half the ball's acceleration less
+    // the wall's, along the wall's normal.
     const double c = lower ? zb - (s + contact_.lo) : (s + contact_.hi) - zb;
-    const double b = lower ? vz - w : w - vz;
-    const double a = lower ? -0.5 * p.a : 0.5 * p.a;
+    const double b = lower ? vb - w : w - vb;
+    const double a = gz == 0.0 ? (lower ? -0.5 * p.a : 0.5 * p.a) : (lower ? 0.5 * (gz - p.a) : 0.5 * (p.a - gz));
     // Closing into a boundary where this piece opens (a saw-tooth's kink) with the gap there
     // within the heights' resolution: the contact is at the boundary, with the piece that closed
     // it. (Its root may round to just past the boundary, and this piece, opening, has none.)

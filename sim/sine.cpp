@@ -23,18 +23,20 @@ double Sine::phase(double t) const {
   return f < 1.0 ? f : 0.0;
 }
 
-double Sine::next_hit(double z, double vz, double t, double horizon, Side side) const {
-  const Envelope band = envelope(z, vz, t, side);
+double Sine::hit_time(double z, double vz, double gz, double t, double horizon, Side side) const {
+  const Envelope band = envelope(z, vz, gz, t, side);
   if (band.search == kInf) return kInf;
   // Past reach_end the ball's line is out of the wall's reach (the slack beyond is for rounding).
   const double reach_end = std::min(horizon, band.reach_end);
   horizon = std::min(horizon, band.search);
   const bool lower = side == Side::Lower;
-  const double a = b_ * omega_ * omega_;  // bound on |g''|
-  // The gap and its rate at time t + u.
+  const double a = b_ * omega_ * omega_ + std::abs(gz);  // bound on |g''|
+  // The gap and its rate at time t + u (the ball's flight a parabola under gravity).
   auto gap = [&](double u, double* rate) {
-    const double s = offset(t + u), w = speed(t + u), zb = z + vz * u;
-    *rate = lower ? vz - w : w - vz;
+    const double s = offset(t + u), w = speed(t + u);
+    const double zb = gz == 0.0 ? z + vz * u : z + (vz + 0.5 * gz * u) * u;
+    const double vb = gz == 0.0 ? vz : vz + gz * u;
+    *rate = lower ? vb - w : w - vb;
     return lower ? zb - (s + contact_.lo) : (s + contact_.hi) - zb;
   };
   double u = 0.0, rate = 0.0;
@@ -44,7 +46,7 @@ double Sine::next_hit(double z, double vz, double t, double horizon, Side side) 
   // Nothing can touch the ball before it reaches the band the wall sweeps: start there. Stepping
   // the bound instead costs a few steps per period, for as many periods as a slow ball takes to
   // come near (millions: the search ran out of steps).
-  const double entry = band_entry(z, vz, t, side);
+  const double entry = band_entry(z, vz, gz, t, side);
   if (entry > horizon) return kInf;
   // The wall sweeps the whole band once a period: a ball in it is touched within a period, or
   // gets out of the band first (then the envelope's horizon comes sooner). None found by then

@@ -1,6 +1,6 @@
 // The exact sine drive: s(t) = -b cos(2 pi t / T) (phase 0 is perigee, as for every law). No
 // closed-form collision time: the earliest root of the ball-wall gap g is found by safe steps.
-// With |g''| <= A = b (2 pi / T)^2, the parabola g(t) + g'(t) u - A u^2 / 2 bounds g from below,
+// With |g''| <= A = b (2 pi / T)^2 + |g_z| (the wall's largest acceleration, and gravity's), the parabola g(t) + g'(t) u - A u^2 / 2 bounds g from below,
 // so no root lies before its first zero: stepping there never skips one. A contact is declared
 // once the gap is below the tolerance while closing; the time error is then at most tolerance
 // over the closing speed. A tolerance below the resolution of the heights (a few ulps) is raised
@@ -21,7 +21,7 @@ class Sine final : public WallLaw {
   double reach() const override { return b_; }
   double speed_range() const override { return 2.0 * b_ * omega_; }  // ds/dt = b omega sin(omega t)
   double period() const override { return period_; }
-  double next_hit(double z, double vz, double t, double horizon, Side side) const override;
+  double hit_time(double z, double vz, double gz, double t, double horizon, Side side) const override;
   void apply(Vec3& v, double t, Side side, Rng& rng) const override;
 
   double tolerance() const { return tolerance_; }

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "sim/roots.h"
 #include "sim/stall.h"
 
 namespace sim {
@@ -14,7 +15,7 @@ double WallLaw::resolution(double z) const {
          (std::abs(z) + reach() + std::max(std::abs(contact_.lo), std::abs(contact_.hi)));
 }
 
-WallLaw::Envelope WallLaw::envelope(double z, double vz, double t, Side side) const {
+WallLaw::Envelope WallLaw::envelope(double z, double vz, double gz, double t, Side side) const {
   // The band is widened by the heights' resolution: a graze on its edge (a slow ball overtaken
   // at the wall's turning point) may round to just beyond it. The search's also by kBandSlack: a
   // ball left just beyond the wall by the clock's rounding (a contact 1e8 periods ahead, where a
@@ -33,7 +34,21 @@ WallLaw::Envelope WallLaw::envelope(double z, double vz, double t, Side side) co
     if (u < 0.0) return t + (d + r) / -u + margin;
     return d > r ? kInf : t + period() + margin;
   };
-  return {leaves(wide), leaves(tight)};
+  if (gz == 0.0) return {leaves(wide), leaves(tight)};
+  // A parabola: d(s) = d + u s + k s^2 / 2, k the acceleration away from the wall. It enters the
+  // band (at once if it is in it), then leaves it through its far side (beyond the wall's reach:
+  // it would have met the wall) or back through its near side, whichever comes first.
+  const double k = lower ? gz : -gz;
+  auto leaves_parabola = [&](double r) {
+    const double in = d <= r ? 0.0 : first_contact(d - r, u, 0.5 * k, kInf);
+    if (in == kInf) return kInf;  // beyond the band and never closing in
+    const double d_in = d + (u + 0.5 * k * in) * in, u_in = u + k * in;
+    const double far = first_contact(d_in + r, u_in, 0.5 * k, kInf);
+    const double near = first_contact(r - d_in, -u_in, -0.5 * k, kInf);
+    const double out = std::min(far, near);
+    return out == kInf ? t + period() + margin : t + in + out + margin;
+  };
+  return {leaves_parabola(wide), leaves_parabola(tight)};
 }
 
 void WallLaw::unresolvable(double t, double ahead) const {
@@ -44,13 +59,18 @@ void WallLaw::unresolvable(double t, double ahead) const {
   throw StallError(s);
 }
 
-double WallLaw::band_entry(double z, double vz, double t, Side side) const {
+double WallLaw::band_entry(double z, double vz, double gz, double t, Side side) const {
   const bool lower = side == Side::Lower;
   // Along the outward normal of the wall, as above: d into the cell, u away from the wall.
   const double d = lower ? z - contact_.lo : contact_.hi - z;
   const double u = lower ? vz : -vz;
   const double beyond = d - reach();  // distance to the band's edge
   if (beyond <= 0.0) return t;
+  if (gz != 0.0) {
+    // A parabola: the first time its distance to the band's edge closes.
+    const double s = first_contact(beyond, u, 0.5 * (lower ? gz : -gz), kInf);
+    return s == kInf ? kInf : t + s;
+  }
   if (!(u < 0.0)) return kInf;
   return t + beyond / -u;
 }

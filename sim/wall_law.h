@@ -44,8 +44,13 @@ class WallLaw {
   virtual double period() const = 0;
 
   // Earliest time in [t, horizon] at which a ball at height z with vertical speed vz (at time t)
-  // meets the given wall while approaching it, or kInf.
-  virtual double next_hit(double z, double vz, double t, double horizon, Side side) const = 0;
+  // and vertical acceleration gz (gravity: its flight a parabola) meets the given wall while
+  // approaching it, or kInf.
+  virtual double hit_time(double z, double vz, double gz, double t, double horizon, Side side) const = 0;
+  // The same for a free flight on a straight line (no gravity).
+  double next_hit(double z, double vz, double t, double horizon, Side side) const {
+    return hit_time(z, vz, 0.0, t, horizon, side);
+  }
 
   // The velocity of a ball after it meets the wall at time t.
   virtual void apply(Vec3& v, double t, Side side, Rng& rng) const = 0;
@@ -63,18 +68,20 @@ class WallLaw {
 
   // The resolution of the heights near the walls for a ball at z: a gap below it is rounding.
   double resolution(double z) const;
-  // Latest time after t by which a ball moving on a straight line must have met the given wall if
-  // it meets it at all: when the line leaves the band the wall's contact plane sweeps (to the
-  // heights' resolution), reach_end. kInf if it never meets it; t + one period if it stays in the
-  // band. search: the same for the band widened by kBandSlack, the search's horizon.
+  // Latest time after t by which a ball in free flight (a line, or a parabola under gravity gz)
+  // must have met the given wall if it meets it at all: when its flight leaves the band the wall's
+  // contact plane sweeps (to the heights' resolution), reach_end. kInf if it never meets it;
+  // t + one period if it stays in the band. search: the same for the band widened by kBandSlack,
+  // the search's horizon. (A parabola that leaves the band away from the wall may come back: it
+  // is searched again when it does, at the crossing into the wall's layer of cells.)
   struct Envelope {
     double search, reach_end;
   };
-  Envelope envelope(double z, double vz, double t, Side side) const;
-  // Earliest time at or after t at which the ball's line enters that band (t if it is inside): no
-  // contact comes before. kInf if it is beyond the band and not closing. A search for the root
-  // starts there, not period by period across the distance a slow ball has to come.
-  double band_entry(double z, double vz, double t, Side side) const;
+  Envelope envelope(double z, double vz, double gz, double t, Side side) const;
+  // Earliest time at or after t at which the ball's flight enters that band (t if it is inside):
+  // no contact comes before. kInf if it is beyond the band and never closes in. A search for the
+  // root starts there, not period by period across the distance a slow ball has to come.
+  double band_entry(double z, double vz, double gz, double t, Side side) const;
   // A contact sought at local time t, `ahead` after the call's time, where the clock no longer
   // moves by a step of the search: stops the run (sim::StallError, Stall::Kind::Resolution).
   [[noreturn]] void unresolvable(double t, double ahead) const;

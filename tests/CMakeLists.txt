@@ -34,6 +34,7 @@ add_executable(vibrobox_tests
   sim/test_inside.cpp
   sim/test_initial_equipartition.cpp
   sim/test_kernel.cpp
+  sim/test_kernel_bits.cpp
   sim/test_pair_budgets.cpp
   sim/test_pdf_range.cpp
   sim/test_rough.cpp

@@ -17,6 +17,7 @@ add_executable(vibrobox_tests
   app/products/test_thumb_sheet.cpp
   app/products/test_movie_frames.cpp
   app/scene/test_scene.cpp
+  app/scene/test_gravity_scene.cpp
   bench/test_bench_study.cpp
   app/control/test_warmup.cpp
   io/test_hdf5_files.cpp
@@ -35,6 +36,7 @@ add_executable(vibrobox_tests
   sim/test_initial_equipartition.cpp
   sim/test_kernel.cpp
   sim/test_kernel_bits.cpp
+  sim/test_gravity.cpp
   sim/test_pair_budgets.cpp
   sim/test_pdf_range.cpp
   sim/test_rough.cpp

@@ -73,6 +73,33 @@ void read_wall_keys(Section& gas, Section& drive, sim::GasParams& g, sim::DriveP
   read_rough_keys(gas, d, g.rough);
 }
 
+void read_gravity(Section& gravity, Section& gas, const sim::DriveParams& d, sim::GasParams& g) {
+  if (gravity.has("g") && gravity.has("gamma"))
+    gravity.fail("gamma", "give gravity.g or gravity.gamma, not both");
+  if (gravity.has("gamma")) {
+    if (!sim::moves(d.law))
+      gravity.fail("gamma", "Γ = b ω² / |g| needs a moving wall, not " + law_is(d.law) + ": give gravity.g");
+    const double gamma = gravity.number("gamma", 1.0, {0.0, kInf, true});
+    const double omega = 2.0 * std::acos(-1.0) / d.period;
+    g.gravity = -d.amplitude * omega * omega / gamma;
+  } else {
+    const toml::node* given = gravity.get("g");
+    if (given && given->is_floating_point() && !std::isfinite(given->as_floating_point()->get()))
+      gravity.fail("g", "must be a finite number");
+    g.gravity = gravity.number("g", 0.0, {-kInf, kInf});
+  }
+  // On a fixed floor that takes speed (e_wall < 1) a ball comes to rest in infinitely many ever
+  // lower bounces, and the kernel has no resting contact on a fixed wall yet: refused, not stalled.
+  if (g.gravity != 0.0 && d.law == sim::Law::Static && d.e_wall < 1.0)
+    gas.fail("e_wall", "must be 1 on fixed walls with gravity (gravity.g = " + fmt("%g", g.gravity) +
+                           "): a ball settling on the floor would bounce ever lower and never come to rest; "
+                           "use a moving or thermal floor (drive.law) for a gas that loses energy on it");
+}
+
+void add_gravity(toml::table& t, const sim::GasParams& g) {
+  if (g.gravity != 0.0) t.insert("gravity", toml::table{{"g", g.gravity}});
+}
+
 toml::table drive_table(const sim::DriveParams& d, const std::string& mode) {
   toml::table t{{"law", sim::law_name(d.law)}, {"amplitude", d.amplitude}, {"period", d.period}, {"mode", mode}};
   if (asymmetric(d.law)) t.insert("asymmetry", d.asymmetry);

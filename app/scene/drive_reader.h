@@ -20,6 +20,13 @@ void read_drive(Section& d, double lz, sim::DriveParams& p, std::string& mode);
 // walls only); the checks between gas and drive.
 void read_wall_keys(Section& gas, Section& drive, sim::GasParams& g, sim::DriveParams& d);
 
+// [gravity] of a cell: g, the acceleration along the cell's axis (negative: towards the lower
+// wall), or gamma, the drive's dimensionless acceleration Γ = b ω² / |g| (ω = 2π / T, moving walls
+// only), which sets g = -b ω² / Γ. Read after the drive and the wall keys.
+void read_gravity(Section& gravity, Section& gas, const sim::DriveParams& d, sim::GasParams& g);
+// The resolved [gravity]: its g, or nothing without gravity (the scene is then as before).
+void add_gravity(toml::table& t, const sim::GasParams& g);
+
 // The resolved [drive], with the law's keys only; and the wall keys of the resolved [gas].
 toml::table drive_table(const sim::DriveParams& d, const std::string& mode);
 void add_wall_keys(toml::table& gas, const sim::GasParams& g, const sim::DriveParams& d);

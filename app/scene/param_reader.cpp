@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <map>
 #include <sstream>
 
@@ -20,8 +22,26 @@ std::string type_name(const toml::node& n) {
   }
 }
 
+// A float as the user wrote it: the fewest digits that read back to it (0.8, not toml++'s
+// 0.80000000000000004), with its point kept (-1.0).
+std::string show_float(double x) {
+  if (!std::isfinite(x)) return std::isnan(x) ? "nan" : (x > 0 ? "inf" : "-inf");
+  char text[40];
+  // At least the integer part's digits: 40.0 is "40.0", not "4e+01".
+  const double mag = std::abs(x);
+  const int first = mag >= 1.0 && mag < 1e16 ? static_cast<int>(std::floor(std::log10(mag))) + 1 : 1;
+  for (int digits = std::min(first, 17); digits <= 17; ++digits) {
+    std::snprintf(text, sizeof text, "%.*g", digits, x);
+    if (std::strtod(text, nullptr) == x) break;
+  }
+  std::string out = text;
+  if (out.find_first_of(".e") == std::string::npos) out += ".0";
+  return out;
+}
+
 std::string show(const toml::node& n) {
   std::ostringstream out;
+  if (auto f = n.as_floating_point()) return show_float(f->get());
   if (auto s = n.as_string()) out << '"' << s->get() << '"';
   else if (n.is_table()) out << "{...}";
   else n.visit([&](auto&& v) { out << v; });

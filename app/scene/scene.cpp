@@ -126,7 +126,8 @@ void apply_override(toml::table& root, const std::string& assignment) {
   // themselves, and the scene's table for those that fall back on it.
   toml::array* cells = root.get("cell") ? root.get("cell")->as_array() : nullptr;
   const bool per_cell = path.size() >= 2 && (path[0] == "gas" || path[0] == "drive" ||
-                                             path[0] == "run" || path[0] == "stats");
+                                             path[0] == "run" || path[0] == "stats" ||
+                                             path[0] == "gravity");
   auto sets_it = [&](toml::node& c) {
     const toml::table* t = c.as_table();
     const toml::node* sub = t ? t->get(path[0]) : nullptr;
@@ -264,13 +265,14 @@ void read_run(Section& r, int64_t n, const sim::DriveParams& drive, const std::s
 }
 
 // One cell from its sections (each may fall back on the scene's).
-CellScene read_cell(Section& where, Section& gas, Section& drive, Section& run,
+CellScene read_cell(Section& where, Section& gas, Section& drive, Section& gravity, Section& run,
                     const sim::Vec3& box, const std::string& quality, std::string& mode,
                     std::vector<std::string>& warnings) {
   CellScene c;
   c.gas.box = box;
   read_drive(drive, box.z(), c.drive, mode);  // first: T_init defaults to V_e^2
   read_gas(gas, drive, c.gas, c.drive);
+  read_gravity(gravity, gas, c.drive, c.gas);
   read_run(run, c.gas.n, c.drive, quality, c.run, warnings);
   c.label = where.string("label", "N = " + std::to_string(c.gas.n));
   return c;
@@ -331,6 +333,7 @@ void read_cells(Section& top, const toml::table& root, Scene& s) {
   Section& drive = top.table("drive");
   Section& run = top.table("run");
   Section& stats = top.table("stats");
+  Section& gravity = top.table("gravity");
   StatsSettings shared;
   read_shared_stats(stats, shared);
   const toml::node* cell = root.get("cell");
@@ -341,11 +344,13 @@ void read_cells(Section& top, const toml::table& root, Scene& s) {
       Section& cd = c->table("drive");
       Section& cr = c->table("run");
       Section& cs = c->table("stats");
+      Section& cgr = c->table("gravity");
+      cgr.set_fallback(&gravity);
       cg.set_fallback(&gas);
       cd.set_fallback(&drive);
       cr.set_fallback(&run);
       cs.set_fallback(&stats);
-      s.cells.push_back(read_cell(*c, cg, cd, cr, read_size(*c), s.quality, s.mode, s.warnings));
+      s.cells.push_back(read_cell(*c, cg, cd, cgr, cr, read_size(*c), s.quality, s.mode, s.warnings));
       s.cells.back().stats = shared;
       read_cell_stats(cs, s.cells.back(), "cell " + std::to_string(s.cells.size()),
                       s.cells.back().stats);
@@ -354,7 +359,7 @@ void read_cells(Section& top, const toml::table& root, Scene& s) {
     if (s.cells.size() > 16) top.fail("cell", "at most 16 cells side by side");
   } else {
     Section& c = top.table("cell");
-    s.cells.push_back(read_cell(c, gas, drive, run, read_size(c), s.quality, s.mode, s.warnings));
+    s.cells.push_back(read_cell(c, gas, drive, gravity, run, read_size(c), s.quality, s.mode, s.warnings));
     s.cells.back().stats = shared;
     read_cell_stats(stats, s.cells.back(), "", s.cells.back().stats);
   }
@@ -750,16 +755,20 @@ std::string Scene::resolved_toml() const {
     t.insert("cell", toml::table{{"size", size_array(c.gas.box)}, {"label", c.label}});
     t.insert("gas", gas_table(c));
     t.insert("drive", drive_table(c.drive, mode));
+    add_gravity(t, c.gas);
     t.insert("run", run_table(c.run, quality));
   } else {
     toml::array a;
-    for (const CellScene& c : cells)
-      a.push_back(toml::table{{"size", size_array(c.gas.box)},
-                              {"label", c.label},
-                              {"gas", gas_table(c)},
-                              {"drive", drive_table(c.drive, mode)},
-                              {"run", run_table(c.run, quality)},
-                              {"stats", binning_table(c.stats)}});
+    for (const CellScene& c : cells) {
+      toml::table ct{{"size", size_array(c.gas.box)},
+                     {"label", c.label},
+                     {"gas", gas_table(c)},
+                     {"drive", drive_table(c.drive, mode)},
+                     {"run", run_table(c.run, quality)},
+                     {"stats", binning_table(c.stats)}};
+      add_gravity(ct, c.gas);
+      a.push_back(ct);
+    }
     t.insert("cell", a);
   }
   // The binning is each cell's: in [stats] for a scene of one cell, in each [[cell]] otherwise.

@@ -111,10 +111,10 @@ void cell_label(cairo_t* cr, const Picture& p, const Framing& f, int i) {
 void corner(cairo_t* cr, const CornerMarks& m, const Viewport& vp, double h) {
   const double pad = h * 0.2, x0 = vp.x + pad, y1 = vp.y + vp.h - pad, size = h * 0.5;
   set_font(cr, size, false);
-  const double z_w = m.z_arrow ? h * 1.4 : 0.0;
+  const double z_w = m.z_arrow ? h * 1.4 : 0.0, g_w = m.g_arrow ? h * 1.4 : 0.0;
   const double bar_w = m.scale.empty() ? 0.0 : m.scale_pixels + pad + markup_width(cr, m.scale, size);
   cairo_set_source_rgba(cr, 1, 1, 1, 0.85);
-  cairo_rectangle(cr, x0 - pad * 0.5, y1 - h + pad * 0.5, z_w + bar_w + pad, h - pad);
+  cairo_rectangle(cr, x0 - pad * 0.5, y1 - h + pad * 0.5, z_w + g_w + bar_w + pad, h - pad);
   cairo_fill(cr);
   cairo_set_source_rgb(cr, 0.1, 0.1, 0.12);
   const double mid = y1 - h / 2 + pad * 0.25;
@@ -122,8 +122,14 @@ void corner(cairo_t* cr, const CornerMarks& m, const Viewport& vp, double h) {
     arrow(cr, x0 + h * 0.45, mid, h * 0.7, m.z.x(), m.z.y());
     draw_markup(cr, "z", x0 + h * 0.95, mid + size * 0.35, size, 0.0);
   }
+  if (m.g_arrow) {
+    cairo_set_source_rgb(cr, 0.1, 0.35, 0.15);
+    arrow(cr, x0 + z_w + h * 0.45, mid, h * 0.7, m.g.x(), m.g.y());
+    draw_markup(cr, "g", x0 + z_w + h * 0.95, mid + size * 0.35, size, 0.0);
+    cairo_set_source_rgb(cr, 0.1, 0.1, 0.12);
+  }
   if (!m.scale.empty()) {
-    const double bx = x0 + z_w;
+    const double bx = x0 + z_w + g_w;
     cairo_set_line_width(cr, std::max(1.5, h * 0.08));
     cairo_move_to(cr, bx, mid), cairo_line_to(cr, bx + m.scale_pixels, mid);
     for (double x : {bx, bx + m.scale_pixels}) cairo_move_to(cr, x, mid - h * 0.15), cairo_line_to(cr, x, mid + h * 0.15);
@@ -329,6 +335,9 @@ CornerMarks marks_in(const Picture& p, const Viewport& vp, int i) {
   const Eigen::Vector2d d = project(cam, Eigen::Vector3d(0, 0, 1), vp.w, vp.h) - a;
   if (d.norm() > 0) m.z = d.normalized();
   m.z_arrow = std::abs(m.z.x()) > std::abs(m.z.y());
+  const double g = p.cells[i].gravity;
+  m.g_arrow = g != 0.0;
+  if (m.g_arrow) m.g = g < 0.0 ? Eigen::Vector2d(-m.z) : m.z;
   if (p.style.scale_bar && cam.ortho) {
     const double length = scale_bar_length(1.0 / cam.pixel_size, 0.18 * vp.w);
     char buf[32];
@@ -351,7 +360,7 @@ void draw_overlays(Image& img, const Picture& p) {
       draw_band(img, p, vp.y - f.label_band, vp.y, [&](cairo_t* cr, const Picture&) { cell_label(cr, p, f, i); });
       const CornerMarks m = marks_in(p, vp, i);
       const int h = std::max(14, static_cast<int>(std::lround(0.05 * std::min(p.width, p.height))));
-      if (m.z_arrow || !m.scale.empty())
+      if (m.z_arrow || m.g_arrow || !m.scale.empty())
         draw_band(img, p, vp.y + vp.h - h, vp.y + vp.h, [&](cairo_t* cr, const Picture&) { corner(cr, m, vp, h); });
     }
   draw_band(img, p, p.height - f.bottom_band, p.height, bottom_band);

@@ -34,11 +34,14 @@ BottomLayout bottom_layout(const Picture& picture);
 double scale_bar_length(double per_d, double most);
 
 // What a cell's lower-left corner says (the strings as drawn): "z" with an arrow along z when z
-// lies across the frame (more horizontal than vertical on screen), and the scale bar's "<L> D"
-// where the picture asks for one and the view is orthographic.
+// lies across the frame (more horizontal than vertical on screen), "g" with an arrow the way
+// gravity pulls in a cell that has it, and the scale bar's "<L> D" where the picture asks for one
+// and the view is orthographic.
 struct CornerMarks {
   bool z_arrow = false;
   Eigen::Vector2d z{0, -1};  // z's direction on screen (y down)
+  bool g_arrow = false;
+  Eigen::Vector2d g{0, 1};   // gravity's direction on screen
   std::string scale;         // "10 D", or empty
   double scale_pixels = 0;
 };

@@ -24,6 +24,7 @@ struct CellView {
   double wall_offset = 0.0;  // lab z of the lower wall
   double wall_speed = 0.0;   // sign gives the arrow
   double reach = 0.0;        // the drive amplitude: the view frames [-reach, Lz + reach]
+  double gravity = 0.0;      // along z; not 0: the corner's "g" arrow shows which way it pulls
   std::span<const Eigen::Vector3d> positions, velocities;
   // Rough gases: each ball's angular velocity (colour by spin) and orientation (a unit
   // quaternion, body to world: the marking painted on the ball turns with it). Empty: none.

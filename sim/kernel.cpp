@@ -91,6 +91,7 @@ void Kernel::place_balls(const GasParams& gas) {
     b.t = now_;
     b.v = normal_vector(rng_) * sigma;
     b.count = 0;
+    b.rest = 0;
   }
   // Rough gases: angular velocities at the same temperature, each component of variance T / I
   // (drawn after every translation, so that a smooth gas's numbers are unchanged).
@@ -141,6 +142,7 @@ void Kernel::place(std::span<const Vec3> positions, std::span<const Vec3> veloci
     balls_[i].r = positions[i];
     balls_[i].v = velocities[i];
     balls_[i].t = now_;
+    balls_[i].rest = 0;
   }
   if (!all_inside(1e-12)) throw std::invalid_argument("place: a ball is outside the cell");
   reset_events();
@@ -375,7 +377,21 @@ void Kernel::pair_collision(int i, int j) {
     a.v -= dv;
     b.v += dv;
   }
+  // Under gravity a ball can come to rest on another (on the floor): their contact closes with
+  // no approach speed, forever at once. The guard makes them leave at least at wall_rest_speed
+  // (equal and opposite kicks along the normal: momentum is kept), in hops of that speed.
+  if (gas_.gravity != 0.0) {
+    const double leaving = (a.v - b.v).dot(n);
+    if (leaving < gas_.wall_rest_speed) {
+      const Vec3 kick = (0.5 * (gas_.wall_rest_speed - leaving)) * n;
+      a.v += kick;
+      b.v -= kick;
+      ++counters_.pair_guard;
+      if (observer_) record.vi_after = a.v, record.vj_after = b.v;
+    }
+  }
   if (observer_) observer_(record);
+  lift(i), lift(j);  // a ball at rest that the collision gave a vertical speed falls again
   ++a.count;
   ++b.count;
   ++collisions_;
@@ -405,6 +421,7 @@ void Kernel::wall_event(int i, const Candidate& c) {
       turn(i);
       rough_wall(b.v, omega_[i], n, gas_.rough.beta_side, gas_.rough.q);
     }
+    lift(i);
   } else {
     const Side side = static_cast<Side>(c.partner);
     const int32_t sign = side == Side::Lower ? 1 : -1;
@@ -426,6 +443,12 @@ void Kernel::wall_event(int i, const Candidate& c) {
         if (ride * sign >= static_cast<int32_t>(ride_cap_)) stalled(Stall::Kind::Ride, i, since);
       }
     }
+    // Gravity towards a fixed wall: a ball leaving it slower than the guard stays on it, at rest.
+    if (gas_.gravity != 0.0 && law_->reach() == 0.0 && !thermal_) {
+      const bool toward = side == Side::Lower ? gas_.gravity < 0.0 : gas_.gravity > 0.0;
+      const double leaving = side == Side::Lower ? b.v.z() : -b.v.z();
+      if (toward && leaving < gas_.wall_rest_speed) come_to_rest(i, side);
+    }
     if (wall_observer_) wall_observer_(i, side, time(), b.v);
   }
   trace::touch(trace::Array::Ride, i);
@@ -434,6 +457,16 @@ void Kernel::wall_event(int i, const Candidate& c) {
   ++wall_events_;
   full_scan(i);
   push(i);
+}
+
+void Kernel::come_to_rest(int i, Side side) {
+  // On the contact plane exactly, not falling: gravity is held by the wall. It stays until a
+  // collision gives it a vertical speed (lift); it slides freely along the wall meanwhile.
+  Ball& b = balls_[i];
+  b.v.z() = 0.0;
+  b.r.z() = side == Side::Lower ? law_->contact().lo : law_->contact().hi;
+  b.rest = side == Side::Lower ? 1 : 2;
+  ++counters_.rests;
 }
 
 void Kernel::spin_at_wall(int i, Side side) {

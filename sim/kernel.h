@@ -41,7 +41,10 @@ struct GasParams {
   // Resting-contact guard on moving walls: a ball that leaves a moving wall slower than this
   // (relative to the wall) leaves at this speed. Without it a ball at rest on an accelerating
   // wall (or collapsing onto it with e_wall < 1) would meet it again at once, forever; with it,
-  // it rides the wall in hops of height v^2 / 2a. Counted in KernelCounters::wall_guard.
+  // it rides the wall in hops of height v^2 / 2a. Counted in KernelCounters::wall_guard. Under
+  // gravity, a ball leaving a fixed wall slower stays on it at rest (KernelCounters::rests), and
+  // two balls leave each other at least at this speed (a ball at rest on another would otherwise
+  // meet it again at once, forever: KernelCounters::pair_guard).
   double wall_rest_speed = 1e-3;
   // Rough spheres (sim/rough.h): off with every beta at -1, and then no angular state is kept.
   Roughness rough;
@@ -67,6 +70,8 @@ struct KernelCounters {
   uint64_t layer_scans = 0;  // predictions over the 9 cells a crossing brings in range
   uint64_t tc_elastic = 0;   // ball-ball collisions the TC model made elastic
   uint64_t wall_guard = 0;   // wall events where the resting-contact guard set the leaving speed
+  uint64_t rests = 0;        // under gravity: balls brought to rest on a fixed floor (or ceiling)
+  uint64_t pair_guard = 0;   // under gravity: ball-ball contacts the guard made leave at wall_rest_speed
 };
 
 class Kernel {
@@ -127,7 +132,7 @@ class Kernel {
     double t;  // time stamp of r
     Vec3 v;
     uint32_t count;  // changes of velocity so far
-    uint32_t pad;
+    uint32_t rest;   // under gravity, at rest on a fixed wall (1 lower, 2 upper): no fall, vz = 0
   };
   enum class Kind : uint8_t { None, Pair, SideWall, ZWall };
   struct Candidate {
@@ -153,16 +158,20 @@ class Kernel {
   // Ball i brought to now along its flight (a line, or a parabola under gravity).
   Vec3 position_now(int i) const { return flown(balls_[i], now_ - balls_[i].t); }
   Vec3 velocity_now(int i) const { return speed_after(balls_[i], now_ - balls_[i].t); }
+  // Its acceleration along z: gravity's, or none at rest on a wall (the wall holds it).
+  double fall(const Ball& b) const { return b.rest ? 0.0 : gas_.gravity; }
   Vec3 flown(const Ball& b, double dt) const {
     Vec3 r = b.r + b.v * dt;
-    if (gas_.gravity != 0.0) r.z() = b.r.z() + (b.v.z() + 0.5 * gas_.gravity * dt) * dt;
+    if (gas_.gravity != 0.0) r.z() = b.r.z() + (b.v.z() + 0.5 * fall(b) * dt) * dt;
     return r;
   }
   Vec3 speed_after(const Ball& b, double dt) const {
     Vec3 v = b.v;
-    if (gas_.gravity != 0.0) v.z() += gas_.gravity * dt;
+    if (gas_.gravity != 0.0) v.z() += fall(b) * dt;
     return v;
   }
+  void come_to_rest(int i, Side side);  // under gravity, on a fixed wall, slower than the guard
+  void lift(int i) { if (balls_[i].rest && balls_[i].v.z() != 0.0) balls_[i].rest = 0; }
   void advance(int i);
   bool valid(const Candidate& c) const;
   void push(int i) { queue_.update(i, std::min(cand_[i].t, cross_t_[i])); }

@@ -50,6 +50,15 @@ void Kernel::save(Checkpoint& c, const std::string& p) const {
   c.put(p + "cand_partner_count", partner_count), c.put(p + "cand_kind", kind);
   c.put(p + "cross_t", cross_t_), c.put(p + "cross_dir", dir);
   c.put(p + "last_collision", last_collision_);
+  if (gas_.gravity != 0.0) {
+    // Under gravity: which balls rest on a wall, and how many came to rest (a gas without
+    // gravity writes neither: its checkpoint is as before).
+    std::vector<int64_t> rest;
+    for (const Ball& b : balls_) rest.push_back(b.rest);
+    c.put(p + "rest", rest);
+    c.put(p + "rests", std::vector<int64_t>{static_cast<int64_t>(counters_.rests),
+                                            static_cast<int64_t>(counters_.pair_guard)});
+  }
   if (rough()) {
     // Rough gases: each ball's angular velocity, and its orientation at its stamp.
     std::vector<double> w, q;
@@ -148,9 +157,21 @@ void Kernel::restore(const Checkpoint& c, const std::string& p) {
     b.v = Vec3(v[3 * i], v[3 * i + 1], v[3 * i + 2]);
     b.t = t[i];
     b.count = static_cast<uint32_t>(count[i]);
+    b.rest = 0;
     cand_[i] = {cand_t[i], static_cast<int32_t>(partner[i]),
                 static_cast<uint32_t>(partner_count[i]), static_cast<Kind>(kind[i])};
     cross_dir_[i] = static_cast<int8_t>(dir[i]);
+  }
+  if (gas_.gravity != 0.0) {
+    const auto& rest = c.ints(p + "rest", n);
+    for (size_t i = 0; i < n; ++i) {
+      if (rest[i] < 0 || rest[i] > 2 || (rest[i] && balls_[i].v.z() != 0.0))
+        throw std::runtime_error("checkpoint: ball " + std::to_string(i) + " rests on no wall it can rest on");
+      balls_[i].rest = static_cast<uint32_t>(rest[i]);
+    }
+    const auto& rests = c.ints(p + "rests", 2);
+    counters_.rests = static_cast<uint64_t>(rests[0]);
+    counters_.pair_guard = static_cast<uint64_t>(rests[1]);
   }
   if (rough()) {
     const auto &w = c.reals(p + "omega", 3 * n), &q = c.reals(p + "orientation", 4 * n);

@@ -26,7 +26,12 @@ void Kernel::scan_cells(int i, const Vec3& ri, const int* offsets, int n_offsets
       // Under gravity both balls fall alike: their relative motion is still a straight line.
       const double dt = now_ - b.t;
       const Vec3 dr = ri - flown(b, dt);
-      const double tau = pair_collision_time(dr, vi - speed_after(b, dt));
+      const Vec3 dv = vi - speed_after(b, dt);
+      // One falling, the other at rest on a wall: their relative motion is a parabola.
+      const double fall_i = fall(balls_[i]), fall_j = fall(b);
+      const double tau = fall_i == fall_j ? pair_collision_time(dr, dv)
+                                          : pair_collision_time_accelerated(
+                                                dr, dv, Vec3(0.0, 0.0, fall_i - fall_j), best.t - now_);
       if (now_ + tau < best.t) best = {now_ + tau, j, b.count, Kind::Pair};
     }
   }
@@ -95,7 +100,7 @@ double Kernel::fall_crossing(int i, bool& up) const {
   // far edges lie at infinity.
   const Ball& b = balls_[i];
   const int idx = grid_.index(grid_.cell(i), 2);
-  const double g = gas_.gravity, z = b.r.z(), vz = b.v.z();
+  const double g = fall(b), z = b.r.z(), vz = b.v.z();
   const double hi = grid_.crossing_hi(2, idx), lo = grid_.crossing_lo(2, idx);
   const double rise = std::isfinite(hi) ? first_contact(hi - z, -vz, -0.5 * g, kInf) : kInf;
   const double fall = std::isfinite(lo) ? first_contact(z - lo, vz, 0.5 * g, kInf) : kInf;
@@ -110,7 +115,7 @@ void Kernel::predict_z_wall(int i, Candidate& best) {
   const double horizon = std::min(best.t, cross_t_[i]);
   for (Side side : {Side::Lower, Side::Upper}) {
     if (!(side == Side::Lower ? near_lo_[iz] : near_hi_[iz])) continue;
-    const double t = law_->hit_time(b.r.z(), b.v.z(), gas_.gravity, now_, horizon, side);
+    const double t = law_->hit_time(b.r.z(), b.v.z(), fall(b), now_, horizon, side);
     if (t < best.t) best = {t, static_cast<int32_t>(side), 0, Kind::ZWall};
   }
 }

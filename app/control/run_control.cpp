@@ -41,10 +41,6 @@ std::string stall_message(const sim::StallError& e, const CellScene& cell, bool 
     hint = "gas.beta_side = " + fmt("%g", cell.gas.rough.beta_side) +
            ": a rough side wall turns the bounce off it into the z wall and back; smooth side walls "
            "(gas.beta_side = -1, the default) end it";
-  } else if (cell.gas.gravity != 0.0 && !sim::moves(cell.drive.law) && s.collisions < s.wall_hits) {
-    hint = "gravity.g = " + fmt("%g", cell.gas.gravity) +
-           ": a ball settles on a fixed floor in ever smaller bounces (the kernel has no resting contact "
-           "on a fixed wall yet); a moving or thermal floor (drive.law) keeps the gas off it";
   } else if (s.collisions >= s.wall_hits) {
     hint = "gas.tc = " + fmt("%g", cell.gas.tc) +
            ": the TC model (gas.tc > 0, default 1e-6) makes such collisions elastic and ends the collapse";

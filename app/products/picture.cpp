@@ -90,6 +90,7 @@ render::Picture picture_of(const Scene& scene, const ImageSpec& look,
     v.wall_offset = c.offset;
     v.wall_speed = c.direction;
     v.reach = laws[i]->reach();
+    v.gravity = scene.cells[i].gas.gravity;
     v.positions = c.r;
     v.velocities = c.v;
     v.angular_velocities = c.w;

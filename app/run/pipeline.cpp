@@ -203,6 +203,16 @@ void open_writer(CellRun& c, bool checkpointed, const sim::Checkpoint* resume_fr
   }
 }
 
+
+// What the resting-contact guard did: the leaving speeds it set on moving walls, and under
+// gravity the balls it brought to rest on a fixed wall and the ball-ball contacts it kicked.
+std::string guard_text(const sim::KernelCounters& counts, bool gravity) {
+  std::string text = "the resting-contact guard acted " + std::to_string(counts.wall_guard) + " times";
+  if (gravity)
+    text += ", brought " + std::to_string(counts.rests) + " balls to rest on a fixed wall and kicked " +
+            std::to_string(counts.pair_guard) + " ball-ball contacts apart";
+  return text;
+}
 void finish_outputs(CellRun& c, const Scene& scene, const std::string& tag, bool quiet, bool checkpointed) {
   if (c.writer && checkpointed) {
     // The data file written anew from the partial one, without the checkpoints' leftovers: the
@@ -246,8 +256,8 @@ void finish_outputs(CellRun& c, const Scene& scene, const std::string& tag, bool
   log(quiet, "vibrobox: " + std::to_string(c.kernel.collisions()) + " collisions, " +
                  std::to_string(c.kernel.wall_events()) + " wall events, t = " +
                  std::to_string(c.kernel.time()) + "; TC model made " + std::to_string(counts.tc_elastic) +
-                 " collisions elastic (tc = " + std::to_string(c.spec.gas.tc) + "), the resting-contact guard acted " +
-                 std::to_string(counts.wall_guard) + " times");
+                 " collisions elastic (tc = " + std::to_string(c.spec.gas.tc) + "), " +
+                 guard_text(counts, c.spec.gas.gravity != 0.0));
 }
 
 // The scene's figures, from the data files just written: a figure of one run for each cell, a

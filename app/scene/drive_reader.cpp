@@ -9,6 +9,12 @@ namespace {
 
 constexpr double kInf = sim::kInf;
 
+// The walls the resting-contact guard acts on: moving walls (a ball leaves at least at
+// wall_rest_speed), and under gravity fixed walls that reflect (a ball slower stays at rest).
+bool guarded(const sim::DriveParams& d, const sim::GasParams& g) {
+  return sim::moves(d.law) || (d.law == sim::Law::Static && g.gravity != 0.0);
+}
+
 bool asymmetric(sim::Law law) { return law == sim::Law::Sawtooth || law == sim::Law::Biparabolic; }
 
 // "law = "sawtooth"", for the messages.
@@ -61,19 +67,22 @@ void read_wall_keys(Section& gas, Section& drive, sim::GasParams& g, sim::DriveP
   else gas.applies_not("e_wall", "applies to walls that reflect, not to thermal walls (law = \"thermal\"), which re-emit");
   // The default is kept where the key does not apply: the kernel's state is the same either way.
   g.wall_rest_speed = 1e-3 * (ve > 0 ? ve : 1.0);
-  if (sim::moves(d.law)) g.wall_rest_speed = gas.number("wall_rest_speed", g.wall_rest_speed, {0.0, kInf});
-  else gas.applies_not("wall_rest_speed", only("moving walls (law = \"sawtooth\", \"biparabolic\", \"sine\")", d.law));
-  // Without the guard a ball that loses speed on every hit of a moving wall settles on it in
-  // ever shorter bounces (a Zeno cascade that never ends): refused rather than stopped later.
-  if (sim::moves(d.law) && g.wall_rest_speed == 0.0 && d.e_wall < 1.0)
-    gas.fail("wall_rest_speed", "must be > 0 with gas.e_wall < 1 on a moving wall (e_wall = " + fmt("%g", d.e_wall) +
+  if (guarded(d, g)) g.wall_rest_speed = gas.number("wall_rest_speed", g.wall_rest_speed, {0.0, kInf});
+  else gas.applies_not("wall_rest_speed", only("moving walls (law = \"sawtooth\", \"biparabolic\", \"sine\") and fixed walls under gravity", d.law));
+  // Without the guard a ball that loses speed on every hit of a moving wall (or of a fixed floor
+  // under gravity) settles on it in ever shorter bounces (a Zeno cascade that never ends):
+  // refused rather than stopped later.
+  if (guarded(d, g) && g.wall_rest_speed == 0.0 && d.e_wall < 1.0)
+    gas.fail("wall_rest_speed", "must be > 0 with gas.e_wall < 1 on a " +
+                                    std::string(sim::moves(d.law) ? "moving wall" : "fixed floor under gravity") +
+                                    " (e_wall = " + fmt("%g", d.e_wall) +
                                     "): a ball would settle on the wall in ever shorter bounces; the default is 1e-3 V_e");
   if (sim::moves(d.law) && d.amplitude == 0.0)
     drive.fail("amplitude", "must be > 0 for a moving wall (use law = \"static\" for fixed walls)");
   read_rough_keys(gas, d, g.rough);
 }
 
-void read_gravity(Section& gravity, Section& gas, const sim::DriveParams& d, sim::GasParams& g) {
+void read_gravity(Section& gravity, const sim::DriveParams& d, sim::GasParams& g) {
   if (gravity.has("g") && gravity.has("gamma"))
     gravity.fail("gamma", "give gravity.g or gravity.gamma, not both");
   if (gravity.has("gamma")) {
@@ -88,12 +97,6 @@ void read_gravity(Section& gravity, Section& gas, const sim::DriveParams& d, sim
       gravity.fail("g", "must be a finite number");
     g.gravity = gravity.number("g", 0.0, {-kInf, kInf});
   }
-  // On a fixed floor that takes speed (e_wall < 1) a ball comes to rest in infinitely many ever
-  // lower bounces, and the kernel has no resting contact on a fixed wall yet: refused, not stalled.
-  if (g.gravity != 0.0 && d.law == sim::Law::Static && d.e_wall < 1.0)
-    gas.fail("e_wall", "must be 1 on fixed walls with gravity (gravity.g = " + fmt("%g", g.gravity) +
-                           "): a ball settling on the floor would bounce ever lower and never come to rest; "
-                           "use a moving or thermal floor (drive.law) for a gas that loses energy on it");
 }
 
 void add_gravity(toml::table& t, const sim::GasParams& g) {
@@ -110,7 +113,7 @@ toml::table drive_table(const sim::DriveParams& d, const std::string& mode) {
 
 void add_wall_keys(toml::table& gas, const sim::GasParams& g, const sim::DriveParams& d) {
   if (d.law != sim::Law::Thermal) gas.insert("e_wall", d.e_wall);
-  if (sim::moves(d.law)) gas.insert("wall_rest_speed", g.wall_rest_speed);
+  if (guarded(d, g)) gas.insert("wall_rest_speed", g.wall_rest_speed);
   // A smooth gas says nothing of roughness: its resolved scene (and a sweep case's hash) is as before.
   if (g.rough.any()) {
     gas.insert("beta", g.rough.beta), gas.insert("beta_side", g.rough.beta_side);

@@ -22,8 +22,9 @@ void read_wall_keys(Section& gas, Section& drive, sim::GasParams& g, sim::DriveP
 
 // [gravity] of a cell: g, the acceleration along the cell's axis (negative: towards the lower
 // wall), or gamma, the drive's dimensionless acceleration Γ = b ω² / |g| (ω = 2π / T, moving walls
-// only), which sets g = -b ω² / Γ. Read after the drive and the wall keys.
-void read_gravity(Section& gravity, Section& gas, const sim::DriveParams& d, sim::GasParams& g);
+// only), which sets g = -b ω² / Γ. Read after the drive, before the gas (the guard applies to
+// fixed walls under gravity).
+void read_gravity(Section& gravity, const sim::DriveParams& d, sim::GasParams& g);
 // The resolved [gravity]: its g, or nothing without gravity (the scene is then as before).
 void add_gravity(toml::table& t, const sim::GasParams& g);
 

@@ -271,8 +271,8 @@ CellScene read_cell(Section& where, Section& gas, Section& drive, Section& gravi
   CellScene c;
   c.gas.box = box;
   read_drive(drive, box.z(), c.drive, mode);  // first: T_init defaults to V_e^2
+  read_gravity(gravity, c.drive, c.gas);
   read_gas(gas, drive, c.gas, c.drive);
-  read_gravity(gravity, gas, c.drive, c.gas);
   read_run(run, c.gas.n, c.drive, quality, c.run, warnings);
   c.label = where.string("label", "N = " + std::to_string(c.gas.n));
   return c;

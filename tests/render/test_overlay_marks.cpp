@@ -57,4 +57,24 @@ TEST(Overlay, TheScaleBarIsDrawnAtTheViewsScaleInOrthographicViewsOnly) {
   EXPECT_EQ(render::corner_marks(persp, 0).scale, "");
 }
 
+// Gravity's arrow: in a cell that has gravity only, pointing along -z on screen when gravity pulls
+// towards the lower wall and along +z when it pulls the other way, in every view (z across the
+// frame or up it).
+TEST(Overlay, TheGArrowPointsTheWayGravityPullsInACellThatHasIt) {
+  render::Picture side = cell_picture(render::CameraPreset::Side, 960, 540, false);
+  EXPECT_FALSE(render::corner_marks(side, 0).g_arrow);
+  side.cells[0].gravity = -1.0;
+  const render::CornerMarks down = render::corner_marks(side, 0);
+  EXPECT_TRUE(down.g_arrow);
+  EXPECT_NEAR(down.g.x(), -1.0, 1e-6);  // z runs right: gravity pulls left
+  side.cells[0].gravity = 0.5;
+  EXPECT_NEAR(render::corner_marks(side, 0).g.x(), 1.0, 1e-6);
+  render::Picture front = cell_picture(render::CameraPreset::Front, 540, 960, false);
+  front.cells[0].gravity = -1.0;
+  const render::CornerMarks up = render::corner_marks(front, 0);
+  EXPECT_TRUE(up.g_arrow);
+  EXPECT_FALSE(up.z_arrow);
+  EXPECT_NEAR(up.g.y(), 1.0, 1e-6);  // z runs up the frame (y down): gravity pulls down it
+}
+
 }  // namespace

@@ -12,6 +12,7 @@
 #include "sim/drive.h"
 #include "sim/kernel.h"
 #include "sim/rng.h"
+#include "sim/roots.h"
 
 namespace {
 
@@ -213,6 +214,115 @@ TEST(Gravity, ADiluteGasBetweenTwoThermalWallsAtOneTemperatureFollowsTheBarometr
   check(sb, share, "share below one scale height");
   check(v_low, temperature, "<v_z^2> in the lower half of the gas");
   check(v_high, temperature, "<v_z^2> in the upper half of the gas");
+}
+
+// The contact of a falling ball with one at rest, a quartic in time, on hand-built cases: a drop
+// straight down (u = sqrt(2 (h - 1) / |g|)), an oblique one, a ball thrown up beside the other
+// that comes down on it, one that flies over it, and no acceleration at all (the line's time).
+TEST(Gravity, AFallingBallMeetsOneAtRestWhereTheQuarticSays) {
+  const Vec3 down(0.0, 0.0, -2.0);  // relative acceleration: g = -2
+  EXPECT_NEAR(sim::pair_collision_time_accelerated(Vec3(0, 0, 5), Vec3::Zero(), down), std::sqrt(4.0), 1e-14);
+  // Offset 0.6 across: the contact is at a height of 0.8 above the other's centre.
+  EXPECT_NEAR(sim::pair_collision_time_accelerated(Vec3(0.6, 0, 3.8), Vec3::Zero(), down), std::sqrt(3.0), 1e-14);
+  // Leaving a touch upwards at 3, 0.5 across: it rises by 2.25 and falls back onto the other where
+  // it left it, after 3.
+  const double z = std::sqrt(0.75);
+  EXPECT_NEAR(sim::pair_collision_time_accelerated(Vec3(0.5, 0, z + 1e-9), Vec3(0, 0, 3), down), 3.0, 1e-7);
+  // Flying across fast enough to clear it: 2 across in the time it falls from 1.5 to 1.
+  EXPECT_EQ(sim::pair_collision_time_accelerated(Vec3(-3, 0, 1.5), Vec3(6, 0, 0), down), sim::kInf);
+  // Without acceleration: the straight line's time, exactly.
+  const Vec3 dr(2.0, 0.3, -0.1), dv(-1.0, 0.05, 0.2);
+  EXPECT_EQ(sim::pair_collision_time_accelerated(dr, dv, Vec3::Zero()), sim::pair_collision_time(dr, dv));
+  // Beyond u_max: not reported.
+  EXPECT_EQ(sim::pair_collision_time_accelerated(Vec3(0, 0, 5), Vec3::Zero(), down, 1.9), sim::kInf);
+}
+
+// Random pairs against a brute-force search of |dr(u)|^2 - 1, sampled finely and bisected.
+TEST(Gravity, TheQuarticsContactIsTheFirstRootOfTheGapForRandomPairs) {
+  sim::Rng rng(23);
+  int met = 0;
+  for (int trial = 0; trial < 2000; ++trial) {
+    const Vec3 dr(4.0 * (rng.uniform() - 0.5), 4.0 * (rng.uniform() - 0.5), 4.0 * (rng.uniform() - 0.5));
+    if (dr.norm() < 1.05) continue;
+    const Vec3 dv(2.0 * (rng.uniform() - 0.5), 2.0 * (rng.uniform() - 0.5), 4.0 * (rng.uniform() - 0.5));
+    const Vec3 da(0.0, 0.0, (trial % 2 ? -1.0 : 1.0) * (0.1 + 3.0 * rng.uniform()));
+    const double u_max = 6.0;
+    auto gap = [&](double u) { return (dr + u * (dv + 0.5 * u * da)).squaredNorm() - 1.0; };
+    double ref = sim::kInf;
+    const double step = 1e-4;
+    for (double u = 0.0; u < u_max; u += step) {
+      if (gap(u + step) > 0.0) continue;
+      double a = u, b = u + step;
+      for (int it = 0; it < 80; ++it) (gap(0.5 * (a + b)) > 0.0 ? a : b) = 0.5 * (a + b);
+      ref = b;
+      break;
+    }
+    const double got = sim::pair_collision_time_accelerated(dr, dv, da, u_max);
+    if (ref == sim::kInf) {
+      EXPECT_EQ(got, sim::kInf) << "trial " << trial;
+    } else {
+      ++met;
+      EXPECT_NEAR(got, ref, 1e-9) << "trial " << trial;
+    }
+  }
+  EXPECT_GT(met, 150);
+}
+
+// An inelastic ball (e_wall = 0.8) dropped from h on a fixed floor under g: its bounces sum to
+// t* = sqrt(2h/|g|) (1 + e)/(1 - e); it comes to rest at its last bounce, when it would leave
+// slower than wall_rest_speed, at most 2 wall_rest_speed / (|g| (1 - e)) before t* (the bounces
+// the guard cuts off). Then it stays exactly on the floor, not falling, with no more events.
+TEST(Gravity, AnInelasticBallDroppedOnAFixedFloorComesToRestWhereItsBouncesSum) {
+  const double g = -1.0, h = 10.0, e = 0.8, lo = 0.5;
+  sim::Kernel k = one_ball(g, Vec3(7.0, 7.0, lo + h), Vec3::Zero(), sim::Law::Static, e);
+  std::vector<double> times;
+  k.observe_walls([&](int, sim::Side, double t, const Vec3&) { times.push_back(t); });
+  const double t_star = std::sqrt(2.0 * h / -g) * (1.0 + e) / (1.0 - e);
+  k.run({UINT64_MAX, 2.0 * t_star, UINT64_MAX});
+  ASSERT_EQ(k.counters().rests, 1u);
+  const double v_rest = sim::GasParams{}.wall_rest_speed;
+  // Impact j (from 0) would leave at e^(j+1) v0; the guard holds the ball at the first impact
+  // that would leave below v_rest: impacts 0 .. K - 1, K the least with e^K v0 < v_rest.
+  const double v0 = std::sqrt(2.0 * -g * h);
+  const size_t impacts = static_cast<size_t>(std::ceil(std::log(v_rest / v0) / std::log(e)));
+  EXPECT_EQ(times.size(), impacts);
+  const double cut = t_star - times.back();
+  EXPECT_GE(cut, -1e-9);
+  EXPECT_LE(cut, 2.0 * v_rest / (-g * (1.0 - e)) + 1e-9);
+  // At rest: exactly on the floor, and so it stays, without an event, for as long as asked.
+  const uint64_t events = k.events();
+  k.run({UINT64_MAX, 1e4, UINT64_MAX});
+  EXPECT_EQ(k.events(), events);
+  EXPECT_EQ(k.frame().positions[0].z(), lo);
+  EXPECT_EQ(k.frame().velocities[0].z(), 0.0);
+  EXPECT_NEAR(k.frame().positions[0].x(), 7.0, 1e-12);
+}
+
+// A ball dropped onto one at rest on the floor, 0.6 across: they meet when its parabola brings
+// their centres 1 apart (0.8 above), and everything elastic, the kinetic plus potential energy
+// is what it was, through the collision and the bounce of the one below, pushed into the floor.
+TEST(Gravity, ABallDroppedOnOneAtRestMeetsItOnTimeAndKeepsTheEnergy) {
+  const double g = -1.0, lo = 0.5, z_top = 6.0;
+  sim::GasParams gas;
+  gas.n = 2;
+  gas.e = 1.0;
+  gas.gravity = g;
+  sim::DriveParams drive;
+  drive.law = sim::Law::Static;
+  sim::Kernel k(gas, sim::make_wall_law(drive, gas.box.z()));
+  k.place(std::vector<Vec3>{Vec3(10.0, 10.0, lo), Vec3(10.6, 10.0, z_top)},
+          std::vector<Vec3>{Vec3::Zero(), Vec3::Zero()});
+  const double e0 = k.kinetic_energy() + k.potential_energy();
+  std::vector<double> hits;
+  k.observe_collisions([&](const sim::CollisionRecord&) { hits.push_back(k.time()); });
+  k.run({1, sim::kInf, UINT64_MAX});
+  ASSERT_EQ(hits.size(), 1u);
+  EXPECT_EQ(k.counters().rests, 1u);  // the lower one, placed on the floor, came to rest at once
+  EXPECT_NEAR(hits[0], std::sqrt(2.0 * (z_top - (lo + 0.8)) / -g), 1e-12);
+  EXPECT_NEAR(k.kinetic_energy() + k.potential_energy(), e0, 1e-12);
+  k.run({UINT64_MAX, 20.0, UINT64_MAX});
+  EXPECT_NEAR(k.kinetic_energy() + k.potential_energy(), e0, 1e-11);
+  EXPECT_GT(k.wall_events(), 1u);
 }
 
 }  // namespace

@@ -68,7 +68,7 @@ double PiecewiseLaw::into_piece(double t_hit, int k, double t_piece, double len)
   return t_hit;
 }
 
-double PiecewiseLaw::hit_time(double z, double vz, double gz, double t, double horizon, Side side) const {
+double PiecewiseLaw::search(double z, double vz, double gz, double t, double horizon, Side side) const {
   // No root lies beyond the time the ball's line leaves the band the wall sweeps.
   const Envelope band = envelope(z, vz, gz, t, side);
   if (band.search == kInf) return kInf;

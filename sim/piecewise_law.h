@@ -24,12 +24,13 @@ class PiecewiseLaw : public WallLaw {
   double reach() const override { return reach_; }
   double speed_range() const override { return speed_range_; }
   double period() const override { return period_; }
-  double hit_time(double z, double vz, double gz, double t, double horizon, Side side) const override;
+
   void apply(Vec3& v, double t, Side side, Rng& rng) const override;
 
   const std::vector<Piece>& pieces() const { return pieces_; }
 
  protected:
+  double search(double z, double vz, double gz, double t, double horizon, Side side) const override;
   PiecewiseLaw(WallContact contact, double period, double e_wall, std::vector<Piece> pieces);
 
  private:

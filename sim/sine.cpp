@@ -23,7 +23,7 @@ double Sine::phase(double t) const {
   return f < 1.0 ? f : 0.0;
 }
 
-double Sine::hit_time(double z, double vz, double gz, double t, double horizon, Side side) const {
+double Sine::search(double z, double vz, double gz, double t, double horizon, Side side) const {
   const Envelope band = envelope(z, vz, gz, t, side);
   if (band.search == kInf) return kInf;
   // Past reach_end the ball's line is out of the wall's reach (the slack beyond is for rounding).

@@ -21,12 +21,13 @@ class Sine final : public WallLaw {
   double reach() const override { return b_; }
   double speed_range() const override { return 2.0 * b_ * omega_; }  // ds/dt = b omega sin(omega t)
   double period() const override { return period_; }
-  double hit_time(double z, double vz, double gz, double t, double horizon, Side side) const override;
+
   void apply(Vec3& v, double t, Side side, Rng& rng) const override;
 
   double tolerance() const { return tolerance_; }
 
  private:
+  double search(double z, double vz, double gz, double t, double horizon, Side side) const override;
   double b_, period_, omega_, e_wall_, tolerance_;
 };
 

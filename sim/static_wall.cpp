@@ -12,7 +12,7 @@ double FixedWalls::phase(double t) const {
   return f < 1.0 ? f : 0.0;
 }
 
-double FixedWalls::hit_time(double z, double vz, double gz, double t, double horizon, Side side) const {
+double FixedWalls::search(double z, double vz, double gz, double t, double horizon, Side side) const {
   const bool lower = side == Side::Lower;
   const double c = lower ? z - contact_.lo : contact_.hi - z;  // gap
   const double b = lower ? vz : -vz;                          // its rate of change

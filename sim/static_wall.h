@@ -14,9 +14,9 @@ class FixedWalls : public WallLaw {
   double reach() const override { return 0.0; }
   double speed_range() const override { return 0.0; }
   double period() const override { return period_; }
-  double hit_time(double z, double vz, double gz, double t, double horizon, Side side) const override;
 
  protected:
+  double search(double z, double vz, double gz, double t, double horizon, Side side) const override;
   FixedWalls(WallContact contact, double period) : WallLaw(contact), period_(period) {}
 
  private:

@@ -51,6 +51,26 @@ WallLaw::Envelope WallLaw::envelope(double z, double vz, double gz, double t, Si
   return {leaves_parabola(wide), leaves_parabola(tight)};
 }
 
+double WallLaw::hit_time(double z, double vz, double gz, double t, double horizon, Side side) const {
+  const double first = search(z, vz, gz, t, horizon, side);
+  if (first != kInf || gz == 0.0 || reach() == 0.0) return first;  // fixed walls: one search is all
+  const Return back = band_return(z, vz, gz, t, side);
+  if (!(back.t <= horizon)) return kInf;
+  return search(back.z, back.vz, gz, back.t, horizon, side);
+}
+
+WallLaw::Return WallLaw::band_return(double z, double vz, double gz, double t, Side side) const {
+  const bool lower = side == Side::Lower;
+  const double k = lower ? gz : -gz;  // acceleration away from the wall
+  const double d = lower ? z - contact_.lo : contact_.hi - z, u = lower ? vz : -vz;
+  const double r = reach() + std::max(resolution(z), kBandSlack);  // the search's band
+  if (!(k < 0.0) || d > r || u <= 0.0) return {};  // not pulled back, or not leaving it now
+  // The first time its distance to the band's edge closes again: after the top of its flight.
+  const double s = first_contact(d - r, u, 0.5 * k, kInf);
+  if (s == kInf) return {};
+  return {t + s, z + (vz + 0.5 * gz * s) * s, vz + gz * s};
+}
+
 void WallLaw::unresolvable(double t, double ahead) const {
   Stall s;
   s.kind = Stall::Kind::Resolution;

@@ -45,8 +45,9 @@ class WallLaw {
 
   // Earliest time in [t, horizon] at which a ball at height z with vertical speed vz (at time t)
   // and vertical acceleration gz (gravity: its flight a parabola) meets the given wall while
-  // approaching it, or kInf.
-  virtual double hit_time(double z, double vz, double gz, double t, double horizon, Side side) const = 0;
+  // approaching it, or kInf. The law's search, and under gravity the search again where a flight
+  // that left the band the wall sweeps, away from it, falls back into it.
+  double hit_time(double z, double vz, double gz, double t, double horizon, Side side) const;
   // The same for a free flight on a straight line (no gravity).
   double next_hit(double z, double vz, double t, double horizon, Side side) const {
     return hit_time(z, vz, 0.0, t, horizon, side);
@@ -64,6 +65,9 @@ class WallLaw {
   const WallContact& contact() const { return contact_; }
 
  protected:
+  // The law's own search for the contact: over the flight's first visit to the band the wall
+  // sweeps (envelope), from its entry (band_entry).
+  virtual double search(double z, double vz, double gz, double t, double horizon, Side side) const = 0;
   explicit WallLaw(WallContact contact) : contact_(contact) {}
 
   // The resolution of the heights near the walls for a ball at z: a gap below it is rounding.
@@ -82,6 +86,12 @@ class WallLaw {
   // no contact comes before. kInf if it is beyond the band and never closes in. A search for the
   // root starts there, not period by period across the distance a slow ball has to come.
   double band_entry(double z, double vz, double gz, double t, Side side) const;
+  // Under gravity towards the wall, a ball in the band leaving it away from the wall comes back:
+  // when it enters the band again, and its height and speed then. t = kInf if it does not.
+  struct Return {
+    double t = kInf, z = 0.0, vz = 0.0;
+  };
+  Return band_return(double z, double vz, double gz, double t, Side side) const;
   // A contact sought at local time t, `ahead` after the call's time, where the clock no longer
   // moves by a step of the search: stops the run (sim::StallError, Stall::Kind::Resolution).
   [[noreturn]] void unresolvable(double t, double ahead) const;

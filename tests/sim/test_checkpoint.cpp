@@ -46,9 +46,13 @@ struct GasRun {
   sim::StatsAccumulator stats;
   Recorded frames;
 
-  // law: a law's name, or "rough-" and a law's name for a rough gas (every contact rough).
+  // law: a law's name, or "rough-" and a law's name for a rough gas (every contact rough), or
+  // "gravity-" and a law's name for a gas under gravity (on a fixed floor that takes speed: balls
+  // come to rest on it).
   GasRun(const std::string& law, double e)
-      : kernel(gas(e, law.rfind("rough-", 0) == 0), sim::make_wall_law(drive(law), 60.0)), stats(config()) {
+      : kernel(gas(e, law.rfind("rough-", 0) == 0, law.rfind("gravity-", 0) == 0 ? -0.5 : 0.0),
+               sim::make_wall_law(drive(law), 60.0)),
+        stats(config()) {
     // Subscribers of every kind, attached in the same order by both runs.
     kernel.subscribe(sim::SamplingRule::collisions(97),
                      [this](const sim::Frame& f) { frames.add(f); });
@@ -58,15 +62,18 @@ struct GasRun {
     kernel.subscribe(sim::SamplingRule::once_after(40.0),
                      [this](const sim::Frame& f) { frames.add(f); });
   }
-  static sim::GasParams gas(double e, bool rough = false) {
+  static sim::GasParams gas(double e, bool rough = false, double gravity = 0.0) {
     sim::GasParams g;
     g.n = 301, g.e = e, g.seed = 5;  // odd: 3n normals leave a spare pending
+    g.gravity = gravity;
     if (rough) g.rough.beta = 0.4, g.rough.beta_wall = 0.1, g.rough.beta_side = -0.5;
     return g;
   }
   static sim::DriveParams drive(const std::string& law) {
     sim::DriveParams d;
-    d.law = sim::law_from_name(law.rfind("rough-", 0) == 0 ? law.substr(6) : law), d.amplitude = 1.0, d.period = 2.0;
+    const size_t dash = law.find('-');
+    d.law = sim::law_from_name(dash == std::string::npos ? law : law.substr(dash + 1)), d.amplitude = 1.0, d.period = 2.0;
+    if (law.rfind("gravity-", 0) == 0) d.e_wall = 0.8;
     return d;
   }
   static sim::StatsConfig config() {
@@ -144,7 +151,7 @@ class CheckpointResume : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(CheckpointResume, ContinuesBitForBitThroughAnHdf5File) {
   const std::string law = GetParam();
-  const double e = law == "static" ? 1.0 : 0.9;
+  const double e = law == "static" || law == "gravity-static" ? 1.0 : 0.9;
   if (law.rfind("rough-", 0) == 0) {
     ASSERT_TRUE(GasRun(law, e).kernel.rough());
   }
@@ -186,11 +193,15 @@ TEST_P(CheckpointResume, ContinuesBitForBitThroughAnHdf5File) {
   EXPECT_TRUE(bits_of(a.stats.result()) == bits_of(b.stats.result()))
       << law << ": statistics differ";
   EXPECT_GT(a.stats.samples(), 10u);
+  if (law == "gravity-static") {
+    EXPECT_GT(a.kernel.counters().rests, 10u) << "balls came to rest on the floor, and resumed so";
+    EXPECT_EQ(a.kernel.counters().rests, b.kernel.counters().rests);
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Laws, CheckpointResume,
                          ::testing::Values("static", "sawtooth", "biparabolic", "sine", "thermal", "rough-sawtooth",
-                                           "rough-thermal"));
+                                           "rough-thermal", "gravity-static", "gravity-biparabolic"));
 
 TEST(Checkpoint, RefusesAStateOfAnotherSizeOrWithLinksOutOfRange) {
   GasRun a("sawtooth", 0.9);

@@ -112,7 +112,8 @@ TEST(Gravity, AnElasticGasKeepsItsKineticPlusPotentialEnergy) {
 
 // The earliest contact of a parabola with each wall law, against a brute-force search: the gap
 // g(t) = z + vz u + gz u^2 / 2 - (s(t) + lo) (or its mirror at the upper wall) sampled finely over
-// three periods, the first sign change found and bisected. Random states, both signs of gravity.
+// three periods, the first sign change found and bisected. Random states, both signs of gravity:
+// balls coming from inside the cell, and balls hopping off the wall.
 TEST(Gravity, EachWallLawMeetsAParabolaAtTheFirstRootOfItsGap) {
   sim::Rng rng(17);
   for (sim::Law law : {sim::Law::Static, sim::Law::Sawtooth, sim::Law::Biparabolic, sim::Law::Sine,
@@ -130,8 +131,15 @@ TEST(Gravity, EachWallLawMeetsAParabolaAtTheFirstRootOfItsGap) {
       const double gz = (trial % 4 < 2 ? -1.0 : 0.6) * (0.2 + 2.0 * rng.uniform());
       const double t = period * 10.0 * rng.uniform();
       const double d = 1.2 + 3.0 * rng.uniform();  // from the rest plane, into the cell
-      const double z = lower ? lo + d : hi - d;
-      const double vz = 3.0 * (rng.uniform() - 0.5);
+      double z = lower ? lo + d : hi - d;
+      double vz = 3.0 * (rng.uniform() - 0.5);
+      if (trial % 3 == 0) {
+        // Just off the wall, leaving it (a hop): pulled back, it falls onto the wall again after
+        // leaving the band the wall sweeps, or before.
+        const double gap0 = 0.5 * rng.uniform(), away = 0.1 + 2.0 * rng.uniform();
+        z = lower ? w->offset(t) + lo + gap0 : w->offset(t) + hi - gap0;
+        vz = lower ? w->speed(t) + away : w->speed(t) - away;
+      }
       auto gap = [&](double u) {
         const double zb = z + (vz + 0.5 * gz * u) * u, s = w->offset(t + u);
         return lower ? zb - (s + lo) : (s + hi) - zb;
@@ -323,6 +331,36 @@ TEST(Gravity, ABallDroppedOnOneAtRestMeetsItOnTimeAndKeepsTheEnergy) {
   k.run({UINT64_MAX, 20.0, UINT64_MAX});
   EXPECT_NEAR(k.kinetic_energy() + k.potential_energy(), e0, 1e-11);
   EXPECT_GT(k.wall_events(), 1u);
+}
+
+// A ball set down on one at rest on the floor, inelastic: without the guard they would meet
+// again at once, forever (a Zeno stall). With it they leave each other at wall_rest_speed: the
+// top ball hops on the other, never higher than the guard's speed lifts it (v^2 / 2|g|), and the
+// run goes on.
+TEST(Gravity, ABallAtRestOnAnotherHopsOnItAtTheGuardsSpeed) {
+  const double g = -1.0, lo = 0.5;
+  sim::GasParams gas;
+  gas.n = 2;
+  gas.e = 0.5;
+  gas.gravity = g;
+  sim::DriveParams drive;
+  drive.law = sim::Law::Static;
+  drive.e_wall = 0.5;
+  sim::Kernel k(gas, sim::make_wall_law(drive, gas.box.z()));
+  k.place(std::vector<Vec3>{Vec3(10.0, 10.0, lo), Vec3(10.0, 10.0, lo + 1.0 + 1e-9)},
+          std::vector<Vec3>{Vec3::Zero(), Vec3::Zero()});
+  double highest = 0.0, lowest = sim::kInf;
+  for (int step = 0; step < 200; ++step) {
+    k.run({UINT64_MAX, 0.05, UINT64_MAX});
+    const sim::Frame f = k.frame();
+    highest = std::max(highest, f.positions[1].z() - f.positions[0].z());
+    lowest = std::min(lowest, f.positions[1].z() - f.positions[0].z());
+  }
+  const double v = gas.wall_rest_speed;
+  EXPECT_GT(k.counters().pair_guard, 100u);
+  EXPECT_GE(lowest, 1.0 - 1e-9);
+  EXPECT_LE(highest, 1.0 + 1e-9 + v * v / -g);
+  EXPECT_EQ(k.frame().positions[0].z(), lo);  // the lower one back at rest on the floor
 }
 
 }  // namespace

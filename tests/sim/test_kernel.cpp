@@ -69,8 +69,8 @@ class MissesTheUpperWall final : public sim::FixedWalls {
  public:
   explicit MissesTheUpperWall(sim::WallContact c) : FixedWalls(c, 1.0) {}
   std::string_view name() const override { return "broken"; }
-  double hit_time(double z, double vz, double gz, double t, double horizon, sim::Side side) const override {
-    return side == sim::Side::Upper ? sim::kInf : FixedWalls::hit_time(z, vz, gz, t, horizon, side);
+  double search(double z, double vz, double gz, double t, double horizon, sim::Side side) const override {
+    return side == sim::Side::Upper ? sim::kInf : FixedWalls::search(z, vz, gz, t, horizon, side);
   }
   void apply(sim::Vec3& v, double, sim::Side, sim::Rng&) const override { v.z() = -v.z(); }
 };

@@ -76,9 +76,10 @@ def peak_wall_speed(drive):
 class Cost:
     """Upper estimates of a cell's kernel events per unit of simulated time and per collision."""
 
-    def __init__(self, box, n, gas, drive):
+    def __init__(self, box, n, gas, drive, gravity=0.0):
         vt = math.sqrt(3 * gas["T_init"])
         v = 3 * vt  # the tails of the initial Gaussian
+        v = max(v, 3 * math.sqrt(2 * gravity * (box[2] + 2 * drive["amplitude"])))  # a fall through the cell
         if drive["law"] in MOVING:
             # A ball leaves a wall at up to twice its speed (plus the guard's), and is heated on.
             v = max(v, 3 * (2 * peak_wall_speed(drive) + gas["wall_rest_speed"]) + vt)
@@ -94,6 +95,11 @@ class Cost:
         phi = min(0.6, n * math.pi / 6 / volume)
         chi = (1 - phi / 2) / (1 - phi) ** 3  # Carnahan-Starling contact value
         self.collision_density = math.sqrt(2) * math.pi * (n / volume) * chi if n > 1 else 0.0
+        if gravity:
+            # Piled on the floor: as dense as a packing, and hops at the guard's speed.
+            self.collision_density = max(self.collision_density, 8.0) if n > 1 else 0.0
+            v = max(v, gravity / max(gas["wall_rest_speed"], 1e-300))
+            self.v = max(v, 1e-300)
         self.n = n
 
     def events_per_time(self):
@@ -206,7 +212,29 @@ def draw_drive(rng, box):
     return d
 
 
-def draw_gas(rng, n, drive):
+def draw_gravity(rng, drive, box):
+    """A cell's [gravity], or None: g towards either wall at up to a few times the drive's own
+    scale V_e^2 / Lz, or through Γ = b ω² / |g| for a moving wall (a bed on the ground at Γ of 1.5
+    to 20)."""
+    if rng.random() >= 0.15:
+        return None
+    if drive["law"] in MOVING and rng.random() < 0.3:
+        return {"gamma": log_uniform(rng, 1.5, 20.0)}
+    scale = max(v_scale(drive) ** 2, drive["T0"] if drive["law"] == "thermal" else 0.0) / box[2]
+    sign = -1.0 if rng.random() < 0.85 else 1.0
+    return {"g": sign * scale * log_uniform(rng, 0.01, 3.0)}
+
+
+def gravity_of(gravity, drive):
+    """|g| of a drawn [gravity] (0 without)."""
+    if not gravity:
+        return 0.0
+    if "gamma" in gravity:
+        return drive["amplitude"] * (2 * math.pi / drive["period"]) ** 2 / gravity["gamma"]
+    return abs(gravity["g"])
+
+
+def draw_gas(rng, n, drive, gravity=None):
     ve = v_scale(drive)
     g = {"N": n}
     g["e"] = draw_restitution(rng)
@@ -217,7 +245,14 @@ def draw_gas(rng, n, drive):
                        (20, lambda: ve * ve * rng.choice([1e-12, 1e-6, 1e6, 1e12])),
                        (5, lambda: rng.choice([1e-30, 1e30, 1e-300 * 1e200])),
                        (20, lambda: ve * ve * log_uniform(rng, 1e-6, 1e6)))
-    moving_inelastic = drive["law"] in MOVING and g["e_wall"] < 1
+    guarded = drive["law"] in MOVING or (drive["law"] == "static" and gravity)
+    moving_inelastic = guarded and g["e_wall"] < 1
+    if gravity:
+        # Under gravity the guard sets the hops of balls at rest on one another: at a tiny guard
+        # they come a million times more often than the cost model allows for (left out here).
+        g["wall_rest_speed"] = 1e-3 * ve * pick(rng, (10, lambda: 1.0), (10, lambda: log_uniform(rng, 1.0, 1e3)))
+        g["tc"] = 1e-6
+        return g
     g["wall_rest_speed"] = pick(rng,
                                 (10 if not moving_inelastic else 0, lambda: 0.0),
                                 (20, lambda: 1e-3 * ve),
@@ -319,7 +354,7 @@ def refusals(box, cap):
 
 # --- whole scenes ---------------------------------------------------------------------------------
 
-def applicable(section, table, law):
+def applicable(section, table, law, gravity=None):
     """The keys of a cell's table that its law reads (scenes/README.md): a key that does not apply
     is refused, so the scenes write only these; the cost model keeps every drawn value."""
     drop = set()
@@ -333,7 +368,7 @@ def applicable(section, table, law):
     if section == "gas":
         if law == "thermal":
             drop.add("e_wall")
-        if law not in MOVING:
+        if law not in MOVING and not (law == "static" and gravity):
             drop.add("wall_rest_speed")
     return {k: v for k, v in table.items() if k not in drop}
 
@@ -344,10 +379,11 @@ def draw_cell(rng, budget, huge_ok=True):
     cap = capacity(box)
     n = draw_n(rng, cap)
     drive = draw_drive(rng, box)
-    gas = draw_gas(rng, n, drive)
-    cost = Cost(box, n, gas, drive)
+    gravity = draw_gravity(rng, drive, box)
+    gas = draw_gas(rng, n, drive, gravity)
+    cost = Cost(box, n, gas, drive, gravity_of(gravity, drive))
     run = draw_run(rng, cost, n, drive, budget)
-    return {"size": box, "gas": gas, "drive": drive, "run": run, "cost": cost}
+    return {"size": box, "gas": gas, "drive": drive, "run": run, "cost": cost, "gravity": gravity}
 
 
 def frames_of(run):
@@ -438,7 +474,9 @@ def make_scene(seed, index):
         for k, c in enumerate(cells):
             t = {"size": c["size"], "label": f"cell {k + 1}"}
             for section in ("gas", "drive", "run"):
-                t[section] = applicable(section, c[section], c["drive"]["law"])
+                t[section] = applicable(section, c[section], c["drive"]["law"], c["gravity"])
+            if c["gravity"]:
+                t["gravity"] = c["gravity"]
             scene["cell"].append(t)
         # Keys both cells share go to the scene's own tables (the cells inherit them).
         for section in ("gas", "drive", "run"):
@@ -453,7 +491,9 @@ def make_scene(seed, index):
         c = cells[0]
         scene["cell"] = {"size": c["size"]}
         for section in ("gas", "drive", "run"):
-            scene[section] = applicable(section, c[section], c["drive"]["law"])
+            scene[section] = applicable(section, c[section], c["drive"]["law"], c["gravity"])
+        if c["gravity"]:
+            scene["gravity"] = c["gravity"]
     runs = [c["run"] for c in cells]
     stats = draw_stats(rng, [c["size"][2] for c in cells], runs, [c["drive"]["period"] for c in cells],
                        [c["gas"]["N"] for c in cells])
@@ -564,7 +604,7 @@ def read_expect(path):
 # --- running and checking -----------------------------------------------------------------------
 
 # Scene keys, to recognise a refusal naming one (the last component of the dotted key).
-KNOWN_KEYS = set("""name size label N e e_wall seed T_init wall_rest_speed tc law amplitude period asymmetry T0 T1
+KNOWN_KEYS = set("""name size label N e e_wall seed T_init wall_rest_speed tc law amplitude period asymmetry T0 T1 g gamma
 tolerance mode collisions time warmup warmup_cap sampling snapshot_every snapshot_dt until_converged quality bins pdf_z
 pdf_bins pdf_vmax phase_bins blocks frame trajectory stats every minutes cell image movie phases times camera
 projection color color_range samples duration fps frames time_per_second phase crf preset""".split())

@@ -87,11 +87,21 @@ void cell_label(cairo_t* cr, const Picture& p, const Framing& f, int i) {
   draw_markup(cr, c.label, cx, base, size, 0.5);
   const double label_w = markup_width(cr, c.label, size);
   if (caption) {
-    set_font(cr, band * 0.25, false);
-    draw_markup(cr, c.caption, cx, top + band * 0.84, band * 0.25, 0.5);
+    // The caption and the drive's inset within the cell's width: a smaller font where they would
+    // reach into the next cell's (three cells in a frame not much wider than tall).
+    const bool inset = c.phase >= 0 && c.drive_curve.size() >= 2;
+    const double inset_w = inset ? band * 1.15 : 0.0;
+    double csize = band * 0.25;
+    set_font(cr, csize, false);
+    // Centred on the cell: half its width holds half the caption and the whole inset.
+    const double fit = 0.98 * vp.w - 2.0 * inset_w, wide = markup_width(cr, c.caption, csize);
+    if (wide > fit && fit > 0) csize *= fit / wide;
+    set_font(cr, csize, false);
+    draw_markup(cr, c.caption, cx, top + band * 0.84, csize, 0.5);
     // The cell's own drive, right of its caption, where its walls move.
-    if (c.phase >= 0 && c.drive_curve.size() >= 2) {
-      const double w = band * 0.9, h = band * 0.3, x0 = cx + markup_width(cr, c.caption, band * 0.25) / 2 + band * 0.25;
+    if (inset) {
+      const double w = band * 0.9, h = band * 0.3;
+      const double x0 = cx + markup_width(cr, c.caption, csize) / 2 + band * 0.25;
       drive_inset(cr, c.drive_curve, c.phase, x0, top + band * 0.84 - h * 0.85, w, h, 1.0, std::max(1.5, band * 0.04));
     }
   }

@@ -100,7 +100,7 @@ render::Picture picture_of(const Scene& scene, const ImageSpec& look,
     if (look.overlay && cells.size() > 1)
       v.caption = sim::law_name(scene.cells[i].drive.law) + "   e = " + fmt("%g", scene.cells[i].gas.e) +
                   "   N = " + std::to_string(scene.cells[i].gas.n) +
-                  (sim::moves(scene.cells[i].drive.law) ? "   phase " + fmt("%.2f", c.phase) : "");
+                  (sim::moves(scene.cells[i].drive.law) ? "   phase " + fmt("%.2f", c.phase < 0.995 ? c.phase : 0.0) : "");
     if (look.overlay && cells.size() > 1 && sim::moves(scene.cells[i].drive.law)) {
       v.drive_curve = drive_curve(*laws[i]);
       v.phase = c.phase;

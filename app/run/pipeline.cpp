@@ -245,6 +245,10 @@ void finish_outputs(CellRun& c, const Scene& scene, const std::string& tag, bool
     if (c.spec.run.warmup_auto) h5::write_attribute(g.id(), "warmup_capped", static_cast<int64_t>(c.warmup_capped));
     h5::write_attribute(g.id(), "tc_elastic", static_cast<int64_t>(counts.tc_elastic));
     h5::write_attribute(g.id(), "wall_guard", static_cast<int64_t>(counts.wall_guard));
+    if (c.spec.gas.gravity != 0.0) {  // under gravity: balls brought to rest, contacts kicked apart
+      h5::write_attribute(g.id(), "rests", static_cast<int64_t>(counts.rests));
+      h5::write_attribute(g.id(), "pair_guard", static_cast<int64_t>(counts.pair_guard));
+    }
     // A rough gas's file says its model (its keys are in /parameters) and where its energy ended.
     if (c.kernel.rough()) {
       h5::write_attribute(g.id(), "model", std::string("rough hard spheres (Walton; Luding et al. 1998)"));

@@ -241,6 +241,9 @@ TEST(Gravity, AFallingBallMeetsOneAtRestWhereTheQuarticSays) {
   // Without acceleration: the straight line's time, exactly.
   const Vec3 dr(2.0, 0.3, -0.1), dv(-1.0, 0.05, 0.2);
   EXPECT_EQ(sim::pair_collision_time_accelerated(dr, dv, Vec3::Zero()), sim::pair_collision_time(dr, dv));
+  // Overlapping at rounding level and leaving too slowly to open the gap before the fall closes
+  // it: the contact is where the gap starts closing, at its top (u = 1e-9 / 2), not never.
+  EXPECT_NEAR(sim::pair_collision_time_accelerated(Vec3(0, 0, 1.0 - 1e-12), Vec3(0, 0, 1e-9), down), 5e-10, 1e-13);
   // Beyond u_max: not reported.
   EXPECT_EQ(sim::pair_collision_time_accelerated(Vec3(0, 0, 5), Vec3::Zero(), down, 1.9), sim::kInf);
 }

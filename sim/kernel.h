@@ -180,6 +180,8 @@ class Kernel {
   void full_scan(int i);
   void layer_scan(int i, int axis, int dir);
   void scan_cells(int i, const Vec3& ri, const int* offsets, int n_offsets, Candidate& best);
+  template <bool Gravity>
+  void scan_cells_of(int i, const Vec3& ri, const int* offsets, int n_offsets, Candidate& best);
   void predict_crossing(int i);
   double fall_crossing(int i, bool& up) const;  // under gravity: the z crossing's time from now
   void predict_z_wall(int i, Candidate& best);

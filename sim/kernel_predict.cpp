@@ -15,6 +15,14 @@ using trace::touch;
 
 void Kernel::scan_cells(int i, const Vec3& ri, const int* offsets, int n_offsets,
                         Candidate& best) {
+  // Without gravity the loop is the straight-line one alone: no test of gravity per pair.
+  if (gas_.gravity == 0.0) scan_cells_of<false>(i, ri, offsets, n_offsets, best);
+  else scan_cells_of<true>(i, ri, offsets, n_offsets, best);
+}
+
+template <bool Gravity>
+void Kernel::scan_cells_of(int i, const Vec3& ri, const int* offsets, int n_offsets,
+                           Candidate& best) {
   const Vec3 vi = balls_[i].v;
   const int cell = grid_.cell(i);
   for (int k = 0; k < n_offsets; ++k) {
@@ -23,15 +31,20 @@ void Kernel::scan_cells(int i, const Vec3& ri, const int* offsets, int n_offsets
       touch(Array::Ball, j), touch(Array::CellNext, j);
       if (j == i) continue;
       const Ball& b = balls_[j];
-      // Under gravity both balls fall alike: their relative motion is still a straight line.
-      const double dt = now_ - b.t;
-      const Vec3 dr = ri - flown(b, dt);
-      const Vec3 dv = vi - speed_after(b, dt);
-      // One falling, the other at rest on a wall: their relative motion is a parabola.
-      const double fall_i = fall(balls_[i]), fall_j = fall(b);
-      const double tau = fall_i == fall_j ? pair_collision_time(dr, dv)
-                                          : pair_collision_time_accelerated(
-                                                dr, dv, Vec3(0.0, 0.0, fall_i - fall_j), best.t - now_);
+      double tau;
+      if constexpr (!Gravity) {
+        const Vec3 dr = ri - (b.r + b.v * (now_ - b.t));
+        tau = pair_collision_time(dr, vi - b.v);
+      } else {
+        // Both balls falling: their relative motion is still a straight line. One falling, the
+        // other at rest on a wall: a parabola.
+        const double dt = now_ - b.t;
+        const Vec3 dr = ri - flown(b, dt), dv = vi - speed_after(b, dt);
+        const double fall_i = fall(balls_[i]), fall_j = fall(b);
+        tau = fall_i == fall_j ? pair_collision_time(dr, dv)
+                               : pair_collision_time_accelerated(dr, dv, Vec3(0.0, 0.0, fall_i - fall_j),
+                                                                 best.t - now_);
+      }
       if (now_ + tau < best.t) best = {now_ + tau, j, b.count, Kind::Pair};
     }
   }

@@ -51,9 +51,8 @@ WallLaw::Envelope WallLaw::envelope(double z, double vz, double gz, double t, Si
   return {leaves_parabola(wide), leaves_parabola(tight)};
 }
 
-double WallLaw::hit_time(double z, double vz, double gz, double t, double horizon, Side side) const {
-  const double first = search(z, vz, gz, t, horizon, side);
-  if (first != kInf || gz == 0.0 || reach() == 0.0) return first;  // fixed walls: one search is all
+double WallLaw::search_on_return(double z, double vz, double gz, double t, double horizon, Side side) const {
+  if (reach() == 0.0) return kInf;  // fixed walls: their one search covers the whole flight
   const Return back = band_return(z, vz, gz, t, side);
   if (!(back.t <= horizon)) return kInf;
   return search(back.z, back.vz, gz, back.t, horizon, side);

@@ -47,7 +47,10 @@ class WallLaw {
   // and vertical acceleration gz (gravity: its flight a parabola) meets the given wall while
   // approaching it, or kInf. The law's search, and under gravity the search again where a flight
   // that left the band the wall sweeps, away from it, falls back into it.
-  double hit_time(double z, double vz, double gz, double t, double horizon, Side side) const;
+  double hit_time(double z, double vz, double gz, double t, double horizon, Side side) const {
+    const double first = search(z, vz, gz, t, horizon, side);
+    return first != kInf || gz == 0.0 ? first : search_on_return(z, vz, gz, t, horizon, side);
+  }
   // The same for a free flight on a straight line (no gravity).
   double next_hit(double z, double vz, double t, double horizon, Side side) const {
     return hit_time(z, vz, 0.0, t, horizon, side);
@@ -92,6 +95,8 @@ class WallLaw {
     double t = kInf, z = 0.0, vz = 0.0;
   };
   Return band_return(double z, double vz, double gz, double t, Side side) const;
+  // The search again from where the flight falls back into the band (kInf if it does not).
+  double search_on_return(double z, double vz, double gz, double t, double horizon, Side side) const;
   // A contact sought at local time t, `ahead` after the call's time, where the clock no longer
   // moves by a step of the search: stops the run (sim::StallError, Stall::Kind::Resolution).
   [[noreturn]] void unresolvable(double t, double ahead) const;

@@ -32,6 +32,19 @@ sim::Kernel one_ball(double g, const Vec3& r, const Vec3& v, sim::Law law = sim:
   return k;
 }
 
+// A gas of n balls between fixed walls (restitution e_wall) under gravity g, in the 20x20x60 cell.
+sim::Kernel fixed_walls_gas(int n, double e, double g, double e_wall = 1.0, uint64_t seed = 1) {
+  sim::GasParams gas;
+  gas.n = n;
+  gas.e = e;
+  gas.seed = seed;
+  gas.gravity = g;
+  sim::DriveParams drive;
+  drive.law = sim::Law::Static;
+  drive.e_wall = e_wall;
+  return sim::Kernel(gas, sim::make_wall_law(drive, gas.box.z()));
+}
+
 // A ball thrown up through 40 layers of cells and falling back through them, never touching a
 // wall: at every frame it is where the parabola puts it, to round-off (the cell crossings it made
 // on the way, up and down, did not move it).
@@ -90,14 +103,7 @@ TEST(Gravity, AnElasticBallBouncesOnTheFloorAtTheParabolasTimesFor10000Bounces) 
 // between the two (the gas falls).
 TEST(Gravity, AnElasticGasKeepsItsKineticPlusPotentialEnergy) {
   for (double g : {-0.5, 0.3}) {
-    sim::GasParams gas;
-    gas.n = 400;
-    gas.e = 1.0;
-    gas.seed = 5;
-    gas.gravity = g;
-    sim::DriveParams drive;
-    drive.law = sim::Law::Static;
-    sim::Kernel k(gas, sim::make_wall_law(drive, gas.box.z()));
+    sim::Kernel k = fixed_walls_gas(400, 1.0, g, 1.0, 5);
     const double e0 = k.kinetic_energy() + k.potential_energy();
     const double kin0 = k.kinetic_energy();
     for (int chunk = 0; chunk < 10; ++chunk) {
@@ -314,13 +320,7 @@ TEST(Gravity, AnInelasticBallDroppedOnAFixedFloorComesToRestWhereItsBouncesSum) 
 // is what it was, through the collision and the bounce of the one below, pushed into the floor.
 TEST(Gravity, ABallDroppedOnOneAtRestMeetsItOnTimeAndKeepsTheEnergy) {
   const double g = -1.0, lo = 0.5, z_top = 6.0;
-  sim::GasParams gas;
-  gas.n = 2;
-  gas.e = 1.0;
-  gas.gravity = g;
-  sim::DriveParams drive;
-  drive.law = sim::Law::Static;
-  sim::Kernel k(gas, sim::make_wall_law(drive, gas.box.z()));
+  sim::Kernel k = fixed_walls_gas(2, 1.0, g);
   k.place(std::vector<Vec3>{Vec3(10.0, 10.0, lo), Vec3(10.6, 10.0, z_top)},
           std::vector<Vec3>{Vec3::Zero(), Vec3::Zero()});
   const double e0 = k.kinetic_energy() + k.potential_energy();
@@ -342,14 +342,7 @@ TEST(Gravity, ABallDroppedOnOneAtRestMeetsItOnTimeAndKeepsTheEnergy) {
 // run goes on.
 TEST(Gravity, ABallAtRestOnAnotherHopsOnItAtTheGuardsSpeed) {
   const double g = -1.0, lo = 0.5;
-  sim::GasParams gas;
-  gas.n = 2;
-  gas.e = 0.5;
-  gas.gravity = g;
-  sim::DriveParams drive;
-  drive.law = sim::Law::Static;
-  drive.e_wall = 0.5;
-  sim::Kernel k(gas, sim::make_wall_law(drive, gas.box.z()));
+  sim::Kernel k = fixed_walls_gas(2, 0.5, g, 0.5);
   k.place(std::vector<Vec3>{Vec3(10.0, 10.0, lo), Vec3(10.0, 10.0, lo + 1.0 + 1e-9)},
           std::vector<Vec3>{Vec3::Zero(), Vec3::Zero()});
   double highest = 0.0, lowest = sim::kInf;
@@ -359,7 +352,7 @@ TEST(Gravity, ABallAtRestOnAnotherHopsOnItAtTheGuardsSpeed) {
     highest = std::max(highest, f.positions[1].z() - f.positions[0].z());
     lowest = std::min(lowest, f.positions[1].z() - f.positions[0].z());
   }
-  const double v = gas.wall_rest_speed;
+  const double v = sim::GasParams{}.wall_rest_speed;
   EXPECT_GT(k.counters().pair_guard, 100u);
   EXPECT_GE(lowest, 1.0 - 1e-9);
   EXPECT_LE(highest, 1.0 + 1e-9 + v * v / -g);

@@ -98,6 +98,8 @@ class Cli(unittest.TestCase):
             "talk": ["talk.h5", "talk.mp4"],
             "dense": ["dense.h5", "profiles.pdf", "fig4c.pdf"],
             "rough": ["rough.h5", "fig4a.png", "fig4c.png", "rotation.png", "pdf_wx.png", "rough.mp4"],
+            "gravity-levels": ["gravity-levels-apogee.png", "gravity-levels-perigee.png", "gravity-levels-cell1.h5",
+                               "gravity-levels-cell2.h5", "gravity-levels-cell3.h5", "gravity-levels.mp4"],
         }
         shipped = sorted(glob.glob(os.path.join(SOURCE, "scenes/*.toml")))
         self.assertEqual(sorted(os.path.basename(p)[:-5] for p in shipped), sorted(list(expected) + ["paper-study", "rough-study"]))
@@ -115,7 +117,7 @@ class Cli(unittest.TestCase):
                         self.assertTrue(os.path.exists(os.path.join(tmp, f)), f)
                 continue
             # Under the sanitizers (several times slower) the long movies are cut to a second.
-            short = ["--set", "movie.1.duration=1"] if SANITIZED and name in ("talk", "movie", "rough") else []
+            short = ["--set", "movie.1.duration=1"] if SANITIZED and name in ("talk", "movie", "rough", "gravity-levels") else []
             with tempfile.TemporaryDirectory() as tmp:
                 r = vibrobox("run", path, "--out", tmp, "--quiet", *short)
                 self.assertEqual(r.returncode, 0, path + r.stderr)
@@ -132,6 +134,11 @@ class Cli(unittest.TestCase):
                         if "run.until_converged" in a:  # stopped once steady, before its cap
                             self.assertTrue(f["stats"].attrs["steady"], h5)
                             self.assertLess(run["collisions"], warmup + collisions, h5)
+                            continue
+                        if name == "gravity-levels":
+                            # The cells of one picture are drawn at one time: the bed on the
+                            # ground collides fastest and runs on past its count to the others'.
+                            self.assertGreaterEqual(run["collisions"], warmup + collisions, h5)
                             continue
                         self.assertEqual(run["collisions"], warmup + collisions, h5)
                         self.assertGreater(run["wall_events"], 0, h5)

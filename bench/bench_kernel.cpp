@@ -1,6 +1,7 @@
 // Collisions per second of the kernel on the cases the issues name: the paper's ST Sym drive at
 // e = 0.8 for N = 1200 and 4500, N = 4500 elastic between static walls, a rough gas, and a large
-// cell (93 x 93 x 279, N = 450 000, the same packing fraction as N = 4500 in 20 x 20 x 60).
+// cell (93 x 93 x 279, N = 450 000, the same packing fraction as N = 4500 in 20 x 20 x 60), and a
+// bed on the ground: about 4 layers on a sine-driven floor under gravity at Γ = 5.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -24,6 +25,7 @@ struct Case {
   double beta = -1.0;                  // above -1: rough spheres (sim/rough.h)
   sim::Vec3 box{20.0, 20.0, 60.0};
   int warmup_per_ball = 10, timed_per_ball = 200, repeats = 5;
+  double gamma = 0.0;  // above 0: gravity g = -b ω² / Γ (the drive's b = 1, T = 4)
 };
 
 double median(std::vector<double> x) {
@@ -40,6 +42,8 @@ double collisions_per_second(const Case& c) {
   gas.rough.beta = c.beta;
   sim::DriveParams drive;
   drive.law = sim::law_from_name(c.law);
+  const double omega = 2.0 * 3.141592653589793 / drive.period;
+  if (c.gamma > 0.0) gas.gravity = -drive.amplitude * omega * omega / c.gamma;
   std::vector<double> rates;
   for (int r = 0; r < c.repeats; ++r) {
     sim::Kernel k(gas, sim::make_wall_law(drive, gas.box.z()));
@@ -62,7 +66,8 @@ void kernel(std::ostream& out, const Options& options) {
       {"kernel.static_e1_N4500", "static", 4500, 1.0},
       {"kernel.rough_sawtooth_e0.8_beta0.5_N4500", "sawtooth", 4500, 0.8, 0.5},
       // 20 collisions per ball timed (9 M), after 2 per ball, 3 runs: about a minute each.
-      {"kernel.static_e1_N450000", "static", 450000, 1.0, -1.0, {93.0, 93.0, 279.0}, 2, 20, 3}};
+      {"kernel.static_e1_N450000", "static", 450000, 1.0, -1.0, {93.0, 93.0, 279.0}, 2, 20, 3},
+      {"kernel.bed_sine_e0.9_gamma5_N1850", "sine", 1850, 0.9, -1.0, {20.0, 20.0, 80.0}, 10, 200, 5, 5.0}};
   // --case: the case of that name (with or without "kernel."), else those whose name holds it.
   auto exact = [&](const Case& c) { return c.name == options.only || c.name == "kernel." + options.only; };
   auto holds = [&](const Case& c) { return std::string(c.name).find(options.only) != std::string::npos; };

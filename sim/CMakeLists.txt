@@ -8,6 +8,8 @@ add_library(vibrobox_sim STATIC
   drive.cpp
   event_queue.cpp
   initial_state.cpp
+  jitter.cpp
+  jittered_wall.cpp
   kernel.cpp
   kernel_checkpoint.cpp
   kernel_predict.cpp

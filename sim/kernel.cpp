@@ -9,6 +9,7 @@
 
 #include "sim/initial_state.h"
 #include "sim/line_trace.h"
+#include "sim/jittered_wall.h"
 #include "sim/thermal_wall.h"
 
 namespace sim {
@@ -46,21 +47,30 @@ Vec3 normal_vector(Rng& rng) {
   return Vec3(x, y, z);
 }
 
+
+// The drive's law, under g-jitter seen from the frame that falls with it.
+std::unique_ptr<WallLaw> with_jitter(std::unique_ptr<WallLaw> law, const std::vector<Tone>& tones) {
+  if (tones.empty()) return law;
+  return std::make_unique<Jittered>(std::move(law), Jitter(tones));
+}
+
 }  // namespace
 
 Kernel::Kernel(const GasParams& gas, std::unique_ptr<WallLaw> law)
-    : gas_(gas), law_(std::move(law)), rng_(gas.seed), grid_(make_grid(gas.box, law_->reach(), gas.n)) {
+    : gas_(gas), law_(with_jitter(std::move(law), gas.jitter)), rng_(gas.seed), grid_(make_grid(gas.box, law_->reach(), gas.n)) {
   if (gas.n < 1) throw std::invalid_argument("the gas needs at least one ball");
   if (!(gas.e > 0.0 && gas.e <= 1.0)) throw std::invalid_argument("restitution e must be in (0, 1]");
   for (double beta : {gas.rough.beta, gas.rough.beta_wall, gas.rough.beta_side})
     if (!(beta >= -1.0 && beta <= 1.0)) throw std::invalid_argument("tangential restitution beta must be in [-1, 1]");
   if (!(gas.rough.q > 0.0 && gas.rough.q <= 1.0)) throw std::invalid_argument("inertia_q must be in (0, 1]");
   if (!std::isfinite(gas.gravity)) throw std::invalid_argument("gravity must be finite");
-  thermal_ = dynamic_cast<const ThermalWalls*>(law_.get());
+  thermal_ = dynamic_cast<const ThermalWalls*>(&law_->drive());
+  jittered_ = !gas.jitter.empty();
   // Local time starts within the first period; epoch_ holds the whole periods.
   const double period = law_->period();
   epoch_ = std::floor(gas.t_start / period) * period;
   now_ = gas.t_start - epoch_;
+  law_->set_epoch(epoch_);
   rebase_after_ = kRebasePeriods * period;
   // The watchdog's spacing: 1e-12 of the time a ball at the scene's speed scale takes to cross
   // one diameter. Real gases, even the densest, space their events far wider on average; a Zeno
@@ -89,7 +99,8 @@ void Kernel::place_balls(const GasParams& gas) {
     Ball& b = balls_[i];
     b.r = positions[i];
     b.t = now_;
-    b.v = normal_vector(rng_) * sigma;
+    b.v = normal_vector(rng_) * sigma;  // in the cell's frame: under jitter, less the frame's speed
+    if (jittered_) b.v.z() -= law_->lab_shift_rate(now_);
     b.count = 0;
     b.rest = 0;
   }
@@ -139,8 +150,12 @@ void Kernel::place(std::span<const Vec3> positions, std::span<const Vec3> veloci
   if (positions.size() != balls_.size() || velocities.size() != balls_.size())
     throw std::invalid_argument("place: need one position and one velocity per ball");
   for (size_t i = 0; i < balls_.size(); ++i) {
-    balls_[i].r = positions[i];
+    balls_[i].r = positions[i];  // given in the cell's frame
     balls_[i].v = velocities[i];
+    if (jittered_) {
+      balls_[i].r.z() -= law_->lab_shift(now_);
+      balls_[i].v.z() -= law_->lab_shift_rate(now_);
+    }
     balls_[i].t = now_;
     balls_[i].rest = 0;
   }
@@ -390,7 +405,13 @@ void Kernel::pair_collision(int i, int j) {
       if (observer_) record.vi_after = a.v, record.vj_after = b.v;
     }
   }
-  if (observer_) observer_(record);
+  if (observer_) {
+    if (jittered_) {  // in the cell's frame
+      const double w = law_->lab_shift_rate(now_);
+      for (Vec3* v : {&record.vi_before, &record.vj_before, &record.vi_after, &record.vj_after}) v->z() += w;
+    }
+    observer_(record);
+  }
   lift(i), lift(j);  // a ball at rest that the collision gave a vertical speed falls again
   ++a.count;
   ++b.count;
@@ -449,7 +470,11 @@ void Kernel::wall_event(int i, const Candidate& c) {
       const double leaving = side == Side::Lower ? b.v.z() : -b.v.z();
       if (toward && leaving < gas_.wall_rest_speed) come_to_rest(i, side);
     }
-    if (wall_observer_) wall_observer_(i, side, time(), b.v);
+    if (wall_observer_) {
+      Vec3 r = b.r, v = b.v;
+      to_cell_frame(r, v, now_);
+      wall_observer_(i, side, time(), v);
+    }
   }
   trace::touch(trace::Array::Ride, i);
   ride_[i] = ride;
@@ -512,6 +537,7 @@ Frame Kernel::frame() {
     frame_r_[i] = position_now(i);
     frame_v_[i] = velocity_now(i);
     check_inside(i, frame_r_[i], s);
+    to_cell_frame(frame_r_[i], frame_v_[i], now_);
   }
   if (rough()) {
     frame_w_ = omega_;
@@ -521,8 +547,8 @@ Frame Kernel::frame() {
   Frame f;
   f.time = time();
   f.phase = law_->phase(now_);
-  f.wall_offset = s;
-  f.wall_speed = law_->speed(now_);
+  f.wall_offset = law().offset(now_);  // the cell's frame
+  f.wall_speed = law().speed(now_);
   f.collisions = collisions_;
   f.wall_events = wall_events_;
   f.positions = frame_r_;
@@ -549,19 +575,20 @@ void Kernel::rebase(double t) {
   update_schedule();
   now_ -= shift;
   epoch_ += shift;
+  law_->set_epoch(epoch_);
   stop_time_ -= shift;
 }
 
 double Kernel::kinetic_energy() const {
   double e = 0.0;
-  for (int i = 0; i < size(); ++i) e += 0.5 * velocity_now(i).squaredNorm();
+  for (int i = 0; i < size(); ++i) e += 0.5 * cell_velocity(i).squaredNorm();
   return e;
 }
 
 double Kernel::potential_energy() const {
   double e = 0.0;
   if (gas_.gravity != 0.0)
-    for (int i = 0; i < size(); ++i) e -= gas_.gravity * position_now(i).z();
+    for (int i = 0; i < size(); ++i) e -= gas_.gravity * (position_now(i).z() + (jittered_ ? law_->lab_shift(now_) : 0.0));
   return e;
 }
 
@@ -573,7 +600,7 @@ double Kernel::rotational_energy() const {
 
 Vec3 Kernel::momentum() const {
   Vec3 p = Vec3::Zero();
-  for (int i = 0; i < size(); ++i) p += velocity_now(i);
+  for (int i = 0; i < size(); ++i) p += cell_velocity(i);
   return p;
 }
 

@@ -13,6 +13,7 @@
 #include "sim/checkpoint.h"
 #include "sim/event_queue.h"
 #include "sim/frame.h"
+#include "sim/jitter.h"
 #include "sim/rng.h"
 #include "sim/rough.h"
 #include "sim/stall.h"
@@ -52,6 +53,10 @@ struct GasParams {
   // Free flights become parabolas; ball-ball times are unchanged (both balls fall alike), wall
   // and cell-crossing times are the roots of a parabola against the wall or the cell's edge.
   double gravity = 0.0;
+  // g-jitter (sim/jitter.h): tones of residual acceleration along the axis, on top of gravity.
+  // The kernel then works in the frame that falls with them; frames, energies and momenta are
+  // given in the cell's frame.
+  std::vector<Tone> jitter;
 
   bool operator==(const GasParams&) const = default;
 };
@@ -107,7 +112,7 @@ class Kernel {
   uint64_t events() const { return events_; }  // every event processed (collisions, walls, crossings, stale)
   const KernelCounters& counters() const { return counters_; }
   int size() const { return static_cast<int>(balls_.size()); }
-  const WallLaw& law() const { return *law_; }
+  const WallLaw& law() const { return law_->drive(); }  // the drive's, in the cell's frame
   const CellGrid& grid() const { return grid_; }  // the cell lists (diagnostics, the cache model)
 
   // The current state, every ball brought to the present.
@@ -154,10 +159,22 @@ class Kernel {
   };
 
   void place_balls(const GasParams& gas);
+  // Under g-jitter, a height and a vertical speed in the kernel's frame brought to the cell's at
+  // local time t (unchanged without jitter).
+  void to_cell_frame(Vec3& r, Vec3& v, double t) const {
+    if (!jittered_) return;
+    r.z() += law_->lab_shift(t);
+    v.z() += law_->lab_shift_rate(t);
+  }
   void reset_events();
   // Ball i brought to now along its flight (a line, or a parabola under gravity).
   Vec3 position_now(int i) const { return flown(balls_[i], now_ - balls_[i].t); }
   Vec3 velocity_now(int i) const { return speed_after(balls_[i], now_ - balls_[i].t); }
+  Vec3 cell_velocity(int i) const {  // in the cell's frame
+    Vec3 v = velocity_now(i);
+    if (jittered_) v.z() += law_->lab_shift_rate(now_);
+    return v;
+  }
   // Its acceleration along z: gravity's, or none at rest on a wall (the wall holds it).
   double fall(const Ball& b) const { return b.rest ? 0.0 : gas_.gravity; }
   Vec3 flown(const Ball& b, double dt) const {
@@ -228,6 +245,7 @@ class Kernel {
   void turn(int i);  // brings ball i's orientation to now (before its angular velocity changes)
   void spin_at_wall(int i, Side side);  // a z wall's tangential rule, or a thermal wall's re-emission
   const ThermalWalls* thermal_ = nullptr;  // the law, when it re-emits
+  bool jittered_ = false;                  // the law is the drive's under g-jitter (sim/jittered_wall.h)
 
   double now_ = 0.0;           // local time
   double epoch_ = 0.0;         // absolute time of local time 0

@@ -115,6 +115,7 @@ void Kernel::restore(const Checkpoint& c, const std::string& p) {
                              " balls, the scene has " + std::to_string(n));
   const auto& clock = c.reals(p + "clock", 3);
   now_ = clock[0], epoch_ = clock[1], rebase_after_ = clock[2];
+  law_->set_epoch(epoch_);
   const auto& counts = c.ints(p + "counts", 8);
   collisions_ = counts[0], wall_events_ = counts[1];
   counters_ = {static_cast<uint64_t>(counts[2]), static_cast<uint64_t>(counts[3]),

@@ -15,6 +15,7 @@ PiecewiseLaw::PiecewiseLaw(WallContact contact, double period, double e_wall,
       period_(period),
       e_wall_(e_wall),
       reach_(0.0),
+      acceleration_bound_(0.0),
       speed_range_(0.0),
       pieces_(std::move(pieces)) {
   if (!(period_ > 0.0)) throw std::invalid_argument("drive period must be positive");
@@ -22,6 +23,7 @@ PiecewiseLaw::PiecewiseLaw(WallContact contact, double period, double e_wall,
   for (const Piece& p : pieces_) {
     // The extreme of s on a piece lies at its ends or where the wall speed vanishes.
     const double len = (p.u1 - p.u0) * period_;
+    acceleration_bound_ = std::max(acceleration_bound_, std::abs(p.a));
     w_min = std::min({w_min, p.w0, p.w0 + p.a * len});
     w_max = std::max({w_max, p.w0, p.w0 + p.a * len});
     reach_ =
@@ -57,6 +59,14 @@ double PiecewiseLaw::speed(double t) const {
   const double f = phase(t);
   const Piece& p = pieces_[piece_at(f)];
   return p.w0 + p.a * (f - p.u0) * period_;
+}
+
+double PiecewiseLaw::next_break(double t) const {
+  // The end of the piece t lies in; where it rounds to t itself, the kink lies within a tick of
+  // the clock after t: the next tick.
+  const double f = phase(t);
+  const double end = t + (pieces_[piece_at(f)].u1 - f) * period_;
+  return end > t ? end : std::nextafter(t, kInf);
 }
 
 double PiecewiseLaw::into_piece(double t_hit, int k, double t_piece, double len) const {

@@ -24,6 +24,8 @@ class PiecewiseLaw : public WallLaw {
   double reach() const override { return reach_; }
   double speed_range() const override { return speed_range_; }
   double period() const override { return period_; }
+  double acceleration_bound() const override { return acceleration_bound_; }
+  double next_break(double t) const override;
 
   void apply(Vec3& v, double t, Side side, Rng& rng) const override;
 
@@ -41,6 +43,7 @@ class PiecewiseLaw : public WallLaw {
   double period_;
   double e_wall_;
   double reach_;
+  double acceleration_bound_;  // max |a| over the pieces
   double speed_range_;  // the speed is linear on each piece: its extremes are at the pieces' ends
   std::vector<Piece> pieces_;
 };

@@ -5,6 +5,8 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "sim/safe_steps.h"
+
 namespace sim {
 
 Sine::Sine(WallContact contact, double amplitude, double period, double e_wall, double tolerance)
@@ -59,33 +61,15 @@ double Sine::search(double z, double vz, double gz, double t, double horizon, Si
   }
   // The gap cannot be resolved below a few ulps of the heights it is computed from.
   const double tol = std::max(tolerance_, resolution(z));
-  for (int step = 0; step < 1000000; ++step) {
-    if (g <= tol && rate < 0.0) return t + u;
-    // First zero of the lower bound g + rate s - a s^2 / 2: no root before it. Closing (rate < 0),
-    // in the form 2g / (root + |rate|): (rate + root) / a cancels to nothing when rate^2 >> a g (a
-    // fast ball: the step came out 0 or huge, and the ball went through the wall).
-    const double root = std::sqrt(rate * rate + 2.0 * a * g);
-    const double s = rate < 0.0 ? 2.0 * g / (root - rate) : (a > 0.0 ? (rate + root) / a : kInf);
-    const double before = u;
-    if (!(s > 0.0)) {
-      // Touching, not closing (a graze): step over it by the smallest representable amount.
-      u = std::nextafter(u, kInf) + 1e-15 * period_;
-    } else {
-      u += s;
-    }
-    if (u > span) {
-      if (reach_end > last) unresolvable(t + u, u);
+  const auto no_break = [](double) { return kInf; };  // the sine's speed is smooth
+  const SafeStepEnd end = safe_steps(gap, no_break, u, g, rate, span, a, tol, period_);
+  switch (end.kind) {
+    case SafeStepEnd::Kind::Root: return t + end.u;
+    case SafeStepEnd::Kind::Beyond:
+      if (reach_end > last) unresolvable(t + end.u, end.u);
       return kInf;
-    }
-    if (u == before) {
-      // A step below one tick of the clock. So far ahead that a tick is no longer small against
-      // the period: the contact time cannot be resolved. Else, closing, the contact is this tick.
-      if (std::nextafter(u, kInf) - u > 0x1p-24 * period_) unresolvable(t + u, u);
-      if (rate < 0.0) return t + u;
-      u = std::nextafter(u, kInf);
-    }
-    g = gap(u, &rate);
-    if (g <= 0.0) return t + u;  // the bound is tight here: the root
+    case SafeStepEnd::Kind::Unresolvable: unresolvable(t + end.u, end.u);
+    case SafeStepEnd::Kind::Diverged: break;
   }
   throw std::logic_error("sine wall: root search did not converge");
 }

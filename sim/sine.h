@@ -21,6 +21,7 @@ class Sine final : public WallLaw {
   double reach() const override { return b_; }
   double speed_range() const override { return 2.0 * b_ * omega_; }  // ds/dt = b omega sin(omega t)
   double period() const override { return period_; }
+  double acceleration_bound() const override { return b_ * omega_ * omega_; }
 
   void apply(Vec3& v, double t, Side side, Rng& rng) const override;
 

@@ -14,6 +14,7 @@ class FixedWalls : public WallLaw {
   double reach() const override { return 0.0; }
   double speed_range() const override { return 0.0; }
   double period() const override { return period_; }
+  double acceleration_bound() const override { return 0.0; }
 
  protected:
   double search(double z, double vz, double gz, double t, double horizon, Side side) const override;

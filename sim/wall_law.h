@@ -42,6 +42,22 @@ class WallLaw {
   virtual double apogee_phase() const { return 0.5; }
   // The drive's period (a nominal 1 for laws without one), used to keep times relative.
   virtual double period() const = 0;
+  // The largest |d^2 s / dt^2| between breaks (0 for fixed walls): the bound safe steps take.
+  virtual double acceleration_bound() const = 0;
+  // The first local time after t at which the wall's acceleration may change or its speed jump
+  // (a piece's end); kInf for a smooth law.
+  virtual double next_break(double) const { return kInf; }
+
+  // A law whose motion depends on absolute time and not only on the phase (g-jitter) is told the
+  // absolute time of local time 0 whenever the kernel shifts its clock.
+  virtual void set_epoch(double) {}
+  // The kernel may work in a frame moved along z from the cell's (under g-jitter, the frame that
+  // falls with the residual acceleration): a height z there is z + lab_shift(t) in the cell's
+  // frame, a vertical speed v is v + lab_shift_rate(t). 0 for every law of the drive itself.
+  virtual double lab_shift(double) const { return 0.0; }
+  virtual double lab_shift_rate(double) const { return 0.0; }
+  // The drive's own law, in the cell's frame: this one, unless it wraps one (g-jitter).
+  virtual const WallLaw& drive() const { return *this; }
 
   // Earliest time in [t, horizon] at which a ball at height z with vertical speed vz (at time t)
   // and vertical acceleration gz (gravity: its flight a parabola) meets the given wall while

@@ -229,6 +229,7 @@ class Understated final : public sim::WallLaw {
   double speed_range() const override { return fraction_ * law_->speed_range(); }
   double apogee_phase() const override { return law_->apogee_phase(); }
   double period() const override { return law_->period(); }
+  double acceleration_bound() const override { return law_->acceleration_bound(); }
   double search(double z, double vz, double gz, double t, double horizon, sim::Side side) const override {
     return law_->hit_time(z, vz, gz, t, horizon, side);
   }

@@ -452,8 +452,9 @@ void Kernel::wall_event(int i, const Candidate& c) {
     law_->apply(b.v, now_, side, rng_);
     if (rough()) spin_at_wall(i, side);
     streak_walls_ += streak_ > 0;
-    // The resting-contact guard (moving walls only): leave at least at wall_rest_speed.
-    if (law_->reach() > 0.0) {
+    // The resting-contact guard (moving walls only, jittered ones too): leave at least at
+    // wall_rest_speed. Not thermal walls: a re-emission draws a new speed, which ends any cascade.
+    if (law_->reach() > 0.0 && !thermal_) {
       const double w = law_->speed(now_);
       const double leaving = side == Side::Lower ? b.v.z() - w : w - b.v.z();
       if (leaving < gas_.wall_rest_speed) {

@@ -2,6 +2,7 @@
 add_library(vibrobox_scene STATIC
   drive_reader.cpp
   file_hint.cpp
+  jitter_reader.cpp
   figure_names.cpp
   figure_style.cpp
   kernel_setup.cpp

@@ -10,9 +10,10 @@ namespace {
 constexpr double kInf = sim::kInf;
 
 // The walls the resting-contact guard acts on: moving walls (a ball leaves at least at
-// wall_rest_speed), and under gravity fixed walls that reflect (a ball slower stays at rest).
+// wall_rest_speed), under gravity fixed walls that reflect (a ball slower stays at rest), and
+// under g-jitter every wall that reflects (in the frame that falls with it, the walls move).
 bool guarded(const sim::DriveParams& d, const sim::GasParams& g) {
-  return sim::moves(d.law) || (d.law == sim::Law::Static && g.gravity != 0.0);
+  return sim::moves(d.law) || (d.law == sim::Law::Static && (g.gravity != 0.0 || !g.jitter.empty()));
 }
 
 bool asymmetric(sim::Law law) { return law == sim::Law::Sawtooth || law == sim::Law::Biparabolic; }
@@ -68,13 +69,13 @@ void read_wall_keys(Section& gas, Section& drive, sim::GasParams& g, sim::DriveP
   // The default is kept where the key does not apply: the kernel's state is the same either way.
   g.wall_rest_speed = 1e-3 * (ve > 0 ? ve : 1.0);
   if (guarded(d, g)) g.wall_rest_speed = gas.number("wall_rest_speed", g.wall_rest_speed, {0.0, kInf});
-  else gas.applies_not("wall_rest_speed", only("moving walls (law = \"sawtooth\", \"biparabolic\", \"sine\") and fixed walls under gravity", d.law));
+  else gas.applies_not("wall_rest_speed", only("moving walls (law = \"sawtooth\", \"biparabolic\", \"sine\") and fixed walls under gravity or g-jitter", d.law));
   // Without the guard a ball that loses speed on every hit of a moving wall (or of a fixed floor
   // under gravity) settles on it in ever shorter bounces (a Zeno cascade that never ends):
   // refused rather than stopped later.
   if (guarded(d, g) && g.wall_rest_speed == 0.0 && d.e_wall < 1.0)
     gas.fail("wall_rest_speed", "must be > 0 with gas.e_wall < 1 on a " +
-                                    std::string(sim::moves(d.law) ? "moving wall" : "fixed floor under gravity") +
+                                    std::string(sim::moves(d.law) ? "moving wall" : g.jitter.empty() ? "fixed floor under gravity" : "fixed wall under g-jitter") +
                                     " (e_wall = " + fmt("%g", d.e_wall) +
                                     "): a ball would settle on the wall in ever shorter bounces; the default is 1e-3 V_e");
   if (sim::moves(d.law) && d.amplitude == 0.0)

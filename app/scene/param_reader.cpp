@@ -44,6 +44,11 @@ std::string show(const toml::node& n) {
   if (auto f = n.as_floating_point()) return show_float(f->get());
   if (auto s = n.as_string()) out << '"' << s->get() << '"';
   else if (n.is_table()) out << "{...}";
+  else if (auto a = n.as_array()) {  // each element as a scene would write it: [0.1, 1.0]
+    out << '[';
+    for (size_t i = 0; i < a->size(); ++i) out << (i ? ", " : "") << show(*a->get(i));
+    out << ']';
+  }
   else n.visit([&](auto&& v) { out << v; });
   return out.str();
 }

@@ -272,7 +272,11 @@ CellScene read_cell(Section& where, Section& gas, Section& drive, Section& gravi
   c.gas.box = box;
   read_drive(drive, box.z(), c.drive, mode);  // first: T_init defaults to V_e^2
   read_gravity(gravity, c.drive, c.gas);
+  c.jitter = read_jitter(gravity);
+  // Whether there is jitter decides which wall keys apply; a band's tones need the gas's seed.
+  c.gas.jitter = jitter_tones(c.jitter, 0);
   read_gas(gas, drive, c.gas, c.drive);
+  c.gas.jitter = jitter_tones(c.jitter, c.gas.seed);
   read_run(run, c.gas.n, c.drive, quality, c.run, warnings);
   c.label = where.string("label", "N = " + std::to_string(c.gas.n));
   return c;
@@ -756,6 +760,7 @@ std::string Scene::resolved_toml() const {
     t.insert("gas", gas_table(c));
     t.insert("drive", drive_table(c.drive, mode));
     add_gravity(t, c.gas);
+    add_jitter(t, c.jitter, c.gas.seed);
     t.insert("run", run_table(c.run, quality));
   } else {
     toml::array a;
@@ -767,6 +772,7 @@ std::string Scene::resolved_toml() const {
                      {"run", run_table(c.run, quality)},
                      {"stats", binning_table(c.stats)}};
       add_gravity(ct, c.gas);
+      add_jitter(ct, c.jitter, c.gas.seed);
       a.push_back(ct);
     }
     t.insert("cell", a);

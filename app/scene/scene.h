@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "app/scene/figure_style.h"
+#include "app/scene/jitter_reader.h"
 #include "app/scene/setting_names.h"
 #include "render/camera.h"
 #include "sim/drive.h"
@@ -81,6 +82,7 @@ struct CellScene {
   sim::DriveParams drive;
   RunSettings run;
   StatsSettings stats;  // this cell's binning, with the scene's other [stats] keys
+  std::vector<JitterEntry> jitter;  // [[gravity.jitter]] as given; gas.jitter holds their tones
 
   bool operator==(const CellScene&) const = default;
 };

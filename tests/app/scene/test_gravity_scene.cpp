@@ -51,4 +51,47 @@ TEST(GravityScene, EachCellHasItsOwnGravityOrTheScenes) {
   EXPECT_EQ(one.cells[2].gas.gravity, -3.0);
 }
 
+// [[gravity.jitter]]: a tone as given, a band's tones drawn from its seed, the entries summed in
+// order; the resolved scene gives the same tones again, a band's seed written out.
+TEST(GravityScene, JitterEntriesGiveTheirTonesAndTheResolvedSceneTheSameAgain) {
+  const std::string text =
+      "[gas]\nseed = 7\n[gravity]\ng = -0.01\n"
+      "[[gravity.jitter]]\namplitude = 0.002\nfrequency = 0.37\nphase = 1.5\n"
+      "[[gravity.jitter]]\nrms = 0.003\nband = [0.05, 0.5]\ntones = 16\n";
+  const app::Scene s = app::parse_scene(text, "j.toml");
+  const auto& tones = s.cells[0].gas.jitter;
+  ASSERT_EQ(tones.size(), 17u);
+  EXPECT_EQ(tones[0], (sim::Tone{0.002, 0.37, 1.5}));
+  double square = 0.0;
+  for (size_t k = 1; k < tones.size(); ++k) {
+    EXPECT_GE(tones[k].frequency, 0.05);
+    EXPECT_LT(tones[k].frequency, 0.5);
+    square += 0.5 * tones[k].amplitude * tones[k].amplitude;
+  }
+  EXPECT_NEAR(std::sqrt(square), 0.003, 1e-15);
+  const app::Scene again = app::parse_scene(s.resolved_toml(), "again.toml");
+  EXPECT_EQ(again.cells[0].gas.jitter, tones);
+  EXPECT_EQ(again.resolved_toml(), s.resolved_toml());  // the seed written out: a fixed point
+  // A band without a seed draws from the gas's: another gas seed, other tones; with one, the same.
+  const app::Scene other = app::parse_scene(text, "j.toml", {"gas.seed=8"});
+  EXPECT_NE(other.cells[0].gas.jitter, tones);
+  EXPECT_EQ(other.cells[0].gas.jitter[0], tones[0]);
+  const std::string seeded = text + "seed = 3\n";
+  EXPECT_EQ(app::parse_scene(seeded, "j.toml").cells[0].gas.jitter,
+            app::parse_scene(seeded, "j.toml", {"gas.seed=8"}).cells[0].gas.jitter);
+  // Without jitter the resolved scene says nothing of it.
+  EXPECT_EQ(app::parse_scene("[gravity]\ng = -1.0\n", "g.toml").resolved_toml().find("jitter"), std::string::npos);
+}
+
+// Under jitter fixed walls move in the frame the kernel works in: the resting-contact guard, and
+// with it gas.wall_rest_speed, applies to them; a cell without gravity may have jitter alone.
+TEST(GravityScene, JitterMakesTheGuardApplyToFixedWalls) {
+  const std::string jitter = "[[gravity.jitter]]\namplitude = 0.01\nfrequency = 2.0\n";
+  const app::Scene s = app::parse_scene("[drive]\nlaw = \"static\"\n[gas]\nwall_rest_speed = 0.002\n" + jitter, "s.toml");
+  EXPECT_EQ(s.cells[0].gas.wall_rest_speed, 0.002);
+  EXPECT_EQ(s.cells[0].gas.gravity, 0.0);
+  EXPECT_EQ(s.cells[0].gas.jitter.size(), 1u);
+  EXPECT_THROW(app::parse_scene("[drive]\nlaw = \"static\"\n[gas]\nwall_rest_speed = 0.002\n", "s.toml"), app::SceneError);
+}
+
 }  // namespace

@@ -48,9 +48,9 @@ struct GasRun {
 
   // law: a law's name, or "rough-" and a law's name for a rough gas (every contact rough), or
   // "gravity-" and a law's name for a gas under gravity (on a fixed floor that takes speed: balls
-  // come to rest on it).
+  // come to rest on it), or "jitter-" and a law's name for a gas under g-jitter (two tones).
   GasRun(const std::string& law, double e)
-      : kernel(gas(e, law.rfind("rough-", 0) == 0, law.rfind("gravity-", 0) == 0 ? -0.5 : 0.0),
+      : kernel(gas(e, law.rfind("rough-", 0) == 0, law.rfind("gravity-", 0) == 0 ? -0.5 : 0.0, law.rfind("jitter-", 0) == 0),
                sim::make_wall_law(drive(law), 60.0)),
         stats(config()) {
     // Subscribers of every kind, attached in the same order by both runs.
@@ -62,10 +62,11 @@ struct GasRun {
     kernel.subscribe(sim::SamplingRule::once_after(40.0),
                      [this](const sim::Frame& f) { frames.add(f); });
   }
-  static sim::GasParams gas(double e, bool rough = false, double gravity = 0.0) {
+  static sim::GasParams gas(double e, bool rough = false, double gravity = 0.0, bool jitter = false) {
     sim::GasParams g;
     g.n = 301, g.e = e, g.seed = 5;  // odd: 3n normals leave a spare pending
     g.gravity = gravity;
+    if (jitter) g.jitter = {{0.05, 0.13, 0.2}, {0.02, 1.1, 1.0}};  // the clock's epoch moves its phases
     if (rough) g.rough.beta = 0.4, g.rough.beta_wall = 0.1, g.rough.beta_side = -0.5;
     return g;
   }
@@ -201,7 +202,8 @@ TEST_P(CheckpointResume, ContinuesBitForBitThroughAnHdf5File) {
 
 INSTANTIATE_TEST_SUITE_P(Laws, CheckpointResume,
                          ::testing::Values("static", "sawtooth", "biparabolic", "sine", "thermal", "rough-sawtooth",
-                                           "rough-thermal", "gravity-static", "gravity-biparabolic"));
+                                           "rough-thermal", "gravity-static", "gravity-biparabolic", "jitter-sawtooth",
+                                           "jitter-static"));
 
 TEST(Checkpoint, RefusesAStateOfAnotherSizeOrWithLinksOutOfRange) {
   GasRun a("sawtooth", 0.9);

@@ -1,7 +1,7 @@
 """Every kind of scene a user can ask for, killed and resumed: a table of scenes, each a small base
 scene with a few keys changed (smooth and rough; trajectory on and off; phase statistics; images,
 movies and figures; several cells; the automatic warm-up, killed in it and after it; until_converged;
-time and collision sampling; every wall law; gravity). Each row is run uninterrupted, then killed with
+time and collision sampling; every wall law; gravity and g-jitter). Each row is run uninterrupted, then killed with
 SIGKILL at chosen points and resumed with `run --resume`; every output must be the uninterrupted
 run's: each data file's whole HDF5 tree (every group, link, dataset and attribute, bit for bit) and
 its bytes, each image's bytes (the pixels compared for the message), each figure's bytes, each
@@ -84,6 +84,17 @@ duration = 6.0
 fps = 10
 size = [96, 64]
 preset = "ultrafast"
+"""
+
+# g-jitter: a tone and a random band of 8 tones (its seed the gas's), on the base's saw-tooth.
+JITTER = """
+[[gravity.jitter]]
+amplitude = 0.02
+frequency = 0.31
+[[gravity.jitter]]
+rms = 0.01
+band = [0.1, 1.0]
+tones = 8
 """
 
 TWO_CELLS = """
@@ -189,6 +200,7 @@ TABLE = [
     Row("wall_law_thermal_rough_spin_reemitted", dict(ROUGH, **{"drive.law": "thermal", "gas.beta_wall": None})),
     Row("gravity_fixed_floor_balls_at_rest", {"drive.law": "static", "gas.e_wall": 0.8, "gravity.g": -0.5}),
     Row("gravity_sine_floor_given_by_gamma", {"drive.law": "sine", "gravity.gamma": 4.0}, kills=AT_AND_BETWEEN),
+    Row("gravity_jitter_tone_and_band_on_a_sawtooth", {"gravity.g": -0.05}, extra=JITTER, kills=AT_AND_BETWEEN),
 ]
 
 

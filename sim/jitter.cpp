@@ -73,4 +73,13 @@ double Jitter::shift_rate(double t) const {
   return v;
 }
 
+void Jitter::shift_and_rate(double t, double& d, double& v) const {
+  d = 0.0, v = 0.0;
+  for (size_t k = 0; k < tones_.size(); ++k) {
+    const double x = omega_[k] * t + start_[k], a = tones_[k].amplitude / omega_[k];
+    d -= a / omega_[k] * std::sin(x);
+    v -= a * std::cos(x);
+  }
+}
+
 }  // namespace sim

@@ -39,6 +39,7 @@ class Jitter {
   double acceleration(double t) const;  // j(t)
   double shift(double t) const;         // d(t), d'' = j
   double shift_rate(double t) const;    // d'(t)
+  void shift_and_rate(double t, double& d, double& v) const;  // both at once (one angle per tone)
   double bound() const { return bound_; }            // max |j| <= sum |a_k|
   double reach() const { return reach_; }            // max |d| <= sum |a_k| / w_k^2
   double rate_range() const { return rate_range_; }  // max d' - min d' <= 2 sum |a_k| / w_k

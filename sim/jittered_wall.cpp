@@ -32,7 +32,9 @@ double Jittered::search(double z, double vz, double gz, double t, double horizon
   const bool lower = side == Side::Lower;
   // The gap and its rate at time t + u.
   auto gap = [&](double u, double* rate) {
-    const double s = offset(t + u), w = speed(t + u);
+    double d = 0.0, dv = 0.0;
+    jitter_.shift_and_rate(t + u, d, dv);
+    const double s = drive_->offset(t + u) - d, w = drive_->speed(t + u) - dv;
     const double zb = z + (vz + 0.5 * gz * u) * u, vb = vz + gz * u;
     *rate = lower ? vb - w : w - vb;
     return lower ? zb - (s + contact_.lo) : (s + contact_.hi) - zb;

@@ -34,6 +34,7 @@ class Jittered final : public WallLaw {
   double lab_shift(double t) const override { return jitter_.shift(t); }
   double lab_shift_rate(double t) const override { return jitter_.shift_rate(t); }
   const WallLaw& drive() const override { return *drive_; }
+  double search_span() const override { return drive_->period(); }
   const Jitter& jitter() const { return jitter_; }
 
   // The drive's rule, in the cell's frame.

@@ -340,6 +340,13 @@ void Kernel::dispatch(int i) {
     push(i);
     return;
   }
+  if (c.kind == Kind::Recheck) {  // nothing happens to the ball: its searches go on from here
+    ++counters_.rechecks;
+    advance(i);
+    full_scan(i);
+    push(i);
+    return;
+  }
   if (c.kind == Kind::Pair) {
     pair_collision(i, c.partner);
     if (collisions_ == next_collision_sample_) {

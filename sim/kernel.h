@@ -77,6 +77,7 @@ struct KernelCounters {
   uint64_t wall_guard = 0;   // wall events where the resting-contact guard set the leaving speed
   uint64_t rests = 0;        // under gravity: balls brought to rest on a fixed floor (or ceiling)
   uint64_t pair_guard = 0;   // under gravity: ball-ball contacts the guard made leave at wall_rest_speed
+  uint64_t rechecks = 0;     // under g-jitter: wall searches taken up again after one period
 };
 
 class Kernel {
@@ -139,7 +140,8 @@ class Kernel {
     uint32_t count;  // changes of velocity so far
     uint32_t rest;   // under gravity, at rest on a fixed wall (1 lower, 2 upper): no fall, vz = 0
   };
-  enum class Kind : uint8_t { None, Pair, SideWall, ZWall };
+  // Recheck: no event, a look again at the z walls where a search stopped at the law's span.
+  enum class Kind : uint8_t { None, Pair, SideWall, ZWall, Recheck };
   struct Candidate {
     double t = kInf;
     int32_t partner = -1;  // ball, or wall id: 0..3 side walls (x-, x+, y-, y+), 0..1 z (Side)

@@ -59,6 +59,8 @@ void Kernel::save(Checkpoint& c, const std::string& p) const {
     c.put(p + "rests", std::vector<int64_t>{static_cast<int64_t>(counters_.rests),
                                             static_cast<int64_t>(counters_.pair_guard)});
   }
+  // Under jitter, the rechecks (a gas without writes none).
+  if (jittered_) c.put(p + "rechecks", std::vector<int64_t>{static_cast<int64_t>(counters_.rechecks)});
   if (rough()) {
     // Rough gases: each ball's angular velocity, and its orientation at its stamp.
     std::vector<double> w, q;
@@ -150,7 +152,7 @@ void Kernel::restore(const Checkpoint& c, const std::string& p) {
   cross_t_ = c.reals(p + "cross_t", n);
   last_collision_ = c.reals(p + "last_collision", n);
   for (size_t i = 0; i < n; ++i) {
-    if (kind[i] < 0 || kind[i] > static_cast<int64_t>(Kind::ZWall) || partner[i] < -1 ||
+    if (kind[i] < 0 || kind[i] > static_cast<int64_t>(Kind::Recheck) || partner[i] < -1 ||
         partner[i] >= static_cast<int64_t>(n) || dir[i] < -1 || dir[i] > 5)
       throw std::runtime_error("checkpoint: a ball's next event is out of range");
     Ball& b = balls_[i];
@@ -174,6 +176,7 @@ void Kernel::restore(const Checkpoint& c, const std::string& p) {
     counters_.rests = static_cast<uint64_t>(rests[0]);
     counters_.pair_guard = static_cast<uint64_t>(rests[1]);
   }
+  if (jittered_) counters_.rechecks = static_cast<uint64_t>(c.ints(p + "rechecks", 1)[0]);
   if (rough()) {
     const auto &w = c.reals(p + "omega", 3 * n), &q = c.reals(p + "orientation", 4 * n);
     orient_t_ = c.reals(p + "orientation_t", n);

@@ -125,12 +125,17 @@ void Kernel::predict_z_wall(int i, Candidate& best) {
   const Ball& b = balls_[i];
   const int iz = grid_.index(grid_.cell(i), 2);
   touch(Array::NearZ, iz);
-  const double horizon = std::min(best.t, cross_t_[i]);
+  double horizon = std::min(best.t, cross_t_[i]);
+  // Under jitter a search stops one period ahead, and the kernel looks again there (a recheck).
+  const double limit = now_ + law_->search_span();
+  const bool capped = limit < horizon;
+  if (capped) horizon = limit;
   for (Side side : {Side::Lower, Side::Upper}) {
     if (!(side == Side::Lower ? near_lo_[iz] : near_hi_[iz])) continue;
     const double t = law_->hit_time(b.r.z(), b.v.z(), fall(b), now_, horizon, side);
     if (t < best.t) best = {t, static_cast<int32_t>(side), 0, Kind::ZWall};
   }
+  if (capped && best.t > limit) best = {limit, -1, 0, Kind::Recheck};
 }
 
 }  // namespace sim

@@ -56,6 +56,10 @@ class WallLaw {
   // frame, a vertical speed v is v + lab_shift_rate(t). 0 for every law of the drive itself.
   virtual double lab_shift(double) const { return 0.0; }
   virtual double lab_shift_rate(double) const { return 0.0; }
+  // How far ahead of now the kernel lets one search for a contact go before it looks again (a
+  // recheck event): kInf for laws whose search ends by itself (each law of the drive: the band the
+  // wall sweeps is swept each period); one period under jitter, which sweeps it at no fixed pace.
+  virtual double search_span() const { return kInf; }
   // The drive's own law, in the cell's frame: this one, unless it wraps one (g-jitter).
   virtual const WallLaw& drive() const { return *this; }
 

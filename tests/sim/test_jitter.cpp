@@ -155,6 +155,16 @@ TEST(Jitter, ARandomBandHasItsRmsAndItsBand) {
   int n = 0;
   for (double t = 0.0; t < 4000.0; t += 0.0173, ++n) sum += j.acceleration(t) * j.acceleration(t);
   EXPECT_NEAR(std::sqrt(sum / n), rms, 0.03 * rms);
+  // Its values: kurtosis 3 - 1.5 / tones (a Gaussian's is 3), here with 4 tones over a long time.
+  sim::Jitter four(sim::band_limited(rms, lo, hi, 4, 2));
+  double m2 = 0.0, m4 = 0.0;
+  int samples = 0;
+  for (double t = 0.0; t < 40000.0; t += 0.0173, ++samples) {
+    const double x2 = four.acceleration(t) * four.acceleration(t);
+    m2 += x2, m4 += x2 * x2;
+  }
+  m2 /= samples, m4 /= samples;
+  EXPECT_NEAR(m4 / (m2 * m2), 3.0 - 1.5 / 4.0, 0.03);
   EXPECT_EQ(sim::band_limited(rms, lo, hi, count, 9), tones);
   EXPECT_NE(sim::band_limited(rms, lo, hi, count, 10), tones);
   EXPECT_THROW(sim::band_limited(rms, 2.0, 1.0, count, 9), std::invalid_argument);

@@ -76,7 +76,7 @@ def peak_wall_speed(drive):
 class Cost:
     """Upper estimates of a cell's kernel events per unit of simulated time and per collision."""
 
-    def __init__(self, box, n, gas, drive, gravity=0.0):
+    def __init__(self, box, n, gas, drive, gravity=0.0, tones=0):
         vt = math.sqrt(3 * gas["T_init"])
         v = 3 * vt  # the tails of the initial Gaussian
         v = max(v, 3 * math.sqrt(2 * gravity * (box[2] + 2 * drive["amplitude"])))  # a fall through the cell
@@ -101,15 +101,18 @@ class Cost:
             v = max(v, gravity / max(gas["wall_rest_speed"], 1e-300))
             self.v = max(v, 1e-300)
         self.n = n
+        # Under g-jitter each wall search sums every tone at each of its safe steps: an event costs
+        # about as much as a quarter of the tones' events without (50 us a search at 272 tones).
+        self.weight = 1.0 + tones / 4.0
 
     def events_per_time(self):
-        return self.n * self.v * (self.geometric + self.collision_density)
+        return self.weight * self.n * self.v * (self.geometric + self.collision_density)
 
     def events_per_collision(self):
         """Kernel events per ball-ball collision (independent of the gas's speed)."""
         if self.collision_density == 0:
             return math.inf
-        return 1.0 + 2.0 * self.geometric / self.collision_density
+        return self.weight * (1.0 + 2.0 * self.geometric / self.collision_density)
 
     def time_per_collision(self):
         """Simulated time per ball-ball collision at the initial speed (more as the gas cools)."""
@@ -215,23 +218,60 @@ def draw_drive(rng, box):
 def draw_gravity(rng, drive, box):
     """A cell's [gravity], or None: g towards either wall at up to a few times the drive's own
     scale V_e^2 / Lz, or through Γ = b ω² / |g| for a moving wall (a bed on the ground at Γ of 1.5
-    to 20)."""
-    if rng.random() >= 0.15:
-        return None
-    if drive["law"] in MOVING and rng.random() < 0.3:
-        return {"gamma": log_uniform(rng, 1.5, 20.0)}
+    to 20); and with it, or alone, g-jitter."""
     scale = max(v_scale(drive) ** 2, drive["T0"] if drive["law"] == "thermal" else 0.0) / box[2]
-    sign = -1.0 if rng.random() < 0.85 else 1.0
-    return {"g": sign * scale * log_uniform(rng, 0.01, 3.0)}
+    if rng.random() >= 0.15:
+        return {"jitter": draw_jitter(rng, drive, scale)} if rng.random() < 0.05 else None
+    if drive["law"] in MOVING and rng.random() < 0.3:
+        gravity = {"gamma": log_uniform(rng, 1.5, 20.0)}
+    else:
+        sign = -1.0 if rng.random() < 0.85 else 1.0
+        gravity = {"g": sign * scale * log_uniform(rng, 0.01, 3.0)}
+    if rng.random() < 0.3:
+        gravity["jitter"] = draw_jitter(rng, drive, scale)
+    return gravity
+
+
+def draw_jitter(rng, drive, scale):
+    """[[gravity.jitter]]: one to three entries, tones and random bands, from a thousandth of the
+    drive's scale of acceleration to the scale itself, at 0.01 to 10 cycles a period."""
+    period = drive["period"]
+    entries = []
+    for _ in range(rng.choice([1, 1, 2, 3])):
+        size = scale * log_uniform(rng, 1e-3, 1.0)
+        if rng.random() < 0.5:
+            e = {"amplitude": size, "frequency": log_uniform(rng, 0.01, 10.0) / period}
+            if rng.random() < 0.5:
+                e["phase"] = rng.uniform(-10.0, 10.0)
+        else:
+            lo = log_uniform(rng, 0.01, 5.0) / period
+            e = {"rms": size, "band": [lo, lo * log_uniform(rng, 1.01, 20.0)], "tones": rng.choice([1, 8, 64, 200])}
+            if rng.random() < 0.5:
+                e["seed"] = rng.randrange(2**63)
+        entries.append(e)
+    return entries
+
+
+def jitter_of(gravity):
+    """The most a drawn jitter's acceleration reaches: the sum of its amplitudes (0 without)."""
+    total = 0.0
+    for e in (gravity or {}).get("jitter", []):
+        total += e["amplitude"] if "amplitude" in e else e["rms"] * math.sqrt(2.0 * e["tones"])
+    return total
+
+
+def tones_of(gravity):
+    """How many tones a drawn jitter sums (0 without)."""
+    return sum(e.get("tones", 1) for e in (gravity or {}).get("jitter", []))
 
 
 def gravity_of(gravity, drive):
-    """|g| of a drawn [gravity] (0 without)."""
+    """|g| of a drawn [gravity], and its jitter's reach (0 without)."""
     if not gravity:
         return 0.0
     if "gamma" in gravity:
-        return drive["amplitude"] * (2 * math.pi / drive["period"]) ** 2 / gravity["gamma"]
-    return abs(gravity["g"])
+        return drive["amplitude"] * (2 * math.pi / drive["period"]) ** 2 / gravity["gamma"] + jitter_of(gravity)
+    return abs(gravity.get("g", 0.0)) + jitter_of(gravity)
 
 
 def draw_gas(rng, n, drive, gravity=None):
@@ -245,7 +285,7 @@ def draw_gas(rng, n, drive, gravity=None):
                        (20, lambda: ve * ve * rng.choice([1e-12, 1e-6, 1e6, 1e12])),
                        (5, lambda: rng.choice([1e-30, 1e30, 1e-300 * 1e200])),
                        (20, lambda: ve * ve * log_uniform(rng, 1e-6, 1e6)))
-    guarded = drive["law"] in MOVING or (drive["law"] == "static" and gravity)
+    guarded = drive["law"] in MOVING or (drive["law"] == "static" and gravity)  # gravity or jitter
     moving_inelastic = guarded and g["e_wall"] < 1
     if gravity:
         # Under gravity the guard sets the hops of balls at rest on one another: at a tiny guard
@@ -381,7 +421,7 @@ def draw_cell(rng, budget, huge_ok=True):
     drive = draw_drive(rng, box)
     gravity = draw_gravity(rng, drive, box)
     gas = draw_gas(rng, n, drive, gravity)
-    cost = Cost(box, n, gas, drive, gravity_of(gravity, drive))
+    cost = Cost(box, n, gas, drive, gravity_of(gravity, drive), tones_of(gravity))
     run = draw_run(rng, cost, n, drive, budget)
     return {"size": box, "gas": gas, "drive": drive, "run": run, "cost": cost, "gravity": gravity}
 
@@ -553,14 +593,23 @@ def toml_value(v):
     raise TypeError(v)
 
 
-def toml_table(lines, header, table):
-    plain = {k: v for k, v in table.items() if not isinstance(v, dict)}
+def is_tables(v):
+    return isinstance(v, list) and v and all(isinstance(x, dict) for x in v)
+
+
+def toml_table(lines, header, table, array=False):
+    """A table (or one entry of an array of tables) and its sub-tables and arrays of tables."""
+    plain = {k: v for k, v in table.items() if not isinstance(v, dict) and not is_tables(v)}
     subs = {k: v for k, v in table.items() if isinstance(v, dict)}
-    if plain or not subs:
-        lines.append(f"[{header}]")
+    if array or plain or not subs:
+        lines.append(f"[[{header}]]" if array else f"[{header}]")
         lines += [f"{k} = {toml_value(v)}" for k, v in plain.items()]
     for k, v in subs.items():
         toml_table(lines, f"{header}.{k}", v)
+    for k, v in table.items():
+        if is_tables(v):
+            for entry in v:
+                toml_table(lines, f"{header}.{k}", entry, array=True)
 
 
 def scene_toml(scene, expect, comment):
@@ -577,8 +626,7 @@ def scene_toml(scene, expect, comment):
                 lines += [f"{k} = {toml_value(v)}" for k, v in plain.items()]
                 for sub, table in t.items():
                     if isinstance(table, dict) and table:
-                        lines.append(f"[{key}.{sub}]")
-                        lines += [f"{k} = {toml_value(v)}" for k, v in table.items()]
+                        toml_table(lines, f"{key}.{sub}", table)
         else:
             toml_table(lines, key, value)
     return "\n".join(lines) + "\n"

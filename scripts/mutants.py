@@ -39,6 +39,12 @@ def load():
         for key in ("id", "file", "find", "replace", "why", "tests"):
             if key not in m:
                 sys.exit(f"mutants.toml: mutant {m.get('id', '?')} has no {key}")
+        # Its text must occur once in its file: a text that moved would make a stillborn mutant,
+        # found only when the CI rotation comes to it.
+        path = os.path.join(ROOT, m["file"])
+        count = open(path).read().count(m["find"]) if os.path.isfile(path) else 0
+        if count != 1:
+            sys.exit(f"mutants.toml: mutant {m['id']}: its find occurs {count} times in {m['file']}, not once")
     return mutants
 
 

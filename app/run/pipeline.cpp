@@ -206,11 +206,13 @@ void open_writer(CellRun& c, bool checkpointed, const sim::Checkpoint* resume_fr
 
 // What the resting-contact guard did: the leaving speeds it set on moving walls, and under
 // gravity the balls it brought to rest on a fixed wall and the ball-ball contacts it kicked.
-std::string guard_text(const sim::KernelCounters& counts, bool gravity) {
+// Under g-jitter, also the wall searches taken up again a period on.
+std::string guard_text(const sim::KernelCounters& counts, bool gravity, bool jitter) {
   std::string text = "the resting-contact guard acted " + std::to_string(counts.wall_guard) + " times";
   if (gravity)
     text += ", brought " + std::to_string(counts.rests) + " balls to rest on a fixed wall and kicked " +
             std::to_string(counts.pair_guard) + " ball-ball contacts apart";
+  if (jitter) text += "; under g-jitter " + std::to_string(counts.rechecks) + " wall searches were taken up again";
   return text;
 }
 void finish_outputs(CellRun& c, const Scene& scene, const std::string& tag, bool quiet, bool checkpointed) {
@@ -249,6 +251,8 @@ void finish_outputs(CellRun& c, const Scene& scene, const std::string& tag, bool
       h5::write_attribute(g.id(), "rests", static_cast<int64_t>(counts.rests));
       h5::write_attribute(g.id(), "pair_guard", static_cast<int64_t>(counts.pair_guard));
     }
+    // Under g-jitter: wall searches the kernel took up again a period on (sim/jittered_wall.h).
+    if (!c.spec.gas.jitter.empty()) h5::write_attribute(g.id(), "rechecks", static_cast<int64_t>(counts.rechecks));
     // A rough gas's file says its model (its keys are in /parameters) and where its energy ended.
     if (c.kernel.rough()) {
       h5::write_attribute(g.id(), "model", std::string("rough hard spheres (Walton; Luding et al. 1998)"));
@@ -261,7 +265,7 @@ void finish_outputs(CellRun& c, const Scene& scene, const std::string& tag, bool
                  std::to_string(c.kernel.wall_events()) + " wall events, t = " +
                  std::to_string(c.kernel.time()) + "; TC model made " + std::to_string(counts.tc_elastic) +
                  " collisions elastic (tc = " + std::to_string(c.spec.gas.tc) + "), " +
-                 guard_text(counts, c.spec.gas.gravity != 0.0));
+                 guard_text(counts, c.spec.gas.gravity != 0.0, !c.spec.gas.jitter.empty()));
 }
 
 // The scene's figures, from the data files just written: a figure of one run for each cell, a

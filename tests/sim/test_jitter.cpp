@@ -271,6 +271,18 @@ void expect_chain(sim::Law law, double g, double e_wall) {
     }
   }
   EXPECT_GT(k.time(), 2.0 * 64.0 * period) << "the clock was shifted on the way (every 64 periods)";
+  // A frame between events: the ball where its flight since the last one puts it.
+  events.clear();
+  k.run({UINT64_MAX, 0.37 * period, UINT64_MAX});
+  for (const Event& e : events) {
+    const double s = plain->offset(local(e.t));
+    z = e.side == sim::Side::Lower ? s + 0.5 : s + gas.box.z() - 0.5, v = e.v, t = e.t;
+  }
+  const sim::Frame f = k.frame();
+  const double u = f.time - t;
+  EXPECT_NEAR(f.positions[0].z(), z + (v + 0.5 * g * u) * u + d.shift(f.time) - d.shift(t) - d.shift_rate(t) * u, 1e-8);
+  EXPECT_NEAR(f.velocities[0].z(), v + g * u + d.shift_rate(f.time) - d.shift_rate(t), 1e-8);
+  EXPECT_NEAR(f.wall_offset, plain->offset(local(f.time)), 1e-12) << "the cell's own wall, not the falling frame's";
 }
 
 TEST(Jitter, ABallsWallEventsFollowItsFlightInTheCellsFrame) {
@@ -279,6 +291,61 @@ TEST(Jitter, ABallsWallEventsFollowItsFlightInTheCellsFrame) {
       SCOPED_TRACE(sim::law_name(law) + " g " + std::to_string(g));
       expect_chain(law, g, law == sim::Law::Static ? 1.0 : 0.9);
     }
+}
+
+// The same seed gives the same gas with jitter as without: positions and velocities in the cell's
+// frame, at the start and at a later absolute start time.
+TEST(Jitter, StartsFromTheSameGasAsWithout) {
+  for (double t_start : {0.0, 123.4}) {
+    sim::GasParams gas;
+    gas.n = 50;
+    gas.t_start = t_start;
+    sim::DriveParams drive;
+    drive.law = sim::Law::Sine;
+    sim::Kernel plain(gas, sim::make_wall_law(drive, gas.box.z()));
+    gas.jitter = test_tones();
+    sim::Kernel jittered(gas, sim::make_wall_law(drive, gas.box.z()));
+    const sim::Frame a = plain.frame(), b = jittered.frame();
+    for (int i = 0; i < gas.n; ++i) {
+      EXPECT_NEAR((a.positions[i] - b.positions[i]).norm(), 0.0, 1e-12) << i;
+      EXPECT_NEAR((a.velocities[i] - b.velocities[i]).norm(), 0.0, 1e-12) << i;
+    }
+    EXPECT_EQ(a.wall_offset, b.wall_offset);
+  }
+}
+
+// A ball all but at rest in the band the jittered floor reaches, nothing else in the cell: its
+// searches stop a period ahead and are taken up again (rechecks) until its gap, in the cell's
+// frame, closes; it meets the floor at the first root of that gap.
+TEST(Jitter, ASlowBallInTheBandMeetsTheFloorWhereItsGapFirstCloses) {
+  sim::GasParams gas;
+  gas.n = 1;
+  // d = 0.2 cos(w t), w = 2 pi 0.05 (a period of 20), d' = 0 at t = 0: from rest the ball's height
+  // goes as z0 + v0 t + d(t) - d(0), down to 0.4 below z0.
+  gas.jitter = {{0.2 * std::pow(2.0 * std::numbers::pi * 0.05, 2), 0.05, -0.5 * std::numbers::pi}};
+  sim::DriveParams drive;
+  drive.law = sim::Law::Static;
+  sim::Kernel k(gas, sim::make_wall_law(drive, gas.box.z()));
+  const double z0 = 0.62, v0 = 1e-4;
+  k.place(std::vector<Vec3>{Vec3(10, 10, z0)}, std::vector<Vec3>{Vec3(0, 0, v0)});
+  double hit = -1.0;
+  k.observe_walls([&](int, sim::Side side, double t, const Vec3&) {
+    if (hit < 0.0 && side == sim::Side::Lower) hit = t;
+  });
+  k.run({UINT64_MAX, 200.0, UINT64_MAX});
+  const sim::Jitter d(gas.jitter);
+  auto gap = [&](double t) { return z0 + v0 * t + d.shift(t) - d.shift(0.0) - d.shift_rate(0.0) * t - 0.5; };
+  double ref = -1.0;
+  for (double t = 0.0; t < 200.0; t += 1e-3) {
+    if (gap(t + 1e-3) > 0.0) continue;
+    double a = t, b = t + 1e-3;
+    for (int it = 0; it < 80; ++it) (gap(0.5 * (a + b)) > 0.0 ? a : b) = 0.5 * (a + b);
+    ref = b;
+    break;
+  }
+  ASSERT_GT(ref, 2.0) << "the floor reaches it after some periods";
+  EXPECT_NEAR(hit, ref, 1e-9);
+  EXPECT_GT(k.counters().rechecks, 0u);
 }
 
 // Two balls meeting head on in the middle of the cell, with and without jitter: a uniform

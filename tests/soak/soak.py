@@ -234,10 +234,15 @@ def draw_gravity(rng, drive, box):
 
 def draw_jitter(rng, drive, scale):
     """[[gravity.jitter]]: one to three entries, tones and random bands, from a thousandth of the
-    drive's scale of acceleration to the scale itself, at 0.01 to 10 cycles a period."""
+    drive's scale of acceleration to the scale itself, at 0.01 to 10 cycles a period. At most 24
+    tones in all: each event costs about 1 + tones/4 times as much, and a gas whose balls no longer
+    meet is stopped by the watchdog only after 2^24 events (12 s without jitter on this machine)."""
     period = drive["period"]
     entries = []
+    budget = 24
     for _ in range(rng.choice([1, 1, 2, 3])):
+        if budget < 1:
+            break
         size = scale * log_uniform(rng, 1e-3, 1.0)
         if rng.random() < 0.5:
             e = {"amplitude": size, "frequency": log_uniform(rng, 0.01, 10.0) / period}
@@ -245,9 +250,11 @@ def draw_jitter(rng, drive, scale):
                 e["phase"] = rng.uniform(-10.0, 10.0)
         else:
             lo = log_uniform(rng, 0.01, 5.0) / period
-            e = {"rms": size, "band": [lo, lo * log_uniform(rng, 1.01, 20.0)], "tones": rng.choice([1, 8, 64, 200])}
+            e = {"rms": size, "band": [lo, lo * log_uniform(rng, 1.01, 20.0)],
+                 "tones": min(budget, rng.choice([1, 4, 8, 16]))}
             if rng.random() < 0.5:
                 e["seed"] = rng.randrange(2**63)
+        budget -= e.get("tones", 1)
         entries.append(e)
     return entries
 

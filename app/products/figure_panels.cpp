@@ -213,6 +213,47 @@ render::Panel profile_panel(const RunData& r, const std::vector<Quantity>& quant
   return panel;
 }
 
+std::vector<double> barometric_counts(const RunData& r) {
+  const sim::DriveParams& d = r.drive;
+  if (d.law != sim::Law::Thermal || d.t_lower != d.t_upper || r.gravity == 0.0 || r.jitter) return {};
+  const int bins = static_cast<int>(r.stats.z.size());
+  const double span = r.height - 1.0, width = span / bins, k = std::abs(r.gravity) / d.t_lower;
+  // The share of the gas in [a, b] from the floor gravity pulls to: (e^{-k a} - e^{-k b}) / (1 - e^{-k L}).
+  std::vector<double> out;
+  for (int i = 0; i < bins; ++i) {
+    const double a = r.gravity < 0 ? i * width : span - (i + 1) * width, b = a + width;
+    out.push_back(r.n * (std::exp(-k * a) - std::exp(-k * b)) / -std::expm1(-k * span));
+  }
+  return out;
+}
+
+render::Panel density_panel(const RunData& r) {
+  render::Panel panel = z_panel(r, "N (balls per bin)");
+  panel.y.log = true;
+  panel.x.lo = 0.0, panel.x.hi = r.height;  // the whole cell, where no ball reaches too
+  const sim::Table& t = r.stats.profiles.at("n");
+  render::Series s;
+  s.band = true;
+  for (int c = 0; c < t.cols; ++c) {
+    s.x.push_back(r.stats.z[c]);
+    s.y.push_back(t.at(t.rows - 1, c));
+    s.err.push_back(t.error.empty() ? NAN : t.err(t.rows - 1, c));
+  }
+  s.color = kColours[3];
+  s.label = "N";
+  panel.series.push_back(std::move(s));
+  const std::vector<double> law = barometric_counts(r);
+  if (!law.empty()) {
+    render::Series b;
+    b.x = r.stats.z, b.y = law;
+    b.color = kColours[0];
+    b.dash = {5, 3};
+    b.label = "barometric, exp(−|g| z / T_0), T_0 = " + fmt("%g", r.drive.t_lower);
+    panel.series.push_back(std::move(b));
+  }
+  return panel;
+}
+
 render::Panel drive_panel(const RunData& r) {
   render::Panel panel;
   panel.title = "drive laws (b = " + fmt("%g", r.drive.amplitude) + " D, T = " + fmt("%g", r.drive.period) + ")";

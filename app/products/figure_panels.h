@@ -42,6 +42,12 @@ render::Panel window_panel(const RunData& r, const std::vector<Quantity>& quanti
 // The quantities along z over the whole run, with error bands.
 render::Panel profile_panel(const RunData& r, const std::vector<Quantity>& quantities, const std::string& ylabel,
                             double scale);
+// N along z over the whole run on a log scale (bins of the file's binning, with errors), and where
+// it applies (thermal walls at one temperature T under a constant g, no jitter) the barometric law
+// n(z) ~ exp(-|g| z / T) of an elastic dilute gas, normalised to the run's N: not fitted.
+render::Panel density_panel(const RunData& r);
+// Whether the barometric law applies to the run, and its balls per bin there (empty if not).
+std::vector<double> barometric_counts(const RunData& r);
 // The drive laws over a period (fig3a).
 render::Panel drive_panel(const RunData& r);
 

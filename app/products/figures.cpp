@@ -131,6 +131,8 @@ render::Figure make_figure(const std::string& name, const std::vector<RunData>& 
                                "(gas.beta = -1)");
     if (name == "pdf_wx") f.panels.push_back(spin_pdf_panel(r, kFig3, kFig3Names));
     else add_rotation_panels(r, f);
+  } else if (name == "density") {
+    f.panels.push_back(density_panel(r));
   } else if (name == "profiles") {
     // One run's N, N+-, T+-, P+- along z over the whole run, stacked.
     f.rows = 3;
@@ -244,9 +246,19 @@ RunData read_run_data(const std::string& path) {
   if (h5::has_attribute(params.id(), "drive.asymmetry"))
     r.drive.asymmetry = h5::read_double_attribute(params.id(), "drive.asymmetry");
   const int n = static_cast<int>(h5::read_double_attribute(params.id(), "gas.N"));
+  r.n = n;
+  // Thermal walls' temperatures, gravity and its jitter: what the density figure's barometric law needs.
+  if (r.drive.law == sim::Law::Thermal) {
+    r.drive.t_lower = h5::read_double_attribute(params.id(), "drive.T0");
+    r.drive.t_upper = h5::read_double_attribute(params.id(), "drive.T1");
+  }
+  if (h5::has_attribute(params.id(), "gravity.g")) r.gravity = h5::read_double_attribute(params.id(), "gravity.g");
+  r.jitter = h5::has_attribute(params.id(), "gravity.jitter");
   const double e = h5::read_double_attribute(params.id(), "gas.e");
   r.height = r.stats.z.empty() ? 60.0 : r.stats.z.back() + r.stats.z.front();  // bins are symmetric
   r.title = paper_drive_name(r.drive) + ", N = " + std::to_string(n) + ", e = " + fmt("%g", e);
+  if (r.gravity != 0.0) r.title += ", g = " + fmt("%.3g", r.gravity);
+  if (r.jitter) r.title += " with g-jitter";
   // A rough gas's title names its tangential restitution.
   if (h5::has_attribute(params.id(), "gas.beta"))
     r.title += ", β = " + fmt("%g", h5::read_double_attribute(params.id(), "gas.beta"));

@@ -23,6 +23,9 @@ struct RunData {
   io::StatsMeta meta;
   sim::DriveParams drive;
   double height = 60.0;  // Lz
+  int n = 0;             // N
+  double gravity = 0.0;  // g along z (0 without)
+  bool jitter = false;   // under g-jitter
 };
 
 // Throws std::runtime_error when the runs do not fit the figure (how many, what they hold).

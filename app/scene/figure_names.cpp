@@ -17,7 +17,7 @@ const std::vector<FigureKind> kFigures = {
     {"fig4a", 1, YAxis::Log},       {"fig4b", 1, YAxis::Linear},       {"fig4c", 1, YAxis::Linear},
     {"fig5", 2, YAxis::Log},        {"fig6", 2, YAxis::Several},       {"profiles", 1, YAxis::Several},
     {"rotation", 1, YAxis::Several}, {"pdf_wx", 1, YAxis::Log},        {"phase_pdf_vz", 1, YAxis::Log},
-    {"phase_profiles", 1, YAxis::Linear}};
+    {"phase_profiles", 1, YAxis::Linear}, {"density", 1, YAxis::Log}};
 
 const FigureKind* kind_of(const std::string& name) {
   for (const FigureKind& f : kFigures)

@@ -7,7 +7,7 @@
 
 namespace app {
 
-// fig3a, fig3b, fig3c, fig4a, fig4b, fig4c, fig5, fig6, profiles, rotation, pdf_wx.
+// fig3a, fig3b, fig3c, fig4a, fig4b, fig4c, fig5, fig6, profiles, rotation, pdf_wx, density.
 const std::vector<std::string>& figure_names();
 // How many runs (data files) the figure takes: 2 for the comparisons fig5 and fig6, else 1.
 int figure_inputs(const std::string& name);

@@ -636,3 +636,49 @@ TEST(Figures, EveryLegendSwatchIsTheColourOrDashOfACurveDrawn) {
 }
 
 }  // namespace
+
+namespace {
+
+// A run between thermal walls at one temperature under gravity, with a hand-made n profile.
+app::RunData thermal_run(double g, double t0, double t1) {
+  app::RunData r;
+  r.title = "thermal";
+  r.n = 30;
+  r.height = 60.0;
+  r.gravity = g;
+  r.drive.law = sim::Law::Thermal;
+  r.drive.t_lower = t0, r.drive.t_upper = t1;
+  const int bins = 59;
+  for (int i = 0; i < bins; ++i) r.stats.z.push_back(0.5 + (i + 0.5));
+  r.stats.profiles["n"] = sim::Table{1, bins, std::vector<double>(bins, 0.5), std::vector<double>(bins, 0.01)};
+  return r;
+}
+
+}  // namespace
+
+// The barometric law of the density figure: N balls in all (a sum rule), each bin e^{-|g| w / T}
+// of the one below it (w the bin's width; of the one above for g > 0), and drawn only where it
+// applies: thermal walls at one temperature under gravity, without jitter.
+TEST(Figures, TheDensityFiguresBarometricLawHoldsItsBallsAndItsScaleHeight) {
+  const double g = -0.05, t = 2.0, k = 0.05 / 2.0;
+  const std::vector<double> law = app::barometric_counts(thermal_run(g, t, t));
+  ASSERT_EQ(law.size(), 59u);
+  double sum = 0.0;
+  for (double n : law) sum += n;
+  EXPECT_NEAR(sum, 30.0, 1e-12);
+  for (size_t i = 1; i < law.size(); ++i) EXPECT_NEAR(law[i] / law[i - 1], std::exp(-k * 1.0), 1e-12) << i;
+  const std::vector<double> up = app::barometric_counts(thermal_run(-g, t, t));  // pulled to the top
+  for (size_t i = 0; i < law.size(); ++i) EXPECT_NEAR(up[i], law[law.size() - 1 - i], 1e-12) << i;
+  EXPECT_TRUE(app::barometric_counts(thermal_run(g, t, 2 * t)).empty());   // two temperatures
+  EXPECT_TRUE(app::barometric_counts(thermal_run(0.0, t, t)).empty());     // no gravity
+  app::RunData jittered = thermal_run(g, t, t);
+  jittered.jitter = true;
+  EXPECT_TRUE(app::barometric_counts(jittered).empty());
+  const render::Figure f = app::make_figure("density", {thermal_run(g, t, t)});
+  ASSERT_EQ(f.panels.size(), 1u);
+  EXPECT_TRUE(f.panels[0].y.log);
+  ASSERT_EQ(f.panels[0].series.size(), 2u);
+  EXPECT_EQ(f.panels[0].series[0].y, std::vector<double>(59, 0.5));  // the run's own profile
+  EXPECT_EQ(f.panels[0].series[1].y, law);
+  EXPECT_EQ(app::make_figure("density", {thermal_run(g, t, 2 * t)}).panels[0].series.size(), 1u);
+}

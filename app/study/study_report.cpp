@@ -40,6 +40,7 @@ struct CaseResult {
   bool ok = false;
   double convergence = NAN, v_e = NAN, t_ratio = NAN, n_ratio = NAN;
   double r_centre = NAN;  // rough gases: R = T_rot / T_tr at the centre pair of bins, whole run
+  double z_peak = NAN;    // under gravity: the densest bin's height over the cell's, whole run
   // The data file's steady verdict (sim/convergence.h): "true", "false", or "null" when unknown
   // (no data, or a file of an older vibrobox); what it was judged on.
   std::string steady = "null";
@@ -49,6 +50,29 @@ struct CaseResult {
   std::string verdict;     // sim::describe's line
   std::vector<std::string> files;  // relative to the study folder
 };
+
+// The height of the densest bin of the whole run over the cell's height: 1/2 for a cluster in the
+// middle of a cell shaken at both ends, near 0 for a bed on the floor, between for a floating one.
+double densest_height(const RunData& run) {
+  const sim::Table& n = run.stats.profiles.at("n");
+  int best = 0;
+  for (int c = 1; c < n.cols; ++c)
+    if (n.at(n.rows - 1, c) > n.at(n.rows - 1, best)) best = c;
+  return run.stats.z[best] / run.height;
+}
+
+// Whether the cases' values of the first varied key are all positive and span two decades or
+// more (Γ from the ground to a rocket's): the summaries' x axis is then logarithmic.
+bool spans_decades(const Sweep& sw) {
+  double lo = INFINITY, hi = 0.0;
+  for (const SweepCase& c : sw.cases) lo = std::min(lo, c.order_value), hi = std::max(hi, c.order_value);
+  return lo > 0.0 && hi >= 100.0 * lo;
+}
+
+// Whether any case is under gravity (only those have a z_peak to draw).
+bool any_gravity(const std::vector<CaseResult>& res) {
+  return std::any_of(res.begin(), res.end(), [](const CaseResult& r) { return std::isfinite(r.z_peak); });
+}
 
 // Whether any case is a rough gas's (only those have an R).
 bool any_rough(const std::vector<CaseResult>& res) {
@@ -80,6 +104,7 @@ CaseResult read_case(const SweepCase& c, const CaseStatus& st, const fs::path& o
     r.n_ratio = np.at(np.rows - 1, 0) / nm.at(nm.rows - 1, 0);
     if (const auto R = run.stats.pairs.find("R"); R != run.stats.pairs.end())
       r.r_centre = R->second.at(R->second.rows - 1, R->second.cols / 2);
+    if (run.gravity != 0.0) r.z_peak = densest_height(run);
     r.ok = true;
   } catch (const std::exception&) {
     r.ok = false;
@@ -102,12 +127,16 @@ void summary_figures(const Sweep& sw, const std::vector<CaseResult>& res, const 
   const bool rough = any_rough(res);
   std::vector<std::pair<std::string, std::string>> summaries = {{"T", "T_{+} / T_{−}"}, {"N", "N_{+} / N_{−}"}};
   if (rough) summaries.push_back({"R", "R = T_{rot} / T_{tr}"});
+  const bool gravity = any_gravity(res);
+  if (gravity) summaries.push_back({"Z", "z_{max} / L"});
   for (const auto& [what, label] : summaries) {
     render::Figure f;
     apply_style(style_of(FigurePreset::Page), f);
     render::Panel p;
-    p.title = label + (what == "R" ? " at the centre (z = L/2)" : " next to the lower wall (z = 1.5)");
+    p.title = what == "Z"   ? "the densest bin's height z_{max} / L (1/2: a cluster in the middle; 0: a bed on the floor)"
+              : label + (what == "R" ? " at the centre (z = L/2)" : " next to the lower wall (z = 1.5)");
     p.x.label = sw.first_key.empty() ? "case" : sw.first_key;
+    p.x.log = spans_decades(sw);
     p.y.label = label;
     p.legend_place = render::LegendPlace::Outside;  // one line per group: many
     for (const auto& [group, idx] : groups) {
@@ -120,8 +149,8 @@ void summary_figures(const Sweep& sw, const std::vector<CaseResult>& res, const 
       s.color = colours[first.table % 8];
       s.dash = dashes[first.variant % 3];
       for (size_t i : sorted) {
-        const double y = what == "T" ? res[i].t_ratio : what == "N" ? res[i].n_ratio : res[i].r_centre;
-        if (what == "R" && !std::isfinite(y)) continue;  // a smooth case
+        const double y = what == "T" ? res[i].t_ratio : what == "N" ? res[i].n_ratio : what == "R" ? res[i].r_centre : res[i].z_peak;
+        if ((what == "R" || what == "Z") && !std::isfinite(y)) continue;  // a smooth case, one without gravity
         s.x.push_back(sw.cases[i].order_value);
         s.y.push_back(y);
       }
@@ -136,8 +165,8 @@ void summary_figures(const Sweep& sw, const std::vector<CaseResult>& res, const 
     }
   }
   if (!quiet)
-    std::fprintf(stderr, "vibrobox sweep: wrote %s and %s%s\n", (out / "summary-T.png").c_str(),
-                 (out / "summary-N.png").c_str(), rough ? " and summary-R.png" : "");
+    std::fprintf(stderr, "vibrobox sweep: wrote %s and %s%s%s\n", (out / "summary-T.png").c_str(),
+                 (out / "summary-N.png").c_str(), rough ? " and summary-R.png" : "", gravity ? " and summary-Z.png" : "");
 }
 
 int steady_count(const std::vector<CaseResult>& res) {
@@ -176,7 +205,7 @@ void manifest(const Sweep& sw, const std::vector<CaseStatus>& st, const std::vec
         << ", \"suggested_collisions_per_ball\": " << number(res[i].suggested)
         << ", \"verdict\": " << json(res[i].verdict)
         << ", \"V_e\": " << number(res[i].v_e) << ", \"R_centre\": " << number(res[i].r_centre)
-        << ", \"files\": [";
+        << ", \"z_max_over_L\": " << number(res[i].z_peak) << ", \"files\": [";
       for (size_t k = 0; k < res[i].files.size(); ++k) m << (k ? ", " : "") << json(res[i].files[k]);
       m << "]}" << (i + 1 < sw.cases.size() ? "," : "") << "\n";
     }
@@ -204,6 +233,7 @@ void index_html(const Sweep& sw, const std::vector<CaseStatus>& st, const std::v
       << "<a href=\"summary-T.png\"><img src=\"summary-T.png\" height=\"120\"></a> "
       << "<a href=\"summary-N.png\"><img src=\"summary-N.png\" height=\"120\"></a> "
       << (any_rough(res) ? "<a href=\"summary-R.png\"><img src=\"summary-R.png\" height=\"120\"></a> " : "")
+      << (any_gravity(res) ? "<a href=\"summary-Z.png\"><img src=\"summary-Z.png\" height=\"120\"></a> " : "")
       << "<a href=\"manifest.json\">manifest</a></p>\n";
     for (const auto& g : order) {
       std::vector<size_t> idx = groups[g];
@@ -223,7 +253,8 @@ void index_html(const Sweep& sw, const std::vector<CaseStatus>& st, const std::v
           << html(sw.first_key.empty() ? c.name : sw.first_key + " = " + c.order_key)
           << (res[i].steady == "false" ? " (not steady)" : "") << "<br>" << html(length_line(res[i])) << "<br>";
         std::vector<std::string> figures = study_figures();
-        figures.insert(figures.end(), study_rough_figures().begin(), study_rough_figures().end());
+        for (const auto* more : {&study_rough_figures(), &study_gravity_figures()})
+          figures.insert(figures.end(), more->begin(), more->end());
         for (const std::string& f : figures) {
           const std::string rel = base + f + ".png";
           if (std::find(res[i].files.begin(), res[i].files.end(), rel) != res[i].files.end())
@@ -253,6 +284,11 @@ const std::vector<std::string>& study_figures() {
 
 const std::vector<std::string>& study_rough_figures() {
   static const std::vector<std::string> names = {"rotation", "pdf_wx"};
+  return names;
+}
+
+const std::vector<std::string>& study_gravity_figures() {
+  static const std::vector<std::string> names = {"density"};
   return names;
 }
 

@@ -23,6 +23,8 @@ struct CaseStatus {
 const std::vector<std::string>& study_figures();
 // What a rough case adds to it: rotation and pdf_wx.
 const std::vector<std::string>& study_rough_figures();
+// What a case under gravity adds to it: density (N along z, log scale).
+const std::vector<std::string>& study_gravity_figures();
 
 void write_study_report(const Sweep& sweep, const std::vector<CaseStatus>& status,
                         const std::filesystem::path& out, bool quiet);

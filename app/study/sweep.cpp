@@ -57,12 +57,13 @@ std::string slug_part(const std::string& key, const toml::node& v) {
 }
 
 // The study's additions to every case: its figure set (PNG, then PDF), a rough gas's spin figures
-// too, and a thumbnail: the first perigee after the run, the gas its figures describe (at most a
+// and a gas under gravity's density too, and a thumbnail: the first perigee after the run, the gas its figures describe (at most a
 // period more of simulation).
-std::string case_outputs(bool rough) {
+std::string case_outputs(bool rough, bool gravity) {
   std::string out = "\n";
   std::vector<std::string> figures = study_figures();
   if (rough) figures.insert(figures.end(), study_rough_figures().begin(), study_rough_figures().end());
+  if (gravity) figures.insert(figures.end(), study_gravity_figures().begin(), study_gravity_figures().end());
   for (const char* format : {"", "pdf"})
     for (const std::string& f : figures)
       out += "[[plot]]\nfigure = \"" + f + "\"\n" + (*format ? "format = \"" + std::string(format) + "\"\n" : "");
@@ -225,7 +226,7 @@ void validate_cases(const SweepFile& f, std::vector<SweepCase>& cases) {
     std::vector<std::string> all = sc.overrides;
     all.push_back("name=\"" + sc.name + "\"");
     const Scene scene = parse_scene(f.base_text, f.base.string(), all);
-    sc.scene_toml = scene.resolved_toml() + case_outputs(scene.cells[0].gas.rough.any());
+    sc.scene_toml = scene.resolved_toml() + case_outputs(scene.cells[0].gas.rough.any(), scene.cells[0].gas.gravity != 0.0);
     sc.hash = fnv1a(sc.scene_toml + kVersion);
   }
 }

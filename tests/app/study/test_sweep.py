@@ -175,6 +175,36 @@ class Sweep(unittest.TestCase):
         self.assertIn("summary-R.png", links.images)
         self.assertNotIn("cases/beta-1.0/rotation.png", links.links)
 
+    def test_a_sweep_over_gravity_finds_the_bed_and_the_cluster(self):
+        # Γ = b ω² / |g| of the minimal scene's saw-tooth (b = 1, T = 4): 2.5 at g = -1 (the
+        # ground: a bed on the floor), 2.5·10⁴ at g = -10⁻⁴ (a rocket: the paper's cluster in the
+        # middle); none at g = 0.
+        r = vibrobox("sweep", os.path.join(SOURCE, "tests/data/sweep/gravity.toml"), "--out", self.out)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        with open(os.path.join(self.out, "manifest.json")) as f:
+            cases = {c["name"]: c for c in json.load(f)["cases"]}
+        self.assertEqual(sorted(cases), ["g-1.0", "g-1e-04", "g0.0"])
+        for name, c in cases.items():
+            d = os.path.join(self.out, "cases", name)
+            self.assertEqual(os.path.exists(os.path.join(d, "density.png")), name != "g0.0", name)
+            if name == "g0.0":
+                self.assertIsNone(c["z_max_over_L"])
+                continue
+            # The densest bin of the whole run, from the case's own file.
+            with h5py.File(os.path.join(d, name + ".h5"), "r") as h:
+                n, z = h["stats/n"][()][-1], h["stats/z"][()]
+            self.assertAlmostEqual(c["z_max_over_L"], z[n.argmax()] / 60.0, places=5)
+        self.assertLess(cases["g-1.0"]["z_max_over_L"], 0.1)
+        # 200 balls for 30 collisions each cluster weakly: the maximum wanders over the flat middle.
+        self.assertGreater(cases["g-1e-04"]["z_max_over_L"], 0.2)
+        self.assertLess(cases["g-1e-04"]["z_max_over_L"], 0.8)
+        self.assertTrue(os.path.exists(os.path.join(self.out, "summary-Z.png")))
+        links = Links()
+        with open(os.path.join(self.out, "index.html")) as f:
+            links.feed(f.read())
+        self.assertIn("summary-Z.png", links.images)
+        self.assertIn("cases/g-1.0/density.png", links.links)
+
     def test_jobs_change_no_bit(self):
         # One process at a time or two at once: every case's data file holds the same data.
         serial = os.path.join(self.tmp.name, "serial")

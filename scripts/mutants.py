@@ -77,6 +77,10 @@ def run_test(scratch, test, timeout, log):
     if kind == "gtest":
         cmd = [os.path.join(build_dir, "tests/vibrobox_tests"), "--gtest_filter=" + name, "--gtest_brief=1"]
         cwd = build_dir
+        # A filter that selects no test passes, and would count its mutant a survivor of nothing.
+        listed = subprocess.run(cmd[:2] + ["--gtest_list_tests"], cwd=cwd, capture_output=True, text=True).stdout
+        if not any(line.startswith("  ") for line in listed.splitlines()):
+            sys.exit(f"{test}: the filter selects no test of {cmd[0]}")
     elif kind == "ctest":
         cmd = ["ctest", "-R", "^" + name + "$", "--output-on-failure", "--no-tests=error"]
         cwd = build_dir

@@ -2,6 +2,7 @@
 
 Run by CTest with Debian's /usr/bin/python3; VIBROBOX names the binary, SOURCE the source tree.
 """
+import json
 import glob
 import os
 import subprocess
@@ -102,7 +103,7 @@ class Cli(unittest.TestCase):
                                "gravity-levels-cell2.h5", "gravity-levels-cell3.h5", "gravity-levels.mp4"],
         }
         shipped = sorted(glob.glob(os.path.join(SOURCE, "scenes/*.toml")))
-        self.assertEqual(sorted(os.path.basename(p)[:-5] for p in shipped), sorted(list(expected) + ["paper-study", "rough-study"]))
+        self.assertEqual(sorted(os.path.basename(p)[:-5] for p in shipped), sorted(list(expected) + ["paper-study", "rough-study", "gravity-study"]))
         for path in shipped:
             name = os.path.basename(path)[:-5]
             if name == "paper-study":
@@ -115,6 +116,21 @@ class Cli(unittest.TestCase):
                     self.assertEqual(r.returncode, 0, path + r.stderr)
                     for f in ["summary-R.png", "cases/beta1.0_N1200/rotation.png", "index.html"]:
                         self.assertTrue(os.path.exists(os.path.join(tmp, f)), f)
+                continue
+            if name == "gravity-study":  # a sweep file of 9 cases, from the ground to a rocket
+                if SANITIZED:
+                    continue  # tests/app/study's sweep over g covers it there
+                with tempfile.TemporaryDirectory() as tmp:
+                    r = vibrobox("sweep", path, "--out", tmp, "--quiet")
+                    self.assertEqual(r.returncode, 0, path + r.stderr)
+                    for f in ["summary-Z.png", "cases/gamma2.5/density.png", "index.html"]:
+                        self.assertTrue(os.path.exists(os.path.join(tmp, f)), f)
+                    with open(os.path.join(tmp, "manifest.json")) as f:
+                        z = {c["name"]: c["z_max_over_L"] for c in json.load(f)["cases"]}
+                    # A bed on the floor at 1 g, the paper's cluster in the middle at 10⁻⁵ g.
+                    self.assertLess(z["gamma2.5"], 0.1)
+                    self.assertGreater(z["gamma250000.0"], 0.4)
+                    self.assertLess(z["gamma250000.0"], 0.6)
                 continue
             # Under the sanitizers (several times slower) the long movies are cut to a second.
             short = ["--set", "movie.1.duration=1"] if SANITIZED and name in ("talk", "movie", "rough", "gravity-levels") else []

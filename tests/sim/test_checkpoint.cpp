@@ -157,12 +157,20 @@ TEST_P(CheckpointResume, ContinuesBitForBitThroughAnHdf5File) {
     ASSERT_TRUE(GasRun(law, e).kernel.rough());
   }
   GasRun a(law, e);
-  a.kernel.run({30000});
+  // Under g-jitter, saved after the clock has moved its epoch (every 64 periods of 2): the phases
+  // of the tones then depend on it, and a resumed run must take it from the checkpoint.
+  if (law.rfind("jitter-", 0) == 0) {
+    a.kernel.run({UINT64_MAX, 300.0});
+    ASSERT_GT(a.kernel.time(), 2 * 64 * 2.0);
+  } else {
+    a.kernel.run({30000});
+  }
   sim::Checkpoint saved;
   a.kernel.save(saved, "kernel.");
   a.stats.save(saved, "stats.");
   const size_t frames_at_save = a.frames.bits.size();
-  a.kernel.run({60000});
+  const uint64_t end = a.kernel.collisions() + 30000;
+  a.kernel.run({end});
 
   // Through a file, as `run --resume` reads it.
   const std::string path =
@@ -182,7 +190,7 @@ TEST_P(CheckpointResume, ContinuesBitForBitThroughAnHdf5File) {
   GasRun b(law, e);
   b.kernel.restore(loaded, "kernel.");
   b.stats.restore(loaded, "stats.");
-  b.kernel.run({60000});
+  b.kernel.run({end});
 
   ASSERT_EQ(a.kernel.collisions(), b.kernel.collisions());
   EXPECT_EQ(std::bit_cast<uint64_t>(a.kernel.time()), std::bit_cast<uint64_t>(b.kernel.time()));

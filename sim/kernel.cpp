@@ -480,7 +480,7 @@ void Kernel::wall_event(int i, const Candidate& c) {
     }
     if (wall_observer_) {
       Vec3 r = b.r, v = b.v;
-      to_cell_frame(r, v, now_);
+      to_cell_frame(r, v, cell_shift(now_));
       wall_observer_(i, side, time(), v);
     }
   }
@@ -539,13 +539,14 @@ void Kernel::emit(Subscription& s) {
 Frame Kernel::frame() {
   const int n = size();
   const double s = law_->offset(now_);
+  const CellShift shift = cell_shift(now_);
   frame_r_.resize(n);
   frame_v_.resize(n);
   for (int i = 0; i < n; ++i) {
     frame_r_[i] = position_now(i);
     frame_v_[i] = velocity_now(i);
     check_inside(i, frame_r_[i], s);
-    to_cell_frame(frame_r_[i], frame_v_[i], now_);
+    to_cell_frame(frame_r_[i], frame_v_[i], shift);
   }
   if (rough()) {
     frame_w_ = omega_;
@@ -589,14 +590,16 @@ void Kernel::rebase(double t) {
 
 double Kernel::kinetic_energy() const {
   double e = 0.0;
-  for (int i = 0; i < size(); ++i) e += 0.5 * cell_velocity(i).squaredNorm();
+  const CellShift shift = cell_shift(now_);
+  for (int i = 0; i < size(); ++i) e += 0.5 * cell_velocity(i, shift).squaredNorm();
   return e;
 }
 
 double Kernel::potential_energy() const {
   double e = 0.0;
+  const double shift = cell_shift(now_).z;
   if (gas_.gravity != 0.0)
-    for (int i = 0; i < size(); ++i) e -= gas_.gravity * (position_now(i).z() + (jittered_ ? law_->lab_shift(now_) : 0.0));
+    for (int i = 0; i < size(); ++i) e -= gas_.gravity * (position_now(i).z() + shift);
   return e;
 }
 
@@ -608,7 +611,8 @@ double Kernel::rotational_energy() const {
 
 Vec3 Kernel::momentum() const {
   Vec3 p = Vec3::Zero();
-  for (int i = 0; i < size(); ++i) p += cell_velocity(i);
+  const CellShift shift = cell_shift(now_);
+  for (int i = 0; i < size(); ++i) p += cell_velocity(i, shift);
   return p;
 }
 

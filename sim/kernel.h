@@ -161,20 +161,23 @@ class Kernel {
   };
 
   void place_balls(const GasParams& gas);
-  // Under g-jitter, a height and a vertical speed in the kernel's frame brought to the cell's at
-  // local time t (unchanged without jitter).
-  void to_cell_frame(Vec3& r, Vec3& v, double t) const {
-    if (!jittered_) return;
-    r.z() += law_->lab_shift(t);
-    v.z() += law_->lab_shift_rate(t);
+  // Under g-jitter, what a height and a vertical speed in the kernel's frame gain in the cell's at
+  // local time t (none without jitter): computed once for all the balls of a frame or a sum,
+  // each a sum over the tones.
+  struct CellShift {
+    double z = 0.0, v = 0.0;
+  };
+  CellShift cell_shift(double t) const {
+    return jittered_ ? CellShift{law_->lab_shift(t), law_->lab_shift_rate(t)} : CellShift{};
   }
+  static void to_cell_frame(Vec3& r, Vec3& v, const CellShift& s) { r.z() += s.z, v.z() += s.v; }
   void reset_events();
   // Ball i brought to now along its flight (a line, or a parabola under gravity).
   Vec3 position_now(int i) const { return flown(balls_[i], now_ - balls_[i].t); }
   Vec3 velocity_now(int i) const { return speed_after(balls_[i], now_ - balls_[i].t); }
-  Vec3 cell_velocity(int i) const {  // in the cell's frame
+  Vec3 cell_velocity(int i, const CellShift& s) const {  // in the cell's frame
     Vec3 v = velocity_now(i);
-    if (jittered_) v.z() += law_->lab_shift_rate(now_);
+    v.z() += s.v;
     return v;
   }
   // Its acceleration along z: gravity's, or none at rest on a wall (the wall holds it).

@@ -58,6 +58,11 @@ std::vector<JitterEntry> read_jitter(Section& gravity) {
   return out;
 }
 
+void resolve_band_seeds(std::vector<JitterEntry>& entries, uint64_t gas_seed) {
+  for (JitterEntry& j : entries)
+    if (j.band) j.seed = band_seed(j, gas_seed);
+}
+
 std::vector<sim::Tone> jitter_tones(const std::vector<JitterEntry>& entries, uint64_t gas_seed) {
   std::vector<sim::Tone> tones;
   for (const JitterEntry& j : entries) {

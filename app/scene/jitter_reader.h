@@ -29,6 +29,9 @@ inline constexpr int kMaxJitterTones = 4096;
 
 // The entries of [[gravity.jitter]] (none if absent), each key checked.
 std::vector<JitterEntry> read_jitter(Section& gravity);
+// Each band's seed made explicit: the gas's, mixed, where it gives none (so that a scene and its
+// resolved text, which writes the seed, hold the same entries).
+void resolve_band_seeds(std::vector<JitterEntry>& entries, uint64_t gas_seed);
 // Their tones: a band's drawn from its seed, or from the gas's seed where it gives none.
 std::vector<sim::Tone> jitter_tones(const std::vector<JitterEntry>& entries, uint64_t gas_seed);
 // The resolved entries, in [gravity] (made if there is none).

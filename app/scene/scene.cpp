@@ -276,6 +276,7 @@ CellScene read_cell(Section& where, Section& gas, Section& drive, Section& gravi
   // Whether there is jitter decides which wall keys apply; a band's tones need the gas's seed.
   c.gas.jitter = jitter_tones(c.jitter, 0);
   read_gas(gas, drive, c.gas, c.drive);
+  resolve_band_seeds(c.jitter, c.gas.seed);
   c.gas.jitter = jitter_tones(c.jitter, c.gas.seed);
   read_run(run, c.gas.n, c.drive, quality, c.run, warnings);
   c.label = where.string("label", "N = " + std::to_string(c.gas.n));

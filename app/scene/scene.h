@@ -82,7 +82,7 @@ struct CellScene {
   sim::DriveParams drive;
   RunSettings run;
   StatsSettings stats;  // this cell's binning, with the scene's other [stats] keys
-  std::vector<JitterEntry> jitter;  // [[gravity.jitter]] as given; gas.jitter holds their tones
+  std::vector<JitterEntry> jitter;  // [[gravity.jitter]], each band's seed resolved; gas.jitter holds their tones
 
   bool operator==(const CellScene&) const = default;
 };

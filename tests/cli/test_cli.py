@@ -89,7 +89,7 @@ class Cli(unittest.TestCase):
         data = ["{}.h5"]
         expected = {
             "biparabolic": data, "biparabolic-nsym": data, "sawtooth": data, "sawtooth-nsym": data,
-            "sine": data, "static": data, "thermal": data, "study-base": data,
+            "sine": data, "static": data, "thermal": data, "study-base": data, "bed": data,
             "default": ["default-apogee.png", "default-perigee.png", "default.h5", "default.mp4", "fig4a.png",
                         "fig4b.png", "fig4c.png"],
             "fig1": ["fig1-apogee.png", "fig1-perigee.png"],
@@ -103,7 +103,7 @@ class Cli(unittest.TestCase):
                                "gravity-levels-cell2.h5", "gravity-levels-cell3.h5", "gravity-levels.mp4"],
         }
         shipped = sorted(glob.glob(os.path.join(SOURCE, "scenes/*.toml")))
-        self.assertEqual(sorted(os.path.basename(p)[:-5] for p in shipped), sorted(list(expected) + ["paper-study", "rough-study", "gravity-study"]))
+        self.assertEqual(sorted(os.path.basename(p)[:-5] for p in shipped), sorted(list(expected) + ["paper-study", "rough-study", "gravity-study", "bed-study"]))
         for path in shipped:
             name = os.path.basename(path)[:-5]
             if name == "paper-study":
@@ -131,6 +131,18 @@ class Cli(unittest.TestCase):
                     self.assertLess(z["gamma2.5"], 0.1)
                     self.assertGreater(z["gamma250000.0"], 0.4)
                     self.assertLess(z["gamma250000.0"], 0.6)
+                continue
+            if name == "bed-study":  # a sweep file of 9 cases of a bed on the ground
+                if SANITIZED:
+                    continue  # its base scene, bed.toml, runs below
+                with tempfile.TemporaryDirectory() as tmp:
+                    r = vibrobox("sweep", path, "--out", tmp, "--quiet")
+                    self.assertEqual(r.returncode, 0, path + r.stderr)
+                    with open(os.path.join(tmp, "manifest.json")) as f:
+                        z = {c["name"]: c["z_max_over_L"] for c in json.load(f)["cases"]}
+                    # On the floor at Γ = 6, a layer floating above it at Γ = 16 (bins of 1 D in 80).
+                    self.assertLess(z["gamma6.0"], 1.5 / 80)
+                    self.assertGreater(z["gamma16.0"], 4.5 / 80)
                 continue
             # Under the sanitizers (several times slower) the long movies are cut to a second.
             short = ["--set", "movie.1.duration=1"] if SANITIZED and name in ("talk", "movie", "rough", "gravity-levels") else []

@@ -30,6 +30,7 @@ add_library(vibrobox_render STATIC
   osmesa_context.cpp
   overlay.cpp
   png.cpp
+  occlusion.cpp
   renderer.cpp
   shader.cpp
   video.cpp

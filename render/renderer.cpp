@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "render/occlusion.h"
 #include "render/overlay.h"
 #include "render/shader.h"
 #include "render/shaders.h"
@@ -153,6 +154,20 @@ void Renderer::ensure_targets(int width, int height, int samples) {
   gl.check("making the framebuffers");
 }
 
+// The balls of order that can show, in their order: those hidden behind nearer ones left out.
+void Renderer::cull_hidden_balls(const CellView& c, const Camera& cam, const Viewport& vp, std::vector<uint32_t>& order) {
+  std::vector<BallOnScreen> on_screen(c.positions.size());
+  const Eigen::Matrix4d view = cam.view.cast<double>();
+  for (size_t k = 0; k < c.positions.size(); ++k) {
+    const Eigen::Vector2d px = project(cam, c.positions[k], vp.w, vp.h);
+    on_screen[k] = {px.x(), px.y(), (view * c.positions[k].homogeneous()).z()};
+  }
+  const std::vector<uint8_t> hidden = hidden_balls(on_screen, kRadius / cam.pixel_size, kRadius, vp.w, vp.h);
+  const size_t before = order.size();
+  std::erase_if(order, [&](uint32_t k) { return hidden[k] != 0; });
+  culled_ += before - order.size();
+}
+
 void Renderer::draw_cell(const Picture& p, int i) {
   const GlFunctions& gl = context_.gl();
   Gpu& g = *gpu_;
@@ -184,13 +199,15 @@ void Renderer::draw_cell(const Picture& p, int i) {
     std::sort(g.order.begin(), g.order.end(), [&](uint32_t a, uint32_t b) {
       return g.depth_key[a] < g.depth_key[b] || (g.depth_key[a] == g.depth_key[b] && a < b);
     });
+    if (cam.ortho && p.cull_hidden) cull_hidden_balls(c, cam, vp, g.order);
   }
-  g.instance_data.resize(kInstanceFloats * n);
+  const size_t drawn = g.order.size();
+  g.instance_data.resize(kInstanceFloats * drawn);
   // The marking where it can be seen: balls at least kMarkingPixels wide (a thumbnail's 5-pixel
   // balls would only turn grey with it); perspective views keep it.
   const bool visible = !cam.ortho || 2.0 * kRadius / cam.pixel_size >= kMarkingPixels;
   const bool marked = p.style.marking && c.orientations.size() == n && visible;
-  for (size_t m = 0; m < n; ++m) {
+  for (size_t m = 0; m < drawn; ++m) {
     const size_t k = g.order[m];
     const Eigen::Vector3d* w = k < c.angular_velocities.size() ? &c.angular_velocities[k] : nullptr;
     const Rgb col = k < c.velocities.size() ? ball_color(p.style, c.velocities[k], w) : p.style.uniform;
@@ -211,7 +228,7 @@ void Renderer::draw_cell(const Picture& p, int i) {
   gl.BindVertexArray(g.sphere_vao);
   gl.BindBuffer(GL_ARRAY_BUFFER, g.instances);
   gl.BufferData(GL_ARRAY_BUFFER, g.instance_data.size() * sizeof(float), g.instance_data.data(), GL_STREAM_DRAW);
-  gl.DrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(n));
+  gl.DrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(drawn));
 }
 
 Image Renderer::render(const Picture& p) {
@@ -238,6 +255,7 @@ Image Renderer::render(const Picture& p) {
     gl.Enable(GL_BLEND);
     gl.BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
   }
+  culled_ = 0;
   for (int i = 0; i < static_cast<int>(p.cells.size()); ++i) draw_cell(p, i);
   gl.Disable(GL_SAMPLE_ALPHA_TO_COVERAGE);
   gl.Disable(GL_BLEND);

@@ -36,6 +36,9 @@ struct CellView {
   // inset right of the caption (phase >= 0; none for walls that do not move).
   std::vector<double> drive_curve;
   double phase = -1.0;
+  // Balls no pixel of which can show (behind nearer balls, orthographic views with samples = 1)
+  // are not drawn: the same pixels, less llvmpipe work (occlusion.h). Off only to compare.
+  bool cull_hidden = true;
 };
 
 // What a ball's colour says: its V_z (diverging map), its speed (sequential), its spin |w|
@@ -72,6 +75,9 @@ struct Picture {
   // Phase indicator (drawn when phase >= 0): the drive's offset over one period, in [-1, 1].
   std::vector<double> drive_curve;
   double phase = -1.0;
+  // Balls no pixel of which can show (behind nearer balls, orthographic views with samples = 1)
+  // are not drawn: the same pixels, less llvmpipe work (occlusion.h). Off only to compare.
+  bool cull_hidden = true;
 };
 
 class Renderer {
@@ -83,6 +89,8 @@ class Renderer {
 
   // Throws RenderError for a size beyond the context's limits or a GL failure.
   Image render(const Picture& picture);
+  // How many balls the last render left out as hidden (Picture::cull_hidden).
+  size_t culled() const { return culled_; }
 
   // Pixel rectangle (x, y from the top-left, w, h) of cell i of n in a picture, and its camera.
   using Viewport = render::Viewport;  // framing.h: where each cell goes, and at what scale
@@ -93,9 +101,12 @@ class Renderer {
   struct Gpu;
   void ensure_targets(int width, int height, int samples);
   void draw_cell(const Picture& picture, int i);
+  void cull_hidden_balls(const CellView& cell, const Camera& camera, const Viewport& viewport,
+                         std::vector<uint32_t>& order);
 
   GlContext& context_;
   std::unique_ptr<Gpu> gpu_;
+  size_t culled_ = 0;
 };
 
 }  // namespace render

@@ -7,6 +7,7 @@ add_executable(vibrobox_tests
   render/test_framing.cpp
   render/test_overlay_marks.cpp
   render/test_renderer.cpp
+  render/test_occlusion.cpp
   render/test_backend_choice.cpp
   app/products/test_figures.cpp
   app/products/test_figure_limits.cpp

@@ -1,0 +1,62 @@
+#include "render/occlusion.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+
+namespace render {
+namespace {
+
+// The pixels whose centres lie within r of (x, y), clipped to the viewport: f(index) for each,
+// stopping (and returning false) at the first for which f returns false.
+template <typename F>
+bool for_pixels_within(double x, double y, double r, int width, int height, F f) {
+  const int y0 = std::max(0, static_cast<int>(std::floor(y - r))), y1 = std::min(height - 1, static_cast<int>(std::ceil(y + r)));
+  for (int j = y0; j <= y1; ++j) {
+    const double dy = j + 0.5 - y, half2 = r * r - dy * dy;
+    if (half2 < 0.0) continue;
+    const double half = std::sqrt(half2);
+    const int x0 = std::max(0, static_cast<int>(std::ceil(x - half - 0.5))), x1 = std::min(width - 1, static_cast<int>(std::floor(x + half - 0.5)));
+    for (int i = x0; i <= x1; ++i)
+      if (!f(static_cast<size_t>(j) * width + i)) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+std::vector<uint8_t> hidden_balls(const std::vector<BallOnScreen>& balls, double radius, double radius_view,
+                                  int width, int height, double margin) {
+  std::vector<uint8_t> hidden(balls.size(), 0);
+  // A fragment can be drawn within radius + 1/2 of the centre (its coverage above 0), and is
+  // opaque within radius - 1/2 (coverage 1): each with the margin against us.
+  const double reach = radius + 0.5 + margin, opaque = radius - 0.5 - margin;
+  if (opaque <= 0.0 || width <= 0 || height <= 0) return hidden;
+  // Per pixel: the view depth of the farthest centre among the nearer balls opaque there (the
+  // surface of such a ball lies in front of its centre). Filled from the front.
+  std::vector<float> cover(static_cast<size_t>(width) * height, -std::numeric_limits<float>::infinity());
+  std::vector<uint32_t> order(balls.size());
+  std::iota(order.begin(), order.end(), 0u);
+  std::sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) { return balls[a].depth > balls[b].depth; });
+  for (uint32_t k : order) {
+    const BallOnScreen& b = balls[k];
+    // Every fragment of b lies at most radius_view in front of its centre; hidden where a ball
+    // opaque there has its centre (and so its surface) in front of that, with room for rounding.
+    const double front = b.depth + radius_view * (1.0 + 1e-4) + 1e-4;
+    const bool covered = for_pixels_within(b.x, b.y, reach, width, height,
+                                           [&](size_t p) { return cover[p] > front; });
+    if (covered) {
+      hidden[k] = 1;
+      continue;  // where it would be opaque, nearer balls already are
+    }
+    const float d = static_cast<float>(b.depth);
+    for_pixels_within(b.x, b.y, opaque, width, height, [&](size_t p) {
+      cover[p] = std::max(cover[p], d);
+      return true;
+    });
+  }
+  return hidden;
+}
+
+}  // namespace render

@@ -8,16 +8,20 @@
 namespace render {
 namespace {
 
+// A coordinate as a pixel index in [lo, hi] (clamped first: a far zoom may put a centre anywhere).
+int index_in(double v, int lo, int hi) { return static_cast<int>(std::clamp(v, double(lo), double(hi))); }
+
 // The pixels whose centres lie within r of (x, y), clipped to the viewport: f(index) for each,
 // stopping (and returning false) at the first for which f returns false.
 template <typename F>
 bool for_pixels_within(double x, double y, double r, int width, int height, F f) {
-  const int y0 = std::max(0, static_cast<int>(std::floor(y - r))), y1 = std::min(height - 1, static_cast<int>(std::ceil(y + r)));
+  if (!(std::isfinite(x) && std::isfinite(y))) return true;
+  const int y0 = index_in(std::floor(y - r), 0, height), y1 = index_in(std::ceil(y + r), -1, height - 1);
   for (int j = y0; j <= y1; ++j) {
     const double dy = j + 0.5 - y, half2 = r * r - dy * dy;
     if (half2 < 0.0) continue;
     const double half = std::sqrt(half2);
-    const int x0 = std::max(0, static_cast<int>(std::ceil(x - half - 0.5))), x1 = std::min(width - 1, static_cast<int>(std::floor(x + half - 0.5)));
+    const int x0 = index_in(std::ceil(x - half - 0.5), 0, width), x1 = index_in(std::floor(x + half - 0.5), -1, width - 1);
     for (int i = x0; i <= x1; ++i)
       if (!f(static_cast<size_t>(j) * width + i)) return false;
   }

@@ -45,6 +45,20 @@ TEST(Occlusion, ABallBehindTwoOverlappingWallsIsHiddenOneInFrontOrAsideIsNot) {
   for (size_t k = 64; k < 128; ++k) EXPECT_EQ(hidden[k], 0) << k;
 }
 
+TEST(Occlusion, ABallWhoseFrontReachesBeforeItsCoverShows) {
+  // A complete cover (two offset walls of balls 12 pixels in radius, both at view depth 1): a
+  // ball of radius 1 whose centre is 0.5 behind it has its front 0.5 before it, and shows; one
+  // 1.5 behind is hidden.
+  std::vector<BallOnScreen> b;
+  for (int j = 0; j < 8; ++j)
+    for (int i = 0; i < 8; ++i) b.push_back({8.0 + 16.0 * i, 8.0 + 16.0 * j, 1.0}), b.push_back({16.0 + 16.0 * i, 16.0 + 16.0 * j, 1.0});
+  b.push_back({60.0, 60.0, 0.5});
+  b.push_back({60.0, 60.0, -0.5});
+  const auto hidden = render::hidden_balls(b, 12.0, 1.0, 256, 256);
+  EXPECT_EQ(hidden[b.size() - 2], 0);
+  EXPECT_EQ(hidden[b.size() - 1], 1);
+}
+
 TEST(Occlusion, OneWallAloneLeavesGapsSoNothingBehindItIsHidden) {
   // Touching discs in a square grid leave gaps at their corners, and the antialiased edge of a
   // ball reaches beyond its opaque disc: a single wall hides nothing.

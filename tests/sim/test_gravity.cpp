@@ -13,6 +13,7 @@
 #include "sim/kernel.h"
 #include "sim/rng.h"
 #include "sim/roots.h"
+#include "tests/sim/brute_root.h"
 
 namespace {
 
@@ -153,15 +154,7 @@ TEST(Gravity, EachWallLawMeetsAParabolaAtTheFirstRootOfItsGap) {
       const double horizon = t + 3.0 * period;
       const double hit = w->hit_time(z, vz, gz, t, horizon, side);
       // The reference: the first sampled sign change, bisected.
-      const double step = period / 20000.0;
-      double ref = sim::kInf;
-      for (double u = 0.0; u < horizon - t; u += step) {
-        if (gap(u + step) > 0.0) continue;
-        double a = u, b = u + step;
-        for (int it = 0; it < 80; ++it) (gap(0.5 * (a + b)) > 0.0 ? a : b) = 0.5 * (a + b);
-        ref = t + b;
-        break;
-      }
+      const double ref = t + test::first_contact_by_sampling(gap, horizon - t, period / 20000.0);
       if (ref == sim::kInf) {
         EXPECT_EQ(hit, sim::kInf) << sim::law_name(law) << " trial " << trial;
         continue;

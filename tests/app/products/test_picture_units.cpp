@@ -141,3 +141,27 @@ TEST(PictureUnits, EachCellSaysItsOwnPhaseOnlyWhereItsWallsMove) {
 }
 
 }  // namespace
+
+namespace {
+
+// A stored orientation is read as (w, x, y, z) from its own four numbers, and only those: the
+// next stored one (here not a unit quaternion's first number) is not touched, whichever of the
+// four is the largest.
+TEST(StoredOrientation, ReadsItsOwnFourComponentsInWxyzOrder) {
+  const double s = std::sqrt(0.25);
+  const double stored[] = {0.5, -0.5, 0.5, -s, 7.0, 7.0, 7.0, 7.0};
+  const Eigen::Quaterniond q = app::stored_orientation(stored, "test");
+  EXPECT_EQ(q.w(), 0.5);
+  EXPECT_EQ(q.x(), -0.5);
+  EXPECT_EQ(q.y(), 0.5);
+  EXPECT_EQ(q.z(), -s);
+  const double off[] = {0.6, 0.0, 0.0, 0.6};
+  try {
+    app::stored_orientation(off, "an orientation");
+    ADD_FAILURE() << "a quaternion of norm 0.85 was accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("an orientation is not a unit quaternion", 0), 0u) << e.what();
+  }
+}
+
+}  // namespace

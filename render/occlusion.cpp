@@ -31,7 +31,7 @@ bool for_pixels_within(double x, double y, double r, int width, int height, F f)
 }  // namespace
 
 std::vector<uint8_t> hidden_balls(const std::vector<BallOnScreen>& balls, double radius, double radius_view,
-                                  int width, int height, double margin) {
+                                  int width, int height, std::vector<float>& cover, double margin) {
   std::vector<uint8_t> hidden(balls.size(), 0);
   // A fragment can be drawn within radius + 1/2 of the centre (its coverage above 0), and is
   // opaque within radius - 1/2 (coverage 1): each with the margin against us.
@@ -39,7 +39,7 @@ std::vector<uint8_t> hidden_balls(const std::vector<BallOnScreen>& balls, double
   if (opaque <= 0.0 || width <= 0 || height <= 0) return hidden;
   // Per pixel: the view depth of the farthest centre among the nearer balls opaque there (the
   // surface of such a ball lies in front of its centre). Filled from the front.
-  std::vector<float> cover(static_cast<size_t>(width) * height, -std::numeric_limits<float>::infinity());
+  cover.assign(static_cast<size_t>(width) * height, -std::numeric_limits<float>::infinity());
   std::vector<uint32_t> order(balls.size());
   std::iota(order.begin(), order.end(), 0u);
   std::sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) { return balls[a].depth > balls[b].depth; });

@@ -21,7 +21,14 @@ struct BallOnScreen {
 // antialiased edge one pixel wide in a viewport of width x height pixels. `margin` pixels of
 // slack on each side absorb the difference between this and the rasteriser's arithmetic; depth
 // in view units, with `radius_view` the radius in them.
+// `cover` is scratch space (a float per pixel), kept by the caller so that a movie's frames do
+// not allocate it again.
 std::vector<uint8_t> hidden_balls(const std::vector<BallOnScreen>& balls, double radius, double radius_view,
-                                  int width, int height, double margin = 1.0);
+                                  int width, int height, std::vector<float>& cover, double margin = 1.0);
+inline std::vector<uint8_t> hidden_balls(const std::vector<BallOnScreen>& balls, double radius, double radius_view,
+                                         int width, int height) {
+  std::vector<float> cover;
+  return hidden_balls(balls, radius, radius_view, width, height, cover);
+}
 
 }  // namespace render

@@ -17,7 +17,7 @@ struct Renderer::Gpu {
   GLuint fbo_ms = 0, color_ms = 0, depth_ms = 0;  // multisampled target
   GLuint fbo = 0, color = 0, depth = 0;           // single-sample (resolve) target
   int width = 0, height = 0, samples = 0;
-  std::vector<float> instance_data, line_data, depth_key;
+  std::vector<float> instance_data, line_data, depth_key, cover;  // cover: the occlusion's
   std::vector<uint32_t> order;
 };
 
@@ -162,7 +162,7 @@ void Renderer::cull_hidden_balls(const CellView& c, const Camera& cam, const Vie
     const Eigen::Vector2d px = project(cam, c.positions[k], vp.w, vp.h);
     on_screen[k] = {px.x(), px.y(), (view * c.positions[k].homogeneous()).z()};
   }
-  const std::vector<uint8_t> hidden = hidden_balls(on_screen, kRadius / cam.pixel_size, kRadius, vp.w, vp.h);
+  const std::vector<uint8_t> hidden = hidden_balls(on_screen, kRadius / cam.pixel_size, kRadius, vp.w, vp.h, gpu_->cover);
   const size_t before = order.size();
   std::erase_if(order, [&](uint32_t k) { return hidden[k] != 0; });
   culled_ += before - order.size();

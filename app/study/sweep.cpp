@@ -57,8 +57,8 @@ std::string slug_part(const std::string& key, const toml::node& v) {
 }
 
 // The study's additions to every case: its figure set (PNG, then PDF), a rough gas's spin figures
-// and a gas under gravity's density too, and a thumbnail: the first perigee after the run, the gas its figures describe (at most a
-// period more of simulation).
+// and a gas under gravity's density too, and a thumbnail: the first perigee after the run, the
+// gas its figures describe (at most a period more of simulation).
 std::string case_outputs(bool rough, bool gravity) {
   std::string out = "\n";
   std::vector<std::string> figures = study_figures();

@@ -146,11 +146,22 @@ class Sweep(unittest.TestCase):
         self.assertEqual(os.path.getmtime(st), st_before)  # the ST cases were not touched
         self.assertNotEqual(os.path.getmtime(h5), before)  # the BP ones were re-run
 
-    def test_a_sweep_over_beta_draws_the_spins_of_its_rough_cases(self):
-        r = vibrobox("sweep", os.path.join(SOURCE, "tests/data/sweep/rough.toml"), "--out", self.out)
+    def swept(self, sweep_file):
+        """Runs tests/data/sweep/<sweep_file> into self.out: its manifest's cases by name."""
+        r = vibrobox("sweep", os.path.join(SOURCE, "tests/data/sweep", sweep_file), "--out", self.out)
         self.assertEqual(r.returncode, 0, r.stderr)
         with open(os.path.join(self.out, "manifest.json")) as f:
-            cases = {c["name"]: c for c in json.load(f)["cases"]}
+            return {c["name"]: c for c in json.load(f)["cases"]}
+
+    def index_links(self):
+        """The links and images of self.out's index.html."""
+        links = Links()
+        with open(os.path.join(self.out, "index.html")) as f:
+            links.feed(f.read())
+        return links
+
+    def test_a_sweep_over_beta_draws_the_spins_of_its_rough_cases(self):
+        cases = self.swept("rough.toml")
         self.assertEqual(sorted(cases), ["beta-1.0", "beta0.0", "beta1.0"])
         for name, c in cases.items():
             d = os.path.join(self.out, "cases", name)
@@ -168,9 +179,7 @@ class Sweep(unittest.TestCase):
         # More roughness, more spin.
         self.assertLess(cases["beta0.0"]["R_centre"], cases["beta1.0"]["R_centre"])
         self.assertTrue(os.path.exists(os.path.join(self.out, "summary-R.png")))
-        links = Links()
-        with open(os.path.join(self.out, "index.html")) as f:
-            links.feed(f.read())
+        links = self.index_links()
         self.assertIn("cases/beta1.0/rotation.png", links.links)
         self.assertIn("summary-R.png", links.images)
         self.assertNotIn("cases/beta-1.0/rotation.png", links.links)
@@ -179,10 +188,7 @@ class Sweep(unittest.TestCase):
         # Γ = b ω² / |g| of the minimal scene's saw-tooth (b = 1, T = 4): 2.5 at g = -1 (the
         # ground: a bed on the floor), 2.5·10⁴ at g = -10⁻⁴ (a rocket: the paper's cluster in the
         # middle); none at g = 0.
-        r = vibrobox("sweep", os.path.join(SOURCE, "tests/data/sweep/gravity.toml"), "--out", self.out)
-        self.assertEqual(r.returncode, 0, r.stderr)
-        with open(os.path.join(self.out, "manifest.json")) as f:
-            cases = {c["name"]: c for c in json.load(f)["cases"]}
+        cases = self.swept("gravity.toml")
         self.assertEqual(sorted(cases), ["g-1.0", "g-1e-04", "g0.0"])
         for name, c in cases.items():
             d = os.path.join(self.out, "cases", name)
@@ -199,9 +205,7 @@ class Sweep(unittest.TestCase):
         self.assertGreater(cases["g-1e-04"]["z_max_over_L"], 0.2)
         self.assertLess(cases["g-1e-04"]["z_max_over_L"], 0.8)
         self.assertTrue(os.path.exists(os.path.join(self.out, "summary-Z.png")))
-        links = Links()
-        with open(os.path.join(self.out, "index.html")) as f:
-            links.feed(f.read())
+        links = self.index_links()
         self.assertIn("summary-Z.png", links.images)
         self.assertIn("cases/g-1.0/density.png", links.links)
 
